@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.25)
+project(gsbump VERSION 0.1.0 LANGUAGES C CXX)
+
+# Options default off; a requested part whose dependency is missing is a configure error.
+option(GSBUMP_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings per target, never global flags; no -ffast-math anywhere (it breaks the
+# float32 error budget and bit-reproducibility that the equivalence tests rely on).
+add_library(gsbump_warnings INTERFACE)
+target_compile_options(gsbump_warnings INTERFACE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion)
+
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# ---------------------------------------------------------------- core (GL-free)
+add_library(gsbump_core STATIC
+  src/core/status.cpp
+  src/core/mesh.cpp
+  src/core/path.cpp
+  src/core/tangent_frame.cpp
+  src/core/torus.cpp
+  src/core/image.cpp
+  src/core/height_map.cpp
+  src/core/scene.cpp
+  src/core/error_budget.cpp
+  src/core/image_compare.cpp
+)
+target_include_directories(gsbump_core PUBLIC src)
+target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE gsbump_warnings)
+
+# ---------------------------------------------------------------- GL loader (glad2, generated offline)
+set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
+find_program(GLAD_EXECUTABLE glad PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_custom_command(
+  OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
+  COMMAND /usr/bin/python3 ${GLAD_EXECUTABLE} --api gl:core=4.5 --extensions GL_KHR_debug
+          --out-path ${GLAD_DIR} --reproducible --quiet c
+  COMMENT "Generating the GL 4.5 core loader with glad2"
+  VERBATIM)
+add_library(gsbump_glad STATIC ${GLAD_DIR}/src/gl.c)
+target_include_directories(gsbump_glad PUBLIC ${GLAD_DIR}/include)
+
+# ---------------------------------------------------------------- shaders, embedded in the binary
+file(GLOB GSBUMP_SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
+     ${CMAKE_SOURCE_DIR}/shaders/*.geom ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/shaders/lib/*.glsl)
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp
+  COMMAND ${CMAKE_COMMAND} -DSHADER_ROOT=${CMAKE_SOURCE_DIR}/shaders
+          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${GSBUMP_SHADER_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding shaders/")
+
+# ---------------------------------------------------------------- platform + renderer
+add_library(gsbump_gl STATIC
+  src/platform/context.cpp
+  src/platform/egl_context.cpp
+  src/platform/osmesa_context.cpp
+  src/render/shader_library.cpp
+  ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp
+  src/render/program_cache.cpp
+  src/render/gl_debug.cpp
+  src/render/renderer.cpp
+)
+target_include_directories(gsbump_gl PUBLIC src)
+target_link_libraries(gsbump_gl PUBLIC gsbump_core gsbump_glad PRIVATE PkgConfig::EGL PkgConfig::OSMESA gsbump_warnings)
+
+# ---------------------------------------------------------------- the executable
+add_library(gsbump_app STATIC
+  src/app/args.cpp
+  src/app/comparison.cpp
+  src/app/png_io.cpp
+  src/app/commands.cpp
+)
+target_link_libraries(gsbump_app PUBLIC gsbump_gl PRIVATE PkgConfig::STB gsbump_warnings)
+add_executable(gsbump src/app/main.cpp)
+target_link_libraries(gsbump PRIVATE gsbump_app gsbump_warnings)
+
+if(GSBUMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

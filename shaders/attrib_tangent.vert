@@ -1,0 +1,29 @@
+// Vertex stage of the attribute paths (cpu, cpu-smooth, analytic): the tangent arrives
+// as an attribute (xyz, w = handedness), computed on the CPU; no geometry stage.
+#include "lib/tangent_frame.glsl"
+#include "lib/tangent_space_outputs.glsl"
+
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_texcoord;
+layout(location = 3) in vec4 a_tangent;
+
+uniform mat4 u_mvp;
+
+out ShadeIn {
+  vec2 uv;
+  vec3 viewTs;
+  vec3 lightTs[GSB_LIGHT_COUNT];
+} vs_out;
+
+invariant gl_Position;
+
+void main() {
+  vec3 n = normalize(a_normal);
+  FrameRows f = lengyelFrame(n, a_tangent);
+  TangentSpaceOutputs o = tangentSpaceOutputs(f, a_position);
+  vs_out.uv = a_texcoord;
+  vs_out.viewTs = o.viewTs;
+  for (int k = 0; k < GSB_LIGHT_COUNT; ++k) vs_out.lightTs[k] = o.lightTs[k];
+  gl_Position = u_mvp * vec4(a_position, 1.0);
+}

@@ -1,0 +1,32 @@
+// Tangent-space shading shared by every path (so images differ only through the
+// frame). Interface-free: everything arrives as arguments.
+//
+//   color = base*ambient + sum_k lightColor_k * max(n.l_k, 0) * (base + specular * max(n.h_k, 0)^shininess)
+//
+// with n the decoded normal-map normal, l_k and v the normalised interpolated
+// tangent-space light and view vectors, h_k = normalize(l_k + v) (Blinn-Phong). The
+// specular lobe is weighted by n.l as in the rendering equation, which keeps the
+// shading continuous where n.l crosses 0 (docs/equivalence.md uses that).
+
+// rgb = n*0.5 + 0.5  <=>  n = rgb*2 - 1. C++: decodeNormal() in src/core/height_map.h.
+vec3 decodeNormal(vec4 texel) {
+  return texel.xyz * 2.0 - 1.0;
+}
+
+vec3 shadeTangentSpace(vec3 n, vec3 base, vec3 viewTs, vec3 lightTs[GSB_LIGHT_COUNT],
+                       vec3 lightColor[GSB_LIGHT_COUNT], float ambient, vec3 specular, float shininess) {
+  vec3 nHat = normalize(n);
+  vec3 v = normalize(viewTs);
+  vec3 color = base * ambient;
+  for (int k = 0; k < GSB_LIGHT_COUNT; ++k) {
+    vec3 l = normalize(lightTs[k]);
+    float nl = max(dot(nHat, l), 0.0);
+    vec3 term = base;
+#ifdef GSB_SPECULAR
+    vec3 h = normalize(l + v);
+    term += specular * pow(max(dot(nHat, h), 0.0), shininess);
+#endif
+    color += lightColor[k] * (nl * term);
+  }
+  return color;
+}

@@ -1,0 +1,80 @@
+#include "app/args.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace gsb {
+
+Result<Args> parseArgs(int argc, char** argv, const std::set<std::string>& valued, const std::set<std::string>& flags) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--", 0) != 0) {
+      if (!a.command.empty() || i != 1)
+        return makeError(ErrorCode::kUsage, "unexpected argument '" + arg + "' (options start with --)");
+      a.command = arg;
+      continue;
+    }
+    std::string key = arg.substr(2), value;
+    bool inlineValue = false;
+    if (auto eq = key.find('='); eq != std::string::npos) value = key.substr(eq + 1), key = key.substr(0, eq), inlineValue = true;
+    if (flags.count(key)) {
+      if (inlineValue) return makeError(ErrorCode::kUsage, "--" + key + " takes no value");
+      a.flags.insert(key);
+    } else if (valued.count(key)) {
+      if (!inlineValue) {
+        if (i + 1 >= argc) return makeError(ErrorCode::kUsage, "--" + key + " needs a value");
+        value = argv[++i];
+      }
+      if (a.values.count(key)) return makeError(ErrorCode::kUsage, "--" + key + " given twice");
+      a.values[key] = value;
+    } else {
+      return makeError(ErrorCode::kUsage, "unknown option '--" + key + "' (see gsbump help)");
+    }
+  }
+  return a;
+}
+
+namespace {
+
+std::optional<long> parseLong(const std::string& s) {
+  long v = 0;
+  const char* end = s.data() + s.size();
+  auto [p, ec] = std::from_chars(s.data(), end, v);
+  if (ec != std::errc() || p != end || s.empty()) return std::nullopt;
+  return v;
+}
+
+Result<glm::ivec2> parsePair(const std::string& option, const std::string& text, char sep, int limit, const char* shape) {
+  const auto at = text.find(sep);
+  const auto bad = [&](const std::string& why) {
+    return makeError(ErrorCode::kUsage, "--" + option + ": '" + text + "' " + why + " (expected " + shape + ")");
+  };
+  if (at == std::string::npos) return bad("is malformed");
+  const auto a = parseLong(text.substr(0, at)), b = parseLong(text.substr(at + 1));
+  if (!a || !b) return bad("is malformed");
+  if (*a < 1 || *b < 1) return bad("must be positive");
+  if (*a > limit || *b > limit) return bad("exceeds the limit of " + std::to_string(limit));
+  return glm::ivec2(int(*a), int(*b));
+}
+
+}  // namespace
+
+Result<glm::ivec2> parseSize(const std::string& option, const std::string& text, int limit) {
+  return parsePair(option, text, 'x', limit, "WxH, e.g. 512x512");
+}
+
+Result<glm::ivec2> parseIntPair(const std::string& option, const std::string& text, int limit) {
+  return parsePair(option, text, ',', limit, "S,T, e.g. 64,32");
+}
+
+Result<float> parseFloat(const std::string& option, const std::string& text) {
+  float v = 0;
+  const char* end = text.data() + text.size();
+  auto [p, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || p != end || text.empty() || !std::isfinite(v))
+    return makeError(ErrorCode::kUsage, "--" + option + ": '" + text + "' is not a finite number");
+  return v;
+}
+
+}  // namespace gsb

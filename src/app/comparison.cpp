@@ -1,0 +1,60 @@
+#include "app/comparison.h"
+
+#include <algorithm>
+
+namespace gsb {
+namespace {
+
+// Largest angle (radians) between the smooth per-vertex tangent and the per-corner one.
+double smoothVersusCorner(const Scene& scene) {
+  double worst = 0;
+  for (const Mesh& m : scene.meshes) {
+    const std::vector<glm::vec4> corner = cornerTangents(m), smooth = smoothVertexTangents(m);
+    for (std::size_t c = 0; c < m.indices.size(); ++c) {
+      const glm::vec4 a = corner[c], b = smooth[m.indices[c]];
+      worst = std::max(worst, a.w != b.w ? 3.14159 : angleDegrees(glm::dvec3(a), glm::dvec3(b)) * 3.14159265358979 / 180.0);
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+bool ComparisonReport::pass() const {
+  return std::all_of(pairs.begin(), pairs.end(), [](const PairResult& p) { return p.pass(); });
+}
+
+Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, int width, int height) {
+  ComparisonReport r;
+  r.scene = scene.name;
+  r.width = width, r.height = height;
+  r.budget = sceneBudget(scene);
+  for (const Mesh& m : scene.meshes) {
+    const ConventionDifference c = kilgardVersusLengyel(m);
+    r.convention.maxTangentDeg = std::max(r.convention.maxTangentDeg, c.maxTangentDeg);
+    r.convention.maxBitangentDeg = std::max(r.convention.maxBitangentDeg, c.maxBitangentDeg);
+    r.convention.meanTangentDeg = std::max(r.convention.meanTangentDeg, c.meanTangentDeg);
+    r.convention.meanBitangentDeg = std::max(r.convention.meanBitangentDeg, c.meanBitangentDeg);
+  }
+  for (Path p : allPaths()) {
+    if (!pathAvailable(scene, p)) continue;
+    Result<ImageF> img = renderer.render(scene, p, width, height);
+    if (!img.isOk()) return img.status();
+    r.images.emplace(p, std::move(img.value()));
+  }
+  const double budgetDeg = r.budget.maxFrameAngle * 180.0 / 3.14159265358979;
+  const bool kilgardIsLengyel = std::max(r.convention.maxTangentDeg, r.convention.maxBitangentDeg) <= budgetDeg;
+  const bool smoothIsCorner = smoothVersusCorner(scene) <= r.budget.maxFrameAngle;
+  const auto add = [&](Path a, Path b, bool expectEqual) {
+    if (!r.images.count(a) || !r.images.count(b)) return;
+    PairResult pr{a, b, expectEqual, compareImages(r.images.at(a), r.images.at(b), r.budget.channelTolerance)};
+    r.pairs.push_back(pr);
+  };
+  add(Path::kGs, Path::kCpu, true);
+  add(Path::kGsKilgard, Path::kGs, kilgardIsLengyel);
+  add(Path::kCpuSmooth, Path::kCpu, smoothIsCorner);
+  add(Path::kAnalytic, Path::kCpu, false);
+  return r;
+}
+
+}  // namespace gsb

@@ -1,0 +1,110 @@
+#include "core/error_budget.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "core/tangent_frame.h"
+
+namespace gsb {
+namespace {
+
+double cancellation(double a, glm::dvec3 x, double b, glm::dvec3 y) {
+  // Ratio of (|a||x| + |b||y|) to |a*x - b*y|.
+  const double num = std::abs(a) * glm::length(x) + std::abs(b) * glm::length(y);
+  const double den = glm::length(a * x - b * y);
+  return den > 0 ? num / den : INFINITY;
+}
+
+// Closest point of triangle (a,b,c) to p (Ericson, Real-Time Collision Detection 5.1.5).
+glm::dvec3 closestOnTriangle(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+  const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const glm::dvec3 bp = p - b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  const glm::dvec3 cp = p - c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// How much longer a corner's tangent-space vector to `point` can be than the
+// interpolated one at any pixel of the triangle: max_i |point - P_i| over a lower bound
+// of the interpolated length. Interpolating an affine function is exact, so with one
+// frame per triangle the interpolated vector is point - P(b), at least the distance from
+// the point to the triangle. Corner frames that differ (smooth normals) rotate the
+// corner vectors apart by at most `spread` radians, which shortens the sum by at most
+// spread * max_i |point - P_i|.
+double lengthRatio(const CornerD c[3], glm::dvec3 point) {
+  const double dist = glm::length(point - closestOnTriangle(point, c[0].p, c[1].p, c[2].p));
+  double longest = 0, spread = 0;
+  for (int i = 0; i < 3; ++i) {
+    longest = std::max(longest, glm::length(point - c[i].p));
+    for (int j = 0; j < i; ++j) spread = std::max(spread, 2.0 * angleDegrees(c[i].n, c[j].n) * 3.14159265358979323846 / 180.0);
+  }
+  const double shortest = dist - spread * longest;
+  return shortest > 0 ? longest / shortest : INFINITY;
+}
+
+}  // namespace
+
+TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri) {
+  const CornerD c[3] = {cornerOf(mesh, tri, 0), cornerOf(mesh, tri, 1), cornerOf(mesh, tri, 2)};
+  const glm::dvec3 e1 = c[1].p - c[0].p, e2 = c[2].p - c[0].p;
+  const double s1 = c[1].uv.x - c[0].uv.x, t1 = c[1].uv.y - c[0].uv.y;
+  const double s2 = c[2].uv.x - c[0].uv.x, t2 = c[2].uv.y - c[0].uv.y;
+  TriangleBudget b;
+  b.alpha = std::max(cancellation(t2, e1, t1, e2), cancellation(s1, e2, s2, e1));
+  const TriangleDerivatives<double> d = lengyelTriangle<double>(c[0].p, c[1].p, c[2].p, c[0].uv, c[1].uv, c[2].uv);
+  const glm::dvec3 sHat = glm::normalize(d.sdir);
+  b.sinGs = 1;
+  for (const CornerD& k : c) b.sinGs = std::min(b.sinGs, glm::length(glm::cross(sHat, k.n)));
+  b.frameAngle = kUnitRoundoff * ((2 * b.alpha + kFrameOps) / b.sinGs + kCpuFrameUlps);
+  b.condition = uvJacobianCondition(mesh, tri);
+  return b;
+}
+
+SceneBudget sceneBudget(const Scene& scene) {
+  SceneBudget out;
+  double worstChannel = 0;
+  for (const Draw& draw : scene.draws) {
+    const Mesh& mesh = scene.meshes[std::size_t(draw.mesh)];
+    const Material& mat = scene.materials[std::size_t(draw.material)];
+    const glm::dmat4 toObject = glm::inverse(glm::dmat4(draw.model));
+    const glm::dvec3 eye = glm::dvec3(toObject * glm::dvec4(glm::dvec3(scene.camera.eye), 1.0));
+    const bool specular = (scene.features & kFeatureSpecular) != 0;
+    const double specMax = specular ? std::max({mat.specular.r, mat.specular.g, mat.specular.b}) : 0.0;
+    const double shininess = specular ? double(mat.shininess) : 0.0;
+    for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
+      const TriangleBudget tb = triangleBudget(mesh, tri);
+      out.maxFrameAngle = std::max(out.maxFrameAngle, tb.frameAngle);
+      const CornerD c[3] = {cornerOf(mesh, tri, 0), cornerOf(mesh, tri, 1), cornerOf(mesh, tri, 2)};
+      const double base = tb.frameAngle + kDotUlps * kUnitRoundoff;
+      const double epsView = base * lengthRatio(c, eye);
+      double channel = 0;
+      for (const Light& light : scene.lights) {
+        const glm::dvec3 lp = glm::dvec3(toObject * glm::dvec4(glm::dvec3(light.position), 1.0));
+        const double epsLight = base * lengthRatio(c, lp);
+        const double lc = std::max({light.color.r, light.color.g, light.color.b});
+        // d(shade)/dl <= base + spec + spec*p and d(shade)/dv <= spec*p (docs/equivalence.md);
+        // the factor 2 is the normalisation of l and v.
+        channel += lc * 2.0 * (epsLight * (1.0 + specMax + specMax * shininess) + epsView * specMax * shininess);
+      }
+      worstChannel = std::max(worstChannel, channel);
+    }
+  }
+  out.channelTolerance = worstChannel + 2.0 * kShadeUlps * kUnitRoundoff;
+  return out;
+}
+
+}  // namespace gsb

@@ -1,0 +1,54 @@
+// gsbump core: how far the float32 geometry-shader frame and the double CPU frame may
+// differ, derived from IEEE float32 rounding (u = 2^-24). docs/equivalence.md holds
+// the derivation; the constants below are its terms, named as there.
+//
+// Per triangle, the angular error of the geometry shader's frame is bounded by
+//   dtheta_gs = u * (2*alpha + kFrameOps) / sinGs
+// where alpha = max over sdir, tdir of the cancellation ratio of Lengyel's numerator,
+// e.g. alpha_s = (|t2||e1| + |t1||e2|) / |t2*e1 - t1*e2| (1 when nothing cancels,
+// large for a badly conditioned UV Jacobian), and sinGs = min over corners of the sine
+// of the angle between dP/ds and the vertex normal (Gram-Schmidt's amplification).
+// The CPU frame (double, rounded once to float, B rebuilt in the vertex shader) adds
+// kCpuFrameUlps * u.
+//
+// A tangent-space light or view vector then differs by
+//   eps = (dtheta_gs + dtheta_cpu + kDotUlps*u) * rho
+// relative to its length at the pixel, where rho = max corner length / distance of
+// the light (or eye) from the triangle's plane (the interpolated vector is never
+// shorter than that distance). Normalising doubles it (|d(x/|x|)| <= 2|dx|/|x|), and
+// the shading of shaders/lib/shading.glsl changes per channel by at most
+//   sum_k lightColor_k * 2 * (epsL_k*(1 + spec + spec*p) + epsV*spec*p)   (first order)
+// plus 2 * kShadeUlps * u for the rounding of the fragment code itself.
+#pragma once
+
+#include <vector>
+
+#include "core/scene.h"
+
+namespace gsb {
+
+constexpr double kUnitRoundoff = 1.0 / 16777216.0;  // 2^-24
+constexpr double kFrameOps = 10.0;      // normalise(2), cross(2x2), projection(3), sign-safe margin(1)
+constexpr double kCpuFrameUlps = 6.0;   // round-to-float(0.5) + cross in the VS(2) + normalise input N(2) + margin
+constexpr double kDotUlps = 6.0;        // two 3-term dot products (gamma_3 each)
+constexpr double kShadeUlps = 24.0;     // normalise l, v, h, n; 3 dots; pow; sums (per path)
+
+struct TriangleBudget {
+  double alpha = 1;          // cancellation ratio of Lengyel's numerator
+  double sinGs = 1;          // min sine between dP/ds and the corner normals
+  double frameAngle = 0;     // dtheta_gs + dtheta_cpu, radians
+  double condition = 1;      // UV-Jacobian condition number (reported, not used in the bound)
+};
+
+TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri);
+
+struct SceneBudget {
+  double maxFrameAngle = 0;   // radians, over all triangles
+  double channelTolerance = 0;  // per RGB channel, absolute, over all pixels
+};
+
+// The per-channel image tolerance for comparing two paths whose frames agree up to
+// float32 rounding (gs vs cpu, and gs-kilgard vs gs on orthogonal planar UVs).
+SceneBudget sceneBudget(const Scene& scene);
+
+}  // namespace gsb

@@ -1,0 +1,222 @@
+#include "core/scene.h"
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/height_map.h"
+
+namespace gsb {
+namespace {
+
+constexpr int kTextureSize = 256;
+constexpr float kBrickStrength = 4.0f;    // texels of relief: bevels at about 30 degrees
+constexpr float kStuccoStrength = 24.0f;  // gentle noise needs more gain for visible relief
+
+struct MapSet {
+  std::shared_ptr<const ImageRGBA8> brickNormal, stuccoNormal, brickColor, stuccoColor;
+};
+
+MapSet makeMaps(const SceneOptions& o) {
+  const ImageF brick = makeBrickHeight(kTextureSize);
+  const ImageF stucco = makeStuccoHeight(kTextureSize);
+  MapSet m;
+  const auto normalOf = [&](const ImageF& h, float defaultStrength) {
+    return std::make_shared<const ImageRGBA8>(encodeNormalMap(heightToNormal(h, o.bumpStrength.value_or(defaultStrength))));
+  };
+  m.brickNormal = normalOf(brick, kBrickStrength);
+  m.stuccoNormal = normalOf(stucco, kStuccoStrength);
+  if (o.heightMap) m.brickNormal = m.stuccoNormal = normalOf(*o.heightMap, kBrickStrength);
+  if (o.normalMap) m.brickNormal = m.stuccoNormal = o.normalMap;
+  m.brickColor = std::make_shared<const ImageRGBA8>(toRGBA8(makeBrickColor(brick)));
+  m.stuccoColor = std::make_shared<const ImageRGBA8>(toRGBA8(makeStuccoColor(stucco)));
+  return m;
+}
+
+Material brickMaterial(const MapSet& m, bool textured) {
+  Material mat;
+  mat.name = "brick";
+  mat.normalMap = m.brickNormal;
+  if (textured) mat.baseColor = m.brickColor;
+  else mat.baseTint = glm::vec3(0.70f, 0.32f, 0.22f);
+  mat.specular = glm::vec3(0.35f);
+  mat.shininess = 32.0f;
+  return mat;
+}
+
+Material stuccoMaterial(const MapSet& m) {
+  Material mat;
+  mat.name = "stucco";
+  mat.normalMap = m.stuccoNormal;
+  mat.baseColor = m.stuccoColor;
+  return mat;
+}
+
+glm::ivec2 tessOr(const SceneOptions& o, glm::ivec2 fallback) { return o.tess.value_or(fallback); }
+
+void finish(Scene& s, std::uint32_t materialBits) { s.features = materialBits | lightCountBits(int(s.lights.size())); }
+
+Scene brickWall(const SceneOptions& o, const MapSet& maps) {
+  Scene s;
+  s.name = "brick-wall";
+  const glm::ivec2 n = tessOr(o, {1, 1});
+  s.meshes.push_back(makeGrid(n.x, n.y, {-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, [](float a, float b) { return glm::vec2(2 * a, 2 * b); }));
+  s.materials.push_back(brickMaterial(maps, true));
+  s.draws.push_back({0, 0, glm::mat4(1.0f)});
+  s.lights.push_back({{1.2f, 0.9f, 1.3f}, {1.0f, 0.97f, 0.9f}});
+  s.camera = {{0.25f, 0.15f, 2.8f}, {0, 0, 0}};
+  finish(s, kFeatureNormalMap | kFeatureBaseTexture | kFeatureSpecular);
+  return s;
+}
+
+Scene twoPlanes(const SceneOptions& o, const MapSet& maps) {
+  Scene s;
+  s.name = "two-planes";
+  const glm::ivec2 n = tessOr(o, {1, 1});
+  const auto uv = [](float a, float b) { return glm::vec2(2 * a, 2 * b); };
+  Mesh m = makeGrid(n.x, n.y, {-1, 0, -1}, {2, 0, 0}, {0, 2, 0}, uv);            // wall, normal +Z
+  appendMesh(m, makeGrid(n.x, n.y, {-1, 0, 1}, {2, 0, 0}, {0, 0, -2}, uv));      // floor, normal +Y
+  s.meshes.push_back(std::move(m));
+  s.materials.push_back(brickMaterial(maps, true));
+  s.draws.push_back({0, 0, glm::mat4(1.0f)});
+  s.lights.push_back({{0.6f, 1.5f, 0.5f}, {1.0f, 0.95f, 0.85f}});
+  s.camera = {{0.9f, 1.6f, 3.4f}, {0, 0.55f, -0.3f}};
+  finish(s, kFeatureNormalMap | kFeatureBaseTexture | kFeatureSpecular);
+  return s;
+}
+
+Scene torusScene(const SceneOptions& o, const MapSet& maps) {
+  Scene s;
+  s.name = "torus";
+  TorusParams p;
+  if (o.tess) p.tessS = o.tess->x, p.tessT = o.tess->y;
+  s.meshes.push_back(makeTorus(p));
+  s.torus = p;
+  s.materials.push_back(brickMaterial(maps, false));
+  s.draws.push_back({0, 0, glm::mat4(1.0f)});
+  s.lights.push_back({{2.0f, -2.5f, 3.0f}, {0.9f, 0.88f, 0.8f}});
+  s.lights.push_back({{-3.0f, 1.0f, 0.5f}, {0.25f, 0.3f, 0.45f}});
+  s.camera = {{0.0f, -3.2f, 2.4f}, {0, 0, 0}, {0, 0, 1}};
+  finish(s, kFeatureNormalMap | kFeatureSpecular);
+  return s;
+}
+
+Scene instances(const SceneOptions&, const MapSet& maps) {
+  Scene s;
+  s.name = "instances";
+  s.meshes.push_back(makeBox({0.55f, 0.55f, 0.55f}, 1.0f));
+  s.materials.push_back(brickMaterial(maps, true));
+  s.materials.push_back(stuccoMaterial(maps));
+  const glm::mat4 left = glm::rotate(glm::translate(glm::mat4(1), {-0.75f, 0, 0}), glm::radians(35.0f), {0, 1, 0});
+  const glm::mat4 right = glm::rotate(glm::translate(glm::mat4(1), {0.75f, 0, 0}), glm::radians(-30.0f), {0, 1, 0});
+  s.draws.push_back({0, 0, left});
+  s.draws.push_back({0, 1, right});
+  s.lights.push_back({{0.5f, 2.0f, 2.5f}, {1.0f, 0.96f, 0.9f}});
+  s.camera = {{0.0f, 1.3f, 3.6f}, {0, 0, 0}};
+  finish(s, kFeatureNormalMap | kFeatureBaseTexture);  // no specular: its code is left out
+  return s;
+}
+
+Scene sheared(const SceneOptions& o, const MapSet& maps) {
+  Scene s;
+  s.name = "sheared";
+  const glm::ivec2 n = tessOr(o, {4, 8});
+  constexpr float kShear = 0.6f;  // u = x + 0.6*y: 31 degrees between dP/du and grad u
+  // Left half (x in [-1,0]): u = 1.5*(x + k*y); right half mirrored, u = -1.5*(x + k*y).
+  // The halves are separate vertices, so the mirror seam at x = 0 is a real seam.
+  const auto half = [&](float x0, float sign) {
+    return makeGrid(n.x, n.y, {x0, -1, 0}, {1, 0, 0}, {0, 2, 0}, [=](float a, float b) {
+      const float x = x0 + a, y = -1 + 2 * b;
+      return glm::vec2(sign * 1.5f * (x + kShear * y), 1.5f * y);
+    });
+  };
+  Mesh m = half(-1.0f, 1.0f);
+  appendMesh(m, half(0.0f, -1.0f));
+  s.meshes.push_back(std::move(m));
+  s.materials.push_back(brickMaterial(maps, false));
+  s.draws.push_back({0, 0, glm::rotate(glm::mat4(1), glm::radians(-20.0f), {1, 0, 0})});
+  s.lights.push_back({{1.0f, 1.2f, 1.6f}, {1.0f, 1.0f, 0.95f}});
+  s.camera = {{0.0f, -0.2f, 2.9f}, {0, 0, 0}};
+  finish(s, kFeatureNormalMap | kFeatureSpecular);
+  return s;
+}
+
+bool isRigid(const glm::mat4& m) {
+  const glm::mat3 a(m);
+  const glm::mat3 g = glm::transpose(a) * a;
+  const float s2 = g[0][0];
+  if (!(s2 > 0.0f) || !std::isfinite(s2)) return false;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (std::abs(g[i][j] - (i == j ? s2 : 0.0f)) > 1e-5f * s2) return false;
+  return m[0][3] == 0.0f && m[1][3] == 0.0f && m[2][3] == 0.0f && m[3][3] == 1.0f;
+}
+
+}  // namespace
+
+std::vector<SceneInfo> sceneCatalog() {
+  return {
+      {"brick-wall", "a quad in the XY plane (normal +Z) with a brick normal map, base texture and specular"},
+      {"two-planes", "the brick wall plus a floor (normal +Y) under one light; the floor's frame rotates the light"},
+      {"torus", "the lecture's torus, chart (u,v) = (-6s, 2t) (mirrored, w = -1), two lights, analytic frame"},
+      {"instances", "one box drawn twice, with a brick and with a stucco bump map; diffuse only"},
+      {"sheared", "a plane whose UVs are sheared by 31 degrees and mirrored on its right half"},
+  };
+}
+
+Result<Scene> buildScene(const std::string& name, const SceneOptions& options) {
+  if (options.tess && (options.tess->x < 1 || options.tess->y < 1 || options.tess->x > 4096 || options.tess->y > 4096))
+    return makeError(ErrorCode::kUsage, "--tess: each count must be in 1..4096");
+  if (options.bumpStrength && !(std::isfinite(*options.bumpStrength) && *options.bumpStrength >= 0.0f))
+    return makeError(ErrorCode::kUsage, "--bump-strength: must be a finite number >= 0");
+  const MapSet maps = makeMaps(options);
+  Scene s;
+  if (name == "brick-wall") s = brickWall(options, maps);
+  else if (name == "two-planes") s = twoPlanes(options, maps);
+  else if (name == "torus") s = torusScene(options, maps);
+  else if (name == "sheared") s = sheared(options, maps);
+  else if (name == "instances") {
+    if (options.tess) return makeError(ErrorCode::kUsage, "--tess: scene 'instances' is a fixed box and takes no tessellation");
+    s = instances(options, maps);
+  } else {
+    std::string known;
+    for (const SceneInfo& i : sceneCatalog()) known += std::string(known.empty() ? "" : ", ") + i.name;
+    return makeError(ErrorCode::kUsage, "unknown scene '" + name + "' (known: " + known + ")");
+  }
+  for (const SceneInfo& i : sceneCatalog())
+    if (s.name == i.name) s.description = i.summary;
+  if (Status st = validateScene(s); !st) return st;
+  return s;
+}
+
+Status validateScene(const Scene& s) {
+  for (std::size_t i = 0; i < s.meshes.size(); ++i)
+    if (Status st = validateMesh(s.meshes[i], s.name + "#" + std::to_string(i)); !st) return st;
+  const int lights = lightCountOf(s.features);
+  if (lights < 1 || lights > kMaxLights || std::size_t(lights) != s.lights.size())
+    return makeError(ErrorCode::kInvalidInput, "scene '" + s.name + "': light count must be 1.." + std::to_string(kMaxLights));
+  for (const Draw& d : s.draws) {
+    if (d.mesh < 0 || std::size_t(d.mesh) >= s.meshes.size() || d.material < 0 || std::size_t(d.material) >= s.materials.size())
+      return makeError(ErrorCode::kInternal, "scene '" + s.name + "': draw refers to a missing mesh or material");
+    if (!isRigid(d.model))
+      return makeError(ErrorCode::kInvalidInput, "scene '" + s.name + "': a model matrix is not rigid (rotation, translation, uniform scale)");
+  }
+  for (const Material& m : s.materials) {
+    const auto bad = [&](const std::shared_ptr<const ImageRGBA8>& img) {
+      return !img || img->width < 1 || img->height < 1 || img->data.size() != std::size_t(img->width) * img->height * 4;
+    };
+    if ((s.features & kFeatureNormalMap) && bad(m.normalMap))
+      return makeError(ErrorCode::kInvalidInput, "material '" + m.name + "': normal map missing or malformed");
+    if ((s.features & kFeatureBaseTexture) && bad(m.baseColor))
+      return makeError(ErrorCode::kInvalidInput, "material '" + m.name + "': base-colour texture missing or malformed");
+  }
+  return Status::ok();
+}
+
+Status pathAvailable(const Scene& scene, Path path) {
+  if (path == Path::kAnalytic && !scene.torus)
+    return makeError(ErrorCode::kUsage, "path 'analytic' needs an analytic frame; scene '" + scene.name + "' has none (only torus)");
+  return Status::ok();
+}
+
+}  // namespace gsb

@@ -1,0 +1,100 @@
+// gsbump core: scenes as data.
+//
+// A scene is meshes + materials + draws + lights + camera, and the feature bits that
+// say which shader code it needs. Nothing here touches GL; src/render turns a Scene
+// into draw calls. Object space is where every path builds its frame; lights and the
+// eye are given in world space and moved into each draw's object space on the CPU,
+// which is exact because model matrices are rigid (rotation, translation and uniform
+// scale, checked by validateScene).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/image.h"
+#include "core/mesh.h"
+#include "core/path.h"
+#include "core/status.h"
+#include "core/torus.h"
+
+namespace gsb {
+
+// Feature bits: the shader variant a scene needs. Bits 0-7 are material features;
+// bits 8-10 hold the light count (1..4).
+enum Feature : std::uint32_t {
+  kFeatureNormalMap = 1u << 0,    // sample a tangent-space normal map (else the flat normal)
+  kFeatureBaseTexture = 1u << 1,  // sample a base-colour texture (else a constant colour)
+  kFeatureSpecular = 1u << 2,     // Blinn-Phong specular term
+};
+constexpr int kMaxLights = 4;
+constexpr std::uint32_t kLightCountShift = 8;
+constexpr std::uint32_t lightCountBits(int n) { return std::uint32_t(n) << kLightCountShift; }
+constexpr int lightCountOf(std::uint32_t features) { return int((features >> kLightCountShift) & 7u); }
+
+struct Material {
+  std::string name;
+  std::shared_ptr<const ImageRGBA8> normalMap;  // required when kFeatureNormalMap
+  std::shared_ptr<const ImageRGBA8> baseColor;  // required when kFeatureBaseTexture
+  glm::vec3 baseTint{1.0f};                      // multiplies the base colour
+  glm::vec3 specular{0.0f};
+  float shininess = 1.0f;
+};
+
+struct Light {
+  glm::vec3 position;  // world space, point light without attenuation
+  glm::vec3 color;
+};
+
+struct Camera {
+  glm::vec3 eye, target, up{0, 1, 0};
+  float fovyDegrees = 45.0f;
+  float nearPlane = 0.1f, farPlane = 50.0f;
+};
+
+struct Draw {
+  int mesh = 0;
+  int material = 0;
+  glm::mat4 model{1.0f};  // rigid: rotation, translation, uniform scale
+};
+
+struct Scene {
+  std::string name;
+  std::string description;
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::vector<Draw> draws;
+  std::vector<Light> lights;
+  float ambient = 0.1f;
+  Camera camera;
+  std::uint32_t features = 0;           // material bits | lightCountBits(lights.size())
+  std::optional<TorusParams> torus;     // set when meshes[0] is the analytic torus
+};
+
+// Inputs a user can change from the command line.
+struct SceneOptions {
+  std::optional<glm::ivec2> tess;                  // --tess S,T (parametric meshes only)
+  std::optional<float> bumpStrength;               // --bump-strength (height-map relief in texels)
+  std::shared_ptr<const ImageRGBA8> normalMap;     // --normal-map FILE (replaces every material's)
+  std::shared_ptr<const ImageF> heightMap;         // --height-map FILE (converted with bumpStrength)
+};
+
+struct SceneInfo {
+  const char* name;
+  const char* summary;
+};
+std::vector<SceneInfo> sceneCatalog();
+
+Result<Scene> buildScene(const std::string& name, const SceneOptions& options);
+
+// Sizes, indices, finiteness, rigid model matrices, feature/texture consistency.
+Status validateScene(const Scene& scene);
+
+// Whether `path` can run on `scene` (analytic needs an analytic frame).
+Status pathAvailable(const Scene& scene, Path path);
+
+}  // namespace gsb

@@ -1,0 +1,125 @@
+#include "render/program_cache.h"
+
+#include "render/shader_library.h"
+
+namespace gsb {
+
+Setup setupOf(Path p) {
+  switch (p) {
+    case Path::kGs: return Setup::kGsLengyel;
+    case Path::kGsKilgard: return Setup::kGsKilgard;
+    default: return Setup::kAttribute;
+  }
+}
+
+std::string describeVariant(const VariantKey& key) {
+  std::string s = key.setup == Setup::kGsLengyel ? "gs" : key.setup == Setup::kGsKilgard ? "gs-kilgard" : "attribute";
+  std::string f;
+  const auto add = [&](const char* n) { f += (f.empty() ? "" : ",") + std::string(n); };
+  if (key.features & kFeatureNormalMap) add("normal-map");
+  if (key.features & kFeatureBaseTexture) add("base-texture");
+  if (key.features & kFeatureSpecular) add("specular");
+  add(("lights=" + std::to_string(lightCountOf(key.features))).c_str());
+  return s + " + " + f;
+}
+
+namespace {
+std::string lightDefine(const VariantKey& key) { return "GSB_LIGHT_COUNT " + std::to_string(lightCountOf(key.features)); }
+}  // namespace
+
+std::vector<std::string> vertexDefines(const VariantKey& key) { return {lightDefine(key)}; }
+
+std::vector<std::string> geometryDefines(const VariantKey& key) {
+  return {lightDefine(key), key.setup == Setup::kGsLengyel ? "GSB_PATH_GS" : "GSB_PATH_GS_KILGARD"};
+}
+
+std::vector<std::string> fragmentDefines(const VariantKey& key) {
+  std::vector<std::string> d{lightDefine(key)};
+  if (key.features & kFeatureNormalMap) d.push_back("GSB_NORMAL_MAP");
+  if (key.features & kFeatureBaseTexture) d.push_back("GSB_BASE_TEXTURE");
+  if (key.features & kFeatureSpecular) d.push_back("GSB_SPECULAR");
+  return d;
+}
+
+const char* vertexEntry(const VariantKey& key) {
+  return key.setup == Setup::kAttribute ? "attrib_tangent.vert" : "passthrough.vert";
+}
+
+const char* geometryEntry(const VariantKey& key) {
+  return key.setup == Setup::kAttribute ? nullptr : "tangent_setup.geom";
+}
+
+namespace {
+
+std::string filesOf(const StageSource& s) {
+  std::string f;
+  for (std::size_t i = 0; i < s.files.size(); ++i)
+    f += (i ? ", " : "") + std::to_string(i + 1) + "=" + s.files[i];
+  return f;
+}
+
+Result<GLuint> compileStage(GLenum type, const char* entry, const std::vector<std::string>& defines, const VariantKey& key) {
+  Result<StageSource> src = assembleStage(entry, defines);
+  if (!src.isOk()) return src.status();
+  std::vector<const char*> ptrs;
+  for (const std::string& s : src->strings) ptrs.push_back(s.c_str());
+  const GLuint sh = glCreateShader(type);
+  glShaderSource(sh, GLsizei(ptrs.size()), ptrs.data(), nullptr);
+  glCompileShader(sh);
+  GLint ok = GL_FALSE, len = 0;
+  glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+  if (ok == GL_TRUE) return sh;
+  glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
+  std::string log(std::size_t(len > 0 ? len : 1), '\0');
+  glGetShaderInfoLog(sh, GLsizei(log.size()), nullptr, log.data());
+  glDeleteShader(sh);
+  return makeError(ErrorCode::kShaderFailed, std::string("shader ") + entry + " failed to compile for variant '" +
+                                                 describeVariant(key) + "' (GLSL 450 core; log source numbers: " +
+                                                 filesOf(src.value()) + "):\n" + log.c_str());
+}
+
+}  // namespace
+
+Result<const Program*> ProgramCache::get(const VariantKey& key) {
+  if (auto it = programs_.find(key); it != programs_.end()) return &it->second;
+  std::vector<GLuint> shaders;
+  const auto cleanup = [&] { for (GLuint s : shaders) glDeleteShader(s); };
+  const auto add = [&](GLenum type, const char* entry, const std::vector<std::string>& defs) -> Status {
+    Result<GLuint> sh = compileStage(type, entry, defs, key);
+    if (!sh.isOk()) return sh.status();
+    shaders.push_back(sh.value());
+    return Status::ok();
+  };
+  Status st = add(GL_VERTEX_SHADER, vertexEntry(key), vertexDefines(key));
+  if (st && geometryEntry(key)) st = add(GL_GEOMETRY_SHADER, geometryEntry(key), geometryDefines(key));
+  if (st) st = add(GL_FRAGMENT_SHADER, "shade.frag", fragmentDefines(key));
+  if (!st) {
+    cleanup();
+    return st;
+  }
+  const GLuint prog = glCreateProgram();
+  for (GLuint s : shaders) glAttachShader(prog, s);
+  glLinkProgram(prog);
+  for (GLuint s : shaders) glDetachShader(prog, s);
+  cleanup();
+  GLint ok = GL_FALSE, len = 0;
+  glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &len);
+    std::string log(std::size_t(len > 0 ? len : 1), '\0');
+    glGetProgramInfoLog(prog, GLsizei(log.size()), nullptr, log.data());
+    glDeleteProgram(prog);
+    return makeError(ErrorCode::kShaderFailed, "program for variant '" + describeVariant(key) + "' failed to link:\n" + log.c_str());
+  }
+  Program p;
+  p.id = prog;
+  p.key = key;
+  p.hasGeometryStage = geometryEntry(key) != nullptr;
+  return &programs_.emplace(key, p).first->second;
+}
+
+ProgramCache::~ProgramCache() {
+  for (auto& [k, p] : programs_) glDeleteProgram(p.id);
+}
+
+}  // namespace gsb

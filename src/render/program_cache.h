@@ -1,0 +1,66 @@
+// gsbump render: shader variants assembled from a scene's feature bits, compiled once
+// and cached by their bits.
+//
+// A variant is (setup, features). Each stage sees only the bits it uses (the vertex
+// stage ignores material bits, the fragment stage ignores the setup), so a scene
+// without specular compiles no specular code, and the attribute paths link no
+// geometry stage at all.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/path.h"
+#include "core/scene.h"
+#include "core/status.h"
+#include "render/gl.h"
+
+namespace gsb {
+
+// Where the frame is built: in the geometry stage (two conventions) or from attributes.
+enum class Setup : std::uint32_t { kGsLengyel = 1, kGsKilgard = 2, kAttribute = 3 };
+Setup setupOf(Path p);
+
+struct VariantKey {
+  Setup setup;
+  std::uint32_t features;  // kFeature* | lightCountBits(n)
+  std::uint32_t packed() const { return features | (std::uint32_t(setup) << 16); }
+  bool operator<(const VariantKey& o) const { return packed() < o.packed(); }
+};
+
+// "gs + normal-map,base-texture,specular,lights=1"
+std::string describeVariant(const VariantKey& key);
+
+// The #defines each stage receives for a variant (per-stage filtered).
+std::vector<std::string> vertexDefines(const VariantKey& key);
+std::vector<std::string> geometryDefines(const VariantKey& key);
+std::vector<std::string> fragmentDefines(const VariantKey& key);
+const char* vertexEntry(const VariantKey& key);    // passthrough.vert or attrib_tangent.vert
+const char* geometryEntry(const VariantKey& key);  // tangent_setup.geom or nullptr
+
+struct Program {
+  GLuint id = 0;
+  VariantKey key{};
+  bool hasGeometryStage = false;
+  GLint uniform(const char* name) const { return glGetUniformLocation(id, name); }
+};
+
+class ProgramCache {
+ public:
+  ProgramCache() = default;
+  ~ProgramCache();
+  ProgramCache(const ProgramCache&) = delete;
+  ProgramCache& operator=(const ProgramCache&) = delete;
+
+  // Compiles and links on first use. A failure names the file(s), the variant's
+  // feature list and the driver's log.
+  Result<const Program*> get(const VariantKey& key);
+  std::size_t size() const { return programs_.size(); }
+
+ private:
+  std::map<VariantKey, Program> programs_;
+};
+
+}  // namespace gsb

@@ -1,0 +1,229 @@
+#include "render/renderer.h"
+
+#include <cstddef>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/tangent_frame.h"
+#include "core/torus.h"
+
+namespace gsb {
+namespace {
+
+struct Vertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+  glm::vec2 texcoord;
+  glm::vec4 tangent;  // unused (zero) on the gs paths, which never bind location 3
+};
+
+// One mesh as the path's vertex stage wants it.
+struct MeshUpload {
+  std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> indices;
+};
+
+MeshUpload meshFor(const Scene& scene, int meshIndex, Path path) {
+  const Mesh& m = scene.meshes[std::size_t(meshIndex)];
+  MeshUpload up;
+  if (path == Path::kCpu) {
+    // De-indexed: every triangle corner carries its own triangle's frame.
+    const std::vector<glm::vec4> t = cornerTangents(m);
+    for (std::size_t c = 0; c < m.indices.size(); ++c) {
+      const std::uint32_t v = m.indices[c];
+      up.vertices.push_back({m.positions[v], m.normals[v], m.texcoords[v], t[c]});
+      up.indices.push_back(std::uint32_t(c));
+    }
+    return up;
+  }
+  std::vector<glm::vec4> t(m.vertexCount(), glm::vec4(0));
+  if (path == Path::kCpuSmooth) t = smoothVertexTangents(m);
+  if (path == Path::kAnalytic) t = torusAnalyticTangents(*scene.torus);
+  for (std::size_t v = 0; v < m.vertexCount(); ++v) up.vertices.push_back({m.positions[v], m.normals[v], m.texcoords[v], t[v]});
+  up.indices = m.indices;
+  return up;
+}
+
+class GpuMesh {
+ public:
+  GpuMesh(const MeshUpload& up, GLuint vao, bool withTangent) : count_(GLsizei(up.indices.size())) {
+    glCreateBuffers(1, &vbo_);
+    glCreateBuffers(1, &ibo_);
+    glNamedBufferStorage(vbo_, GLsizeiptr(up.vertices.size() * sizeof(Vertex)), up.vertices.data(), 0);
+    glNamedBufferStorage(ibo_, GLsizeiptr(up.indices.size() * sizeof(std::uint32_t)), up.indices.data(), 0);
+    glVertexArrayVertexBuffer(vao, 0, vbo_, 0, sizeof(Vertex));
+    glVertexArrayElementBuffer(vao, ibo_);
+    const auto attrib = [&](GLuint loc, GLint n, std::size_t offset, bool on) {
+      if (on) {
+        glEnableVertexArrayAttrib(vao, loc);
+        glVertexArrayAttribFormat(vao, loc, n, GL_FLOAT, GL_FALSE, GLuint(offset));
+        glVertexArrayAttribBinding(vao, loc, 0);
+      } else {
+        glDisableVertexArrayAttrib(vao, loc);
+      }
+    };
+    attrib(0, 3, offsetof(Vertex, position), true);
+    attrib(1, 3, offsetof(Vertex, normal), true);
+    attrib(2, 2, offsetof(Vertex, texcoord), true);
+    attrib(3, 4, offsetof(Vertex, tangent), withTangent);
+  }
+  ~GpuMesh() {
+    glDeleteBuffers(1, &vbo_);
+    glDeleteBuffers(1, &ibo_);
+  }
+  GpuMesh(const GpuMesh&) = delete;
+  GpuMesh& operator=(const GpuMesh&) = delete;
+  void draw() const { glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr); }
+
+ private:
+  GLuint vbo_ = 0, ibo_ = 0;
+  GLsizei count_;
+};
+
+class GpuTexture {
+ public:
+  explicit GpuTexture(const ImageRGBA8& img) {
+    glCreateTextures(GL_TEXTURE_2D, 1, &id_);
+    glTextureStorage2D(id_, 1, GL_RGBA8, img.width, img.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(id_, 0, 0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, img.data.data());
+    // Bilinear, no mipmaps, repeat: the sampling rules the CPU reference reproduces.
+    glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(id_, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(id_, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  }
+  ~GpuTexture() { glDeleteTextures(1, &id_); }
+  GpuTexture(const GpuTexture&) = delete;
+  GpuTexture& operator=(const GpuTexture&) = delete;
+  GLuint id() const { return id_; }
+
+ private:
+  GLuint id_ = 0;
+};
+
+class FloatTarget {
+ public:
+  FloatTarget(int w, int h) {
+    glCreateFramebuffers(1, &fbo_);
+    glCreateRenderbuffers(1, &color_);
+    glCreateRenderbuffers(1, &depth_);
+    glNamedRenderbufferStorage(color_, GL_RGBA32F, w, h);
+    glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT24, w, h);
+    glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+    glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  }
+  ~FloatTarget() {
+    glDeleteFramebuffers(1, &fbo_);
+    glDeleteRenderbuffers(1, &color_);
+    glDeleteRenderbuffers(1, &depth_);
+  }
+  FloatTarget(const FloatTarget&) = delete;
+  FloatTarget& operator=(const FloatTarget&) = delete;
+  GLuint fbo() const { return fbo_; }
+  bool complete() const { return glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE; }
+
+ private:
+  GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+};
+
+void setVec3(GLint loc, glm::vec3 v) {
+  if (loc >= 0) glUniform3fv(loc, 1, glm::value_ptr(v));
+}
+
+std::string glString(GLenum e) {
+  const GLubyte* s = glGetString(e);
+  return s ? reinterpret_cast<const char*>(s) : "(null)";
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Renderer>> Renderer::create(GetProcAddressFn getProc, bool debugOutput) {
+  const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(getProc));
+  if (version == 0) return makeError(ErrorCode::kContextFailed, "could not load OpenGL entry points through the context");
+  if (GLAD_VERSION_MAJOR(version) < 4 || (GLAD_VERSION_MAJOR(version) == 4 && GLAD_VERSION_MINOR(version) < 5))
+    return makeError(ErrorCode::kContextFailed, "the context offers OpenGL " + std::to_string(GLAD_VERSION_MAJOR(version)) +
+                                                    "." + std::to_string(GLAD_VERSION_MINOR(version)) + "; gsbump needs 4.5 core");
+  std::unique_ptr<Renderer> r(new Renderer());
+  r->info_ = {glString(GL_VENDOR), glString(GL_RENDERER), glString(GL_VERSION)};
+  if (debugOutput) r->debug_.install();
+  glCreateVertexArrays(1, &r->vao_);
+  if (Status st = r->debug_.take("renderer setup"); !st) return st;
+  return r;
+}
+
+Renderer::~Renderer() {
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+}
+
+Result<ImageF> Renderer::render(const Scene& scene, Path path, int width, int height) {
+  if (Status st = pathAvailable(scene, path); !st) return st;
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  if (width < 1 || height < 1 || width > maxSize || height > maxSize)
+    return makeError(ErrorCode::kUsage, "size " + std::to_string(width) + "x" + std::to_string(height) +
+                                            " is outside this context's limit 1.." + std::to_string(maxSize));
+  Result<const Program*> prog = programs_.get(variantFor(scene, path));
+  if (!prog.isOk()) return prog.status();
+
+  FloatTarget target(width, height);
+  if (!target.complete()) return makeError(ErrorCode::kGlError, "RGBA32F framebuffer is incomplete");
+  glBindFramebuffer(GL_FRAMEBUFFER, target.fbo());
+  glViewport(0, 0, width, height);
+  glClearColor(0.02f, 0.02f, 0.03f, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+
+  const Program& p = *prog.value();
+  glUseProgram(p.id);
+  glBindVertexArray(vao_);
+
+  std::vector<std::unique_ptr<GpuTexture>> normalMaps, baseColors;
+  for (const Material& m : scene.materials) {
+    normalMaps.push_back((scene.features & kFeatureNormalMap) ? std::make_unique<GpuTexture>(*m.normalMap) : nullptr);
+    baseColors.push_back((scene.features & kFeatureBaseTexture) ? std::make_unique<GpuTexture>(*m.baseColor) : nullptr);
+  }
+
+  const Camera& cam = scene.camera;
+  const glm::mat4 view = glm::lookAt(cam.eye, cam.target, cam.up);
+  const glm::mat4 proj = glm::perspective(glm::radians(cam.fovyDegrees), float(width) / float(height), cam.nearPlane, cam.farPlane);
+  const int lights = int(scene.lights.size());
+  std::vector<glm::vec3> lightColors;
+  for (const Light& l : scene.lights) lightColors.push_back(l.color);
+  if (GLint loc = p.uniform("u_lightColor"); loc >= 0) glUniform3fv(loc, lights, glm::value_ptr(lightColors[0]));
+  if (GLint loc = p.uniform("u_ambient"); loc >= 0) glUniform1f(loc, scene.ambient);
+
+  for (const Draw& d : scene.draws) {
+    const Material& mat = scene.materials[std::size_t(d.material)];
+    const glm::mat4 toObject = glm::inverse(d.model);
+    const glm::mat4 mvp = proj * view * d.model;
+    glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+    setVec3(p.uniform("u_eyePosObj"), glm::vec3(toObject * glm::vec4(cam.eye, 1.0f)));
+    std::vector<glm::vec3> lightObj;
+    for (const Light& l : scene.lights) lightObj.push_back(glm::vec3(toObject * glm::vec4(l.position, 1.0f)));
+    if (GLint loc = p.uniform("u_lightPosObj"); loc >= 0) glUniform3fv(loc, lights, glm::value_ptr(lightObj[0]));
+    setVec3(p.uniform("u_baseTint"), mat.baseTint);
+    setVec3(p.uniform("u_specular"), mat.specular);
+    if (GLint loc = p.uniform("u_shininess"); loc >= 0) glUniform1f(loc, mat.shininess);
+    if (normalMaps[std::size_t(d.material)]) glBindTextureUnit(0, normalMaps[std::size_t(d.material)]->id());
+    if (baseColors[std::size_t(d.material)]) glBindTextureUnit(1, baseColors[std::size_t(d.material)]->id());
+
+    const GpuMesh mesh(meshFor(scene, d.mesh, path), vao_, !usesGeometryStage(path));
+    mesh.draw();
+  }
+
+  ImageF out(width, height, 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glUseProgram(0);
+  if (Status st = debug_.take("render"); !st) return st;
+  return out;
+}
+
+}  // namespace gsb
