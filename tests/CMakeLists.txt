@@ -1,1 +1,10 @@
+# One folder per kind of test:
+#   unit/  the GL-free core: hand-computed frames, torus, textures, budget (no context)
+#   gpu/   renders on a real context, once per backend: equivalence, variants, GL errors
+#   cli/   the executable: exit codes, error messages, no partial output files
 find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(unit)
+add_subdirectory(gpu)
+add_subdirectory(cli)

@@ -3,13 +3,15 @@
 // the derivation; the constants below are its terms, named as there.
 //
 // Per triangle, the angular error of the geometry shader's frame is bounded by
-//   dtheta_gs = u * (2*alpha + kFrameOps) / sinGs
+//   dtheta_gs = u * (3*alpha + kFrameOps) / sinGs
 // where alpha = max over sdir, tdir of the cancellation ratio of Lengyel's numerator,
 // e.g. alpha_s = (|t2||e1| + |t1||e2|) / |t2*e1 - t1*e2| (1 when nothing cancels,
 // large for a badly conditioned UV Jacobian), and sinGs = min over corners of the sine
 // of the angle between dP/ds and the vertex normal (Gram-Schmidt's amplification).
 // The CPU frame (double, rounded once to float, B rebuilt in the vertex shader) adds
-// kCpuFrameUlps * u.
+// kCpuFrameUlps * u. The sign of det = s1*t2 - s2*t1 decides the direction of T; its
+// relative error is at most u*(3*(|s1 t2| + |s2 t1|)/|det| + 1), and where that reaches 1
+// the frame may be flipped by 180 degrees: such a triangle has no finite budget.
 //
 // A tangent-space light or view vector then differs by
 //   eps = (dtheta_gs + dtheta_cpu + kDotUlps*u) * rho
@@ -28,7 +30,7 @@
 namespace gsb {
 
 constexpr double kUnitRoundoff = 1.0 / 16777216.0;  // 2^-24
-constexpr double kFrameOps = 10.0;      // normalise(2), cross(2x2), projection(3), sign-safe margin(1)
+constexpr double kFrameOps = 10.0;      // numerator(2), normalise(2), projection(3), cross(2), margin(1)
 constexpr double kCpuFrameUlps = 6.0;   // round-to-float(0.5) + cross in the VS(2) + normalise input N(2) + margin
 constexpr double kDotUlps = 6.0;        // two 3-term dot products (gamma_3 each)
 constexpr double kShadeUlps = 24.0;     // normalise l, v, h, n; 3 dots; pow; sums (per path)
@@ -36,8 +38,9 @@ constexpr double kShadeUlps = 24.0;     // normalise l, v, h, n; 3 dots; pow; su
 struct TriangleBudget {
   double alpha = 1;          // cancellation ratio of Lengyel's numerator
   double sinGs = 1;          // min sine between dP/ds and the corner normals
-  double frameAngle = 0;     // dtheta_gs + dtheta_cpu, radians
-  double condition = 1;      // UV-Jacobian condition number (reported, not used in the bound)
+  double detRelError = 0;    // bound on the relative float32 error of det; >= 1: its sign is unreliable
+  double frameAngle = 0;     // dtheta_gs + dtheta_cpu, radians (pi when det's sign is unreliable)
+  double condition = 1;      // condition number of Lengyel's M_ST = [s1 t1; s2 t2] (reported)
 };
 
 TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri);

@@ -100,8 +100,7 @@ Result<const Program*> ProgramCache::get(const VariantKey& key) {
   const GLuint prog = glCreateProgram();
   for (GLuint s : shaders) glAttachShader(prog, s);
   glLinkProgram(prog);
-  for (GLuint s : shaders) glDetachShader(prog, s);
-  cleanup();
+  cleanup();  // flagged for deletion; they stay attached, so the program can be inspected
   GLint ok = GL_FALSE, len = 0;
   glGetProgramiv(prog, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# gsbump bootstrap for a fresh Debian 12 machine. Idempotent.
+#
+#   bash scripts/bootstrap.sh run    install what is missing, build (Release), run the main job
+#   bash scripts/bootstrap.sh test   install what is missing, build (Release), run the CTest suite
+#   bash scripts/bootstrap.sh deps   only install what is missing
+#
+# Packages (docs/dependencies.md says why each one):
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  cmake g++ make pkg-config   # toolchain
+  libglm-dev                  # vector math (header-only, no GL)
+  libegl-dev libegl-mesa0     # EGL headers/loader (glvnd) and Mesa's EGL vendor
+  libgl1-mesa-dri             # llvmpipe, the software GL driver EGL loads
+  libosmesa6-dev              # OSMesa off-screen contexts
+  python3-glad                # glad2: generates the GL 4.5 core loader at build time, offline
+  libstb-dev                  # stb_image / stb_image_write for PNG
+  libgtest-dev                # GoogleTest
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "bootstrap: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+mode="${1:-run}"
+[ "$mode" = deps ] && exit 0
+
+BUILD_DIR="${GSBUMP_BUILD_DIR:-build}"
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$BUILD_DIR" -j"$(nproc)"
+
+case "$mode" in
+  run)  "$BUILD_DIR/gsbump" ;;
+  test) ctest --test-dir "$BUILD_DIR" --output-on-failure ;;
+  *)    echo "usage: scripts/bootstrap.sh run|test|deps" >&2; exit 2 ;;
+esac

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# Exit codes, one-line error messages and no partial output files.
+#   cli_test.sh GSBUMP GROUP
+set -u
+bin="$1"; group="$2"
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+cd "$work"
+failures=0
+
+# expect CODE "substring of stderr" args...
+expect() {
+  local code="$1" needle="$2"; shift 2
+  local err; err=$("$bin" "$@" 2>&1 >/dev/null); local rc=$?
+  if [ "$rc" != "$code" ]; then echo "FAIL: gsbump $* -> exit $rc, expected $code; stderr: $err"; failures=$((failures+1)); return; fi
+  if ! grep -qF -- "$needle" <<<"$err"; then echo "FAIL: gsbump $* -> stderr lacks '$needle': $err"; failures=$((failures+1)); return; fi
+  if [ "$code" != 0 ] && [ "$(grep -c . <<<"$err")" != 1 ]; then echo "FAIL: gsbump $* -> error is not one line: $err"; failures=$((failures+1)); return; fi
+  echo "ok: gsbump $* -> $rc"
+}
+
+no_file() {
+  if ls "$1"* >/dev/null 2>&1; then echo "FAIL: partial output left behind: $(ls "$1"*)"; failures=$((failures+1)); else echo "ok: no $1"; fi
+}
+
+R="render --scene brick-wall --path gs --size 32x32"
+case "$group" in
+  bad_arguments)
+    expect 2 "unknown scene 'nope'" render --scene nope --path gs --out a.png
+    expect 2 "unknown path 'warp'" render --scene torus --path warp --out a.png
+    expect 2 "--size: '0x0' must be positive" render --scene brick-wall --path gs --size 0x0 --out a.png
+    expect 2 "exceeds the limit of 8192" render --scene brick-wall --path gs --size 100000x100000 --out a.png
+    expect 2 "--size: 'big' is malformed" render --scene brick-wall --path gs --size big --out a.png
+    expect 2 "--tess: '3' is malformed" render --scene torus --path gs --tess 3 --out a.png
+    expect 2 "--tess: '0,4' must be positive" render --scene torus --path gs --tess 0,4 --out a.png
+    expect 2 "--tess: 'a,b' is malformed" render --scene torus --path gs --tess a,b --out a.png
+    expect 2 "exceeds the limit of 4096" render --scene torus --path gs --tess 5000,4 --out a.png
+    expect 2 "unknown option '--frobnicate'" $R --frobnicate --out a.png
+    expect 2 "unknown backend 'vulkan'" $R --backend vulkan --out a.png
+    expect 2 "'analytic' needs an analytic frame" render --scene brick-wall --path analytic --out a.png
+    expect 2 "--bump-strength: 'nan' is not a finite number" $R --bump-strength nan --out a.png
+    expect 2 "--bump-strength: must be >= 0" $R --bump-strength -1 --out a.png
+    expect 2 "--size given twice" $R --size 8x8 --out a.png
+    expect 2 "render needs --scene, --path and --out" render --scene torus
+    expect 2 "unknown command 'paint'" paint
+    expect 2 "--size needs a value" render --scene brick-wall --size
+    expect 2 "--out-dir does not apply to 'render'" $R --out a.png --out-dir x
+    no_file a.png
+    ;;
+  bad_files)
+    printf 'not a png at all' > corrupt.png
+    printf '\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\x10\0\0\0\x10\x08\x06\0\0\0' > truncated.png
+    mkdir adir
+    expect 2 "--normal-map: image 'missing.png' does not exist" $R --normal-map missing.png --out a.png
+    expect 2 "cannot be decoded" $R --normal-map corrupt.png --out a.png
+    expect 2 "cannot be decoded" $R --height-map truncated.png --out a.png
+    expect 2 "is a directory" $R --normal-map adir --out a.png
+    expect 2 "output directory 'nodir' does not exist" $R --out nodir/a.png
+    expect 2 "output 'adir' is a directory" $R --out adir
+    no_file a.png
+    ls nodir >/dev/null 2>&1 && { echo "FAIL: nodir was created"; failures=$((failures+1)); }
+    ;;
+  no_context)
+    # An EGL with no usable vendor: one clear error naming the backend, exit 3, no file.
+    __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json expect 3 "backend egl" $R --backend egl --out a.png
+    no_file a.png
+    ;;
+  outputs)
+    expect 0 "" $R --out ok.png
+    if [ "$(head -c 8 ok.png | od -An -tx1 | tr -d ' \n')" != "89504e470d0a1a0a" ]; then echo "FAIL: ok.png is not a PNG"; failures=$((failures+1)); fi
+    ls ok.png.tmp* >/dev/null 2>&1 && { echo "FAIL: temporary file left"; failures=$((failures+1)); }
+    n=$("$bin" scenes | wc -l); [ "$n" = 5 ] || { echo "FAIL: scenes lists $n lines"; failures=$((failures+1)); }
+    "$bin" compare --scene sheared --backend osmesa --size 64x64 --out-dir cmp --json > out.json; rc=$?
+    [ "$rc" = 0 ] || { echo "FAIL: compare exit $rc"; failures=$((failures+1)); }
+    /usr/bin/python3 - out.json <<'PY' || failures=$((failures+1))
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["scene"] == "sheared" and d["backend"] == "osmesa", d
+pairs = {(p["a"], p["b"]): p for p in d["pairs"]}
+for key in ("max_abs", "mean_abs", "pixels_over_tolerance", "tolerance"):
+    assert key in pairs[("gs", "cpu")], key
+assert pairs[("gs", "cpu")]["pixels_over_tolerance"] == 0
+assert pairs[("gs-kilgard", "gs")]["pixels_over_tolerance"] > 0
+print("ok: compare --json is well-formed")
+PY
+    for f in gs.png cpu.png gs-kilgard.png diff-gs-vs-cpu.png diff-gs-kilgard-vs-gs.png; do
+      [ -s "cmp/sheared-osmesa/$f" ] || { echo "FAIL: cmp/sheared-osmesa/$f missing"; failures=$((failures+1)); }
+    done
+    ;;
+  *) echo "unknown group $group"; exit 2 ;;
+esac
+[ "$failures" = 0 ] && echo "all $group checks passed"
+exit $(( failures > 0 ))

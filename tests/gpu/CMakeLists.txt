@@ -1,0 +1,12 @@
+add_executable(gsbump_gpu_tests
+  gpu_fixture.cpp
+  equivalence_test.cpp
+  variant_test.cpp
+  gl_errors_test.cpp
+)
+target_link_libraries(gsbump_gpu_tests PRIVATE gsbump_app GTest::gtest_main gsbump_warnings)
+# Every GPU test runs once per backend; GSBUMP_TEST_BACKEND picks it.
+foreach(backend egl osmesa)
+  gtest_discover_tests(gsbump_gpu_tests TEST_PREFIX "gpu.${backend}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "GSBUMP_TEST_BACKEND=${backend}")
+endforeach()

@@ -1,0 +1,87 @@
+// gs vs cpu on every scene within the derived budget; gs-kilgard vs gs equal on
+// orthogonal UVs and measurably different on sheared ones.
+#include <gtest/gtest.h>
+
+#include "app/comparison.h"
+#include "gpu_fixture.h"
+
+namespace gsb {
+namespace {
+
+constexpr int kSize = 256;
+
+const PairResult& pair(const ComparisonReport& r, Path a, Path b) {
+  for (const PairResult& p : r.pairs)
+    if (p.a == a && p.b == b) return p;
+  throw std::runtime_error("pair not compared");
+}
+
+// Share of pixels that are not the clear colour: a render of nothing would pass any
+// equivalence check, so each scene must actually cover the image.
+double coverage(const ImageF& img) {
+  std::size_t lit = 0, n = std::size_t(img.width) * img.height;
+  for (std::size_t p = 0; p < n; ++p) lit += std::abs(img.data[p * 4] - 0.02f) > 1e-3f ? 1 : 0;
+  return double(lit) / double(n);
+}
+
+class Equivalence : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(Equivalence, GsMatchesCpuWithinTheFloat32Budget) {
+  const Scene s = scene(GetParam());
+  auto r = runComparison(*renderer_, s, kSize, kSize);
+  ASSERT_TRUE(r.isOk()) << r.status().message;
+  EXPECT_GT(coverage(r->images.at(Path::kGs)), 0.2);
+  const PairResult& p = pair(r.value(), Path::kGs, Path::kCpu);
+  EXPECT_TRUE(p.expectEqual);
+  EXPECT_EQ(p.diff.nonFinite, 0);
+  EXPECT_EQ(p.diff.pixelsOverTolerance, 0) << GetParam() << ": max " << p.diff.maxOverall() << " > tolerance " << p.diff.tolerance;
+  std::printf("%s gs:cpu max %.3g tolerance %.3g (%.2f%% of budget)\n", GetParam(), p.diff.maxOverall(), p.diff.tolerance,
+              100.0 * p.diff.maxOverall() / p.diff.tolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllScenes, Equivalence,
+                         ::testing::Values("brick-wall", "two-planes", "torus", "instances", "sheared"),
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                           std::string n = p.param;
+                           for (char& c : n) c = c == '-' ? '_' : c;
+                           return n;
+                         });
+
+TEST_F(GpuTest, KilgardEqualsGsWhereUvsAreOrthogonal) {
+  for (const char* name : {"brick-wall", "two-planes", "instances"}) {
+    auto r = runComparison(*renderer_, scene(name), kSize, kSize);
+    ASSERT_TRUE(r.isOk()) << r.status().message;
+    const PairResult& p = pair(r.value(), Path::kGsKilgard, Path::kGs);
+    EXPECT_TRUE(p.expectEqual) << name << ": the CPU frames say the conventions agree here";
+    EXPECT_EQ(p.diff.pixelsOverTolerance, 0) << name;
+  }
+}
+
+TEST_F(GpuTest, KilgardDiffersMeasurablyOnShearedUvs) {
+  auto r = runComparison(*renderer_, scene("sheared"), kSize, kSize);
+  ASSERT_TRUE(r.isOk()) << r.status().message;
+  EXPECT_NEAR(r->convention.meanTangentDeg, 30.96, 0.01);
+  const PairResult& p = pair(r.value(), Path::kGsKilgard, Path::kGs);
+  EXPECT_FALSE(p.expectEqual);
+  // Not a rounding effect: a large share of pixels, and a mean far above the budget.
+  EXPECT_GT(double(p.diff.pixelsOverTolerance), 0.2 * kSize * kSize);
+  EXPECT_GT(p.diff.meanAbs[0], 10 * p.diff.tolerance);
+}
+
+TEST_F(GpuTest, AnalyticFrameIsCloseToPerTriangleFramesOnAFineTorus) {
+  // The discretisation error shrinks with tessellation: analytic vs cpu at 256x128
+  // differs less than at 32x16.
+  double mean[2];
+  const glm::ivec2 tess[2] = {{32, 16}, {256, 128}};
+  for (int i = 0; i < 2; ++i) {
+    SceneOptions o;
+    o.tess = tess[i];
+    auto r = runComparison(*renderer_, scene("torus", o), kSize, kSize);
+    ASSERT_TRUE(r.isOk()) << r.status().message;
+    mean[i] = pair(r.value(), Path::kAnalytic, Path::kCpu).diff.meanAbs[0];
+  }
+  EXPECT_LT(mean[1], 0.5 * mean[0]);
+}
+
+}  // namespace
+}  // namespace gsb

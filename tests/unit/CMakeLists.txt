@@ -1,0 +1,16 @@
+add_executable(gsbump_unit_tests
+  lengyel_test.cpp
+  kilgard_test.cpp
+  torus_test.cpp
+  texture_test.cpp
+  mesh_test.cpp
+  scene_test.cpp
+  budget_test.cpp
+  image_compare_test.cpp
+)
+target_link_libraries(gsbump_unit_tests PRIVATE gsbump_core GTest::gtest_main gsbump_warnings)
+gtest_discover_tests(gsbump_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+
+# src/core must build without any GL, EGL, OSMesa, GLFW or loader header.
+add_test(NAME unit.core_is_gl_free
+         COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_SOURCE_DIR}/src/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gl_free.cmake)
