@@ -1,5 +1,6 @@
 #include "app/commands.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -177,8 +178,10 @@ Status writeComparisonImages(const ComparisonReport& r, const fs::path& dir) {
   for (const auto& [path, img] : r.images)
     if (Status st = writePng((dir / (std::string(pathName(path)) + ".png")).string(), img); !st) return st;
   for (const PairResult& p : r.pairs) {
-    // Gain 1/tolerance: white where a pixel is over the budget, black where equal.
-    const ImageF d = differenceImage(r.images.at(p.a), r.images.at(p.b), 1.0 / p.diff.tolerance);
+    // Pairs expected equal: gain 1/tolerance, so white marks a pixel over the budget.
+    // Pairs expected to differ: gain 1/max, so the pattern of the difference shows.
+    const double gain = 1.0 / (p.expectEqual ? p.diff.tolerance : std::max(p.diff.maxOverall(), p.diff.tolerance));
+    const ImageF d = differenceImage(r.images.at(p.a), r.images.at(p.b), gain);
     const std::string name = "diff-" + std::string(pathName(p.a)) + "-vs-" + std::string(pathName(p.b)) + ".png";
     if (Status st = writePng((dir / name).string(), d); !st) return st;
   }
@@ -226,7 +229,8 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
       std::printf("]}\n");
     }
   } else {
-    std::printf("images and difference maps (white = over tolerance): %s/\n", outDir.string().c_str());
+    std::printf("images and difference maps in %s/ (equal pairs: white = over tolerance; differing pairs: scaled to their max)\n",
+                outDir.string().c_str());
     std::printf("%s\n", allPass ? "all equivalence checks passed" : "EQUIVALENCE FAILED (see FAIL rows)");
   }
   return allPass ? 0 : 1;
@@ -286,7 +290,8 @@ int runCli(int argc, char** argv) {
     return 0;
   }
   if (cmd == "scenes") {
-    if (Status st = requireOnly(a, {}); !st) return fail(st);
+    // Listing needs no context; --backend is accepted (and unused) like on every command.
+    if (Status st = requireOnly(a, {"backend"}); !st) return fail(st);
     return cmdScenes();
   }
   if (cmd == "render") {

@@ -15,11 +15,14 @@ Setup setupOf(Path p) {
 std::string describeVariant(const VariantKey& key) {
   std::string s = key.setup == Setup::kGsLengyel ? "gs" : key.setup == Setup::kGsKilgard ? "gs-kilgard" : "attribute";
   std::string f;
-  const auto add = [&](const char* n) { f += (f.empty() ? "" : ",") + std::string(n); };
+  const auto add = [&](const std::string& n) {
+    if (!f.empty()) f += ',';
+    f += n;
+  };
   if (key.features & kFeatureNormalMap) add("normal-map");
   if (key.features & kFeatureBaseTexture) add("base-texture");
   if (key.features & kFeatureSpecular) add("specular");
-  add(("lights=" + std::to_string(lightCountOf(key.features))).c_str());
+  add("lights=" + std::to_string(lightCountOf(key.features)));
   return s + " + " + f;
 }
 
