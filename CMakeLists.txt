@@ -34,6 +34,10 @@ add_library(gsbump_core STATIC
   src/core/scene.cpp
   src/core/error_budget.cpp
   src/core/image_compare.cpp
+  src/core/shading.cpp
+  src/core/texture_sampling.cpp
+  src/core/frame_check.cpp
+  src/core/reference_shading.cpp
 )
 target_include_directories(gsbump_core PUBLIC src)
 target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE gsbump_warnings)

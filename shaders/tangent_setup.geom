@@ -3,6 +3,9 @@
 // and light vectors per corner.
 //   GSB_PATH_GS          Lengyel's dP/ds, dP/dt, Gram-Schmidt against each vertex normal
 //   GSB_PATH_GS_KILGARD  Kilgard 2007: normalised texcoord gradients crossed with the normal
+// Test-only variants (never reached from a scene):
+//   GSB_CAPTURE          also write the frame and the emitted vectors to transform feedback
+//   GSB_FAULT_*          a known bug, injected to show the equivalence checks catch it
 #include "lib/tangent_frame.glsl"
 #include "lib/tangent_space_outputs.glsl"
 
@@ -21,24 +24,55 @@ out ShadeIn {
   vec3 lightTs[GSB_LIGHT_COUNT];
 } gs_out;
 
+#ifdef GSB_CAPTURE
+// One record per emitted corner, in primitive order: record 3*i + c is corner c of
+// triangle i of the draw (src/render/frame_capture.h reads it back).
+layout(xfb_buffer = 0, xfb_offset = 0) out vec3 cap_t;
+layout(xfb_buffer = 0, xfb_offset = 12) out vec3 cap_b;
+layout(xfb_buffer = 0, xfb_offset = 24) out vec3 cap_n;
+layout(xfb_buffer = 0, xfb_offset = 36) out vec3 cap_viewTs;
+layout(xfb_buffer = 0, xfb_offset = 48) out vec3 cap_lightTs[GSB_LIGHT_COUNT];
+#endif
+
 void main() {
+#ifdef GSB_FAULT_SWAP_TEXCOORDS
+  vec2 w1 = gs_in[2].uv, w2 = gs_in[1].uv;  // fault: corners 1 and 2 exchange texcoords in the setup
+#else
+  vec2 w1 = gs_in[1].uv, w2 = gs_in[2].uv;
+#endif
 #if defined(GSB_PATH_GS)
   TriangleDerivatives d = lengyelTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
-                                          gs_in[0].uv, gs_in[1].uv, gs_in[2].uv);
+                                          gs_in[0].uv, w1, w2);
 #elif defined(GSB_PATH_GS_KILGARD)
   KilgardGradients g = kilgardGradients(gs_in[0].position, gs_in[1].position, gs_in[2].position,
-                                        gs_in[0].uv, gs_in[1].uv, gs_in[2].uv);
+                                        gs_in[0].uv, w1, w2);
 #else
 #error "tangent_setup.geom needs GSB_PATH_GS or GSB_PATH_GS_KILGARD"
 #endif
   for (int i = 0; i < 3; ++i) {
     vec3 n = normalize(gs_in[i].normal);
 #if defined(GSB_PATH_GS)
-    FrameRows f = lengyelFrame(n, lengyelTangent(n, d.sdir, d.tdir));
+    vec4 tangent = lengyelTangent(n, d.sdir, d.tdir);
+#if defined(GSB_FAULT_NO_GRAM_SCHMIDT)
+    tangent.xyz = normalize(d.sdir);  // fault: T not re-orthogonalised against the vertex normal
+#elif defined(GSB_FAULT_NO_NORMALIZE)
+    tangent.xyz = d.sdir - n * dot(n, d.sdir);  // fault: the projected tangent is not normalised
+#endif
+    FrameRows f = lengyelFrame(n, tangent);
 #else
     FrameRows f = kilgardFrame(n, g.cn, g.dn);
 #endif
+#ifdef GSB_FAULT_FLIP_BITANGENT
+    f.b = -f.b;  // fault: bitangent sign flipped
+#endif
     TangentSpaceOutputs o = tangentSpaceOutputs(f, gs_in[i].position);
+#ifdef GSB_CAPTURE
+    cap_t = f.t;
+    cap_b = f.b;
+    cap_n = f.n;
+    cap_viewTs = o.viewTs;
+    for (int k = 0; k < GSB_LIGHT_COUNT; ++k) cap_lightTs[k] = o.lightTs[k];
+#endif
     gs_out.uv = gs_in[i].uv;
     gs_out.viewTs = o.viewTs;
     for (int k = 0; k < GSB_LIGHT_COUNT; ++k) gs_out.lightTs[k] = o.lightTs[k];

@@ -137,6 +137,38 @@ void printPairLine(const ComparisonReport& r, Backend b, const PairResult& p) {
               pairName(p).c_str(), verdict(p), maxs, means, static_cast<long long>(p.diff.pixelsOverTolerance), p.diff.tolerance);
 }
 
+void printCheckHeader() {
+  std::printf("%-11s %-7s %-26s %-7s %-10s %-10s %-10s %-14s %s\n", "scene", "backend", "check", "verdict", "max", "mean",
+              "max/budget", "over_budget", "detail");
+}
+
+void printCheckLine(const ComparisonReport& r, Backend b, const BudgetCheck& c) {
+  char maxs[32], means[32], detail[256] = "";
+  long long over = 0, total = 0;
+  if (c.isFrames) {
+    const FrameCheckReport& f = c.frames;
+    std::snprintf(maxs, sizeof maxs, "%.2edeg", std::max({f.tangent.maxDeg, f.bitangent.maxDeg, f.normal.maxDeg}));
+    std::snprintf(means, sizeof means, "%.2edeg", f.tangent.meanDeg);
+    over = (long long)f.cornersOverBudget, total = (long long)f.corners;
+    const WorstTriangle* w = f.worst.empty() ? nullptr : &f.worst[0];
+    std::snprintf(detail, sizeof detail, "T p99 %.2e, L max %.2e deg; handedness mismatches %zu; worst tri %zu (draw %d, cond %.3g, alpha %.3g)",
+                  f.tangent.p99Deg, f.light.maxDeg, f.handednessMismatches, w ? w->triangle : 0, w ? w->draw : 0,
+                  w ? w->condition : 0.0, w ? w->alpha : 0.0);
+  } else {
+    const PixelCheck& p = c.pixels;
+    std::snprintf(maxs, sizeof maxs, "%.2e", p.maxAbs);
+    std::snprintf(means, sizeof means, "%.2e", p.meanAbs);
+    over = (long long)p.pixelsOverBudget, total = (long long)p.covered;
+    std::snprintf(detail, sizeof detail, "worst pixel (%d,%d)", p.worstX, p.worstY);
+  }
+  char overs[40];
+  std::snprintf(overs, sizeof overs, "%lld/%lld", over, total);
+  std::printf("%-11s %-7s %-26s %-7s %-10s %-10s %-10.3g %-14s %s\n", r.scene.c_str(), std::string(backendName(b)).c_str(),
+              c.name.c_str(), c.pass() ? "pass" : "FAIL", maxs, means, c.maxErrorOverBudget(), overs, detail);
+  if (!c.pass() && c.isFrames && !c.frames.firstFailure.empty())
+    std::printf("%-11s %-7s   first failure: %s\n", r.scene.c_str(), std::string(backendName(b)).c_str(), c.frames.firstFailure.c_str());
+}
+
 void printConvention(const ComparisonReport& r) {
   std::printf("%-11s frames: budget %.2e rad; kilgard vs lengyel (cpu, double): tangent max %.3f mean %.3f deg, "
               "bitangent max %.3f mean %.3f deg\n",
@@ -168,6 +200,42 @@ std::string jsonOf(const ComparisonReport& r, Backend b) {
          "\", \"expect_equal\": " + (p.expectEqual ? "true" : "false") + ", \"max_abs\": " + arr(p.diff.maxAbs) +
          ", \"mean_abs\": " + arr(p.diff.meanAbs) + tail;
   }
+  s += "], \"checks\": [";
+  for (std::size_t i = 0; i < r.checks.size(); ++i) {
+    const BudgetCheck& c = r.checks[i];
+    char buf[900];
+    if (c.isFrames) {
+      const FrameCheckReport& f = c.frames;
+      const auto st = [](const AngleStats& a) {
+        char x[120];
+        std::snprintf(x, sizeof x, "{\"max_deg\": %.9g, \"mean_deg\": %.9g, \"p99_deg\": %.9g}", a.maxDeg, a.meanDeg, a.p99Deg);
+        return std::string(x);
+      };
+      std::string worst = "[";
+      for (std::size_t k = 0; k < f.worst.size(); ++k) {
+        char x[200];
+        std::snprintf(x, sizeof x, "%s{\"draw\": %d, \"triangle\": %zu, \"error_over_budget\": %.9g, \"tangent_deg\": %.9g, \"condition\": %.9g, \"alpha\": %.9g}",
+                      k ? ", " : "", f.worst[k].draw, f.worst[k].triangle, f.worst[k].errorOverBudget, f.worst[k].tangentDeg,
+                      f.worst[k].condition, f.worst[k].alpha);
+        worst += x;
+      }
+      worst += "]";
+      std::snprintf(buf, sizeof buf, "{\"name\": \"%s\", \"pass\": %s, \"corners\": %zu, \"corners_over_budget\": %zu, "
+                    "\"max_error_over_budget\": %.9g, \"handedness_mismatches\": %zu, \"non_finite\": %zu, ",
+                    c.name.c_str(), c.pass() ? "true" : "false", f.corners, f.cornersOverBudget, f.maxErrorOverBudget,
+                    f.handednessMismatches, f.nonFinite);
+      s += std::string(i ? ", " : "") + buf + "\"tangent\": " + st(f.tangent) + ", \"bitangent\": " + st(f.bitangent) +
+           ", \"normal\": " + st(f.normal) + ", \"light\": " + st(f.light) + ", \"view\": " + st(f.view) +
+           ", \"worst_triangles\": " + worst + "}";
+    } else {
+      const PixelCheck& p = c.pixels;
+      std::snprintf(buf, sizeof buf, "%s{\"name\": \"%s\", \"pass\": %s, \"covered_pixels\": %zu, \"pixels_over_budget\": %zu, "
+                    "\"non_finite\": %zu, \"max_abs\": %.9g, \"mean_abs\": %.9g, \"max_error_over_budget\": %.9g, \"worst_pixel\": [%d, %d]}",
+                    i ? ", " : "", c.name.c_str(), c.pass() ? "true" : "false", p.covered, p.pixelsOverBudget, p.nonFinite,
+                    p.maxAbs, p.meanAbs, p.maxErrorOverBudget, p.worstX, p.worstY);
+      s += buf;
+    }
+  }
   return s + "]}";
 }
 
@@ -184,6 +252,14 @@ Status writeComparisonImages(const ComparisonReport& r, const fs::path& dir) {
     const ImageF d = differenceImage(r.images.at(p.a), r.images.at(p.b), gain);
     const std::string name = "diff-" + std::string(pathName(p.a)) + "-vs-" + std::string(pathName(p.b)) + ".png";
     if (Status st = writePng((dir / name).string(), d); !st) return st;
+  }
+  // Heat maps of error / per-pixel budget (black 0 .. red 1, white over budget).
+  for (const BudgetCheck& c : r.checks) {
+    if (c.isFrames) continue;
+    std::string name = "heat-" + c.name.substr(std::string("pixels:").size()) + ".png";
+    std::replace(name.begin(), name.end(), ':', '-');
+    const ImageF h = heatMap(r.images.at(r.checkImage.at(c.name)), r.checkReference.at(c.name), r.checkBudget.at(c.name));
+    if (Status st = writePng((dir / name).string(), h); !st) return st;
   }
   return Status::ok();
 }
@@ -203,6 +279,12 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
   const fs::path outDir = args.get("out-dir").value_or("gsbump-out");
   bool allPass = true;
   std::vector<std::string> jsons;
+  struct CheckLines {
+    const Scene* scene;
+    Backend backend;
+    std::vector<BudgetCheck> checks;
+  };
+  std::vector<CheckLines> checkLines;
   if (!json) printHeader();
   for (Backend b : backends) {
     auto session = openSession(b, args);
@@ -216,6 +298,7 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
       } else {
         for (const PairResult& p : report->pairs) printPairLine(report.value(), b, p);
         if (b == backends.front()) printConvention(report.value());
+        checkLines.push_back({&scene, b, report.value().checks});
       }
       const fs::path dir = outDir / (scene.name + "-" + std::string(backendName(b)));
       if (Status st = writeComparisonImages(report.value(), dir); !st) return fail(st);
@@ -229,7 +312,14 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
       std::printf("]}\n");
     }
   } else {
-    std::printf("images and difference maps in %s/ (equal pairs: white = over tolerance; differing pairs: scaled to their max)\n",
+    std::printf("\n");
+    printCheckHeader();
+    for (const auto& [scene, b, checks] : checkLines) {
+      ComparisonReport header;
+      header.scene = scene->name;
+      for (const BudgetCheck& c : checks) printCheckLine(header, b, c);
+    }
+    std::printf("images, difference maps and heat maps in %s/ (equal pairs: white = over tolerance; differing pairs: scaled to their max)\n",
                 outDir.string().c_str());
     std::printf("%s\n", allPass ? "all equivalence checks passed" : "EQUIVALENCE FAILED (see FAIL rows)");
   }

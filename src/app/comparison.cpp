@@ -21,10 +21,59 @@ double smoothVersusCorner(const Scene& scene) {
 }  // namespace
 
 bool ComparisonReport::pass() const {
-  return std::all_of(pairs.begin(), pairs.end(), [](const PairResult& p) { return p.pass(); });
+  return std::all_of(pairs.begin(), pairs.end(), [](const PairResult& p) { return p.pass(); }) &&
+         std::all_of(checks.begin(), checks.end(), [](const BudgetCheck& c) { return c.pass(); });
 }
 
-Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, int width, int height) {
+const BudgetCheck* findCheck(const ComparisonReport& r, const std::string& name) {
+  for (const BudgetCheck& c : r.checks)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+namespace {
+
+Status addBudgetChecks(Renderer& renderer, const Scene& scene, int width, int height, const ComparisonOptions& o,
+                       ComparisonReport& r) {
+  Result<VisibilityBuffer> vis = renderer.renderVisibility(scene, width, height);
+  if (!vis.isOk()) return vis.status();
+  struct Side { Path path; FrameConvention convention; const char* name; };
+  for (const Side& side : {Side{Path::kGs, FrameConvention::kLengyel, "gs"}, Side{Path::kGsKilgard, FrameConvention::kKilgard, "gs-kilgard"}}) {
+    const Fault fault = side.path == Path::kGs ? o.fault : Fault::kNone;
+    auto captured = renderer.captureFrames(scene, side.path, fault);
+    if (!captured.isOk()) return captured.status();
+    BudgetCheck frames;
+    frames.name = std::string("frames:") + side.name;
+    frames.isFrames = true;
+    frames.frames = checkFrames(scene, side.convention, captured.value());
+    r.checks.push_back(std::move(frames));
+
+    const ImageF& img = r.images.at(side.path);
+    ReferenceImage ref = shadeReference(scene, side.convention, vis.value());
+    if (side.path == Path::kGs) {
+      BudgetCheck pc;
+      pc.name = "pixels:gs:cpu";
+      pc.pixels = checkPixels(img, r.images.at(Path::kCpu), ref.pairTolerance);
+      r.checkReference[pc.name] = toDouble(r.images.at(Path::kCpu));
+      r.checkBudget[pc.name] = ref.pairTolerance;
+      r.checkImage[pc.name] = side.path;
+      r.checks.push_back(std::move(pc));
+    }
+    BudgetCheck rc;
+    rc.name = std::string("pixels:") + side.name + ":reference";
+    rc.pixels = checkPixels(img, ref.color, ref.tolerance);
+    r.checkReference[rc.name] = std::move(ref.color);
+    r.checkBudget[rc.name] = std::move(ref.tolerance);
+    r.checkImage[rc.name] = side.path;
+    r.checks.push_back(std::move(rc));
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, int width, int height,
+                                       const ComparisonOptions& options) {
   ComparisonReport r;
   r.scene = scene.name;
   r.width = width, r.height = height;
@@ -38,7 +87,7 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
   }
   for (Path p : allPaths()) {
     if (!pathAvailable(scene, p)) continue;
-    Result<ImageF> img = renderer.render(scene, p, width, height);
+    Result<ImageF> img = renderer.render(scene, p, width, height, p == Path::kGs ? options.fault : Fault::kNone);
     if (!img.isOk()) return img.status();
     r.images.emplace(p, std::move(img.value()));
   }
@@ -54,6 +103,8 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
   add(Path::kGsKilgard, Path::kGs, kilgardIsLengyel);
   add(Path::kCpuSmooth, Path::kCpu, smoothIsCorner);
   add(Path::kAnalytic, Path::kCpu, false);
+  if (options.budgetChecks)
+    if (Status st = addBudgetChecks(renderer, scene, width, height, options, r); !st) return st;
   return r;
 }
 

@@ -8,6 +8,14 @@
 //   analytic:cpu    (torus) the discretisation error of per-triangle frames
 // "Expected equal" is decided from the CPU frames (kilgardVersusLengyel and the smooth
 // tangents against the corner ones, in double), never from the images.
+//
+// Three comparisons make the equivalence check (docs/equivalence.md):
+//   frames     what the geometry shader emitted per corner (transform feedback) against
+//              the C++ twins in double, per triangle budget
+//   gs vs cpu  the two GPU images, per pixel budget of the covering triangle
+//   gs vs ref  the gs image against the CPU reference shading (visibility buffer +
+//              double precision shading), per pixel budget
+// each for gs (Lengyel) and for gs-kilgard against its own convention.
 #pragma once
 
 #include <map>
@@ -15,7 +23,9 @@
 #include <vector>
 
 #include "core/error_budget.h"
+#include "core/frame_check.h"
 #include "core/image_compare.h"
+#include "core/reference_shading.h"
 #include "core/scene.h"
 #include "core/tangent_frame.h"
 #include "render/renderer.h"
@@ -29,6 +39,21 @@ struct PairResult {
   bool pass() const { return !expectEqual || (diff.pixelsOverTolerance == 0 && diff.nonFinite == 0); }
 };
 
+// One of the budgeted checks.
+struct BudgetCheck {
+  std::string name;      // "frames:gs", "pixels:gs:cpu", "pixels:gs:reference", ...
+  bool isFrames = false;
+  FrameCheckReport frames;
+  PixelCheck pixels;
+  bool pass() const { return isFrames ? frames.pass() : pixels.pass(); }
+  double maxErrorOverBudget() const { return isFrames ? frames.maxErrorOverBudget : pixels.maxErrorOverBudget; }
+};
+
+struct ComparisonOptions {
+  Fault fault = Fault::kNone;  // injected into the gs path (tests of the checks)
+  bool budgetChecks = true;    // frame capture, visibility buffer and reference shading
+};
+
 struct ComparisonReport {
   std::string scene;
   int width = 0, height = 0;
@@ -36,9 +61,17 @@ struct ComparisonReport {
   ConventionDifference convention;  // Kilgard vs Lengyel frames, CPU, degrees
   std::map<Path, ImageF> images;
   std::vector<PairResult> pairs;
+  std::vector<BudgetCheck> checks;
+  // For the heat maps: reference images and per-pixel budgets of the pixel checks.
+  std::map<std::string, std::vector<glm::dvec4>> checkReference;
+  std::map<std::string, std::vector<double>> checkBudget;
+  std::map<std::string, Path> checkImage;
   bool pass() const;
 };
 
-Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, int width, int height);
+Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, int width, int height,
+                                       const ComparisonOptions& options = {});
+
+const BudgetCheck* findCheck(const ComparisonReport& r, const std::string& name);
 
 }  // namespace gsb

@@ -66,9 +66,12 @@ TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri) {
   TriangleBudget b;
   b.alpha = std::max(cancellation(t2, e1, t1, e2), cancellation(s1, e2, s2, e1));
   const TriangleDerivatives<double> d = lengyelTriangle<double>(c[0].p, c[1].p, c[2].p, c[0].uv, c[1].uv, c[2].uv);
-  const glm::dvec3 sHat = glm::normalize(d.sdir);
+  // Gram-Schmidt (Lengyel) and the cross products with N (Kilgard) amplify a direction
+  // error by 1/sin of the angle between dP/ds or dP/dt and the corner normal.
+  const glm::dvec3 sHat = glm::normalize(d.sdir), tHat = glm::normalize(d.tdir);
   b.sinGs = 1;
-  for (const CornerD& k : c) b.sinGs = std::min(b.sinGs, glm::length(glm::cross(sHat, k.n)));
+  for (const CornerD& k : c)
+    b.sinGs = std::min({b.sinGs, glm::length(glm::cross(sHat, k.n)), glm::length(glm::cross(tHat, k.n))});
   const double det = s1 * t2 - s2 * t1;
   b.detRelError = det == 0.0 ? INFINITY : kUnitRoundoff * (3.0 * (std::abs(s1 * t2) + std::abs(s2 * t1)) / std::abs(det) + 1.0);
   b.frameAngle = b.detRelError >= 1.0 ? 3.14159265358979323846
@@ -77,36 +80,72 @@ TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri) {
   return b;
 }
 
+TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw, std::size_t tri) {
+  const Mesh& mesh = scene.meshes[std::size_t(draw.mesh)];
+  const Material& mat = scene.materials[std::size_t(draw.material)];
+  const glm::dmat4 toObject = glm::inverse(glm::dmat4(draw.model));
+  const bool specular = (scene.features & kFeatureSpecular) != 0;
+  const double spec = specular ? std::max({mat.specular.r, mat.specular.g, mat.specular.b}) : 0.0;
+  const double p = specular ? double(mat.shininess) : 0.0;
+  TriangleShadingBudget b;
+  b.frame = triangleBudget(mesh, tri);
+  b.gainLight = 1.0 + spec + spec * p;
+  b.gainView = spec * p;
+  const CornerD c[3] = {cornerOf(mesh, tri, 0), cornerOf(mesh, tri, 1), cornerOf(mesh, tri, 2)};
+  const double base = b.frame.frameAngle + (kDotUlps + kInterpUlps) * kUnitRoundoff;
+  const glm::dvec3 eye = glm::dvec3(toObject * glm::dvec4(glm::dvec3(scene.camera.eye), 1.0));
+  b.epsView = base * lengthRatio(c, eye);
+  double channel = 0;
+  for (std::size_t k = 0; k < scene.lights.size(); ++k) {
+    const Light& light = scene.lights[k];
+    const glm::dvec3 lp = glm::dvec3(toObject * glm::dvec4(glm::dvec3(light.position), 1.0));
+    b.epsLight[k] = base * lengthRatio(c, lp);
+    const double lc = std::max({light.color.r, light.color.g, light.color.b});
+    // d(shade)/dl <= base + spec + spec*p and d(shade)/dv <= spec*p (docs/equivalence.md);
+    // the factor 2 is the normalisation of l and v.
+    channel += lc * 2.0 * (b.epsLight[k] * b.gainLight + b.epsView * b.gainView);
+  }
+  b.channelTolerance = channel + 2.0 * kShadeUlps * kUnitRoundoff;
+  return b;
+}
+
+double pixelShadingBound(const PixelInputs& in, const PixelPerturbation& d) {
+  // Products of perturbed unit vectors: |a'.b' - a.b| <= da + db + da*db.
+  const auto dotErr = [](double a, double b) { return a + b + a * b; };
+  double total = d.base * in.ambient;
+  for (int k = 0; k < in.lights; ++k) {
+    const std::size_t i = std::size_t(k);
+    const double nl = std::max(glm::dot(in.n, in.l[i]), 0.0);
+    const double dNl = dotErr(d.n, d.l[i]);
+    double p = 0, dP = 0;
+    if (in.specular > 0) {
+      const glm::dvec3 sum = in.l[i] + in.v;
+      const double len = glm::length(sum);
+      const double dH = len > 0 ? std::min(2.0, 2.0 * (d.l[i] + d.v) / len) : 2.0;
+      const double nh = len > 0 ? std::max(glm::dot(in.n, sum / len), 0.0) : 0.0;
+      const double dNh = dotErr(d.n, dH);
+      const double x = std::min(1.0, nh + dNh);  // the largest n.h inside the perturbation
+      p = std::pow(nh, in.shininess);
+      // Mean value theorem on x^p: |dP| <= p * x^(p-1) * dNh (p >= 1), never more than 1.
+      dP = std::min(1.0, in.shininess * std::pow(x, in.shininess - 1.0) * dNh);
+    }
+    // |nl' * t' - nl * t| <= dNl * |t'| + nl * |t' - t|, t = base + s * P.
+    const double t = in.base + in.specular * p, dT = d.base + in.specular * dP;
+    total += in.lightColor[i] * (dNl * (t + dT) + nl * dT);
+  }
+  return total;
+}
+
 SceneBudget sceneBudget(const Scene& scene) {
   SceneBudget out;
-  double worstChannel = 0;
   for (const Draw& draw : scene.draws) {
     const Mesh& mesh = scene.meshes[std::size_t(draw.mesh)];
-    const Material& mat = scene.materials[std::size_t(draw.material)];
-    const glm::dmat4 toObject = glm::inverse(glm::dmat4(draw.model));
-    const glm::dvec3 eye = glm::dvec3(toObject * glm::dvec4(glm::dvec3(scene.camera.eye), 1.0));
-    const bool specular = (scene.features & kFeatureSpecular) != 0;
-    const double specMax = specular ? std::max({mat.specular.r, mat.specular.g, mat.specular.b}) : 0.0;
-    const double shininess = specular ? double(mat.shininess) : 0.0;
     for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
-      const TriangleBudget tb = triangleBudget(mesh, tri);
-      out.maxFrameAngle = std::max(out.maxFrameAngle, tb.frameAngle);
-      const CornerD c[3] = {cornerOf(mesh, tri, 0), cornerOf(mesh, tri, 1), cornerOf(mesh, tri, 2)};
-      const double base = tb.frameAngle + kDotUlps * kUnitRoundoff;
-      const double epsView = base * lengthRatio(c, eye);
-      double channel = 0;
-      for (const Light& light : scene.lights) {
-        const glm::dvec3 lp = glm::dvec3(toObject * glm::dvec4(glm::dvec3(light.position), 1.0));
-        const double epsLight = base * lengthRatio(c, lp);
-        const double lc = std::max({light.color.r, light.color.g, light.color.b});
-        // d(shade)/dl <= base + spec + spec*p and d(shade)/dv <= spec*p (docs/equivalence.md);
-        // the factor 2 is the normalisation of l and v.
-        channel += lc * 2.0 * (epsLight * (1.0 + specMax + specMax * shininess) + epsView * specMax * shininess);
-      }
-      worstChannel = std::max(worstChannel, channel);
+      const TriangleShadingBudget tb = triangleShadingBudget(scene, draw, tri);
+      out.maxFrameAngle = std::max(out.maxFrameAngle, tb.frame.frameAngle);
+      out.channelTolerance = std::max(out.channelTolerance, tb.channelTolerance);
     }
   }
-  out.channelTolerance = worstChannel + 2.0 * kShadeUlps * kUnitRoundoff;
   return out;
 }
 

@@ -6,8 +6,9 @@
 //   dtheta_gs = u * (3*alpha + kFrameOps) / sinGs
 // where alpha = max over sdir, tdir of the cancellation ratio of Lengyel's numerator,
 // e.g. alpha_s = (|t2||e1| + |t1||e2|) / |t2*e1 - t1*e2| (1 when nothing cancels,
-// large for a badly conditioned UV Jacobian), and sinGs = min over corners of the sine
-// of the angle between dP/ds and the vertex normal (Gram-Schmidt's amplification).
+// large when the two terms nearly cancel), and sinGs = min over corners of the sine of
+// the angle between dP/ds (or dP/dt) and the vertex normal (the amplification of
+// Gram-Schmidt, and of Kilgard's cross products with N).
 // The CPU frame (double, rounded once to float, B rebuilt in the vertex shader) adds
 // kCpuFrameUlps * u. The sign of det = s1*t2 - s2*t1 decides the direction of T; its
 // relative error is at most u*(3*(|s1 t2| + |s2 t1|)/|det| + 1), and where that reaches 1
@@ -23,6 +24,7 @@
 // plus 2 * kShadeUlps * u for the rounding of the fragment code itself.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "core/scene.h"
@@ -34,6 +36,7 @@ constexpr double kFrameOps = 10.0;      // numerator(2), normalise(2), projectio
 constexpr double kCpuFrameUlps = 6.0;   // round-to-float(0.5) + cross in the VS(2) + normalise input N(2) + margin
 constexpr double kDotUlps = 6.0;        // two 3-term dot products (gamma_3 each)
 constexpr double kShadeUlps = 24.0;     // normalise l, v, h, n; 3 dots; pow; sums (per path)
+constexpr double kInterpUlps = 8.0;     // varying interpolation (plane equation + perspective divide)
 
 struct TriangleBudget {
   double alpha = 1;          // cancellation ratio of Lengyel's numerator
@@ -44,6 +47,37 @@ struct TriangleBudget {
 };
 
 TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri);
+
+// What one triangle of one draw may contribute to a pixel's error.
+struct TriangleShadingBudget {
+  TriangleBudget frame;
+  double epsView = 0;                          // relative error bound of the interpolated view vector
+  std::array<double, kMaxLights> epsLight{};   // same, per light
+  double gainLight = 0;                        // max d(shade)/dl = 1 + s + s*p (base <= 1)
+  double gainView = 0;                         // max d(shade)/dv = s*p
+  double channelTolerance = 0;                 // gs vs cpu, per channel, for this triangle's pixels
+};
+TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw, std::size_t tri);
+
+// First-order-and-beyond bound on how much the shading of shaders/lib/shading.glsl
+// can change at one pixel when its unit inputs move by at most the given radii
+// (docs/equivalence.md, sec. 6). Evaluated at the reference pixel's own n, l_k, v, so it
+// is sharp where the highlight is dim and wide where it is bright.
+struct PixelInputs {
+  glm::dvec3 n;                              // unit decoded normal
+  glm::dvec3 v;                              // unit view vector
+  std::array<glm::dvec3, kMaxLights> l{};    // unit light vectors
+  std::array<double, kMaxLights> lightColor{};  // largest channel of each light
+  int lights = 0;
+  double base = 0;                           // largest base-colour channel
+  double ambient = 0;
+  double specular = 0, shininess = 1;        // specular = 0 when the variant has none
+};
+struct PixelPerturbation {
+  double n = 0, v = 0, base = 0;
+  std::array<double, kMaxLights> l{};
+};
+double pixelShadingBound(const PixelInputs& in, const PixelPerturbation& d);
 
 struct SceneBudget {
   double maxFrameAngle = 0;   // radians, over all triangles

@@ -12,8 +12,22 @@ Setup setupOf(Path p) {
   }
 }
 
+const char* faultName(Fault f) {
+  switch (f) {
+    case Fault::kNone: return "none";
+    case Fault::kFlipBitangent: return "flip-bitangent";
+    case Fault::kNoGramSchmidt: return "no-gram-schmidt";
+    case Fault::kSwapTexcoords: return "swap-texcoords";
+    case Fault::kNoNormalize: return "no-normalize";
+  }
+  return "?";
+}
+
 std::string describeVariant(const VariantKey& key) {
-  std::string s = key.setup == Setup::kGsLengyel ? "gs" : key.setup == Setup::kGsKilgard ? "gs-kilgard" : "attribute";
+  std::string s = key.setup == Setup::kGsLengyel   ? "gs"
+                  : key.setup == Setup::kGsKilgard ? "gs-kilgard"
+                  : key.setup == Setup::kAttribute ? "attribute"
+                                                   : "visibility";
   std::string f;
   const auto add = [&](const std::string& n) {
     if (!f.empty()) f += ',';
@@ -23,6 +37,8 @@ std::string describeVariant(const VariantKey& key) {
   if (key.features & kFeatureBaseTexture) add("base-texture");
   if (key.features & kFeatureSpecular) add("specular");
   add("lights=" + std::to_string(lightCountOf(key.features)));
+  if (key.capture) add("capture");
+  if (key.fault != Fault::kNone) add(std::string("fault=") + faultName(key.fault));
   return s + " + " + f;
 }
 
@@ -33,7 +49,16 @@ std::string lightDefine(const VariantKey& key) { return "GSB_LIGHT_COUNT " + std
 std::vector<std::string> vertexDefines(const VariantKey& key) { return {lightDefine(key)}; }
 
 std::vector<std::string> geometryDefines(const VariantKey& key) {
-  return {lightDefine(key), key.setup == Setup::kGsLengyel ? "GSB_PATH_GS" : "GSB_PATH_GS_KILGARD"};
+  std::vector<std::string> d{lightDefine(key), key.setup == Setup::kGsLengyel ? "GSB_PATH_GS" : "GSB_PATH_GS_KILGARD"};
+  if (key.capture) d.push_back("GSB_CAPTURE");
+  switch (key.fault) {
+    case Fault::kNone: break;
+    case Fault::kFlipBitangent: d.push_back("GSB_FAULT_FLIP_BITANGENT"); break;
+    case Fault::kNoGramSchmidt: d.push_back("GSB_FAULT_NO_GRAM_SCHMIDT"); break;
+    case Fault::kSwapTexcoords: d.push_back("GSB_FAULT_SWAP_TEXCOORDS"); break;
+    case Fault::kNoNormalize: d.push_back("GSB_FAULT_NO_NORMALIZE"); break;
+  }
+  return d;
 }
 
 std::vector<std::string> fragmentDefines(const VariantKey& key) {
@@ -45,11 +70,19 @@ std::vector<std::string> fragmentDefines(const VariantKey& key) {
 }
 
 const char* vertexEntry(const VariantKey& key) {
-  return key.setup == Setup::kAttribute ? "attrib_tangent.vert" : "passthrough.vert";
+  switch (key.setup) {
+    case Setup::kAttribute: return "attrib_tangent.vert";
+    case Setup::kVisibility: return "visibility.vert";
+    default: return "passthrough.vert";
+  }
 }
 
 const char* geometryEntry(const VariantKey& key) {
-  return key.setup == Setup::kAttribute ? nullptr : "tangent_setup.geom";
+  return key.setup == Setup::kGsLengyel || key.setup == Setup::kGsKilgard ? "tangent_setup.geom" : nullptr;
+}
+
+const char* fragmentEntry(const VariantKey& key) {
+  return key.setup == Setup::kVisibility ? "visibility.frag" : "shade.frag";
 }
 
 namespace {
@@ -95,7 +128,7 @@ Result<const Program*> ProgramCache::get(const VariantKey& key) {
   };
   Status st = add(GL_VERTEX_SHADER, vertexEntry(key), vertexDefines(key));
   if (st && geometryEntry(key)) st = add(GL_GEOMETRY_SHADER, geometryEntry(key), geometryDefines(key));
-  if (st) st = add(GL_FRAGMENT_SHADER, "shade.frag", fragmentDefines(key));
+  if (st) st = add(GL_FRAGMENT_SHADER, fragmentEntry(key), fragmentDefines(key));
   if (!st) {
     cleanup();
     return st;

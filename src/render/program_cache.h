@@ -20,13 +20,29 @@
 namespace gsb {
 
 // Where the frame is built: in the geometry stage (two conventions) or from attributes.
-enum class Setup : std::uint32_t { kGsLengyel = 1, kGsKilgard = 2, kAttribute = 3 };
+// kVisibility is the visibility pass of the CPU reference (no shading at all).
+enum class Setup : std::uint32_t { kGsLengyel = 1, kGsKilgard = 2, kAttribute = 3, kVisibility = 4 };
 Setup setupOf(Path p);
+
+// Known bugs that can be injected into the gs (Lengyel) geometry shader, so that tests
+// can show each one is caught by the frame check and the image check.
+enum class Fault : std::uint32_t {
+  kNone = 0,
+  kFlipBitangent,   // B = -B
+  kNoGramSchmidt,   // T = normalize(dP/ds), not orthogonalised against N
+  kSwapTexcoords,   // corners 1 and 2 exchange texcoords in the setup
+  kNoNormalize,     // T = dP/ds - N (N.dP/ds), not normalised
+};
+const char* faultName(Fault f);
 
 struct VariantKey {
   Setup setup;
   std::uint32_t features;  // kFeature* | lightCountBits(n)
-  std::uint32_t packed() const { return features | (std::uint32_t(setup) << 16); }
+  bool capture = false;    // geometry stage also writes its frames to transform feedback
+  Fault fault = Fault::kNone;
+  std::uint32_t packed() const {
+    return features | (std::uint32_t(setup) << 16) | (std::uint32_t(capture) << 20) | (std::uint32_t(fault) << 21);
+  }
   bool operator<(const VariantKey& o) const { return packed() < o.packed(); }
 };
 
@@ -39,6 +55,7 @@ std::vector<std::string> geometryDefines(const VariantKey& key);
 std::vector<std::string> fragmentDefines(const VariantKey& key);
 const char* vertexEntry(const VariantKey& key);    // passthrough.vert or attrib_tangent.vert
 const char* geometryEntry(const VariantKey& key);  // tangent_setup.geom or nullptr
+const char* fragmentEntry(const VariantKey& key);  // shade.frag or visibility.frag
 
 struct Program {
   GLuint id = 0;

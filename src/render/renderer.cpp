@@ -7,6 +7,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/tangent_frame.h"
+#include "core/shading.h"
 #include "core/torus.h"
 
 namespace gsb {
@@ -24,6 +25,19 @@ struct MeshUpload {
   std::vector<Vertex> vertices;
   std::vector<std::uint32_t> indices;
 };
+
+// Visibility pass: de-indexed, the tangent slot carries (one-hot barycentric, triangle).
+MeshUpload visibilityMesh(const Mesh& m) {
+  MeshUpload up;
+  for (std::size_t c = 0; c < m.indices.size(); ++c) {
+    const std::uint32_t v = m.indices[c];
+    glm::vec4 corner(0.0f, 0.0f, 0.0f, float(c / 3));
+    corner[int(c % 3)] = 1.0f;
+    up.vertices.push_back({m.positions[v], m.normals[v], m.texcoords[v], corner});
+    up.indices.push_back(std::uint32_t(c));
+  }
+  return up;
+}
 
 MeshUpload meshFor(const Scene& scene, int meshIndex, Path path) {
   const Mesh& m = scene.meshes[std::size_t(meshIndex)];
@@ -106,11 +120,11 @@ class GpuTexture {
 
 class FloatTarget {
  public:
-  FloatTarget(int w, int h) {
+  FloatTarget(int w, int h, GLenum format) {
     glCreateFramebuffers(1, &fbo_);
     glCreateRenderbuffers(1, &color_);
     glCreateRenderbuffers(1, &depth_);
-    glNamedRenderbufferStorage(color_, GL_RGBA32F, w, h);
+    glNamedRenderbufferStorage(color_, format, w, h);
     glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT24, w, h);
     glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
     glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
@@ -138,6 +152,61 @@ std::string glString(GLenum e) {
   return s ? reinterpret_cast<const char*>(s) : "(null)";
 }
 
+// Textures of every material, uploaded once per pass.
+struct SceneTextures {
+  std::vector<std::unique_ptr<GpuTexture>> normalMaps, baseColors;
+  explicit SceneTextures(const Scene& scene) {
+    for (const Material& m : scene.materials) {
+      normalMaps.push_back((scene.features & kFeatureNormalMap) ? std::make_unique<GpuTexture>(*m.normalMap) : nullptr);
+      baseColors.push_back((scene.features & kFeatureBaseTexture) ? std::make_unique<GpuTexture>(*m.baseColor) : nullptr);
+    }
+  }
+  void bind(int material) const {
+    if (normalMaps[std::size_t(material)]) glBindTextureUnit(0, normalMaps[std::size_t(material)]->id());
+    if (baseColors[std::size_t(material)]) glBindTextureUnit(1, baseColors[std::size_t(material)]->id());
+  }
+};
+
+glm::mat4 viewProjection(const Scene& scene, int width, int height) {
+  const Camera& cam = scene.camera;
+  const glm::mat4 view = glm::lookAt(cam.eye, cam.target, cam.up);
+  const glm::mat4 proj = glm::perspective(glm::radians(cam.fovyDegrees), float(width) / float(height), cam.nearPlane, cam.farPlane);
+  return proj * view;
+}
+
+// Uniforms shared by every draw of a pass, then those of one draw (only those the
+// variant kept: a location of -1 is a feature the scene left out).
+void setSceneUniforms(const Program& p, const Scene& scene) {
+  std::vector<glm::vec3> lightColors;
+  for (const Light& l : scene.lights) lightColors.push_back(l.color);
+  if (GLint loc = p.uniform("u_lightColor"); loc >= 0) glUniform3fv(loc, GLsizei(lightColors.size()), glm::value_ptr(lightColors[0]));
+  if (GLint loc = p.uniform("u_ambient"); loc >= 0) glUniform1f(loc, scene.ambient);
+}
+
+void setDrawUniforms(const Program& p, const Scene& scene, const Draw& d, const glm::mat4& viewProj) {
+  const Material& mat = scene.materials[std::size_t(d.material)];
+  const glm::mat4 mvp = viewProj * d.model;
+  glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+  const ObjectSpacePoints pts = objectSpacePoints(scene, d);
+  setVec3(p.uniform("u_eyePosObj"), pts.eye);
+  if (GLint loc = p.uniform("u_lightPosObj"); loc >= 0) glUniform3fv(loc, GLsizei(scene.lights.size()), glm::value_ptr(pts.lights[0]));
+  setVec3(p.uniform("u_baseTint"), mat.baseTint);
+  setVec3(p.uniform("u_specular"), mat.specular);
+  if (GLint loc = p.uniform("u_shininess"); loc >= 0) glUniform1f(loc, mat.shininess);
+}
+
+void beginPass(const FloatTarget& target, int width, int height, const Program& p) {
+  glBindFramebuffer(GL_FRAMEBUFFER, target.fbo());
+  glViewport(0, 0, width, height);
+  glClearColor(kClearColor.r, kClearColor.g, kClearColor.b, kClearColor.a);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  glUseProgram(p.id);
+}
+
 }  // namespace
 
 Result<std::unique_ptr<Renderer>> Renderer::create(GetProcAddressFn getProc, bool debugOutput) {
@@ -158,71 +227,140 @@ Renderer::~Renderer() {
   if (vao_) glDeleteVertexArrays(1, &vao_);
 }
 
-Result<ImageF> Renderer::render(const Scene& scene, Path path, int width, int height) {
-  if (Status st = pathAvailable(scene, path); !st) return st;
+Status Renderer::checkSize(int width, int height) const {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   if (width < 1 || height < 1 || width > maxSize || height > maxSize)
     return makeError(ErrorCode::kUsage, "size " + std::to_string(width) + "x" + std::to_string(height) +
                                             " is outside this context's limit 1.." + std::to_string(maxSize));
-  Result<const Program*> prog = programs_.get(variantFor(scene, path));
+  return Status::ok();
+}
+
+Result<ImageF> Renderer::render(const Scene& scene, Path path, int width, int height, Fault fault) {
+  if (Status st = pathAvailable(scene, path); !st) return st;
+  if (fault != Fault::kNone && path != Path::kGs) return makeError(ErrorCode::kUsage, "faults are injected into the gs path only");
+  if (Status st = checkSize(width, height); !st) return st;
+  Result<const Program*> prog = programs_.get(variantFor(scene, path, fault));
   if (!prog.isOk()) return prog.status();
-
-  FloatTarget target(width, height);
-  if (!target.complete()) return makeError(ErrorCode::kGlError, "RGBA32F framebuffer is incomplete");
-  glBindFramebuffer(GL_FRAMEBUFFER, target.fbo());
-  glViewport(0, 0, width, height);
-  glClearColor(0.02f, 0.02f, 0.03f, 1.0f);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);
-
   const Program& p = *prog.value();
-  glUseProgram(p.id);
+  FloatTarget target(width, height, GL_RGBA32F);
+  if (!target.complete()) return makeError(ErrorCode::kGlError, "RGBA32F framebuffer is incomplete");
+  beginPass(target, width, height, p);
   glBindVertexArray(vao_);
-
-  std::vector<std::unique_ptr<GpuTexture>> normalMaps, baseColors;
-  for (const Material& m : scene.materials) {
-    normalMaps.push_back((scene.features & kFeatureNormalMap) ? std::make_unique<GpuTexture>(*m.normalMap) : nullptr);
-    baseColors.push_back((scene.features & kFeatureBaseTexture) ? std::make_unique<GpuTexture>(*m.baseColor) : nullptr);
-  }
-
-  const Camera& cam = scene.camera;
-  const glm::mat4 view = glm::lookAt(cam.eye, cam.target, cam.up);
-  const glm::mat4 proj = glm::perspective(glm::radians(cam.fovyDegrees), float(width) / float(height), cam.nearPlane, cam.farPlane);
-  const int lights = int(scene.lights.size());
-  std::vector<glm::vec3> lightColors;
-  for (const Light& l : scene.lights) lightColors.push_back(l.color);
-  if (GLint loc = p.uniform("u_lightColor"); loc >= 0) glUniform3fv(loc, lights, glm::value_ptr(lightColors[0]));
-  if (GLint loc = p.uniform("u_ambient"); loc >= 0) glUniform1f(loc, scene.ambient);
-
+  const SceneTextures textures(scene);
+  const glm::mat4 viewProj = viewProjection(scene, width, height);
+  setSceneUniforms(p, scene);
   for (const Draw& d : scene.draws) {
-    const Material& mat = scene.materials[std::size_t(d.material)];
-    const glm::mat4 toObject = glm::inverse(d.model);
-    const glm::mat4 mvp = proj * view * d.model;
-    glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
-    setVec3(p.uniform("u_eyePosObj"), glm::vec3(toObject * glm::vec4(cam.eye, 1.0f)));
-    std::vector<glm::vec3> lightObj;
-    for (const Light& l : scene.lights) lightObj.push_back(glm::vec3(toObject * glm::vec4(l.position, 1.0f)));
-    if (GLint loc = p.uniform("u_lightPosObj"); loc >= 0) glUniform3fv(loc, lights, glm::value_ptr(lightObj[0]));
-    setVec3(p.uniform("u_baseTint"), mat.baseTint);
-    setVec3(p.uniform("u_specular"), mat.specular);
-    if (GLint loc = p.uniform("u_shininess"); loc >= 0) glUniform1f(loc, mat.shininess);
-    if (normalMaps[std::size_t(d.material)]) glBindTextureUnit(0, normalMaps[std::size_t(d.material)]->id());
-    if (baseColors[std::size_t(d.material)]) glBindTextureUnit(1, baseColors[std::size_t(d.material)]->id());
-
+    setDrawUniforms(p, scene, d, viewProj);
+    textures.bind(d.material);
     const GpuMesh mesh(meshFor(scene, d.mesh, path), vao_, !usesGeometryStage(path));
     mesh.draw();
   }
-
   ImageF out(width, height, 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glUseProgram(0);
   if (Status st = debug_.take("render"); !st) return st;
+  return out;
+}
+
+Result<VisibilityBuffer> Renderer::renderVisibility(const Scene& scene, int width, int height) {
+  if (Status st = checkSize(width, height); !st) return st;
+  for (const Mesh& m : scene.meshes)
+    if (m.triangleCount() > (1u << 24))
+      return makeError(ErrorCode::kUsage, "the visibility buffer holds triangle indices up to 2^24 per draw");
+  Result<const Program*> prog = programs_.get({Setup::kVisibility, scene.features});
+  if (!prog.isOk()) return prog.status();
+  const Program& p = *prog.value();
+  FloatTarget target(width, height, GL_RGBA32F);
+  if (!target.complete()) return makeError(ErrorCode::kGlError, "RGBA32F framebuffer is incomplete");
+  beginPass(target, width, height, p);
+  glClearColor(0, 0, 0, 0);  // draw + 1 == 0: background
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBindVertexArray(vao_);
+  const glm::mat4 viewProj = viewProjection(scene, width, height);
+  for (std::size_t di = 0; di < scene.draws.size(); ++di) {
+    const Draw& d = scene.draws[di];
+    glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(viewProj * d.model));
+    glUniform1f(p.uniform("u_drawPlusOne"), float(di + 1));
+    const GpuMesh mesh(visibilityMesh(scene.meshes[std::size_t(d.mesh)]), vao_, true);
+    mesh.draw();
+  }
+  VisibilityBuffer vis;
+  vis.width = width, vis.height = height;
+  vis.texels.resize(std::size_t(width) * height);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, vis.texels.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glUseProgram(0);
+  if (Status st = debug_.take("visibility pass"); !st) return st;
+  return vis;
+}
+
+Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const Scene& scene, Path path, Fault fault) {
+  if (!usesGeometryStage(path)) return makeError(ErrorCode::kUsage, "frame capture reads the geometry stage: gs or gs-kilgard only");
+  VariantKey key = variantFor(scene, path, fault);
+  key.capture = true;
+  Result<const Program*> prog = programs_.get(key);
+  if (!prog.isOk()) return prog.status();
+  const Program& p = *prog.value();
+  const int lights = int(scene.lights.size());
+  const std::size_t floatsPerCorner = 3 * std::size_t(4 + lights);  // t, b, n, view, lights[]
+  // A complete framebuffer must be bound even with rasterisation off: a surfaceless
+  // context has no default framebuffer, and Mesa then skips the draw silently.
+  FloatTarget target(1, 1, GL_RGBA32F);
+  beginPass(target, 1, 1, p);
+  glBindVertexArray(vao_);
+  glEnable(GL_RASTERIZER_DISCARD);
+  const glm::mat4 viewProj = viewProjection(scene, 1, 1);
+  setSceneUniforms(p, scene);
+  std::vector<std::vector<CapturedCorner>> out;
+  GLuint query = 0;
+  glCreateQueries(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, 1, &query);
+  for (const Draw& d : scene.draws) {
+    const Mesh& m = scene.meshes[std::size_t(d.mesh)];
+    setDrawUniforms(p, scene, d, viewProj);
+    const std::size_t corners = m.indices.size();
+    GLuint buffer = 0;
+    glCreateBuffers(1, &buffer);
+    glNamedBufferStorage(buffer, GLsizeiptr(corners * floatsPerCorner * sizeof(float)), nullptr, GL_MAP_READ_BIT);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
+    {
+      const GpuMesh mesh(meshFor(scene, d.mesh, path), vao_, false);
+      glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query);
+      glBeginTransformFeedback(GL_TRIANGLES);
+      mesh.draw();
+      glEndTransformFeedback();
+      glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+    }
+    GLuint written = 0;
+    glGetQueryObjectuiv(query, GL_QUERY_RESULT, &written);
+    std::vector<float> raw(corners * floatsPerCorner);
+    glGetNamedBufferSubData(buffer, 0, GLsizeiptr(raw.size() * sizeof(float)), raw.data());
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+    glDeleteBuffers(1, &buffer);
+    if (written != m.triangleCount()) {
+      glDeleteQueries(1, &query);
+      glDisable(GL_RASTERIZER_DISCARD);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      return makeError(ErrorCode::kGlError, "frame capture wrote " + std::to_string(written) + " triangles, expected " +
+                                                std::to_string(m.triangleCount()));
+    }
+    std::vector<CapturedCorner> draw(corners);
+    for (std::size_t c = 0; c < corners; ++c) {
+      const float* f = raw.data() + c * floatsPerCorner;
+      const auto v3 = [&](int i) { return glm::vec3(f[3 * i], f[3 * i + 1], f[3 * i + 2]); };
+      draw[c].t = v3(0), draw[c].b = v3(1), draw[c].n = v3(2), draw[c].viewTs = v3(3);
+      for (int k = 0; k < lights; ++k) draw[c].lightTs[std::size_t(k)] = v3(4 + k);
+    }
+    out.push_back(std::move(draw));
+  }
+  glDeleteQueries(1, &query);
+  glDisable(GL_RASTERIZER_DISCARD);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glUseProgram(0);
+  if (Status st = debug_.take("frame capture"); !st) return st;
   return out;
 }
 

@@ -13,7 +13,9 @@
 #include <memory>
 #include <string>
 
+#include "core/frame_check.h"
 #include "core/image.h"
+#include "core/reference_shading.h"
 #include "core/path.h"
 #include "core/scene.h"
 #include "core/status.h"
@@ -41,14 +43,26 @@ class Renderer {
 
   // Renders into a width x height RGBA32F target and reads it back (row 0 = bottom).
   // Fails with kUsage if the path cannot run on the scene or the size exceeds the
-  // context's limits, kShaderFailed/kGlError on GL trouble.
-  Result<ImageF> render(const Scene& scene, Path path, int width, int height);
+  // context's limits, kShaderFailed/kGlError on GL trouble. `fault` (gs only) injects
+  // a known bug for the tests that show the checks catch it.
+  Result<ImageF> render(const Scene& scene, Path path, int width, int height, Fault fault = Fault::kNone);
+
+  // The visibility pass of the CPU reference: same camera and depth test as render().
+  Result<VisibilityBuffer> renderVisibility(const Scene& scene, int width, int height);
+
+  // Frame capture: what the geometry stage of `path` (gs or gs-kilgard) emits for every
+  // triangle corner, by transform feedback with rasterisation off; one vector per draw,
+  // 3 corners per triangle in index order.
+  Result<std::vector<std::vector<CapturedCorner>>> captureFrames(const Scene& scene, Path path, Fault fault = Fault::kNone);
 
   // The variant a (scene, path) pair uses.
-  static VariantKey variantFor(const Scene& scene, Path path) { return {setupOf(path), scene.features}; }
+  static VariantKey variantFor(const Scene& scene, Path path, Fault fault = Fault::kNone) {
+    return {setupOf(path), scene.features, false, fault};
+  }
 
  private:
   Renderer() = default;
+  Status checkSize(int width, int height) const;
   GlInfo info_;
   GlDebugLog debug_;
   ProgramCache programs_;

@@ -1,0 +1,66 @@
+// gsbump core: the CPU reference image, independent of the GPU's arithmetic.
+//
+// The GPU renders only a visibility buffer (which triangle covers each pixel and the
+// pixel's perspective-correct barycentrics); everything else is evaluated here in
+// double: interpolation of texcoords and tangent-space vectors from the barycentrics,
+// the frames of the C++ twins (core/frame_check.h referenceCorners), texture sampling by
+// GL's rules (core/texture_sampling.h) and the shading twin (core/shading.h). This
+// separates "the geometry shader computes the right frame" from "the rasterizer agrees
+// with itself".
+//
+// Each pixel also gets its own budgets (docs/equivalence.md, sec. 6), from
+// pixelShadingBound at the pixel's own n, l, v: against the reference, the triangle's
+// frame and interpolation bound plus the texture filtering precision at that pixel's
+// footprint; for gs against cpu (same texels, same filtering) the frame bound only.
+#pragma once
+
+#include <vector>
+
+#include "core/frame_check.h"
+#include "core/image.h"
+#include "core/scene.h"
+
+namespace gsb {
+
+// One RGBA32F texel per pixel: (b1, b2, triangle index, draw index + 1); b0 = 1 - b1 - b2.
+// draw index + 1 == 0 marks the background. Triangle indices are exact up to 2^24.
+struct VisibilityBuffer {
+  int width = 0, height = 0;
+  std::vector<glm::vec4> texels;  // row 0 = bottom
+};
+
+struct ReferenceImage {
+  int width = 0, height = 0;
+  std::vector<glm::dvec4> color;      // RGBA
+  std::vector<double> tolerance;      // per pixel, per channel bound on |gs - reference|; 0 on background
+  std::vector<double> pairTolerance;  // per pixel bound on |gs - cpu| (both GPU images); 0 on background
+  std::vector<int> draw, triangle;    // -1 on background
+};
+
+constexpr glm::vec4 kClearColor{0.02f, 0.02f, 0.03f, 1.0f};
+
+ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, const VisibilityBuffer& vis);
+
+
+struct PixelCheck {
+  std::size_t covered = 0;           // pixels with a triangle
+  std::size_t pixelsOverBudget = 0;  // any channel over its pixel's budget, or non-finite
+  std::size_t nonFinite = 0;
+  double maxAbs = 0, meanAbs = 0;    // over covered pixels, max over r,g,b
+  double maxErrorOverBudget = 0;     // max over pixels of error / budget
+  int worstX = -1, worstY = -1;
+  bool pass() const { return pixelsOverBudget == 0 && nonFinite == 0; }
+};
+
+// Compares an RGBA image with a reference and per-pixel budgets of the same size.
+PixelCheck checkPixels(const ImageF& gpu, const std::vector<glm::dvec4>& reference, const std::vector<double>& budget);
+// Same, against another GPU image (reference = b converted).
+PixelCheck checkPixels(const ImageF& a, const ImageF& b, const std::vector<double>& budget);
+
+// Heat map of error / budget per pixel: black (0) - blue - green - yellow - red (1);
+// white where the budget is exceeded; the background stays dark grey.
+ImageF heatMap(const ImageF& gpu, const std::vector<glm::dvec4>& reference, const std::vector<double>& budget);
+
+std::vector<glm::dvec4> toDouble(const ImageF& img);
+
+}  // namespace gsb

@@ -1,0 +1,41 @@
+// gsbump core: the C++ twin of shaders/lib/shading.glsl (same names, same order of
+// operations). The CPU reference image evaluates it in double.
+#pragma once
+
+#include <array>
+
+#include "core/scene.h"
+#include "core/tangent_frame.h"
+
+namespace gsb {
+
+// GLSL: shadeTangentSpace(). `lights` entries are used up to `lightCount`.
+template <class T>
+Vec3<T> shadeTangentSpace(Vec3<T> n, Vec3<T> base, Vec3<T> viewTs, const std::array<Vec3<T>, kMaxLights>& lightTs,
+                          const std::array<Vec3<T>, kMaxLights>& lightColor, int lightCount, T ambient, Vec3<T> specular,
+                          T shininess, bool specularOn) {
+  const Vec3<T> nHat = normalizeMirror<T>(n);
+  const Vec3<T> v = normalizeMirror<T>(viewTs);
+  Vec3<T> color = base * ambient;
+  for (int k = 0; k < lightCount; ++k) {
+    const Vec3<T> l = normalizeMirror<T>(lightTs[std::size_t(k)]);
+    const T nl = std::max(glm::dot(nHat, l), T(0));
+    Vec3<T> term = base;
+    if (specularOn) {
+      const Vec3<T> h = normalizeMirror<T>(l + v);
+      term += specular * std::pow(std::max(glm::dot(nHat, h), T(0)), shininess);
+    }
+    color += lightColor[std::size_t(k)] * (nl * term);
+  }
+  return color;
+}
+
+// Light and eye positions in a draw's object space, as float: the exact values the
+// renderer uploads (it calls this), so the CPU reference starts from the same numbers.
+struct ObjectSpacePoints {
+  glm::vec3 eye;
+  std::array<glm::vec3, kMaxLights> lights{};
+};
+ObjectSpacePoints objectSpacePoints(const Scene& scene, const Draw& draw);
+
+}  // namespace gsb

@@ -1,0 +1,37 @@
+// gsbump core: GL's texture sampling rules on the CPU, for the reference image.
+//
+// GL_LINEAR magnification/minification without mipmaps and GL_REPEAT wrapping on an
+// RGBA8 texture (OpenGL 4.5 core, sec. 8.14.2 and 8.14.2.1):
+//   u' = u * width - 0.5,  i0 = floor(u'),  alpha = frac(u'),  i1 = i0 + 1,  both wrapped
+//   (likewise v, beta), value = lerp(lerp(t00, t10, alpha), lerp(t01, t11, alpha), beta)
+// with UNORM8 texels converted as c / 255.
+//
+// GL leaves the precision of filtering to the implementation. Two effects are bounded:
+// - the weights alpha and beta are quantised to 8 fractional bits (Direct3D 10+ class
+//   hardware and llvmpipe): rounding moves a weight by at most 2^-9, the value by at most
+//   2^-9 * (the largest change across the footprint along u + along v);
+// - the filtered value may be returned at the texel format's precision: llvmpipe rounds
+//   RGBA8 results to 8 bits (a 2-texel ramp sampled at 1/64 steps read back exactly
+//   k/255), which moves it by at most half an LSB, 0.5/255.
+// `error` is the sum, per channel: a bound on |GL's value - this value|.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "core/image.h"
+
+namespace gsb {
+
+constexpr int kSubtexelBits = 8;
+constexpr double kFilteredValueError = 0.5 / 255.0;
+
+struct TexelSample {
+  glm::dvec4 value;  // in [0, 1]
+  glm::dvec4 error;  // bound from the implementation's filtering precision
+};
+
+// `uvErrorTexels` widens the weight error for an uncertainty in the texcoord itself
+// (interpolation rounding), measured in texels.
+TexelSample sampleLinearRepeat(const ImageRGBA8& image, glm::dvec2 uv, double uvErrorTexels = 0.0);
+
+}  // namespace gsb
