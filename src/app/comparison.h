@@ -18,6 +18,7 @@
 // each for gs (Lengyel) and for gs-kilgard against its own convention.
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -36,7 +37,9 @@ struct PairResult {
   Path a, b;
   bool expectEqual = true;
   DiffStats diff;
-  bool pass() const { return !expectEqual || (diff.pixelsOverTolerance == 0 && diff.nonFinite == 0); }
+  bool pass() const {
+    return !expectEqual || (std::isfinite(diff.tolerance) && diff.pixelsOverTolerance == 0 && diff.nonFinite == 0);
+  }
 };
 
 // One of the budgeted checks.

@@ -93,6 +93,7 @@ TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw
   b.gainView = spec * p;
   const CornerD c[3] = {cornerOf(mesh, tri, 0), cornerOf(mesh, tri, 1), cornerOf(mesh, tri, 2)};
   const double base = b.frame.frameAngle + (kDotUlps + kInterpUlps) * kUnitRoundoff;
+  b.vectorError = base;
   const glm::dvec3 eye = glm::dvec3(toObject * glm::dvec4(glm::dvec3(scene.camera.eye), 1.0));
   b.epsView = base * lengthRatio(c, eye);
   double channel = 0;

@@ -51,6 +51,7 @@ TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri);
 // What one triangle of one draw may contribute to a pixel's error.
 struct TriangleShadingBudget {
   TriangleBudget frame;
+  double vectorError = 0;                      // |dL_i| <= vectorError * |light - P_i| at each corner
   double epsView = 0;                          // relative error bound of the interpolated view vector
   std::array<double, kMaxLights> epsLight{};   // same, per light
   double gainLight = 0;                        // max d(shade)/dl = 1 + s + s*p (base <= 1)

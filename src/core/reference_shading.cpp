@@ -87,11 +87,17 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
     glm::dvec2 uv(0);
     glm::dvec3 viewTs(0);
     std::array<glm::dvec3, kMaxLights> lightTs{};
+    double viewLongest = 0;
+    std::array<double, kMaxLights> lightLongest{};
     for (int c = 0; c < 3; ++c) {
       const double b = h.bary[c];
       uv += b * glm::dvec2(mesh.texcoords[mesh.indices[t3 + std::size_t(c)]]);
       viewTs += b * rc[c].viewTs;
-      for (int k = 0; k < lights; ++k) lightTs[std::size_t(k)] += b * rc[c].lightTs[std::size_t(k)];
+      viewLongest = std::max(viewLongest, rc[c].viewLength);
+      for (int k = 0; k < lights; ++k) {
+        lightTs[std::size_t(k)] += b * rc[c].lightTs[std::size_t(k)];
+        lightLongest[std::size_t(k)] = std::max(lightLongest[std::size_t(k)], rc[c].lightLength[std::size_t(k)]);
+      }
     }
     // Rounding of the interpolated texcoord, as a fraction of a texel of each texture.
     const double uvErr = kInterpUlps * u * maxAbsUv(mesh, std::size_t(h.tri));
@@ -124,9 +130,13 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
     in.base = std::max({base.r, base.g, base.b});
     in.specular = specularOn ? double(std::max({mat.specular.r, mat.specular.g, mat.specular.b})) : 0.0;
     in.shininess = mat.shininess;
-    // Normalisation doubles the relative error of the interpolated vectors.
-    ref.v = pair.v = 2.0 * tb.epsView;
-    for (int k = 0; k < lights; ++k) ref.l[std::size_t(k)] = pair.l[std::size_t(k)] = 2.0 * tb.epsLight[std::size_t(k)];
+    // Each corner's vector is off by at most vectorError * |x_i|, so the interpolated one
+    // by at most vectorError * max |x_i|; relative to the interpolated length (known here
+    // exactly), and doubled by the normalisation.
+    ref.v = pair.v = 2.0 * tb.vectorError * viewLongest / glm::length(viewTs);
+    for (int k = 0; k < lights; ++k)
+      ref.l[std::size_t(k)] = pair.l[std::size_t(k)] =
+          2.0 * tb.vectorError * lightLongest[std::size_t(k)] / glm::length(lightTs[std::size_t(k)]);
     out.tolerance[p] = pixelShadingBound(in, ref) + kShadeUlps * u;
     out.pairTolerance[p] = pixelShadingBound(in, pair) + 2.0 * kShadeUlps * u;
   }
@@ -144,8 +154,10 @@ PixelCheck checkPixels(const ImageF& gpu, const std::vector<glm::dvec4>& ref, co
       if (!std::isfinite(g)) bad = true;
       else worst = std::max(worst, std::abs(g - ref[p][c]));
     }
-    const bool covered = budget[p] > 0;
+    // A covered pixel without a finite budget cannot be vouched for: it counts as over.
+    const bool covered = budget[p] != 0;
     if (covered) ++r.covered, sum += worst, r.maxAbs = std::max(r.maxAbs, worst);
+    if (covered && !std::isfinite(budget[p])) bad = true;
     const double ratio = budget[p] > 0 ? worst / budget[p] : (worst > 0 ? INFINITY : 0.0);
     if (bad) ++r.nonFinite;
     if (bad || ratio > 1.0) ++r.pixelsOverBudget;

@@ -39,6 +39,32 @@ TEST_P(Equivalence, GsMatchesCpuWithinTheFloat32Budget) {
               100.0 * p.diff.maxOverall() / p.diff.tolerance);
 }
 
+TEST_P(Equivalence, FramesAndPixelsStayWithinTheirBudgets) {
+  const Scene s = scene(GetParam());
+  auto r = runComparison(*renderer_, s, kSize, kSize);
+  ASSERT_TRUE(r.isOk()) << r.status().message;
+  for (const char* name : {"frames:gs", "frames:gs-kilgard", "pixels:gs:cpu", "pixels:gs:reference", "pixels:gs-kilgard:reference"}) {
+    const BudgetCheck* c = findCheck(r.value(), name);
+    ASSERT_NE(c, nullptr) << name;
+    EXPECT_TRUE(c->pass()) << GetParam() << " " << name << ": max error/budget " << c->maxErrorOverBudget()
+                           << (c->isFrames ? "; " + c->frames.firstFailure : "");
+    std::printf("%s %s: max error / budget %.3g\n", GetParam(), name, c->maxErrorOverBudget());
+  }
+  const BudgetCheck* frames = findCheck(r.value(), "frames:gs");
+  EXPECT_EQ(frames->frames.corners, 3 * [&] { std::size_t t = 0; for (const Draw& d : s.draws) t += s.meshes[std::size_t(d.mesh)].triangleCount(); return t; }());
+  EXPECT_GT(findCheck(r.value(), "pixels:gs:reference")->pixels.covered, std::size_t(kSize * kSize / 5));
+}
+
+TEST_F(GpuTest, BudgetsAreNotVacuous) {
+  // On the torus every float operation rounds: the measured error must use a visible
+  // share of each budget, or the budget is too loose to catch anything small.
+  auto r = runComparison(*renderer_, scene("torus"), kSize, kSize);
+  ASSERT_TRUE(r.isOk()) << r.status().message;
+  EXPECT_GT(findCheck(r.value(), "frames:gs")->maxErrorOverBudget(), 0.01);
+  EXPECT_GT(findCheck(r.value(), "pixels:gs:cpu")->maxErrorOverBudget(), 0.01);
+  EXPECT_GT(findCheck(r.value(), "pixels:gs:reference")->maxErrorOverBudget(), 0.05);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllScenes, Equivalence,
                          ::testing::Values("brick-wall", "two-planes", "torus", "instances", "sheared"),
                          [](const ::testing::TestParamInfo<const char*>& p) {
