@@ -138,7 +138,7 @@ void printPairLine(const ComparisonReport& r, Backend b, const PairResult& p) {
 }
 
 void printCheckHeader() {
-  std::printf("%-11s %-7s %-26s %-7s %-10s %-10s %-10s %-14s %s\n", "scene", "backend", "check", "verdict", "max", "mean",
+  std::printf("%-11s %-7s %-28s %-7s %-12s %-12s %-10s %-14s %s\n", "scene", "backend", "check", "verdict", "max", "mean",
               "max/budget", "over_budget", "detail");
 }
 
@@ -163,7 +163,7 @@ void printCheckLine(const ComparisonReport& r, Backend b, const BudgetCheck& c) 
   }
   char overs[40];
   std::snprintf(overs, sizeof overs, "%lld/%lld", over, total);
-  std::printf("%-11s %-7s %-26s %-7s %-10s %-10s %-10.3g %-14s %s\n", r.scene.c_str(), std::string(backendName(b)).c_str(),
+  std::printf("%-11s %-7s %-28s %-7s %-12s %-12s %-10.3g %-14s %s\n", r.scene.c_str(), std::string(backendName(b)).c_str(),
               c.name.c_str(), c.pass() ? "pass" : "FAIL", maxs, means, c.maxErrorOverBudget(), overs, detail);
   if (!c.pass() && c.isFrames && !c.frames.firstFailure.empty())
     std::printf("%-11s %-7s   first failure: %s\n", r.scene.c_str(), std::string(backendName(b)).c_str(), c.frames.firstFailure.c_str());

@@ -79,9 +79,16 @@ for key in ("max_abs", "mean_abs", "pixels_over_tolerance", "tolerance"):
     assert key in pairs[("gs", "cpu")], key
 assert pairs[("gs", "cpu")]["pixels_over_tolerance"] == 0
 assert pairs[("gs-kilgard", "gs")]["pixels_over_tolerance"] > 0
+checks = {c["name"]: c for c in d["checks"]}
+for name in ("frames:gs", "frames:gs-kilgard", "pixels:gs:cpu", "pixels:gs:reference", "pixels:gs-kilgard:reference"):
+    assert checks[name]["pass"] is True, name
+    assert 0 <= checks[name]["max_error_over_budget"] <= 1, name
+assert checks["frames:gs"]["corners"] == 3 * 128, checks["frames:gs"]["corners"]
+assert len(checks["frames:gs"]["worst_triangles"]) == 5
+assert checks["frames:gs-kilgard"]["tangent"]["max_deg"] < 1e-3  # against its own convention
 print("ok: compare --json is well-formed")
 PY
-    for f in gs.png cpu.png gs-kilgard.png diff-gs-vs-cpu.png diff-gs-kilgard-vs-gs.png; do
+    for f in gs.png cpu.png gs-kilgard.png diff-gs-vs-cpu.png diff-gs-kilgard-vs-gs.png heat-gs-cpu.png heat-gs-reference.png heat-gs-kilgard-reference.png; do
       [ -s "cmp/sheared-osmesa/$f" ] || { echo "FAIL: cmp/sheared-osmesa/$f missing"; failures=$((failures+1)); }
     done
     ;;
