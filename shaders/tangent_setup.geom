@@ -1,7 +1,8 @@
 // Geometry stage of the gs paths: builds the tangent frame of each triangle from its
 // positions and texcoords (no precomputed tangents) and emits the tangent-space view
 // and light vectors per corner.
-//   GSB_PATH_GS          Lengyel's dP/ds, dP/dt, Gram-Schmidt against each vertex normal
+//   GSB_PATH_GS          Lengyel's dP/ds, dP/dt, Gram-Schmidt against each vertex normal, in the
+//                        robust formulation (GSB_NAIVE: Lengyel's text as written)
 //   GSB_PATH_GS_KILGARD  Kilgard 2007: normalised texcoord gradients crossed with the normal
 // Test-only variants (never reached from a scene):
 //   GSB_CAPTURE          also write the frame and the emitted vectors to transform feedback
@@ -32,6 +33,7 @@ layout(xfb_buffer = 0, xfb_offset = 12) out vec3 cap_b;
 layout(xfb_buffer = 0, xfb_offset = 24) out vec3 cap_n;
 layout(xfb_buffer = 0, xfb_offset = 36) out vec3 cap_viewTs;
 layout(xfb_buffer = 0, xfb_offset = 48) out vec3 cap_lightTs[GSB_LIGHT_COUNT];
+layout(xfb_buffer = 0, xfb_offset = 48 + 12 * GSB_LIGHT_COUNT) out float cap_flags;
 #endif
 
 void main() {
@@ -40,9 +42,12 @@ void main() {
 #else
   vec2 w1 = gs_in[1].uv, w2 = gs_in[2].uv;
 #endif
-#if defined(GSB_PATH_GS)
+#if defined(GSB_PATH_GS) && defined(GSB_NAIVE)
   TriangleDerivatives d = lengyelTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
                                           gs_in[0].uv, w1, w2);
+#elif defined(GSB_PATH_GS)
+  RobustTriangle rt = robustTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
+                                     gs_in[0].uv, w1, w2);
 #elif defined(GSB_PATH_GS_KILGARD)
   KilgardGradients g = kilgardGradients(gs_in[0].position, gs_in[1].position, gs_in[2].position,
                                         gs_in[0].uv, w1, w2);
@@ -50,13 +55,25 @@ void main() {
 #error "tangent_setup.geom needs GSB_PATH_GS or GSB_PATH_GS_KILGARD"
 #endif
   for (int i = 0; i < 3; ++i) {
+    int flags = 0;
+#if defined(GSB_PATH_GS) && defined(GSB_NAIVE)
     vec3 n = normalize(gs_in[i].normal);
-#if defined(GSB_PATH_GS)
     vec4 tangent = lengyelTangent(n, d.sdir, d.tdir);
+    vec3 sdir = d.sdir;
+#elif defined(GSB_PATH_GS)
+    RobustCorner rc = robustTangent(gs_in[i].normal, rt);
+    vec3 n = rc.normal;
+    vec4 tangent = rc.tangent;
+    vec3 sdir = rt.sdir;
+    flags = rc.flags;
+#else
+    vec3 n = normalize(gs_in[i].normal);
+#endif
+#if defined(GSB_PATH_GS)
 #if defined(GSB_FAULT_NO_GRAM_SCHMIDT)
-    tangent.xyz = normalize(d.sdir);  // fault: T not re-orthogonalised against the vertex normal
+    tangent.xyz = normalize(sdir);  // fault: T not re-orthogonalised against the vertex normal
 #elif defined(GSB_FAULT_NO_NORMALIZE)
-    tangent.xyz = d.sdir - n * dot(n, d.sdir);  // fault: the projected tangent is not normalised
+    tangent.xyz = sdir - n * dot(n, sdir);  // fault: the projected tangent is not normalised
 #endif
     FrameRows f = lengyelFrame(n, tangent);
 #else
@@ -72,6 +89,7 @@ void main() {
     cap_n = f.n;
     cap_viewTs = o.viewTs;
     for (int k = 0; k < GSB_LIGHT_COUNT; ++k) cap_lightTs[k] = o.lightTs[k];
+    cap_flags = float(flags);
 #endif
     gs_out.uv = gs_in[i].uv;
     gs_out.viewTs = o.viewTs;

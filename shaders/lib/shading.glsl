@@ -7,6 +7,11 @@
 // tangent-space light and view vectors, h_k = normalize(l_k + v) (Blinn-Phong). The
 // specular lobe is weighted by n.l as in the rendering equation, which keeps the
 // shading continuous where n.l crosses 0 (docs/equivalence.md uses that).
+//
+// Every normalisation is length-checked (docs/stability.md): a normal-map texel that
+// filters to the zero vector shades unperturbed, an eye or light lying on the surface
+// contributes no direction, and l = -v leaves no highlight, instead of NaN.
+#include "lib/safe_math.glsl"
 
 // rgb = n*0.5 + 0.5  <=>  n = rgb*2 - 1. C++: decodeNormal() in src/core/height_map.h.
 vec3 decodeNormal(vec4 texel) {
@@ -15,16 +20,16 @@ vec3 decodeNormal(vec4 texel) {
 
 vec3 shadeTangentSpace(vec3 n, vec3 base, vec3 viewTs, vec3 lightTs[GSB_LIGHT_COUNT],
                        vec3 lightColor[GSB_LIGHT_COUNT], float ambient, vec3 specular, float shininess) {
-  vec3 nHat = normalize(n);
-  vec3 v = normalize(viewTs);
+  vec3 nHat, v, l, h;
+  if (!safeNormalize(n, nHat)) nHat = vec3(0.0, 0.0, 1.0);
+  if (!safeNormalize(viewTs, v)) v = vec3(0.0, 0.0, 1.0);
   vec3 color = base * ambient;
   for (int k = 0; k < GSB_LIGHT_COUNT; ++k) {
-    vec3 l = normalize(lightTs[k]);
+    if (!safeNormalize(lightTs[k], l)) continue;
     float nl = max(dot(nHat, l), 0.0);
     vec3 term = base;
 #ifdef GSB_SPECULAR
-    vec3 h = normalize(l + v);
-    term += specular * pow(max(dot(nHat, h), 0.0), shininess);
+    if (safeNormalize(l + v, h)) term += specular * pow(max(dot(nHat, h), 0.0), shininess);
 #endif
     color += lightColor[k] * (nl * term);
   }

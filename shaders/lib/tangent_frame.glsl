@@ -1,6 +1,8 @@
 // Tangent frames per triangle: the GLSL twin of src/core/tangent_frame.h.
 // Same names, same arguments, same order of operations; see that header for the
-// notation, the handedness convention and the preconditions.
+// notation, the handedness convention, the preconditions of the naive formulation and
+// the fallback chain of the robust one.
+#include "lib/safe_math.glsl"
 
 struct TriangleDerivatives {
   vec3 sdir;  // dP/ds
@@ -76,4 +78,100 @@ FrameRows lengyelFrame(vec3 n, vec4 tangent) {
 // (dot(T,v), dot(B,v), dot(N,v)). C++: toTangentSpace().
 vec3 toTangentSpace(FrameRows f, vec3 v) {
   return vec3(dot(f.t, v), dot(f.b, v), dot(f.n, v));
+}
+
+// ------------------------------------------------------------ robust formulation
+
+const float kDegenerateEps = 1.0 / 262144.0;  // 2^-18
+const float kCollapseEps = 1.0 / 1024.0;      // 2^-10
+const int kFlagUvDegenerate = 1;
+const int kFlagAreaDegenerate = 2;
+const int kFlagFaceNormal = 4;
+const int kFlagFromBitangent = 8;
+const int kFlagBasisFromNormal = 16;
+const int kFlagUnperturbed = 32;
+
+struct RobustTriangle {
+  vec3 sdir;        // along dP/ds (any positive length)
+  vec3 tdir;        // along dP/dt
+  vec3 faceNormal;  // cross(e1, e2), scaled
+  int flags;
+};
+
+// C++: robustTriangle().
+RobustTriangle robustTriangle(vec3 p0, vec3 p1, vec3 p2, vec2 w0, vec2 w1, vec2 w2) {
+  RobustTriangle r;
+  r.flags = 0;
+  vec3 e1 = p1 - p0, e2 = p2 - p0;
+  vec2 d1 = w1 - w0, d2 = w2 - w0;
+  bool edgesOk = scaleToUnit(e1, e2);
+  bool uvOk = scaleToUnit(d1, d2);
+  r.faceNormal = cross(e1, e2);
+  float eps = kDegenerateEps;
+  if (!edgesOk || dot(r.faceNormal, r.faceNormal) <= eps * eps * dot(e1, e1) * dot(e2, e2))
+    r.flags |= kFlagAreaDegenerate;
+  float det = d1.x * d2.y - d2.x * d1.y;
+  if (!uvOk || abs(det) <= eps * (abs(d1.x * d2.y) + abs(d2.x * d1.y))) r.flags |= kFlagUvDegenerate;
+  float sgn = det < 0.0 ? -1.0 : 1.0;
+  r.sdir = (d2.y * e1 - d1.y * e2) * sgn;
+  r.tdir = (d1.x * e2 - d2.x * e1) * sgn;
+  return r;
+}
+
+// Duff et al. 2017: (b1, b2, n) right-handed orthonormal, n unit. C++: duffBasis().
+void duffBasis(vec3 n, out vec3 b1, out vec3 b2) {
+  float sgn = n.z >= 0.0 ? 1.0 : -1.0;
+  float a = -1.0 / (sgn + n.z);
+  float b = n.x * n.y * a;
+  b1 = vec3(1.0 + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
+  b2 = vec3(b, sgn + n.y * n.y * a, -n.y);
+}
+
+struct RobustCorner {
+  vec4 tangent;  // xyz unit, w = +-1
+  vec3 normal;   // the unit normal the frame is built around
+  int flags;
+};
+
+// C++: robustTangent(). nIn is the vertex normal as stored (any length).
+RobustCorner robustTangent(vec3 nIn, RobustTriangle tri) {
+  RobustCorner c;
+  c.flags = tri.flags;
+  vec3 n;
+  if (!safeNormalize(nIn, n)) {
+    if ((tri.flags & kFlagAreaDegenerate) != 0 || !safeNormalize(tri.faceNormal, n)) {
+      c.flags |= kFlagUnperturbed;
+      c.tangent = vec4(1.0, 0.0, 0.0, 1.0);
+      c.normal = vec3(0.0, 0.0, 1.0);
+      return c;
+    }
+    c.flags |= kFlagFaceNormal;
+  }
+  c.normal = n;
+  float w = dot(n, cross(tri.sdir, tri.tdir)) < 0.0 ? -1.0 : 1.0;
+  if ((tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate)) == 0) {
+    vec3 s, t, tp, bp;
+    bool sOk = safeNormalize(tri.sdir, s), tOk = safeNormalize(tri.tdir, t);
+    float eps2 = kCollapseEps * kCollapseEps;
+    if (sOk) {
+      tp = s - n * dot(n, s);
+      if (dot(tp, tp) > eps2 && safeNormalize(tp, tp)) {
+        c.tangent = vec4(tp, w);
+        return c;
+      }
+    }
+    if (tOk) {
+      bp = t - n * dot(n, t);
+      if (dot(bp, bp) > eps2 && safeNormalize(bp, bp)) {
+        c.flags |= kFlagFromBitangent;
+        c.tangent = vec4(cross(bp, n) * w, w);  // so that w * cross(N, T) = B
+        return c;
+      }
+    }
+  }
+  vec3 b1, b2;
+  duffBasis(n, b1, b2);
+  c.flags |= kFlagBasisFromNormal;
+  c.tangent = vec4(b1, 1.0);
+  return c;
 }

@@ -38,6 +38,7 @@ common options:
   --normal-map FILE.png       replace every material's normal map
   --height-map FILE.png       replace every material's height map (red channel)
   --bump-strength X           height-map relief in texels (>= 0)
+  --formulation robust|naive  frame setup of gs and cpu (default robust; naive = Lengyel as written)
   --gl-debug                  KHR_debug output; high-severity messages fail the run
   --verbose                   log GL_VENDOR / RENDERER / VERSION and debug notes
 
@@ -84,6 +85,13 @@ Result<Backend> backendOf(const Args& args) {
 }
 
 Result<glm::ivec2> sizeOf(const Args& args) { return parseSize("size", args.get("size").value_or(kDefaultSize), kMaxRenderSide); }
+
+Result<Formulation> formulationOf(const Args& args) {
+  const std::string f = args.get("formulation").value_or("robust");
+  if (f == "robust") return Formulation::kRobust;
+  if (f == "naive") return Formulation::kNaive;
+  return makeError(ErrorCode::kUsage, "--formulation: unknown formulation '" + f + "' (known: robust, naive)");
+}
 
 Result<SceneOptions> sceneOptionsOf(const Args& args) {
   SceneOptions o;
@@ -270,6 +278,8 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
   if (!size.isOk()) return fail(size.status());
   auto options = sceneOptionsOf(args);
   if (!options.isOk()) return fail(options.status());
+  auto formulation = formulationOf(args);
+  if (!formulation.isOk()) return fail(formulation.status());
   std::vector<Scene> built;
   for (const std::string& name : scenes) {
     auto s = buildScene(name, options.value());
@@ -290,7 +300,9 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
     auto session = openSession(b, args);
     if (!session.isOk()) return fail(session.status());
     for (const Scene& scene : built) {
-      auto report = runComparison(*session->renderer, scene, size->x, size->y);
+      ComparisonOptions co;
+      co.formulation = formulation.value();
+      auto report = runComparison(*session->renderer, scene, size->x, size->y, co);
       if (!report.isOk()) return fail(report.status());
       allPass = allPass && report->pass();
       if (json) {
@@ -326,7 +338,7 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
   return allPass ? 0 : 1;
 }
 
-const std::set<std::string> kValued = {"scene", "path", "backend", "size", "out", "out-dir", "tess", "normal-map", "height-map", "bump-strength"};
+const std::set<std::string> kValued = {"scene", "path", "backend", "size", "out", "out-dir", "tess", "normal-map", "height-map", "bump-strength", "formulation"};
 const std::set<std::string> kFlags = {"json", "verbose", "gl-debug", "help"};
 
 Status requireOnly(const Args& a, const std::set<std::string>& allowed) {
@@ -354,7 +366,9 @@ int cmdRender(const Args& a) {
   if (Status st = pathAvailable(s.value(), *p); !st) return fail(st);
   auto session = openSession(backend.value(), a);
   if (!session.isOk()) return fail(session.status());
-  auto img = session->renderer->render(s.value(), *p, size->x, size->y);
+  auto formulation = formulationOf(a);
+  if (!formulation.isOk()) return fail(formulation.status());
+  auto img = session->renderer->render(s.value(), *p, size->x, size->y, {Fault::kNone, formulation.value()});
   if (!img.isOk()) return fail(img.status());
   if (Status st = writePng(*out, img.value()); !st) return fail(st);
   return 0;
@@ -372,7 +386,7 @@ int runCli(int argc, char** argv) {
   if (!parsed.isOk()) return fail(parsed.status());
   const Args& a = parsed.value();
   const std::string& cmd = a.command;
-  const std::set<std::string> gl = {"backend", "tess", "normal-map", "height-map", "bump-strength", "gl-debug", "verbose", "size"};
+  const std::set<std::string> gl = {"backend", "tess", "normal-map", "height-map", "bump-strength", "gl-debug", "verbose", "size", "formulation"};
   const auto with = [&](std::set<std::string> extra) { extra.insert(gl.begin(), gl.end()); return extra; };
 
   if (cmd == "help" || a.has("help")) {

@@ -39,17 +39,17 @@ Status addBudgetChecks(Renderer& renderer, const Scene& scene, int width, int he
   if (!vis.isOk()) return vis.status();
   struct Side { Path path; FrameConvention convention; const char* name; };
   for (const Side& side : {Side{Path::kGs, FrameConvention::kLengyel, "gs"}, Side{Path::kGsKilgard, FrameConvention::kKilgard, "gs-kilgard"}}) {
-    const Fault fault = side.path == Path::kGs ? o.fault : Fault::kNone;
-    auto captured = renderer.captureFrames(scene, side.path, fault);
+    const SetupOptions setup{side.path == Path::kGs ? o.fault : Fault::kNone, o.formulation};
+    auto captured = renderer.captureFrames(scene, side.path, setup);
     if (!captured.isOk()) return captured.status();
     BudgetCheck frames;
     frames.name = std::string("frames:") + side.name;
     frames.isFrames = true;
-    frames.frames = checkFrames(scene, side.convention, captured.value());
+    frames.frames = checkFrames(scene, side.convention, captured.value(), o.formulation);
     r.checks.push_back(std::move(frames));
 
     const ImageF& img = r.images.at(side.path);
-    ReferenceImage ref = shadeReference(scene, side.convention, vis.value());
+    ReferenceImage ref = shadeReference(scene, side.convention, vis.value(), o.formulation);
     if (side.path == Path::kGs) {
       BudgetCheck pc;
       pc.name = "pixels:gs:cpu";
@@ -87,7 +87,8 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
   }
   for (Path p : allPaths()) {
     if (!pathAvailable(scene, p)) continue;
-    Result<ImageF> img = renderer.render(scene, p, width, height, p == Path::kGs ? options.fault : Fault::kNone);
+    Result<ImageF> img =
+        renderer.render(scene, p, width, height, {p == Path::kGs ? options.fault : Fault::kNone, options.formulation});
     if (!img.isOk()) return img.status();
     r.images.emplace(p, std::move(img.value()));
   }

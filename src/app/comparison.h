@@ -54,6 +54,7 @@ struct BudgetCheck {
 
 struct ComparisonOptions {
   Fault fault = Fault::kNone;  // injected into the gs path (tests of the checks)
+  Formulation formulation = Formulation::kRobust;  // of the gs and cpu paths
   bool budgetChecks = true;    // frame capture, visibility buffer and reference shading
 };
 

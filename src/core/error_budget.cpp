@@ -70,14 +70,24 @@ TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri) {
   // error by 1/sin of the angle between dP/ds or dP/dt and the corner normal.
   const glm::dvec3 sHat = glm::normalize(d.sdir), tHat = glm::normalize(d.tdir);
   b.sinGs = 1;
-  for (const CornerD& k : c)
-    b.sinGs = std::min({b.sinGs, glm::length(glm::cross(sHat, k.n)), glm::length(glm::cross(tHat, k.n))});
+  for (const CornerD& k : c) {
+    b.sinS = std::min(b.sinS, glm::length(glm::cross(sHat, k.n)));
+    b.sinT = std::min(b.sinT, glm::length(glm::cross(tHat, k.n)));
+  }
+  b.sinGs = std::min(b.sinS, b.sinT);
   const double det = s1 * t2 - s2 * t1;
   b.detRelError = det == 0.0 ? INFINITY : kUnitRoundoff * (3.0 * (std::abs(s1 * t2) + std::abs(s2 * t1)) / std::abs(det) + 1.0);
   b.frameAngle = b.detRelError >= 1.0 ? 3.14159265358979323846
                                       : kUnitRoundoff * ((3 * b.alpha + kFrameOps) / b.sinGs + kCpuFrameUlps);
   b.condition = uvJacobianCondition(mesh, tri);
   return b;
+}
+
+double cornerFrameBudget(const TriangleBudget& tb, int flags, bool kilgard) {
+  if (flags & (kFlagBasisFromNormal | kFlagUnperturbed)) return kFallbackUlps * kUnitRoundoff;
+  if (kilgard || tb.detRelError >= 1.0) return tb.frameAngle;
+  const double sine = (flags & kFlagFromBitangent) ? tb.sinT : tb.sinS;
+  return kUnitRoundoff * ((3 * tb.alpha + kFrameOps) / sine + kCpuFrameUlps);
 }
 
 TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw, std::size_t tri) {
@@ -105,9 +115,28 @@ TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw
     // d(shade)/dl <= base + spec + spec*p and d(shade)/dv <= spec*p (docs/equivalence.md);
     // the factor 2 is the normalisation of l and v.
     channel += lc * 2.0 * (b.epsLight[k] * b.gainLight + b.epsView * b.gainView);
+    // Two independent pow evaluations (one per path), at x = 1 where log2's error counts most.
+    if (specular) channel += lc * 2.0 * spec * powRelativeError(1.0, p);
   }
   b.channelTolerance = channel + 2.0 * kShadeUlps * kUnitRoundoff;
   return b;
+}
+
+double screenSliverFactor(const glm::dvec4 clip[3], int width, int height) {
+  glm::dvec2 p[3];
+  for (int i = 0; i < 3; ++i) {
+    if (!(clip[i].w > 0)) return INFINITY;
+    p[i] = glm::dvec2((clip[i].x / clip[i].w + 1) * 0.5 * width, (clip[i].y / clip[i].w + 1) * 0.5 * height);
+  }
+  const glm::dvec2 a = p[1] - p[0], b = p[2] - p[0], c = p[2] - p[1];
+  const double area2 = std::abs(a.x * b.y - a.y * b.x);
+  const double longest2 = std::max({glm::dot(a, a), glm::dot(b, b), glm::dot(c, c)});
+  return area2 > 0 ? std::max(1.0, longest2 / area2) : INFINITY;
+}
+
+double powRelativeError(double x, double y) {
+  const double e = std::abs(y * std::log2(std::max(x, 1e-300)));
+  return std::log(2.0) * y * kLog2AbsError + (3.0 + 2.0 * e) * kUnitRoundoff;
 }
 
 double pixelShadingBound(const PixelInputs& in, const PixelPerturbation& d) {
@@ -132,7 +161,11 @@ double pixelShadingBound(const PixelInputs& in, const PixelPerturbation& d) {
     }
     // |nl' * t' - nl * t| <= dNl * |t'| + nl * |t' - t|, t = base + s * P.
     const double t = in.base + in.specular * p, dT = d.base + in.specular * dP;
-    total += in.lightColor[i] * (dNl * (t + dT) + nl * dT);
+    // Each GPU evaluation of pow may be off by its own allowed error (at the largest x).
+    const double powErr = in.specular > 0 ? in.powEvaluations * in.specular * std::min(1.0, p + dP) *
+                                                powRelativeError(std::max(p, 1e-300), in.shininess)
+                                          : 0.0;
+    total += in.lightColor[i] * (dNl * (t + dT) + nl * (dT + powErr) + dNl * powErr);
   }
   return total;
 }

@@ -36,17 +36,33 @@ constexpr double kFrameOps = 10.0;      // numerator(2), normalise(2), projectio
 constexpr double kCpuFrameUlps = 6.0;   // round-to-float(0.5) + cross in the VS(2) + normalise input N(2) + margin
 constexpr double kDotUlps = 6.0;        // two 3-term dot products (gamma_3 each)
 constexpr double kShadeUlps = 24.0;     // normalise l, v, h, n; 3 dots; pow; sums (per path)
-constexpr double kInterpUlps = 8.0;     // varying interpolation (plane equation + perspective divide)
+constexpr double kInterpUlps = 8.0;     // varying interpolation (plane equation + perspective divide),
+                                        // times (1 + the triangle's screen-space sliver factor)
+// GLSL 4.50 sec. 4.7.1: pow(x, y) is "inherited from exp2(y * log2(x))", and log2 has an
+// absolute error of up to 2^-21 for x in [0.5, 2]. For the highlight x = n.h near 1 this
+// moves y*log2(x) by y * 2^-21, i.e. the result by a relative ln(2) * y * 2^-21, plus
+// exp2's own (3 + 2|y log2 x|) ulp. Far more than u: for shininess 32 it is 1.0e-5.
+constexpr double kLog2AbsError = 1.0 / 2097152.0;  // 2^-21
+double powRelativeError(double x, double y);
 
 struct TriangleBudget {
   double alpha = 1;          // cancellation ratio of Lengyel's numerator
-  double sinGs = 1;          // min sine between dP/ds and the corner normals
+  double sinGs = 1;          // min sine between dP/ds or dP/dt and the corner normals
+  double sinS = 1, sinT = 1; // the same for dP/ds and for dP/dt alone
   double detRelError = 0;    // bound on the relative float32 error of det; >= 1: its sign is unreliable
   double frameAngle = 0;     // dtheta_gs + dtheta_cpu, radians (pi when det's sign is unreliable)
   double condition = 1;      // condition number of Lengyel's M_ST = [s1 t1; s2 t2] (reported)
 };
 
 TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri);
+
+// The frame budget of one corner given the fallback it took (FrameFlag bits):
+//   none            u * ((3*alpha + kFrameOps) / sinS + kCpuFrameUlps)     (T from dP/ds)
+//   from-bitangent  u * ((3*alpha + kFrameOps) / sinT + kCpuFrameUlps)     (B from dP/dt)
+//   basis-from-normal, unperturbed: kFallbackUlps * u (a few products of N's components)
+// and for Kilgard's convention the triangle's frameAngle (both directions matter).
+constexpr double kFallbackUlps = 32.0;
+double cornerFrameBudget(const TriangleBudget& tb, int flags, bool kilgard);
 
 // What one triangle of one draw may contribute to a pixel's error.
 struct TriangleShadingBudget {
@@ -70,6 +86,7 @@ struct PixelInputs {
   std::array<glm::dvec3, kMaxLights> l{};    // unit light vectors
   std::array<double, kMaxLights> lightColor{};  // largest channel of each light
   int lights = 0;
+  int powEvaluations = 1;                    // GPU evaluations of pow compared (2 for gs vs cpu)
   double base = 0;                           // largest base-colour channel
   double ambient = 0;
   double specular = 0, shininess = 1;        // specular = 0 when the variant has none
@@ -79,6 +96,14 @@ struct PixelPerturbation {
   std::array<double, kMaxLights> l{};
 };
 double pixelShadingBound(const PixelInputs& in, const PixelPerturbation& d);
+
+// Rasterisers interpolate with plane equations a0 + da/dx * dx + da/dy * dy. For a
+// triangle that is thin on screen the gradient terms are much larger than the values
+// they cancel to, and their rounding scales with them: the error relative to max |a_i|
+// grows with longest edge^2 / (2 * area) in window coordinates (1 for a right isosceles
+// triangle, large for an edge-on sliver near a silhouette). `clip` are the corners in
+// clip space; the result is at least 1.
+double screenSliverFactor(const glm::dvec4 clip[3], int width, int height);
 
 struct SceneBudget {
   double maxFrameAngle = 0;   // radians, over all triangles

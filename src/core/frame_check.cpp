@@ -10,7 +10,8 @@
 
 namespace gsb {
 
-std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention) {
+std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention,
+                                             Formulation formulation) {
   const Mesh& mesh = scene.meshes[std::size_t(draw.mesh)];
   const ObjectSpacePoints pts = objectSpacePoints(scene, draw);
   const int lights = int(scene.lights.size());
@@ -20,12 +21,22 @@ std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& dr
     // Mirrors tangent_setup.geom: one solve per triangle, then per corner.
     const TriangleDerivatives<double> d = lengyelTriangle<double>(c[0].p, c[1].p, c[2].p, c[0].uv, c[1].uv, c[2].uv);
     const KilgardGradients<double> g = kilgardGradients<double>(c[0].p, c[1].p, c[2].p, c[0].uv, c[1].uv, c[2].uv);
+    const RobustTriangle<double> rt = robustTriangle<double>(c[0].p, c[1].p, c[2].p, c[0].uv, c[1].uv, c[2].uv);
     for (int i = 0; i < 3; ++i) {
-      const glm::dvec3 n = c[i].n;
-      const FrameRows<double> f = convention == FrameConvention::kLengyel
-                                      ? lengyelFrame<double>(n, lengyelTangent<double>(n, d.sdir, d.tdir))
-                                      : kilgardFrame<double>(n, g.cn, g.dn);
       ReferenceCorner& r = out[3 * tri + std::size_t(i)];
+      glm::dvec3 n = c[i].n;
+      FrameRows<double> f;
+      if (convention == FrameConvention::kKilgard) {
+        f = kilgardFrame<double>(n, g.cn, g.dn);
+      } else if (formulation == Formulation::kNaive) {
+        f = lengyelFrame<double>(n, lengyelTangent<double>(n, d.sdir, d.tdir));
+      } else {
+        const RobustCorner<double> rc =
+            robustTangent<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]), rt);
+        n = rc.normal;
+        f = lengyelFrame<double>(n, rc.tangent);
+        r.flags = rc.flags;
+      }
       r.t = f.t, r.b = f.b, r.n = f.n;
       const glm::dvec3 toEye = glm::dvec3(pts.eye) - c[i].p;
       r.viewTs = toTangentSpace(f, toEye);
@@ -59,7 +70,7 @@ AngleStats stats(std::vector<double>& v) {
 }  // namespace
 
 FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
-                             const std::vector<std::vector<CapturedCorner>>& captured) {
+                             const std::vector<std::vector<CapturedCorner>>& captured, Formulation formulation) {
   FrameCheckReport r;
   std::vector<double> at, ab, an, al, av;
   std::vector<WorstTriangle> tris;
@@ -67,7 +78,7 @@ FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
   for (std::size_t di = 0; di < scene.draws.size() && di < captured.size(); ++di) {
     const Draw& draw = scene.draws[di];
     const Mesh& mesh = scene.meshes[std::size_t(draw.mesh)];
-    const std::vector<ReferenceCorner> ref = referenceCorners(scene, draw, convention);
+    const std::vector<ReferenceCorner> ref = referenceCorners(scene, draw, convention, formulation);
     const std::vector<CapturedCorner>& cap = captured[di];
     if (cap.size() != ref.size()) {
       r.nonFinite += ref.size();
@@ -93,6 +104,12 @@ FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
                              std::to_string(c) + ": non-finite frame";
           continue;
         }
+        if (g.flags != e.flags) {
+          ++r.flagMismatches;
+          if (r.firstFailure.empty())
+            r.firstFailure = "draw " + std::to_string(di) + " triangle " + std::to_string(tri) + " corner " + std::to_string(c) +
+                             ": gpu took " + frameFlagNames(g.flags) + ", cpu " + frameFlagNames(e.flags);
+        }
         const glm::dvec3 t(g.t), b(g.b), n(g.n);
         if (handedness(t, b, n) != handedness(e.t, e.b, e.n)) ++r.handednessMismatches;
         const double angT = angleDegrees(t, e.t), angB = angleDegrees(b, e.b), angN = angleDegrees(n, e.n);
@@ -100,7 +117,8 @@ FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
         av.push_back(angleDegrees(glm::dvec3(g.viewTs), e.viewTs));
         for (int k = 0; k < lights; ++k) al.push_back(angleDegrees(glm::dvec3(g.lightTs[std::size_t(k)]), e.lightTs[std::size_t(k)]));
         // Error over budget for each vector; the worst names the failure.
-        const double fb = tb.frameAngle, vb = (tb.frameAngle + (kDotUlps + 1) * kUnitRoundoff);
+        const double fb = cornerFrameBudget(tb, e.flags, convention == FrameConvention::kKilgard);
+        const double vb = fb + (kDotUlps + 1) * kUnitRoundoff;
         struct Item { const char* what; double err, bound, deg; };
         std::vector<Item> items = {{"tangent", glm::length(t - e.t), fb, angT},
                                    {"bitangent", glm::length(b - e.b), fb, angB},

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/scene.h"
+#include "core/tangent_frame.h"
 
 namespace gsb {
 
@@ -24,6 +25,7 @@ enum class FrameConvention { kLengyel, kKilgard };
 struct CapturedCorner {
   glm::vec3 t, b, n, viewTs;
   std::array<glm::vec3, kMaxLights> lightTs{};
+  int flags = 0;  // FrameFlag bits (robust formulation)
 };
 
 // The same quantities from the C++ twins in double, from the same float inputs
@@ -33,9 +35,12 @@ struct ReferenceCorner {
   std::array<glm::dvec3, kMaxLights> lightTs{};
   std::array<double, kMaxLights> lightLength{};  // |light - P|
   double viewLength = 0;                          // |eye - P|
+  int flags = 0;
 };
-// 3 per triangle, in index order.
-std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention);
+// 3 per triangle, in index order. The Lengyel convention uses `formulation`; Kilgard's
+// has only the form he published.
+std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention,
+                                             Formulation formulation = Formulation::kRobust);
 
 struct AngleStats {
   double maxDeg = 0, meanDeg = 0, p99Deg = 0;
@@ -54,16 +59,18 @@ struct FrameCheckReport {
   std::size_t corners = 0;
   AngleStats tangent, bitangent, normal, light, view;
   std::size_t handednessMismatches = 0;
+  std::size_t flagMismatches = 0;  // corners where the GPU took another fallback than the CPU
   std::size_t nonFinite = 0;
   std::size_t cornersOverBudget = 0;
   double maxErrorOverBudget = 0;
   std::vector<WorstTriangle> worst;  // up to 5, largest error/budget first
   std::string firstFailure;          // "draw 0 triangle 12 corner 1: bitangent off by 180.000 deg (budget 1.4e-06 rad)"
-  bool pass() const { return cornersOverBudget == 0 && handednessMismatches == 0 && nonFinite == 0; }
+  bool pass() const { return cornersOverBudget == 0 && handednessMismatches == 0 && nonFinite == 0 && flagMismatches == 0; }
 };
 
 // `captured[d]` holds 3 corners per triangle of scene.draws[d].
 FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
-                             const std::vector<std::vector<CapturedCorner>>& captured);
+                             const std::vector<std::vector<CapturedCorner>>& captured,
+                             Formulation formulation = Formulation::kRobust);
 
 }  // namespace gsb

@@ -43,7 +43,8 @@ std::vector<glm::dvec4> toDouble(const ImageF& img) {
   return out;
 }
 
-ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, const VisibilityBuffer& vis) {
+ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, const VisibilityBuffer& vis,
+                              Formulation formulation) {
   ReferenceImage out;
   out.width = vis.width, out.height = vis.height;
   const std::size_t pixels = std::size_t(vis.width) * vis.height;
@@ -55,8 +56,9 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
 
   std::vector<std::vector<ReferenceCorner>> corners;
   std::vector<std::vector<TriangleShadingBudget>> budgets;
+  const glm::dmat4 viewProj = glm::dmat4(viewProjection(scene, vis.width, vis.height));
   for (const Draw& d : scene.draws) {
-    corners.push_back(referenceCorners(scene, d, convention));
+    corners.push_back(referenceCorners(scene, d, convention, formulation));
     std::vector<TriangleShadingBudget> b;
     for (std::size_t t = 0; t < scene.meshes[std::size_t(d.mesh)].triangleCount(); ++t) b.push_back(triangleShadingBudget(scene, d, t));
     budgets.push_back(std::move(b));
@@ -99,8 +101,13 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
         lightLongest[std::size_t(k)] = std::max(lightLongest[std::size_t(k)], rc[c].lightLength[std::size_t(k)]);
       }
     }
+    // Interpolation rounding grows with how thin the triangle is on screen.
+    glm::dvec4 clip[3];
+    for (int c = 0; c < 3; ++c)
+      clip[c] = viewProj * glm::dmat4(draw.model) * glm::dvec4(glm::dvec3(mesh.positions[mesh.indices[t3 + std::size_t(c)]]), 1.0);
+    const double interp = kInterpUlps * u * screenSliverFactor(clip, vis.width, vis.height);
     // Rounding of the interpolated texcoord, as a fraction of a texel of each texture.
-    const double uvErr = kInterpUlps * u * maxAbsUv(mesh, std::size_t(h.tri));
+    const double uvErr = interp * maxAbsUv(mesh, std::size_t(h.tri));
 
     glm::dvec3 n(0, 0, 1);
     PixelPerturbation ref, pair;
@@ -133,11 +140,14 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
     // Each corner's vector is off by at most vectorError * |x_i|, so the interpolated one
     // by at most vectorError * max |x_i|; relative to the interpolated length (known here
     // exactly), and doubled by the normalisation.
-    ref.v = pair.v = 2.0 * tb.vectorError * viewLongest / glm::length(viewTs);
+    const double vectorError = tb.frame.frameAngle + kDotUlps * u + interp;
+    ref.v = pair.v = 2.0 * vectorError * viewLongest / glm::length(viewTs);
     for (int k = 0; k < lights; ++k)
       ref.l[std::size_t(k)] = pair.l[std::size_t(k)] =
-          2.0 * tb.vectorError * lightLongest[std::size_t(k)] / glm::length(lightTs[std::size_t(k)]);
+          2.0 * vectorError * lightLongest[std::size_t(k)] / glm::length(lightTs[std::size_t(k)]);
+    in.powEvaluations = 1;
     out.tolerance[p] = pixelShadingBound(in, ref) + kShadeUlps * u;
+    in.powEvaluations = 2;
     out.pairTolerance[p] = pixelShadingBound(in, pair) + 2.0 * kShadeUlps * u;
   }
   return out;

@@ -39,7 +39,8 @@ struct ReferenceImage {
 
 constexpr glm::vec4 kClearColor{0.02f, 0.02f, 0.03f, 1.0f};
 
-ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, const VisibilityBuffer& vis);
+ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, const VisibilityBuffer& vis,
+                              Formulation formulation = Formulation::kRobust);
 
 
 struct PixelCheck {

@@ -202,6 +202,8 @@ Status validateScene(const Scene& s) {
       return makeError(ErrorCode::kInvalidInput, "scene '" + s.name + "': a model matrix is not rigid (rotation, translation, uniform scale)");
   }
   for (const Material& m : s.materials) {
+    if (!(std::isfinite(m.shininess) && m.shininess >= 1.0f))
+      return makeError(ErrorCode::kInvalidInput, "material '" + m.name + "': shininess must be a finite number >= 1");
     const auto bad = [&](const std::shared_ptr<const ImageRGBA8>& img) {
       return !img || img->width < 1 || img->height < 1 || img->data.size() != std::size_t(img->width) * img->height * 4;
     };
@@ -211,6 +213,13 @@ Status validateScene(const Scene& s) {
       return makeError(ErrorCode::kInvalidInput, "material '" + m.name + "': base-colour texture missing or malformed");
   }
   return Status::ok();
+}
+
+glm::mat4 viewProjection(const Scene& scene, int width, int height) {
+  const Camera& cam = scene.camera;
+  const glm::mat4 view = glm::lookAt(cam.eye, cam.target, cam.up);
+  const glm::mat4 proj = glm::perspective(glm::radians(cam.fovyDegrees), float(width) / float(height), cam.nearPlane, cam.farPlane);
+  return proj * view;
 }
 
 Status pathAvailable(const Scene& scene, Path path) {

@@ -94,6 +94,10 @@ Result<Scene> buildScene(const std::string& name, const SceneOptions& options);
 // Sizes, indices, finiteness, rigid model matrices, feature/texture consistency.
 Status validateScene(const Scene& scene);
 
+// Projection * view of the scene's camera for a width x height target (GL clip space).
+// The renderer draws with it and the CPU reference projects with it.
+glm::mat4 viewProjection(const Scene& scene, int width, int height);
+
 // Whether `path` can run on `scene` (analytic needs an analytic frame).
 Status pathAvailable(const Scene& scene, Path path);
 

@@ -19,13 +19,40 @@ TriangleDerivatives<double> derivativesOf(const Mesh& mesh, std::size_t tri) {
 
 }  // namespace
 
-std::vector<glm::vec4> cornerTangents(const Mesh& mesh) {
+std::string frameFlagNames(int flags) {
+  static const char* names[] = {"uv-degenerate", "area-degenerate", "face-normal", "from-bitangent", "basis-from-normal", "unperturbed"};
+  std::string s;
+  for (int i = 0; i < 6; ++i)
+    if (flags & (1 << i)) {
+      if (!s.empty()) s += '+';
+      s += names[i];
+    }
+  return s.empty() ? "none" : s;
+}
+
+std::vector<glm::vec4> cornerTangents(const Mesh& mesh, Formulation f, std::vector<glm::vec3>* normals, std::vector<int>* flags) {
   std::vector<glm::vec4> out(mesh.indices.size());
+  if (normals) normals->assign(mesh.indices.size(), glm::vec3(0));
+  if (flags) flags->assign(mesh.indices.size(), kFlagNone);
   for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
-    const TriangleDerivatives<double> d = derivativesOf(mesh, tri);
+    if (f == Formulation::kNaive) {
+      const TriangleDerivatives<double> d = derivativesOf(mesh, tri);
+      for (int c = 0; c < 3; ++c) {
+        const glm::dvec3 n = cornerOf(mesh, tri, c).n;
+        out[3 * tri + std::size_t(c)] = glm::vec4(lengyelTangent<double>(n, d.sdir, d.tdir));
+        if (normals) (*normals)[3 * tri + std::size_t(c)] = glm::vec3(n);
+      }
+      continue;
+    }
+    const auto raw = [&](int c) { return mesh.indices[3 * tri + std::size_t(c)]; };
+    const RobustTriangle<double> rt = robustTriangle<double>(
+        glm::dvec3(mesh.positions[raw(0)]), glm::dvec3(mesh.positions[raw(1)]), glm::dvec3(mesh.positions[raw(2)]),
+        glm::dvec2(mesh.texcoords[raw(0)]), glm::dvec2(mesh.texcoords[raw(1)]), glm::dvec2(mesh.texcoords[raw(2)]));
     for (int c = 0; c < 3; ++c) {
-      const glm::dvec3 n = cornerOf(mesh, tri, c).n;
-      out[3 * tri + std::size_t(c)] = glm::vec4(lengyelTangent<double>(n, d.sdir, d.tdir));
+      const RobustCorner<double> rc = robustTangent<double>(glm::dvec3(mesh.normals[raw(c)]), rt);
+      out[3 * tri + std::size_t(c)] = glm::vec4(rc.tangent);
+      if (normals) (*normals)[3 * tri + std::size_t(c)] = glm::vec3(rc.normal);
+      if (flags) (*flags)[3 * tri + std::size_t(c)] = rc.flags;
     }
   }
   return out;

@@ -13,12 +13,18 @@
 // dot(cross(N, dP/ds), dP/dt) >= 0; the shader rebuilds B = w * cross(N, T).
 // The boundary case dot == 0 gives w = +1 (pinned by a unit test).
 //
-// Preconditions: det != 0 and N not parallel to dP/ds. Degenerate triangles are
-// outside this foundation's contract (they produce non-finite frames); the robust
-// chain is a separate, named formulation.
+// Two formulations of the Lengyel frame exist, both in GLSL and here:
+// - naive (lengyelTriangle, lengyelTangent): Lengyel's text as written. Preconditions:
+//   det != 0, N not parallel to dP/ds, no overflow in |dP/ds|^2. Kept, as a named
+//   variant, to measure what the robust one buys (docs/stability.md).
+// - robust (robustTriangle, robustTangent): the default of the gs and cpu paths. The
+//   same frame wherever the naive one is well defined, and a documented fallback,
+//   flagged per corner, wherever it is not (see FrameFlag).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -120,6 +126,159 @@ Vec3<T> toTangentSpace(const FrameRows<T>& f, Vec3<T> v) {
   return Vec3<T>(glm::dot(f.t, v), glm::dot(f.b, v), glm::dot(f.n, v));
 }
 
+// ------------------------------------------------------------ robust formulation
+//
+// Stable by construction (GLSL: robustTriangle(), robustTangent() in
+// shaders/lib/tangent_frame.glsl):
+// 1. edge and texcoord differences, each pre-scaled by a power of two (exact) so its
+//    largest component is in [0.5, 1): no overflow in squared lengths, no denormals;
+// 2. scale-relative degeneracy tests with kDegenerateEps = 2^-18:
+//      UV:   |det| <= eps * (|s1 t2| + |s2 t1|)   (det's sign is then uncertain)
+//      area: |e1 x e2| <= eps * |e1| |e2|
+//    and 1/det is never formed: only sign(det) is used, since the frame is normalised;
+// 3. a length check before every normalisation;
+// 4. the fallback chain, taken identically on the GPU and the CPU, flagged per corner:
+//      vertex normal unusable (zero, or below FLT_MIN after scaling) -> face normal
+//      Gram-Schmidt of dP/ds collapses (sin < kCollapseEps = 2^-10)  -> T from dP/dt
+//      no usable UV direction (degenerate UV or area, or both collapse) -> orthonormal
+//        basis around N (Duff et al. 2017, JCGT 6(1)); normal-map x/y lose their meaning
+//      no usable normal either                                         -> unperturbed
+//        (identity frame; the shading uses the flat normal)
+// Handedness is w = sign(dot(N, cross(dP/ds, dP/dt))), which equals Lengyel's
+// sign(dot(cross(N, dP/ds), dP/dt)) (scalar triple product) but stays defined when
+// dP/ds is parallel to N. Neighbour frames (MikkTSpace's choice for degenerate faces)
+// need adjacency, which a geometry shader does not have: left out on both sides.
+
+enum FrameFlag : int {
+  kFlagNone = 0,
+  kFlagUvDegenerate = 1,       // det is zero relative to its terms
+  kFlagAreaDegenerate = 2,     // the triangle has (nearly) zero area
+  kFlagFaceNormal = 4,         // the vertex normal was unusable: the face normal was used
+  kFlagFromBitangent = 8,      // Gram-Schmidt of dP/ds collapsed: T rebuilt from dP/dt
+  kFlagBasisFromNormal = 16,   // no UV direction: Duff et al. basis around N
+  kFlagUnperturbed = 32,       // no normal either: identity frame, flat shading
+};
+std::string frameFlagNames(int flags);  // "uv-degenerate+basis-from-normal", "none"
+
+constexpr double kDegenerateEps = 1.0 / 262144.0;  // 2^-18
+constexpr double kCollapseEps = 1.0 / 1024.0;      // 2^-10
+constexpr float kFloatMin = 1.17549435e-38f;       // FLT_MIN: smaller counts as zero (GPUs may flush)
+
+enum class Formulation { kRobust, kNaive };
+
+// x * 2^-e with e chosen so the largest |component| of x and y lands in [0.5, 1).
+// Returns false when that component is 0, below FLT_MIN or not finite.
+template <class T, int N>
+bool scaleToUnit(glm::vec<N, T, glm::defaultp>& x, glm::vec<N, T, glm::defaultp>& y) {
+  T m = 0;
+  for (int i = 0; i < N; ++i) m = std::max({m, std::abs(x[i]), std::abs(y[i])});
+  if (!(m >= T(kFloatMin)) || !std::isfinite(m)) return false;
+  int e = 0;
+  std::frexp(m, &e);
+  for (int i = 0; i < N; ++i) x[i] = std::ldexp(x[i], -e), y[i] = std::ldexp(y[i], -e);
+  return true;
+}
+
+template <class T>
+struct RobustTriangle {
+  Vec3<T> sdir;        // along dP/ds (any positive length)
+  Vec3<T> tdir;        // along dP/dt
+  Vec3<T> faceNormal;  // cross(e1, e2), scaled
+  int flags = kFlagNone;
+};
+
+// GLSL: robustTriangle().
+template <class T>
+RobustTriangle<T> robustTriangle(Vec3<T> p0, Vec3<T> p1, Vec3<T> p2, Vec2<T> w0, Vec2<T> w1, Vec2<T> w2) {
+  RobustTriangle<T> r;
+  Vec3<T> e1 = p1 - p0, e2 = p2 - p0;
+  Vec2<T> d1 = w1 - w0, d2 = w2 - w0;
+  const bool edgesOk = scaleToUnit<T, 3>(e1, e2);
+  const bool uvOk = scaleToUnit<T, 2>(d1, d2);
+  r.faceNormal = glm::cross(e1, e2);
+  const T eps = T(kDegenerateEps);
+  if (!edgesOk || glm::dot(r.faceNormal, r.faceNormal) <= eps * eps * glm::dot(e1, e1) * glm::dot(e2, e2))
+    r.flags |= kFlagAreaDegenerate;
+  const T det = d1.x * d2.y - d2.x * d1.y;
+  if (!uvOk || std::abs(det) <= eps * (std::abs(d1.x * d2.y) + std::abs(d2.x * d1.y))) r.flags |= kFlagUvDegenerate;
+  const T sgn = det < T(0) ? T(-1) : T(1);
+  r.sdir = (d2.y * e1 - d1.y * e2) * sgn;
+  r.tdir = (d1.x * e2 - d2.x * e1) * sgn;
+  return r;
+}
+
+// Orthonormal basis (b1, b2) with (b1, b2, n) right-handed, n unit (Duff et al. 2017).
+// GLSL: duffBasis().
+template <class T>
+void duffBasis(Vec3<T> n, Vec3<T>& b1, Vec3<T>& b2) {
+  const T sgn = n.z >= T(0) ? T(1) : T(-1);
+  const T a = T(-1) / (sgn + n.z);
+  const T b = n.x * n.y * a;
+  b1 = Vec3<T>(T(1) + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
+  b2 = Vec3<T>(b, sgn + n.y * n.y * a, -n.y);
+}
+
+// Unit vector along v, or false when v is too short to have a direction.
+// GLSL: safeNormalize().
+template <class T>
+bool safeNormalize(Vec3<T> v, Vec3<T>& out) {
+  Vec3<T> dummy(0);
+  if (!scaleToUnit<T, 3>(v, dummy)) return false;
+  out = v * (T(1) / std::sqrt(glm::dot(v, v)));
+  return true;
+}
+
+template <class T>
+struct RobustCorner {
+  Vec4<T> tangent;  // xyz unit, w = +-1
+  Vec3<T> normal;   // the unit normal the frame is built around
+  int flags = kFlagNone;
+};
+
+// GLSL: robustTangent(). `nIn` is the vertex normal as stored (any length).
+template <class T>
+RobustCorner<T> robustTangent(Vec3<T> nIn, const RobustTriangle<T>& tri) {
+  RobustCorner<T> c;
+  c.flags = tri.flags;
+  Vec3<T> n;
+  if (!safeNormalize<T>(nIn, n)) {
+    if ((tri.flags & kFlagAreaDegenerate) || !safeNormalize<T>(tri.faceNormal, n)) {
+      c.flags |= kFlagUnperturbed;
+      c.tangent = Vec4<T>(1, 0, 0, 1);
+      c.normal = Vec3<T>(0, 0, 1);
+      return c;
+    }
+    c.flags |= kFlagFaceNormal;
+  }
+  c.normal = n;
+  const T w = glm::dot(n, glm::cross(tri.sdir, tri.tdir)) < T(0) ? T(-1) : T(1);
+  if (!(tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate))) {
+    Vec3<T> s(0), t(0), tp(0), bp(0);
+    const bool sOk = safeNormalize<T>(tri.sdir, s), tOk = safeNormalize<T>(tri.tdir, t);
+    const T eps2 = T(kCollapseEps * kCollapseEps);
+    if (sOk) {
+      tp = s - n * glm::dot(n, s);
+      if (glm::dot(tp, tp) > eps2 && safeNormalize<T>(tp, tp)) {
+        c.tangent = Vec4<T>(tp, w);
+        return c;
+      }
+    }
+    if (tOk) {
+      bp = t - n * glm::dot(n, t);
+      if (glm::dot(bp, bp) > eps2 && safeNormalize<T>(bp, bp)) {
+        c.flags |= kFlagFromBitangent;
+        c.tangent = Vec4<T>(glm::cross(bp, n) * w, w);  // so that w * cross(N, T) = B
+        return c;
+      }
+    }
+  }
+  Vec3<T> b1, b2;
+  duffBasis<T>(n, b1, b2);
+  c.flags |= kFlagBasisFromNormal;
+  c.tangent = Vec4<T>(b1, T(1));
+  return c;
+}
+
 // ------------------------------------------------------------ mesh-level helpers
 
 // Corner c (0..2) of triangle tri, in double.
@@ -131,8 +290,11 @@ CornerD cornerOf(const Mesh& mesh, std::size_t tri, int c);
 
 // The `cpu` path: per triangle corner (3 per triangle, in index order), Lengyel's
 // triangle frame orthonormalised against that corner's normal, computed in double and
-// rounded once to float.
-std::vector<glm::vec4> cornerTangents(const Mesh& mesh);
+// rounded once to float. With the robust formulation `normals` (if not null) receives
+// the unit normal each corner's frame is built around (the face normal where the vertex
+// normal was unusable) and `flags` the FrameFlag bits per corner.
+std::vector<glm::vec4> cornerTangents(const Mesh& mesh, Formulation f = Formulation::kRobust,
+                                      std::vector<glm::vec3>* normals = nullptr, std::vector<int>* flags = nullptr);
 
 // The `cpu-smooth` path: classic per-vertex Lengyel. dP/ds and dP/dt are summed over
 // the triangles sharing a vertex, then Gram-Schmidt and w = sign(dot(cross(N,tan1),tan2)).

@@ -38,6 +38,7 @@ std::string describeVariant(const VariantKey& key) {
   if (key.features & kFeatureSpecular) add("specular");
   add("lights=" + std::to_string(lightCountOf(key.features)));
   if (key.capture) add("capture");
+  if (key.naive) add("naive");
   if (key.fault != Fault::kNone) add(std::string("fault=") + faultName(key.fault));
   return s + " + " + f;
 }
@@ -51,6 +52,7 @@ std::vector<std::string> vertexDefines(const VariantKey& key) { return {lightDef
 std::vector<std::string> geometryDefines(const VariantKey& key) {
   std::vector<std::string> d{lightDefine(key), key.setup == Setup::kGsLengyel ? "GSB_PATH_GS" : "GSB_PATH_GS_KILGARD"};
   if (key.capture) d.push_back("GSB_CAPTURE");
+  if (key.naive) d.push_back("GSB_NAIVE");
   switch (key.fault) {
     case Fault::kNone: break;
     case Fault::kFlipBitangent: d.push_back("GSB_FAULT_FLIP_BITANGENT"); break;

@@ -39,15 +39,18 @@ MeshUpload visibilityMesh(const Mesh& m) {
   return up;
 }
 
-MeshUpload meshFor(const Scene& scene, int meshIndex, Path path) {
+MeshUpload meshFor(const Scene& scene, int meshIndex, Path path, Formulation formulation) {
   const Mesh& m = scene.meshes[std::size_t(meshIndex)];
   MeshUpload up;
   if (path == Path::kCpu) {
-    // De-indexed: every triangle corner carries its own triangle's frame.
-    const std::vector<glm::vec4> t = cornerTangents(m);
+    // De-indexed: every triangle corner carries its own triangle's frame, and (robust)
+    // the normal that frame was built around.
+    std::vector<glm::vec3> normals;
+    const std::vector<glm::vec4> t = cornerTangents(m, formulation, &normals);
     for (std::size_t c = 0; c < m.indices.size(); ++c) {
       const std::uint32_t v = m.indices[c];
-      up.vertices.push_back({m.positions[v], m.normals[v], m.texcoords[v], t[c]});
+      const glm::vec3 n = formulation == Formulation::kRobust ? normals[c] : m.normals[v];
+      up.vertices.push_back({m.positions[v], n, m.texcoords[v], t[c]});
       up.indices.push_back(std::uint32_t(c));
     }
     return up;
@@ -167,12 +170,6 @@ struct SceneTextures {
   }
 };
 
-glm::mat4 viewProjection(const Scene& scene, int width, int height) {
-  const Camera& cam = scene.camera;
-  const glm::mat4 view = glm::lookAt(cam.eye, cam.target, cam.up);
-  const glm::mat4 proj = glm::perspective(glm::radians(cam.fovyDegrees), float(width) / float(height), cam.nearPlane, cam.farPlane);
-  return proj * view;
-}
 
 // Uniforms shared by every draw of a pass, then those of one draw (only those the
 // variant kept: a location of -1 is a feature the scene left out).
@@ -236,11 +233,11 @@ Status Renderer::checkSize(int width, int height) const {
   return Status::ok();
 }
 
-Result<ImageF> Renderer::render(const Scene& scene, Path path, int width, int height, Fault fault) {
+Result<ImageF> Renderer::render(const Scene& scene, Path path, int width, int height, const SetupOptions& setup) {
   if (Status st = pathAvailable(scene, path); !st) return st;
-  if (fault != Fault::kNone && path != Path::kGs) return makeError(ErrorCode::kUsage, "faults are injected into the gs path only");
+  if (setup.fault != Fault::kNone && path != Path::kGs) return makeError(ErrorCode::kUsage, "faults are injected into the gs path only");
   if (Status st = checkSize(width, height); !st) return st;
-  Result<const Program*> prog = programs_.get(variantFor(scene, path, fault));
+  Result<const Program*> prog = programs_.get(variantFor(scene, path, setup));
   if (!prog.isOk()) return prog.status();
   const Program& p = *prog.value();
   FloatTarget target(width, height, GL_RGBA32F);
@@ -253,7 +250,7 @@ Result<ImageF> Renderer::render(const Scene& scene, Path path, int width, int he
   for (const Draw& d : scene.draws) {
     setDrawUniforms(p, scene, d, viewProj);
     textures.bind(d.material);
-    const GpuMesh mesh(meshFor(scene, d.mesh, path), vao_, !usesGeometryStage(path));
+    const GpuMesh mesh(meshFor(scene, d.mesh, path, setup.formulation), vao_, !usesGeometryStage(path));
     mesh.draw();
   }
   ImageF out(width, height, 4);
@@ -298,15 +295,15 @@ Result<VisibilityBuffer> Renderer::renderVisibility(const Scene& scene, int widt
   return vis;
 }
 
-Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const Scene& scene, Path path, Fault fault) {
+Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const Scene& scene, Path path, const SetupOptions& setup) {
   if (!usesGeometryStage(path)) return makeError(ErrorCode::kUsage, "frame capture reads the geometry stage: gs or gs-kilgard only");
-  VariantKey key = variantFor(scene, path, fault);
+  VariantKey key = variantFor(scene, path, setup);
   key.capture = true;
   Result<const Program*> prog = programs_.get(key);
   if (!prog.isOk()) return prog.status();
   const Program& p = *prog.value();
   const int lights = int(scene.lights.size());
-  const std::size_t floatsPerCorner = 3 * std::size_t(4 + lights);  // t, b, n, view, lights[]
+  const std::size_t floatsPerCorner = 3 * std::size_t(4 + lights) + 1;  // t, b, n, view, lights[], flags
   // A complete framebuffer must be bound even with rasterisation off: a surfaceless
   // context has no default framebuffer, and Mesa then skips the draw silently.
   FloatTarget target(1, 1, GL_RGBA32F);
@@ -327,7 +324,7 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
     glNamedBufferStorage(buffer, GLsizeiptr(corners * floatsPerCorner * sizeof(float)), nullptr, GL_MAP_READ_BIT);
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
     {
-      const GpuMesh mesh(meshFor(scene, d.mesh, path), vao_, false);
+      const GpuMesh mesh(meshFor(scene, d.mesh, path, setup.formulation), vao_, false);
       glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query);
       glBeginTransformFeedback(GL_TRIANGLES);
       mesh.draw();
@@ -353,6 +350,7 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
       const auto v3 = [&](int i) { return glm::vec3(f[3 * i], f[3 * i + 1], f[3 * i + 2]); };
       draw[c].t = v3(0), draw[c].b = v3(1), draw[c].n = v3(2), draw[c].viewTs = v3(3);
       for (int k = 0; k < lights; ++k) draw[c].lightTs[std::size_t(k)] = v3(4 + k);
+      draw[c].flags = int(f[3 * (4 + lights)]);
     }
     out.push_back(std::move(draw));
   }

@@ -29,6 +29,13 @@ struct GlInfo {
   std::string vendor, renderer, version;
 };
 
+// How the gs and cpu paths build their frames: the formulation (robust by default, or
+// Lengyel's text as written) and, for tests of the checks, a fault injected into gs.
+struct SetupOptions {
+  Fault fault = Fault::kNone;
+  Formulation formulation = Formulation::kRobust;
+};
+
 class Renderer {
  public:
   // Loads GL through `getProc` (the context must be current) and checks for 4.5 core.
@@ -43,9 +50,8 @@ class Renderer {
 
   // Renders into a width x height RGBA32F target and reads it back (row 0 = bottom).
   // Fails with kUsage if the path cannot run on the scene or the size exceeds the
-  // context's limits, kShaderFailed/kGlError on GL trouble. `fault` (gs only) injects
-  // a known bug for the tests that show the checks catch it.
-  Result<ImageF> render(const Scene& scene, Path path, int width, int height, Fault fault = Fault::kNone);
+  // context's limits, kShaderFailed/kGlError on GL trouble.
+  Result<ImageF> render(const Scene& scene, Path path, int width, int height, const SetupOptions& setup = {});
 
   // The visibility pass of the CPU reference: same camera and depth test as render().
   Result<VisibilityBuffer> renderVisibility(const Scene& scene, int width, int height);
@@ -53,11 +59,11 @@ class Renderer {
   // Frame capture: what the geometry stage of `path` (gs or gs-kilgard) emits for every
   // triangle corner, by transform feedback with rasterisation off; one vector per draw,
   // 3 corners per triangle in index order.
-  Result<std::vector<std::vector<CapturedCorner>>> captureFrames(const Scene& scene, Path path, Fault fault = Fault::kNone);
+  Result<std::vector<std::vector<CapturedCorner>>> captureFrames(const Scene& scene, Path path, const SetupOptions& setup = {});
 
   // The variant a (scene, path) pair uses.
-  static VariantKey variantFor(const Scene& scene, Path path, Fault fault = Fault::kNone) {
-    return {setupOf(path), scene.features, false, fault};
+  static VariantKey variantFor(const Scene& scene, Path path, const SetupOptions& setup = {}) {
+    return {setupOf(path), scene.features, false, setup.fault, setup.formulation == Formulation::kNaive && usesGeometryStage(path)};
   }
 
  private:

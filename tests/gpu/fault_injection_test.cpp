@@ -76,11 +76,14 @@ TEST_F(GpuTest, WithoutAFaultEveryCheckPasses) {
 }
 
 TEST_F(GpuTest, NoNormalizeIsInvisibleWhereTheTangentIsAlreadyUnit) {
-  // On brick-wall |dP/du| = 1 exactly (2 units of wall per 2 texture repeats), so a
-  // missing normalisation changes nothing: the checks rightly pass. This pins why the
-  // fault test above uses the torus.
+  // In Lengyel's text as written (naive formulation) T starts as dP/du, and on
+  // brick-wall |dP/du| = 1 exactly (2 units of wall per 2 texture repeats), so a missing
+  // normalisation changes nothing: the checks rightly pass. A check can only see a fault
+  // that changes its input. (The robust formulation carries dP/du at an arbitrary scale,
+  // so there the same bug shows everywhere.)
   ComparisonOptions o;
   o.fault = Fault::kNoNormalize;
+  o.formulation = Formulation::kNaive;
   auto r = runComparison(*renderer_, scene("brick-wall"), 64, 64, o);
   ASSERT_TRUE(r.isOk()) << r.status().message;
   EXPECT_TRUE(findCheck(r.value(), "frames:gs")->pass());

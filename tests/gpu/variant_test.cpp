@@ -94,12 +94,18 @@ TEST_F(GpuTest, CompileFailureNamesTheFileTheVariantAndTheLog) {
   renderer_->debugLog().take("expected compile failure");  // Mesa may also log it
 }
 
+bool appearsOnce(const std::string& text, const std::string& needle) {
+  return text.find(needle) != std::string::npos && text.find(needle) == text.rfind(needle);
+}
+
 TEST(ShaderLibrary, IncludesAreExpandedOnceAndNumbered) {
   auto s = assembleStage("tangent_setup.geom", {"GSB_LIGHT_COUNT 1", "GSB_PATH_GS"});
   ASSERT_TRUE(s.isOk());
-  ASSERT_EQ(s->files.size(), 3u);
+  ASSERT_EQ(s->files.size(), 4u);
   EXPECT_EQ(s->files[0], "tangent_setup.geom");
   EXPECT_EQ(s->files[1], "lib/tangent_frame.glsl");
+  EXPECT_EQ(s->files[2], "lib/safe_math.glsl");  // included by tangent_frame.glsl
+  EXPECT_TRUE(appearsOnce(s->joined(), "bool safeNormalize("));
   const std::string all = s->joined();
   EXPECT_EQ(all.rfind("#version 450 core\n", 0), 0u);
   EXPECT_EQ(all.find("#include"), std::string::npos);

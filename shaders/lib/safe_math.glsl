@@ -1,0 +1,37 @@
+// Length checks before every normalisation, shared by the setup and shading stages.
+// C++ twins: scaleToUnit(), safeNormalize() in src/core/tangent_frame.h.
+
+const float kFloatMin = 1.17549435e-38;  // FLT_MIN: smaller counts as zero (GPUs may flush denormals)
+
+// Scales x and y by one power of two (exact) so that their largest |component| lands in
+// [0.5, 1); false when that component is zero, below FLT_MIN or infinite.
+bool scaleToUnit(inout vec3 x, inout vec3 y) {
+  vec3 a = max(abs(x), abs(y));
+  float m = max(a.x, max(a.y, a.z));
+  if (!(m >= kFloatMin) || isinf(m)) return false;
+  int e;
+  frexp(m, e);
+  x = ldexp(x, ivec3(-e));
+  y = ldexp(y, ivec3(-e));
+  return true;
+}
+
+bool scaleToUnit(inout vec2 x, inout vec2 y) {
+  vec2 a = max(abs(x), abs(y));
+  float m = max(a.x, a.y);
+  if (!(m >= kFloatMin) || isinf(m)) return false;
+  int e;
+  frexp(m, e);
+  x = ldexp(x, ivec2(-e));
+  y = ldexp(y, ivec2(-e));
+  return true;
+}
+
+// Unit vector along v, or false when v is too short (or too long) to have a direction.
+bool safeNormalize(vec3 v, out vec3 o) {
+  vec3 dummy = vec3(0.0);
+  o = vec3(0.0);
+  if (!scaleToUnit(v, dummy)) return false;
+  o = v * (1.0 / sqrt(dot(v, v)));
+  return true;
+}
