@@ -38,6 +38,7 @@ add_library(gsbump_core STATIC
   src/core/texture_sampling.cpp
   src/core/frame_check.cpp
   src/core/reference_shading.cpp
+  src/core/stability_battery.cpp
 )
 target_include_directories(gsbump_core PUBLIC src)
 target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE gsbump_warnings)
@@ -83,6 +84,7 @@ target_link_libraries(gsbump_gl PUBLIC gsbump_core gsbump_glad PRIVATE PkgConfig
 add_library(gsbump_app STATIC
   src/app/args.cpp
   src/app/comparison.cpp
+  src/app/stability.cpp
   src/app/png_io.cpp
   src/app/commands.cpp
 )

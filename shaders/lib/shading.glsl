@@ -21,14 +21,27 @@ vec3 decodeNormal(vec4 texel) {
 vec3 shadeTangentSpace(vec3 n, vec3 base, vec3 viewTs, vec3 lightTs[GSB_LIGHT_COUNT],
                        vec3 lightColor[GSB_LIGHT_COUNT], float ambient, vec3 specular, float shininess) {
   vec3 nHat, v, l, h;
+#ifdef GSB_NAIVE
+  // Naive variant (the stability report's comparison): plain normalize() everywhere.
+  nHat = normalize(n);
+  v = normalize(viewTs);
+#else
   if (!safeNormalize(n, nHat)) nHat = vec3(0.0, 0.0, 1.0);
   if (!safeNormalize(viewTs, v)) v = vec3(0.0, 0.0, 1.0);
+#endif
   vec3 color = base * ambient;
   for (int k = 0; k < GSB_LIGHT_COUNT; ++k) {
+#ifdef GSB_NAIVE
+    l = normalize(lightTs[k]);
+#else
     if (!safeNormalize(lightTs[k], l)) continue;
+#endif
     float nl = max(dot(nHat, l), 0.0);
     vec3 term = base;
-#ifdef GSB_SPECULAR
+#if defined(GSB_SPECULAR) && defined(GSB_NAIVE)
+    h = normalize(l + v);
+    term += specular * pow(max(dot(nHat, h), 0.0), shininess);
+#elif defined(GSB_SPECULAR)
     if (safeNormalize(l + v, h)) term += specular * pow(max(dot(nHat, h), 0.0), shininess);
 #endif
     color += lightColor[k] * (nl * term);

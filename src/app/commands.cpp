@@ -1,6 +1,7 @@
 #include "app/commands.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "app/args.h"
 #include "app/comparison.h"
 #include "app/png_io.h"
+#include "app/stability.h"
 #include "platform/context.h"
 #include "render/renderer.h"
 
@@ -30,6 +32,7 @@ usage:
   gsbump scenes               list the scenes
   gsbump render  --scene S --path P --out FILE.png [--size WxH]
   gsbump compare --scene S|all [--out-dir DIR] [--size WxH] [--json]
+  gsbump stability [--json]   the numerical-stability battery, robust vs naive, on egl and osmesa
   gsbump help
 
 common options:
@@ -374,6 +377,78 @@ int cmdRender(const Args& a) {
   return 0;
 }
 
+std::string fmtDeg(double d) {
+  char b[32];
+  if (std::isnan(d)) return "nan";
+  std::snprintf(b, sizeof b, "%.2e", d);
+  return b;
+}
+
+std::string flagsText(int f) { return f < 0 ? "-" : frameFlagNames(f); }
+
+std::string stabilityJson(const StabilityRow& r, Backend b) {
+  char buf[1024];
+  const auto num = [](double d) { return std::isfinite(d) ? [&] { char x[40]; std::snprintf(x, sizeof x, "%.9g", d); return std::string(x); }() : std::string("null"); };
+  std::snprintf(buf, sizeof buf,
+                "{\"case\": \"%s\", \"backend\": \"%s\", \"formulation\": \"%s\", \"condition\": %s, \"expected_fallback\": \"%s\", "
+                "\"gs_fallback\": \"%s\", \"cpu_fallback\": \"%s\", \"gs_error_deg\": %s, \"cpu_error_deg\": %s, "
+                "\"input_error_deg\": %s, \"error_over_budget\": %s, \"nan_frames_gs\": %zu, \"nan_frames_cpu\": %zu, "
+                "\"nan_pixels_gs\": %zu, \"nan_pixels_cpu\": %zu, \"verdict\": \"%s\"}",
+                r.caseName.c_str(), std::string(backendName(b)).c_str(), r.formulation == Formulation::kRobust ? "robust" : "naive",
+                num(r.condition).c_str(), flagsText(r.expectedFlags).c_str(), flagsText(r.gsFlags).c_str(), flagsText(r.cpuFlags).c_str(),
+                num(r.gsErrorDeg).c_str(), num(r.cpuErrorDeg).c_str(), num(r.inputErrorDeg).c_str(), num(r.maxErrorOverBudget).c_str(),
+                r.nanFramesGs, r.nanFramesCpu, r.nanPixelsGs, r.nanPixelsCpu, r.verdict.c_str());
+  return buf;
+}
+
+int cmdStability(const Args& a) {
+  std::vector<Backend> backends;
+  if (a.has("backend")) {
+    auto b = backendOf(a);
+    if (!b.isOk()) return fail(b.status());
+    backends = {b.value()};
+  } else {
+    backends = {Backend::kEgl, Backend::kOsmesa};
+  }
+  const bool json = a.has("json");
+  bool allPass = true;
+  std::vector<std::string> jsons;
+  if (!json)
+    std::printf("%-22s %-7s %-6s %9s %-31s %-31s %-31s %9s %9s %9s %8s %-15s %s\n", "case", "backend", "form", "cond", "expected fallback",
+                "gs fallback", "cpu fallback", "gs_err", "cpu_err", "input_err", "err/bud", "nan gs,cpu f/p", "verdict");
+  for (Backend b : backends) {
+    auto session = openSession(b, a);
+    if (!session.isOk()) return fail(session.status());
+    auto rows = runStability(*session->renderer);
+    if (!rows.isOk()) return fail(rows.status());
+    for (const StabilityRow& r : rows.value()) {
+      allPass = allPass && r.pass;
+      if (json) {
+        jsons.push_back(stabilityJson(r, b));
+        continue;
+      }
+      char nans[48];
+      std::snprintf(nans, sizeof nans, "%zu/%zu,%zu/%zu", r.nanFramesGs, r.nanPixelsGs, r.nanFramesCpu, r.nanPixelsCpu);
+      const bool rejected = r.verdict == "rejected" || (r.gsFlags < 0 && r.cpuFlags < 0);
+      std::printf("%-22s %-7s %-6s %9.3g %-31s %-31s %-31s %9s %9s %9s %8.3g %-15s %s%s%s\n", r.caseName.c_str(),
+                  std::string(backendName(b)).c_str(), rejected ? "-" : r.formulation == Formulation::kRobust ? "robust" : "naive",
+                  r.condition, rejected ? "-" : flagsText(r.expectedFlags).c_str(), flagsText(r.gsFlags).c_str(),
+                  flagsText(r.cpuFlags).c_str(), fmtDeg(r.gsErrorDeg).c_str(), fmtDeg(r.cpuErrorDeg).c_str(),
+                  fmtDeg(r.inputErrorDeg).c_str(), r.maxErrorOverBudget, nans, r.verdict.c_str(), r.note.empty() ? "" : ": ",
+                  r.note.c_str());
+    }
+  }
+  if (json) {
+    std::printf("{\"rows\": [");
+    for (std::size_t i = 0; i < jsons.size(); ++i) std::printf("%s%s", i ? ", " : "", jsons[i].c_str());
+    std::printf("], \"pass\": %s}\n", allPass ? "true" : "false");
+  } else {
+    std::printf("angles in degrees against the robust frame in double; %s\n",
+                allPass ? "every case took its expected outcome with no NaN/Inf (robust)" : "STABILITY FAILED (see FAIL rows)");
+  }
+  return allPass ? 0 : 1;
+}
+
 int cmdScenes() {
   for (const SceneInfo& i : sceneCatalog()) std::printf("%-11s %s\n", i.name, i.summary);
   return 0;
@@ -402,6 +477,10 @@ int runCli(int argc, char** argv) {
     if (Status st = requireOnly(a, with({"scene", "path", "out"})); !st) return fail(st);
     return cmdRender(a);
   }
+  if (cmd == "stability") {
+    if (Status st = requireOnly(a, {"backend", "json", "verbose", "gl-debug"}); !st) return fail(st);
+    return cmdStability(a);
+  }
   if (cmd == "compare" || cmd.empty()) {
     if (Status st = requireOnly(a, with({"scene", "out-dir", "json"})); !st) return fail(st);
     std::vector<Backend> backends;
@@ -416,7 +495,7 @@ int runCli(int argc, char** argv) {
     if (scene.empty()) return fail(makeError(ErrorCode::kUsage, "compare needs --scene S or --scene all"));
     return compareScenes(a, sceneNames(scene), backends, a.has("json"));
   }
-  return fail(makeError(ErrorCode::kUsage, "unknown command '" + cmd + "' (commands: scenes, render, compare, help)"));
+  return fail(makeError(ErrorCode::kUsage, "unknown command '" + cmd + "' (commands: scenes, render, compare, stability, help)"));
 }
 
 }  // namespace gsb

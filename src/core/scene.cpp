@@ -1,5 +1,6 @@
 #include "core/scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -153,6 +154,34 @@ bool isRigid(const glm::mat4& m) {
 }
 
 }  // namespace
+
+Scene makeCaseScene(const std::string& name, const Mesh& mesh, bool zeroTexelMap) {
+  Scene s;
+  s.name = name;
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+  const glm::dvec3 centre = (lo + hi) * 0.5;
+  double size = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  if (!(size > 0) || !std::isfinite(size)) size = 1;
+  const float sz = float(size);
+  s.meshes.push_back(mesh);
+  SceneOptions none;
+  MapSet maps = makeMaps(none);
+  if (zeroTexelMap) {
+    auto img = std::make_shared<ImageRGBA8>(16, 16);
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x)
+        for (int c = 0; c < 3; ++c) img->data[(std::size_t(y) * 16 + x) * 4 + c] = std::uint8_t(x % 2 ? 128 : 127);
+    for (int p = 0; p < 256; ++p) img->data[std::size_t(p) * 4 + 3] = 255;
+    maps.brickNormal = img;
+  }
+  s.materials.push_back(brickMaterial(maps, false));
+  s.draws.push_back({0, 0, glm::translate(glm::mat4(1.0f), -glm::vec3(centre))});
+  s.lights.push_back({glm::vec3(0.8f, 0.9f, 1.6f) * sz, {1.0f, 1.0f, 1.0f}});
+  s.camera = {glm::vec3(0.2f, 0.3f, 2.5f) * sz, {0, 0, 0}, {0, 1, 0}, 45.0f, 0.01f * sz, 10.0f * sz};
+  finish(s, kFeatureNormalMap | kFeatureSpecular);
+  return s;
+}
 
 std::vector<SceneInfo> sceneCatalog() {
   return {

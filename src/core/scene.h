@@ -91,6 +91,13 @@ std::vector<SceneInfo> sceneCatalog();
 
 Result<Scene> buildScene(const std::string& name, const SceneOptions& options);
 
+// A scene that frames one mesh of the stability battery: brick normal map, specular,
+// one light, camera and light scaled to the mesh, model matrix translating it to the
+// origin (the frames are still built from the mesh's own object-space coordinates).
+// `zeroTexelMap` swaps in a normal map whose bilinear filtering passes through the
+// zero vector (columns alternating 127 and 128). Not validated: the caller decides.
+Scene makeCaseScene(const std::string& name, const Mesh& mesh, bool zeroTexelMap);
+
 // Sizes, indices, finiteness, rigid model matrices, feature/texture consistency.
 Status validateScene(const Scene& scene);
 

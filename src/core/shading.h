@@ -10,19 +10,31 @@
 namespace gsb {
 
 // GLSL: shadeTangentSpace(). `lights` entries are used up to `lightCount`.
+// `naive` mirrors the GSB_NAIVE variant (plain normalize, for the stability report).
 template <class T>
 Vec3<T> shadeTangentSpace(Vec3<T> n, Vec3<T> base, Vec3<T> viewTs, const std::array<Vec3<T>, kMaxLights>& lightTs,
                           const std::array<Vec3<T>, kMaxLights>& lightColor, int lightCount, T ambient, Vec3<T> specular,
-                          T shininess, bool specularOn) {
+                          T shininess, bool specularOn, bool naive = false) {
   Vec3<T> nHat, v, l, h;
-  if (!safeNormalize<T>(n, nHat)) nHat = Vec3<T>(0, 0, 1);
-  if (!safeNormalize<T>(viewTs, v)) v = Vec3<T>(0, 0, 1);
+  if (naive) {
+    nHat = normalizeMirror<T>(n);
+    v = normalizeMirror<T>(viewTs);
+  } else {
+    if (!safeNormalize<T>(n, nHat)) nHat = Vec3<T>(0, 0, 1);
+    if (!safeNormalize<T>(viewTs, v)) v = Vec3<T>(0, 0, 1);
+  }
   Vec3<T> color = base * ambient;
   for (int k = 0; k < lightCount; ++k) {
-    if (!safeNormalize<T>(lightTs[std::size_t(k)], l)) continue;
+    if (naive) l = normalizeMirror<T>(lightTs[std::size_t(k)]);
+    else if (!safeNormalize<T>(lightTs[std::size_t(k)], l)) continue;
     const T nl = std::max(glm::dot(nHat, l), T(0));
     Vec3<T> term = base;
-    if (specularOn && safeNormalize<T>(l + v, h)) term += specular * std::pow(std::max(glm::dot(nHat, h), T(0)), shininess);
+    if (specularOn && naive) {
+      h = normalizeMirror<T>(l + v);
+      term += specular * std::pow(std::max(glm::dot(nHat, h), T(0)), shininess);
+    } else if (specularOn && safeNormalize<T>(l + v, h)) {
+      term += specular * std::pow(std::max(glm::dot(nHat, h), T(0)), shininess);
+    }
     color += lightColor[std::size_t(k)] * (nl * term);
   }
   return color;

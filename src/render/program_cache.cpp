@@ -68,6 +68,7 @@ std::vector<std::string> fragmentDefines(const VariantKey& key) {
   if (key.features & kFeatureNormalMap) d.push_back("GSB_NORMAL_MAP");
   if (key.features & kFeatureBaseTexture) d.push_back("GSB_BASE_TEXTURE");
   if (key.features & kFeatureSpecular) d.push_back("GSB_SPECULAR");
+  if (key.naive) d.push_back("GSB_NAIVE");
   return d;
 }
 

@@ -63,7 +63,8 @@ class Renderer {
 
   // The variant a (scene, path) pair uses.
   static VariantKey variantFor(const Scene& scene, Path path, const SetupOptions& setup = {}) {
-    return {setupOf(path), scene.features, false, setup.fault, setup.formulation == Formulation::kNaive && usesGeometryStage(path)};
+    return {setupOf(path), scene.features, false, setup.fault,
+            setup.formulation == Formulation::kNaive && (path == Path::kGs || path == Path::kCpu)};
   }
 
  private:

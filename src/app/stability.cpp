@@ -1,0 +1,176 @@
+#include "app/stability.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/frame_check.h"
+#include "core/height_map.h"
+#include "core/shading.h"
+#include "core/tangent_frame.h"
+
+namespace gsb {
+namespace {
+
+constexpr int kSize = 64;
+
+bool finite3(glm::dvec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+std::size_t nonFinitePixels(const ImageF& img) {
+  std::size_t n = 0;
+  for (std::size_t p = 0; p < img.data.size() / 4; ++p)
+    for (int c = 0; c < 4; ++c)
+      if (!std::isfinite(img.data[4 * p + std::size_t(c)])) {
+        ++n;
+        break;
+      }
+  return n;
+}
+
+// Largest chord angle 2*asin(|a - b| / 2) between two frames' rows, in degrees: the
+// angle for unit vectors, and also counts a wrong length (a zero T reads as 60 degrees).
+// NaN when either is not finite.
+double frameAngle(glm::dvec3 t, glm::dvec3 b, glm::dvec3 n, const ReferenceCorner& r) {
+  if (!finite3(t) || !finite3(b) || !finite3(n) || !finite3(r.t) || !finite3(r.b) || !finite3(r.n)) return NAN;
+  const auto chord = [](glm::dvec3 x, glm::dvec3 y) {
+    return 2.0 * std::asin(std::min(1.0, glm::length(x - y) / 2.0)) * 180.0 / 3.14159265358979323846;
+  };
+  return std::max({chord(t, r.t), chord(b, r.b), chord(n, r.n)});
+}
+
+// Robust frame in double from the intended (unrounded) geometry, against the one from
+// the float inputs: what input rounding alone costs.
+double inputError(const StabilityCase& c, const std::vector<ReferenceCorner>& ref) {
+  double worst = 0;
+  for (std::size_t tri = 0; tri < c.mesh.triangleCount(); ++tri) {
+    const auto P = [&](int k) { return c.intendedPositions[c.mesh.indices[3 * tri + std::size_t(k)]]; };
+    const auto W = [&](int k) { return c.intendedTexcoords[c.mesh.indices[3 * tri + std::size_t(k)]]; };
+    const RobustTriangle<double> rt = robustTriangle<double>(P(0), P(1), P(2), W(0), W(1), W(2));
+    for (int k = 0; k < 3; ++k) {
+      const RobustCorner<double> rc = robustTangent<double>(glm::dvec3(c.mesh.normals[c.mesh.indices[3 * tri + std::size_t(k)]]), rt);
+      const ReferenceCorner& r = ref[3 * tri + std::size_t(k)];
+      worst = std::max(worst, angleDegrees(glm::dvec3(rc.tangent), r.t));
+    }
+  }
+  return worst;
+}
+
+std::string naiveVerdict(const StabilityRow& r) {
+  if (r.nanFramesGs || r.nanFramesCpu || r.nanPixelsGs || r.nanPixelsCpu || std::isnan(r.gsErrorDeg) || std::isnan(r.cpuErrorDeg))
+    return "nan";
+  if (r.gsErrorDeg > 1.0 || r.cpuErrorDeg > 1.0) return "wrong";
+  return "ok";
+}
+
+StabilityRow tangentUpRow(const StabilityCase& c, Formulation f) {
+  StabilityRow r;
+  r.caseName = c.name, r.what = c.what, r.formulation = f, r.expectedFlags = c.expectedFlags;
+  for (const glm::vec3& nv : c.mesh.normals) {
+    int flags = 0;
+    const glm::dvec4 t = f == Formulation::kRobust ? tangentUpRobust(glm::dvec3(nv), &flags) : tangentUpNaive(glm::dvec3(nv));
+    if (!finite3(glm::dvec3(t))) ++r.nanFramesCpu;
+    r.cpuFlags = (r.cpuFlags < 0 ? 0 : r.cpuFlags) | flags;
+  }
+  r.note = "CPU rule; no GPU path uses it";
+  if (f == Formulation::kRobust) {
+    r.pass = r.nanFramesCpu == 0 && r.cpuFlags == c.expectedFlags;
+    r.verdict = r.pass ? "pass" : "FAIL";
+  } else {
+    r.verdict = naiveVerdict(r);
+  }
+  return r;
+}
+
+// The CPU reference shading at a texel corner of the zero-texel map, where bilinear
+// filtering gives exactly (0.5, 0.5, 0.5): n = 0.
+std::size_t zeroTexelCpuNaNs(bool naive) {
+  const glm::dvec3 n = glm::dvec3(127.5 / 255.0) * 2.0 - 1.0;
+  std::array<glm::dvec3, kMaxLights> l{glm::dvec3(0.3, 0.2, 1.0)}, c{glm::dvec3(1.0)};
+  const glm::dvec3 s = shadeTangentSpace<double>(n, glm::dvec3(0.5), {0.1, 0.2, 1.0}, l, c, 1, 0.1, glm::dvec3(0.35), 32.0, true, naive);
+  return finite3(s) ? 0 : 1;
+}
+
+}  // namespace
+
+Result<std::vector<StabilityRow>> runStability(Renderer& renderer) {
+  std::vector<StabilityRow> rows;
+  for (const StabilityCase& c : stabilityBattery()) {
+    if (c.rejected) {
+      StabilityRow r;
+      r.caseName = c.name, r.what = c.what;
+      const Status st = validateMesh(c.mesh, c.name);
+      r.pass = !st.isOk() && st.code == c.expectedError;
+      r.verdict = r.pass ? "rejected" : "FAIL";
+      r.note = st.isOk() ? "accepted a non-finite mesh" : st.message + " (exit " + std::to_string(st.exitCode()) + ")";
+      rows.push_back(r);
+      continue;
+    }
+    if (c.cpuOnly) {
+      rows.push_back(tangentUpRow(c, Formulation::kRobust));
+      rows.push_back(tangentUpRow(c, Formulation::kNaive));
+      continue;
+    }
+    const Scene scene = makeCaseScene(c.name, c.mesh, c.zeroTexelMap);
+    const std::vector<ReferenceCorner> robustRef =
+        referenceCorners(scene, scene.draws[0], FrameConvention::kLengyel, Formulation::kRobust);
+    double condition = 0;
+    for (std::size_t t = 0; t < c.mesh.triangleCount(); ++t) condition = std::max(condition, uvJacobianCondition(c.mesh, t));
+    const double inputErr = inputError(c, robustRef);
+    for (Formulation f : {Formulation::kRobust, Formulation::kNaive}) {
+      // Each formulation against its own double twin from the same float inputs: what
+      // float32 evaluation adds. A naive twin that is itself NaN counts as NaN.
+      const std::vector<ReferenceCorner> ref = f == Formulation::kRobust
+                                                   ? robustRef
+                                                   : referenceCorners(scene, scene.draws[0], FrameConvention::kLengyel, f);
+      StabilityRow r;
+      r.caseName = c.name, r.what = c.what, r.formulation = f;
+      r.condition = condition, r.expectedFlags = c.expectedFlags, r.inputErrorDeg = inputErr;
+      const SetupOptions setup{Fault::kNone, f};
+      auto cap = renderer.captureFrames(scene, Path::kGs, setup);
+      if (!cap.isOk()) return cap.status();
+      const std::vector<CapturedCorner>& g = cap.value()[0];
+      std::vector<glm::vec3> normals;
+      std::vector<int> cpuFlags;
+      const std::vector<glm::vec4> cpuT = cornerTangents(c.mesh, f, &normals, &cpuFlags);
+      r.gsFlags = r.cpuFlags = 0;
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        const double eg = frameAngle(glm::dvec3(g[i].t), glm::dvec3(g[i].b), glm::dvec3(g[i].n), ref[i]);
+        const glm::dvec3 n = glm::dvec3(normals[i]), t = glm::dvec3(cpuT[i]);
+        const double ec = frameAngle(t, double(cpuT[i].w) * glm::cross(n, t), n, ref[i]);
+        if (std::isnan(eg)) ++r.nanFramesGs;
+        else r.gsErrorDeg = std::max(r.gsErrorDeg, eg);
+        if (std::isnan(ec)) ++r.nanFramesCpu;
+        else r.cpuErrorDeg = std::max(r.cpuErrorDeg, ec);
+        r.gsFlags |= g[i].flags;
+        r.cpuFlags |= cpuFlags[i];
+        r.flagsUniform = r.flagsUniform && g[i].flags == g[0].flags && cpuFlags[i] == cpuFlags[0];
+      }
+      for (Path p : {Path::kGs, Path::kCpu}) {
+        auto img = renderer.render(scene, p, kSize, kSize, setup);
+        if (!img.isOk()) return img.status();
+        (p == Path::kGs ? r.nanPixelsGs : r.nanPixelsCpu) = nonFinitePixels(img.value());
+      }
+      if (c.zeroTexelMap) r.nanPixelsCpu += zeroTexelCpuNaNs(f == Formulation::kNaive);
+      if (f == Formulation::kRobust) {
+        const FrameCheckReport check = checkFrames(scene, FrameConvention::kLengyel, cap.value(), Formulation::kRobust);
+        r.maxErrorOverBudget = check.maxErrorOverBudget;
+        std::string why;
+        if (r.gsFlags != c.expectedFlags || r.cpuFlags != c.expectedFlags || !r.flagsUniform)
+          why = "fallback gs " + frameFlagNames(r.gsFlags) + ", cpu " + frameFlagNames(r.cpuFlags) + ", expected " +
+                frameFlagNames(c.expectedFlags);
+        else if (!check.pass())
+          why = check.firstFailure;
+        else if (r.nanFramesGs + r.nanFramesCpu + r.nanPixelsGs + r.nanPixelsCpu > 0)
+          why = "non-finite output";
+        r.pass = why.empty();
+        r.verdict = r.pass ? "pass" : "FAIL";
+        r.note = why;
+      } else {
+        r.verdict = naiveVerdict(r);
+      }
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+}  // namespace gsb

@@ -1,0 +1,33 @@
+// gsbump app: running the stability battery (core/stability_battery.h) on a GL context,
+// through the gs and cpu paths, in the robust and the naive formulation.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/stability_battery.h"
+#include "render/renderer.h"
+
+namespace gsb {
+
+struct StabilityRow {
+  std::string caseName, what;
+  Formulation formulation = Formulation::kRobust;
+  double condition = 0;          // UV-Jacobian condition number (max over triangles)
+  int expectedFlags = 0;
+  int gsFlags = -1, cpuFlags = -1;   // OR over corners; -1 when not run
+  bool flagsUniform = true;      // every corner took the same flags
+  double gsErrorDeg = 0;         // max angle of T, B, N against the robust double reference
+  double cpuErrorDeg = 0;        // the cpu path's uploaded float frame against the same
+  double inputErrorDeg = 0;      // frame from float inputs vs from the intended double geometry
+  double maxErrorOverBudget = 0; // frame check (robust only)
+  std::size_t nanFramesGs = 0, nanFramesCpu = 0, nanPixelsGs = 0, nanPixelsCpu = 0;
+  std::string verdict;           // robust: pass / FAIL; naive: ok / nan / wrong
+  std::string note;              // rejection message, or what failed
+  bool pass = true;              // robust rows: the case's expected outcome holds
+};
+
+// All cases, robust then naive row for each. Rejected cases have one row.
+Result<std::vector<StabilityRow>> runStability(Renderer& renderer);
+
+}  // namespace gsb

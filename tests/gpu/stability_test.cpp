@@ -1,0 +1,53 @@
+// The stability battery on the GPU: the robust formulation survives every case with its
+// expected fallback, the same on the geometry shader and the CPU, within budget; the
+// naive one fails where arithmetic says it must.
+#include <gtest/gtest.h>
+
+#include "app/stability.h"
+#include "gpu_fixture.h"
+
+namespace gsb {
+namespace {
+
+TEST_F(GpuTest, RobustFormulationSurvivesTheBattery) {
+  auto rows = runStability(*renderer_);
+  ASSERT_TRUE(rows.isOk()) << rows.status().message;
+  int robust = 0;
+  for (const StabilityRow& r : rows.value()) {
+    if (r.formulation != Formulation::kRobust) continue;
+    ++robust;
+    EXPECT_TRUE(r.pass) << r.caseName << ": " << r.verdict << " " << r.note;
+    EXPECT_EQ(r.nanFramesGs + r.nanFramesCpu + r.nanPixelsGs + r.nanPixelsCpu, 0u) << r.caseName;
+    if (r.verdict == "rejected") continue;
+    EXPECT_EQ(r.cpuFlags, r.expectedFlags) << r.caseName;
+    if (r.gsFlags >= 0) {
+      EXPECT_EQ(r.gsFlags, r.expectedFlags) << r.caseName;
+    }
+    EXPECT_LE(r.maxErrorOverBudget, 1.0) << r.caseName;
+  }
+  EXPECT_GT(robust, 30);
+}
+
+TEST_F(GpuTest, NaiveFormulationFailsWhereArithmeticSaysItMust) {
+  auto rows = runStability(*renderer_);
+  ASSERT_TRUE(rows.isOk()) << rows.status().message;
+  const auto naive = [&](const std::string& name) -> const StabilityRow* {
+    for (const StabilityRow& r : rows.value())
+      if (r.caseName == name && r.formulation == Formulation::kNaive) return &r;
+    return nullptr;
+  };
+  // 1/det with det = 0, and normalize(0): non-finite in any IEEE arithmetic.
+  for (const char* name : {"uv-shared-corner", "uv-collinear", "uv-near-zero-1e-09", "tiled-uv-1e+06", "zero-normal"}) {
+    const StabilityRow* r = naive(name);
+    ASSERT_NE(r, nullptr) << name;
+    EXPECT_GT(r->nanFramesGs, 0u) << name;
+    EXPECT_EQ(r->verdict, "nan") << name;
+  }
+  // |dP/ds|^2 = 4e38 overflows float32: the naive tangent collapses to zero.
+  const StabilityRow* huge = naive("huge-1e+18");
+  ASSERT_NE(huge, nullptr);
+  EXPECT_NE(huge->verdict, "ok");
+}
+
+}  // namespace
+}  // namespace gsb

@@ -1,0 +1,124 @@
+// The stability battery on the CPU: the robust twin takes each case's expected fallback,
+// in double (the cpu path) and in float (the geometry shader's arithmetic), and never
+// produces a non-finite frame; the naive twin fails where it must.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/stability_battery.h"
+#include "core/tangent_frame.h"
+
+namespace gsb {
+namespace {
+
+bool finite4(glm::vec4 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
+
+TEST(Stability, RobustCpuTakesTheExpectedFallbackEverywhere) {
+  int cases = 0;
+  for (const StabilityCase& c : stabilityBattery()) {
+    if (c.rejected || c.cpuOnly) continue;
+    ++cases;
+    ASSERT_TRUE(validateMesh(c.mesh, c.name).isOk()) << c.name;
+    std::vector<glm::vec3> normals;
+    std::vector<int> flags;
+    const std::vector<glm::vec4> t = cornerTangents(c.mesh, Formulation::kRobust, &normals, &flags);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      EXPECT_EQ(flags[i], c.expectedFlags) << c.name << " corner " << i << ": " << frameFlagNames(flags[i]);
+      EXPECT_TRUE(finite4(t[i])) << c.name;
+      EXPECT_NEAR(glm::length(glm::vec3(t[i])), 1.0f, 1e-6f) << c.name;
+      EXPECT_NEAR(glm::length(normals[i]), 1.0f, 1e-6f) << c.name;
+      EXPECT_NEAR(glm::dot(glm::vec3(t[i]), normals[i]), 0.0f, 1e-6f) << c.name << ": T must be orthogonal to N";
+    }
+  }
+  EXPECT_GT(cases, 25);
+}
+
+TEST(Stability, Float32TwinDecidesLikeTheDoubleOne) {
+  // The geometry shader evaluates the robust twin in float: its decisions must be the
+  // same as the cpu path's (double) on every case, or the two sides would disagree.
+  for (const StabilityCase& c : stabilityBattery()) {
+    if (c.rejected || c.cpuOnly) continue;
+    const Mesh& m = c.mesh;
+    for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
+      const auto v = [&](int k) { return m.indices[3 * tri + std::size_t(k)]; };
+      const RobustTriangle<float> rt = robustTriangle<float>(m.positions[v(0)], m.positions[v(1)], m.positions[v(2)],
+                                                             m.texcoords[v(0)], m.texcoords[v(1)], m.texcoords[v(2)]);
+      for (int k = 0; k < 3; ++k) {
+        const RobustCorner<float> rc = robustTangent<float>(m.normals[v(k)], rt);
+        EXPECT_EQ(rc.flags, c.expectedFlags) << c.name << ": " << frameFlagNames(rc.flags);
+        EXPECT_TRUE(finite4(rc.tangent)) << c.name;
+      }
+    }
+  }
+}
+
+TEST(Stability, NaiveTwinFailsOnZeroDeterminantAndZeroNormals) {
+  for (const char* name : {"uv-shared-corner", "uv-collinear", "zero-normal", "tiled-uv-1e+06"}) {
+    bool found = false;
+    for (const StabilityCase& c : stabilityBattery()) {
+      if (c.name != name) continue;
+      found = true;
+      bool anyNaN = false;
+      for (const glm::vec4& t : cornerTangents(c.mesh, Formulation::kNaive)) anyNaN = anyNaN || !finite4(t);
+      EXPECT_TRUE(anyNaN) << name << ": the naive formulation was expected to produce NaN here";
+    }
+    EXPECT_TRUE(found) << name;
+  }
+}
+
+TEST(Stability, NonFiniteInputIsRejectedNamingVertexAndAttribute) {
+  int rejected = 0;
+  for (const StabilityCase& c : stabilityBattery()) {
+    if (!c.rejected) continue;
+    ++rejected;
+    const Status st = validateMesh(c.mesh, c.name);
+    EXPECT_EQ(st.code, ErrorCode::kNonFinite) << c.name;
+    EXPECT_EQ(st.exitCode(), 2);
+    EXPECT_NE(st.message.find("vertex"), std::string::npos) << st.message;
+  }
+  EXPECT_EQ(rejected, 3);
+}
+
+TEST(Stability, TangentUpRuleWithNormalParallelToUp) {
+  EXPECT_TRUE(std::isnan(tangentUpNaive({0, 1, 0}).x)) << "the slide's rule divides by |cross(up, N)| = 0";
+  int flags = 0;
+  const glm::dvec4 t = tangentUpRobust({0, 1, 0}, &flags);
+  EXPECT_EQ(flags, kFlagBasisFromNormal);
+  EXPECT_NEAR(glm::length(glm::dvec3(t)), 1.0, 1e-15);
+  EXPECT_NEAR(t.y, 0.0, 1e-15);
+  // Away from up, the rule is the slide's: T is up projected into the tangent plane.
+  const glm::dvec4 side = tangentUpRobust({0, 0, 1}, &flags);
+  EXPECT_EQ(flags, kFlagNone);
+  EXPECT_NEAR(side.y, 1.0, 1e-15);
+}
+
+TEST(Stability, DuffBasisIsOrthonormalForEveryNormal) {
+  const unsigned seed = 99;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<glm::dvec3> normals = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {0, -1, 0}, glm::normalize(glm::dvec3(0, 1e-9, -1))};
+  for (int i = 0; i < 1000; ++i) normals.push_back(glm::normalize(glm::dvec3(g(rng), g(rng), g(rng))));
+  for (const glm::dvec3& n : normals) {
+    glm::dvec3 b1, b2;
+    duffBasis<double>(n, b1, b2);
+    ASSERT_NEAR(glm::length(b1), 1.0, 1e-12) << "seed " << seed;
+    ASSERT_NEAR(glm::dot(b1, n), 0.0, 1e-12);
+    ASSERT_NEAR(glm::dot(b2, n), 0.0, 1e-12);
+    ASSERT_LT(glm::length(glm::cross(n, b1) - b2), 1e-12) << "(b1, b2, n) must be right-handed: w = +1";
+  }
+}
+
+TEST(Stability, SafeNormalizeRefusesWhatHasNoDirection) {
+  glm::vec3 out;
+  EXPECT_FALSE(safeNormalize<float>(glm::vec3(0), out));
+  EXPECT_FALSE(safeNormalize<float>(glm::vec3(1e-39f, 0, 0), out)) << "denormal: GPUs may flush it to zero";
+  EXPECT_FALSE(safeNormalize<float>(glm::vec3(INFINITY, 0, 0), out));
+  ASSERT_TRUE(safeNormalize<float>(glm::vec3(3e38f, 3e38f, 0), out)) << "huge but finite: scaling avoids overflow";
+  EXPECT_NEAR(out.x, std::sqrt(0.5f), 1e-6f);
+  ASSERT_TRUE(safeNormalize<float>(glm::vec3(0, 2e-38f, 0), out));
+  EXPECT_EQ(out.y, 1.0f);
+}
+
+}  // namespace
+}  // namespace gsb
