@@ -162,9 +162,11 @@ void printCheckLine(const ComparisonReport& r, Backend b, const BudgetCheck& c) 
     std::snprintf(means, sizeof means, "%.2edeg", f.tangent.meanDeg);
     over = (long long)f.cornersOverBudget, total = (long long)f.corners;
     const WorstTriangle* w = f.worst.empty() ? nullptr : &f.worst[0];
-    std::snprintf(detail, sizeof detail, "T p99 %.2e, L max %.2e deg; handedness mismatches %zu; worst tri %zu (draw %d, cond %.3g, alpha %.3g)",
+    std::string fallbacks;
+    for (const auto& [flags, n] : f.fallbackCorners) fallbacks += (fallbacks.empty() ? "" : ", ") + frameFlagNames(flags) + " x" + std::to_string(n);
+    std::snprintf(detail, sizeof detail, "T p99 %.2e, L max %.2e deg; handedness mismatches %zu; worst tri %zu (draw %d, cond %.3g, alpha %.3g); fallbacks: %s",
                   f.tangent.p99Deg, f.light.maxDeg, f.handednessMismatches, w ? w->triangle : 0, w ? w->draw : 0,
-                  w ? w->condition : 0.0, w ? w->alpha : 0.0);
+                  w ? w->condition : 0.0, w ? w->alpha : 0.0, fallbacks.empty() ? "none" : fallbacks.c_str());
   } else {
     const PixelCheck& p = c.pixels;
     std::snprintf(maxs, sizeof maxs, "%.2e", p.maxAbs);
@@ -231,6 +233,15 @@ std::string jsonOf(const ComparisonReport& r, Backend b) {
         worst += x;
       }
       worst += "]";
+      std::string fb = "[";
+      for (std::size_t k = 0; k < f.fallbackTriangles.size(); ++k) {
+        char x[160];
+        std::snprintf(x, sizeof x, "%s{\"draw\": %d, \"triangle\": %zu, \"fallback\": \"%s\"}", k ? ", " : "",
+                      f.fallbackTriangles[k].draw, f.fallbackTriangles[k].triangle, frameFlagNames(f.fallbackTriangles[k].flags).c_str());
+        fb += x;
+      }
+      fb += "]";
+      worst += ", \"fallback_triangles\": " + fb + ", \"flag_mismatches\": " + std::to_string(f.flagMismatches);
       std::snprintf(buf, sizeof buf, "{\"name\": \"%s\", \"pass\": %s, \"corners\": %zu, \"corners_over_budget\": %zu, "
                     "\"max_error_over_budget\": %.9g, \"handedness_mismatches\": %zu, \"non_finite\": %zu, ",
                     c.name.c_str(), c.pass() ? "true" : "false", f.corners, f.cornersOverBudget, f.maxErrorOverBudget,
@@ -393,11 +404,11 @@ std::string stabilityJson(const StabilityRow& r, Backend b) {
                 "{\"case\": \"%s\", \"backend\": \"%s\", \"formulation\": \"%s\", \"condition\": %s, \"expected_fallback\": \"%s\", "
                 "\"gs_fallback\": \"%s\", \"cpu_fallback\": \"%s\", \"gs_error_deg\": %s, \"cpu_error_deg\": %s, "
                 "\"input_error_deg\": %s, \"error_over_budget\": %s, \"nan_frames_gs\": %zu, \"nan_frames_cpu\": %zu, "
-                "\"nan_pixels_gs\": %zu, \"nan_pixels_cpu\": %zu, \"verdict\": \"%s\"}",
+                "\"nan_pixels_gs\": %zu, \"nan_pixels_cpu\": %zu, \"changed_pixels_gs\": %zu, \"changed_pixels_cpu\": %zu, \"verdict\": \"%s\"}",
                 r.caseName.c_str(), std::string(backendName(b)).c_str(), r.formulation == Formulation::kRobust ? "robust" : "naive",
                 num(r.condition).c_str(), flagsText(r.expectedFlags).c_str(), flagsText(r.gsFlags).c_str(), flagsText(r.cpuFlags).c_str(),
                 num(r.gsErrorDeg).c_str(), num(r.cpuErrorDeg).c_str(), num(r.inputErrorDeg).c_str(), num(r.maxErrorOverBudget).c_str(),
-                r.nanFramesGs, r.nanFramesCpu, r.nanPixelsGs, r.nanPixelsCpu, r.verdict.c_str());
+                r.nanFramesGs, r.nanFramesCpu, r.nanPixelsGs, r.nanPixelsCpu, r.changedPixelsGs, r.changedPixelsCpu, r.verdict.c_str());
   return buf;
 }
 
@@ -421,7 +432,7 @@ int cmdStability(const Args& a) {
     if (!session.isOk()) return fail(session.status());
     auto rows = runStability(*session->renderer);
     if (!rows.isOk()) return fail(rows.status());
-    for (const StabilityRow& r : rows.value()) {
+    for (StabilityRow& r : rows.value()) {
       allPass = allPass && r.pass;
       if (json) {
         jsons.push_back(stabilityJson(r, b));
@@ -429,6 +440,8 @@ int cmdStability(const Args& a) {
       }
       char nans[48];
       std::snprintf(nans, sizeof nans, "%zu/%zu,%zu/%zu", r.nanFramesGs, r.nanPixelsGs, r.nanFramesCpu, r.nanPixelsCpu);
+      if (r.formulation == Formulation::kNaive && (r.changedPixelsGs || r.changedPixelsCpu) && r.note.empty())
+        r.note = std::to_string(r.changedPixelsGs) + "/" + std::to_string(r.changedPixelsCpu) + " pixels (gs/cpu) visibly wrong";
       const bool rejected = r.verdict == "rejected" || (r.gsFlags < 0 && r.cpuFlags < 0);
       std::printf("%-22s %-7s %-6s %9.3g %-31s %-31s %-31s %9s %9s %9s %8.3g %-15s %s%s%s\n", r.caseName.c_str(),
                   std::string(backendName(b)).c_str(), rejected ? "-" : r.formulation == Formulation::kRobust ? "robust" : "naive",

@@ -54,10 +54,27 @@ double inputError(const StabilityCase& c, const std::vector<ReferenceCorner>& re
   return worst;
 }
 
+std::size_t changedPixels(const ImageF& a, const ImageF& b) {
+  std::size_t n = 0;
+  for (std::size_t p = 0; p < a.data.size() / 4; ++p) {
+    bool changed = false;
+    for (int c = 0; c < 3; ++c) {
+      const float x = a.data[4 * p + std::size_t(c)], y = b.data[4 * p + std::size_t(c)];
+      changed = changed || !(std::abs(x - y) <= 1.0f / 255.0f);
+    }
+    n += changed ? 1 : 0;
+  }
+  return n;
+}
+
 std::string naiveVerdict(const StabilityRow& r) {
   if (r.nanFramesGs || r.nanFramesCpu || r.nanPixelsGs || r.nanPixelsCpu || std::isnan(r.gsErrorDeg) || std::isnan(r.cpuErrorDeg))
     return "nan";
-  if (r.gsErrorDeg > 1.0 || r.cpuErrorDeg > 1.0) return "wrong";
+  // Finite but not the robust picture: where the robust formulation falls back, the naive
+  // one shades an ill-conditioned frame ("differs"); elsewhere its float32 evaluation
+  // itself broke ("wrong").
+  if (r.gsErrorDeg > 1.0 || r.cpuErrorDeg > 1.0 || r.changedPixelsGs || r.changedPixelsCpu)
+    return r.expectedFlags != kFlagNone ? "differs" : "wrong";
   return "ok";
 }
 
@@ -115,6 +132,7 @@ Result<std::vector<StabilityRow>> runStability(Renderer& renderer) {
     double condition = 0;
     for (std::size_t t = 0; t < c.mesh.triangleCount(); ++t) condition = std::max(condition, uvJacobianCondition(c.mesh, t));
     const double inputErr = inputError(c, robustRef);
+    ImageF robustImage[2];
     for (Formulation f : {Formulation::kRobust, Formulation::kNaive}) {
       // Each formulation against its own double twin from the same float inputs: what
       // float32 evaluation adds. A naive twin that is itself NaN counts as NaN.
@@ -147,7 +165,10 @@ Result<std::vector<StabilityRow>> runStability(Renderer& renderer) {
       for (Path p : {Path::kGs, Path::kCpu}) {
         auto img = renderer.render(scene, p, kSize, kSize, setup);
         if (!img.isOk()) return img.status();
-        (p == Path::kGs ? r.nanPixelsGs : r.nanPixelsCpu) = nonFinitePixels(img.value());
+        const int i = p == Path::kGs ? 0 : 1;
+        (i == 0 ? r.nanPixelsGs : r.nanPixelsCpu) = nonFinitePixels(img.value());
+        if (f == Formulation::kRobust) robustImage[i] = std::move(img.value());
+        else (i == 0 ? r.changedPixelsGs : r.changedPixelsCpu) = changedPixels(img.value(), robustImage[i]);
       }
       if (c.zeroTexelMap) r.nanPixelsCpu += zeroTexelCpuNaNs(f == Formulation::kNaive);
       if (f == Formulation::kRobust) {

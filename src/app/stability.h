@@ -22,7 +22,10 @@ struct StabilityRow {
   double inputErrorDeg = 0;      // frame from float inputs vs from the intended double geometry
   double maxErrorOverBudget = 0; // frame check (robust only)
   std::size_t nanFramesGs = 0, nanFramesCpu = 0, nanPixelsGs = 0, nanPixelsCpu = 0;
-  std::string verdict;           // robust: pass / FAIL; naive: ok / nan / wrong
+  // Naive rows: pixels whose colour differs visibly (> 1/255) from the robust render:
+  // NaN frames often shade as silently black pixels, not as NaN pixels.
+  std::size_t changedPixelsGs = 0, changedPixelsCpu = 0;
+  std::string verdict;           // robust: pass / FAIL / rejected; naive: ok / differs / wrong / nan
   std::string note;              // rejection message, or what failed
   bool pass = true;              // robust rows: the case's expected outcome holds
 };

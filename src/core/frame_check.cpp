@@ -104,6 +104,12 @@ FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
                              std::to_string(c) + ": non-finite frame";
           continue;
         }
+        if (g.flags != kFlagNone) {
+          ++r.fallbackCorners[g.flags];
+          if (r.fallbackTriangles.size() < 16 &&
+              (r.fallbackTriangles.empty() || r.fallbackTriangles.back().triangle != tri || r.fallbackTriangles.back().draw != int(di)))
+            r.fallbackTriangles.push_back({int(di), tri, g.flags});
+        }
         if (g.flags != e.flags) {
           ++r.flagMismatches;
           if (r.firstFailure.empty())

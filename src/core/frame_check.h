@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,15 @@ struct FrameCheckReport {
   AngleStats tangent, bitangent, normal, light, view;
   std::size_t handednessMismatches = 0;
   std::size_t flagMismatches = 0;  // corners where the GPU took another fallback than the CPU
+  // No fallback is silent: corners per fallback (FrameFlag bits as the GPU reported them)
+  // and the first triangles that took one.
+  std::map<int, std::size_t> fallbackCorners;
+  struct Fallback {
+    int draw;
+    std::size_t triangle;
+    int flags;
+  };
+  std::vector<Fallback> fallbackTriangles;  // up to 16, in draw and triangle order
   std::size_t nonFinite = 0;
   std::size_t cornersOverBudget = 0;
   double maxErrorOverBudget = 0;

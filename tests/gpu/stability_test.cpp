@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "app/stability.h"
+#include "core/frame_check.h"
 #include "gpu_fixture.h"
 
 namespace gsb {
@@ -47,6 +48,30 @@ TEST_F(GpuTest, NaiveFormulationFailsWhereArithmeticSaysItMust) {
   const StabilityRow* huge = naive("huge-1e+18");
   ASSERT_NE(huge, nullptr);
   EXPECT_NE(huge->verdict, "ok");
+}
+
+}  // namespace
+}  // namespace gsb
+
+namespace gsb {
+namespace {
+
+TEST_F(GpuTest, FrameCaptureReportsWhichTrianglesTookWhichFallback) {
+  for (const StabilityCase& c : stabilityBattery()) {
+    if (c.name != "zero-normal") continue;
+    const Scene s = makeCaseScene(c.name, c.mesh, false);
+    auto cap = renderer_->captureFrames(s, Path::kGs);
+    ASSERT_TRUE(cap.isOk()) << cap.status().message;
+    const FrameCheckReport r = checkFrames(s, FrameConvention::kLengyel, cap.value());
+    EXPECT_TRUE(r.pass()) << r.firstFailure;
+    ASSERT_EQ(r.fallbackCorners.size(), 1u);
+    EXPECT_EQ(r.fallbackCorners.begin()->first, kFlagFaceNormal);
+    EXPECT_EQ(r.fallbackCorners.begin()->second, 3u);
+    ASSERT_EQ(r.fallbackTriangles.size(), 1u);
+    EXPECT_EQ(r.fallbackTriangles[0].triangle, 0u);
+    return;
+  }
+  FAIL() << "case zero-normal not in the battery";
 }
 
 }  // namespace
