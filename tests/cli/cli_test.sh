@@ -43,6 +43,8 @@ case "$group" in
     expect 2 "unknown command 'paint'" paint
     expect 2 "--size needs a value" render --scene brick-wall --size
     expect 2 "--out-dir does not apply to 'render'" $R --out a.png --out-dir x
+    expect 2 "--formulation: unknown formulation 'sloppy'" $R --formulation sloppy --out a.png
+    expect 2 "--scene does not apply to 'stability'" stability --scene torus
     no_file a.png
     ;;
   bad_files)
@@ -91,6 +93,23 @@ PY
     for f in gs.png cpu.png gs-kilgard.png diff-gs-vs-cpu.png diff-gs-kilgard-vs-gs.png heat-gs-cpu.png heat-gs-reference.png heat-gs-kilgard-reference.png; do
       [ -s "cmp/sheared-osmesa/$f" ] || { echo "FAIL: cmp/sheared-osmesa/$f missing"; failures=$((failures+1)); }
     done
+    ;;
+  stability)
+    "$bin" stability --backend osmesa --json > st.json; rc=$?
+    [ "$rc" = 0 ] || { echo "FAIL: stability exit $rc"; failures=$((failures+1)); }
+    /usr/bin/python3 - st.json <<'PY' || failures=$((failures+1))
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["pass"] is True
+robust = [r for r in d["rows"] if r["formulation"] == "robust" and r["verdict"] != "rejected"]
+assert len(robust) > 30, len(robust)
+for r in robust:
+    assert r["verdict"] == "pass", r
+    assert r["nan_frames_gs"] + r["nan_frames_cpu"] + r["nan_pixels_gs"] + r["nan_pixels_cpu"] == 0, r
+assert sum(1 for r in d["rows"] if r["verdict"] == "rejected") == 3
+assert any(r["formulation"] == "naive" and r["verdict"] == "nan" for r in d["rows"])
+print("ok: stability --json: every robust case passes, the naive one fails somewhere")
+PY
     ;;
   *) echo "unknown group $group"; exit 2 ;;
 esac
