@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <chrono>
 #include <cstddef>
 #include <vector>
 
@@ -63,9 +64,13 @@ MeshUpload meshFor(const Scene& scene, int meshIndex, Path path, Formulation for
   return up;
 }
 
+}  // namespace
+
 class GpuMesh {
  public:
-  GpuMesh(const MeshUpload& up, GLuint vao, bool withTangent) : count_(GLsizei(up.indices.size())) {
+  GpuMesh(const MeshUpload& up, bool withTangent) : count_(GLsizei(up.indices.size())) {
+    glCreateVertexArrays(1, &vao_);
+    const GLuint vao = vao_;
     glCreateBuffers(1, &vbo_);
     glCreateBuffers(1, &ibo_);
     glNamedBufferStorage(vbo_, GLsizeiptr(up.vertices.size() * sizeof(Vertex)), up.vertices.data(), 0);
@@ -87,15 +92,19 @@ class GpuMesh {
     attrib(3, 4, offsetof(Vertex, tangent), withTangent);
   }
   ~GpuMesh() {
+    glDeleteVertexArrays(1, &vao_);
     glDeleteBuffers(1, &vbo_);
     glDeleteBuffers(1, &ibo_);
   }
   GpuMesh(const GpuMesh&) = delete;
   GpuMesh& operator=(const GpuMesh&) = delete;
-  void draw() const { glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr); }
+  void draw() const {
+    glBindVertexArray(vao_);
+    glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
+  }
 
  private:
-  GLuint vbo_ = 0, ibo_ = 0;
+  GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
   GLsizei count_;
 };
 
@@ -146,6 +155,8 @@ class FloatTarget {
   GLuint fbo_ = 0, color_ = 0, depth_ = 0;
 };
 
+namespace {
+
 void setVec3(GLint loc, glm::vec3 v) {
   if (loc >= 0) glUniform3fv(loc, 1, glm::value_ptr(v));
 }
@@ -154,6 +165,8 @@ std::string glString(GLenum e) {
   const GLubyte* s = glGetString(e);
   return s ? reinterpret_cast<const char*>(s) : "(null)";
 }
+
+}  // namespace
 
 // Textures of every material, uploaded once per pass.
 struct SceneTextures {
@@ -173,6 +186,8 @@ struct SceneTextures {
 
 // Uniforms shared by every draw of a pass, then those of one draw (only those the
 // variant kept: a location of -1 is a feature the scene left out).
+namespace {
+
 void setSceneUniforms(const Program& p, const Scene& scene) {
   std::vector<glm::vec3> lightColors;
   for (const Light& l : scene.lights) lightColors.push_back(l.color);
@@ -215,14 +230,11 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GetProcAddressFn getProc, boo
   std::unique_ptr<Renderer> r(new Renderer());
   r->info_ = {glString(GL_VENDOR), glString(GL_RENDERER), glString(GL_VERSION)};
   if (debugOutput) r->debug_.install();
-  glCreateVertexArrays(1, &r->vao_);
   if (Status st = r->debug_.take("renderer setup"); !st) return st;
   return r;
 }
 
-Renderer::~Renderer() {
-  if (vao_) glDeleteVertexArrays(1, &vao_);
-}
+Renderer::~Renderer() = default;
 
 Status Renderer::checkSize(int width, int height) const {
   GLint maxSize = 0;
@@ -233,30 +245,69 @@ Status Renderer::checkSize(int width, int height) const {
   return Status::ok();
 }
 
-Result<ImageF> Renderer::render(const Scene& scene, Path path, int width, int height, const SetupOptions& setup) {
+struct PreparedPass::Impl {
+  const Scene* scene = nullptr;
+  const Program* program = nullptr;
+  int width = 0, height = 0;
+  std::unique_ptr<FloatTarget> target;
+  std::unique_ptr<SceneTextures> textures;
+  std::vector<std::unique_ptr<GpuMesh>> meshes;  // one per draw
+  glm::mat4 viewProj{1.0f};
+};
+
+PreparedPass::PreparedPass() : impl_(std::make_unique<Impl>()) {}
+PreparedPass::~PreparedPass() = default;
+
+void PreparedPass::draw() const {
+  const Impl& i = *impl_;
+  beginPass(*i.target, i.width, i.height, *i.program);
+  setSceneUniforms(*i.program, *i.scene);
+  for (std::size_t d = 0; d < i.scene->draws.size(); ++d) {
+    const Draw& draw = i.scene->draws[d];
+    setDrawUniforms(*i.program, *i.scene, draw, i.viewProj);
+    i.textures->bind(draw.material);
+    i.meshes[d]->draw();
+  }
+}
+
+ImageF PreparedPass::read() const {
+  ImageF out(impl_->width, impl_->height, 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, impl_->target->fbo());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, impl_->width, impl_->height, GL_RGBA, GL_FLOAT, out.data.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return out;
+}
+
+Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path path, int width, int height,
+                                                         const SetupOptions& setup) {
   if (Status st = pathAvailable(scene, path); !st) return st;
   if (setup.fault != Fault::kNone && path != Path::kGs) return makeError(ErrorCode::kUsage, "faults are injected into the gs path only");
   if (Status st = checkSize(width, height); !st) return st;
   Result<const Program*> prog = programs_.get(variantFor(scene, path, setup));
   if (!prog.isOk()) return prog.status();
-  const Program& p = *prog.value();
-  FloatTarget target(width, height, GL_RGBA32F);
-  if (!target.complete()) return makeError(ErrorCode::kGlError, "RGBA32F framebuffer is incomplete");
-  beginPass(target, width, height, p);
-  glBindVertexArray(vao_);
-  const SceneTextures textures(scene);
-  const glm::mat4 viewProj = viewProjection(scene, width, height);
-  setSceneUniforms(p, scene);
-  for (const Draw& d : scene.draws) {
-    setDrawUniforms(p, scene, d, viewProj);
-    textures.bind(d.material);
-    const GpuMesh mesh(meshFor(scene, d.mesh, path, setup.formulation), vao_, !usesGeometryStage(path));
-    mesh.draw();
-  }
-  ImageF out(width, height, 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  std::unique_ptr<PreparedPass> pass(new PreparedPass());
+  PreparedPass::Impl& i = *pass->impl_;
+  i.scene = &scene, i.program = prog.value(), i.width = width, i.height = height;
+  i.target = std::make_unique<FloatTarget>(width, height, GL_RGBA32F);
+  if (!i.target->complete()) return makeError(ErrorCode::kGlError, "RGBA32F framebuffer is incomplete");
+  glFinish();
+  const auto start = std::chrono::steady_clock::now();
+  i.textures = std::make_unique<SceneTextures>(scene);
+  for (const Draw& d : scene.draws)
+    i.meshes.push_back(std::make_unique<GpuMesh>(meshFor(scene, d.mesh, path, setup.formulation), !usesGeometryStage(path)));
+  glFinish();
+  pass->setupMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  i.viewProj = viewProjection(scene, width, height);
+  if (Status st = debug_.take("prepare"); !st) return st;
+  return pass;
+}
+
+Result<ImageF> Renderer::render(const Scene& scene, Path path, int width, int height, const SetupOptions& setup) {
+  Result<std::unique_ptr<PreparedPass>> pass = prepare(scene, path, width, height, setup);
+  if (!pass.isOk()) return pass.status();
+  pass.value()->draw();
+  ImageF out = pass.value()->read();
   glUseProgram(0);
   if (Status st = debug_.take("render"); !st) return st;
   return out;
@@ -275,13 +326,12 @@ Result<VisibilityBuffer> Renderer::renderVisibility(const Scene& scene, int widt
   beginPass(target, width, height, p);
   glClearColor(0, 0, 0, 0);  // draw + 1 == 0: background
   glClear(GL_COLOR_BUFFER_BIT);
-  glBindVertexArray(vao_);
   const glm::mat4 viewProj = viewProjection(scene, width, height);
   for (std::size_t di = 0; di < scene.draws.size(); ++di) {
     const Draw& d = scene.draws[di];
     glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(viewProj * d.model));
     glUniform1f(p.uniform("u_drawPlusOne"), float(di + 1));
-    const GpuMesh mesh(visibilityMesh(scene.meshes[std::size_t(d.mesh)]), vao_, true);
+    const GpuMesh mesh(visibilityMesh(scene.meshes[std::size_t(d.mesh)]), true);
     mesh.draw();
   }
   VisibilityBuffer vis;
@@ -308,7 +358,6 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
   // context has no default framebuffer, and Mesa then skips the draw silently.
   FloatTarget target(1, 1, GL_RGBA32F);
   beginPass(target, 1, 1, p);
-  glBindVertexArray(vao_);
   glEnable(GL_RASTERIZER_DISCARD);
   const glm::mat4 viewProj = viewProjection(scene, 1, 1);
   setSceneUniforms(p, scene);
@@ -324,7 +373,7 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
     glNamedBufferStorage(buffer, GLsizeiptr(corners * floatsPerCorner * sizeof(float)), nullptr, GL_MAP_READ_BIT);
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
     {
-      const GpuMesh mesh(meshFor(scene, d.mesh, path, setup.formulation), vao_, false);
+      const GpuMesh mesh(meshFor(scene, d.mesh, path, setup.formulation), false);
       glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query);
       glBeginTransformFeedback(GL_TRIANGLES);
       mesh.draw();

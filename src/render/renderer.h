@@ -36,6 +36,29 @@ struct SetupOptions {
   Formulation formulation = Formulation::kRobust;
 };
 
+class GpuMesh;
+class GpuTexture;
+class FloatTarget;
+struct SceneTextures;
+
+// One path's GPU state for a scene at one size, uploaded once so that it can be drawn
+// many times (benchmarks). Valid while its Renderer and the Scene live.
+class PreparedPass {
+ public:
+  ~PreparedPass();
+  PreparedPass(const PreparedPass&) = delete;
+  PreparedPass& operator=(const PreparedPass&) = delete;
+  void draw() const;    // one frame into the pass's RGBA32F target (no readback, no finish)
+  ImageF read() const;  // the target's pixels, row 0 = bottom
+  double setupMs = 0;   // CPU frame work (tangents for the attribute paths) + upload, glFinish to glFinish
+
+ private:
+  friend class Renderer;
+  PreparedPass();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 class Renderer {
  public:
   // Loads GL through `getProc` (the context must be current) and checks for 4.5 core.
@@ -52,6 +75,8 @@ class Renderer {
   // Fails with kUsage if the path cannot run on the scene or the size exceeds the
   // context's limits, kShaderFailed/kGlError on GL trouble.
   Result<ImageF> render(const Scene& scene, Path path, int width, int height, const SetupOptions& setup = {});
+  Result<std::unique_ptr<PreparedPass>> prepare(const Scene& scene, Path path, int width, int height,
+                                                const SetupOptions& setup = {});
 
   // The visibility pass of the CPU reference: same camera and depth test as render().
   Result<VisibilityBuffer> renderVisibility(const Scene& scene, int width, int height);
@@ -73,7 +98,6 @@ class Renderer {
   GlInfo info_;
   GlDebugLog debug_;
   ProgramCache programs_;
-  GLuint vao_ = 0;
 };
 
 }  // namespace gsb
