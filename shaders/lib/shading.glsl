@@ -18,6 +18,14 @@ vec3 decodeNormal(vec4 texel) {
   return texel.xyz * 2.0 - 1.0;
 }
 
+#ifdef GSB_CUBE_NORMALIZE
+// The Cg book's normalization cube map: a texture fetch instead of normalize() (l, v, h).
+layout(binding = 2) uniform samplerCube u_normalizeCube;
+vec3 cubeNormalize(vec3 v) {
+  return texture(u_normalizeCube, v).xyz * 2.0 - 1.0;
+}
+#endif
+
 vec3 shadeTangentSpace(vec3 n, vec3 base, vec3 viewTs, vec3 lightTs[GSB_LIGHT_COUNT],
                        vec3 lightColor[GSB_LIGHT_COUNT], float ambient, vec3 specular, float shininess) {
   vec3 nHat, v, l, h;
@@ -29,16 +37,24 @@ vec3 shadeTangentSpace(vec3 n, vec3 base, vec3 viewTs, vec3 lightTs[GSB_LIGHT_CO
   if (!safeNormalize(n, nHat)) nHat = vec3(0.0, 0.0, 1.0);
   if (!safeNormalize(viewTs, v)) v = vec3(0.0, 0.0, 1.0);
 #endif
+#ifdef GSB_CUBE_NORMALIZE
+  v = cubeNormalize(viewTs);
+#endif
   vec3 color = base * ambient;
   for (int k = 0; k < GSB_LIGHT_COUNT; ++k) {
-#ifdef GSB_NAIVE
+#if defined(GSB_CUBE_NORMALIZE)
+    l = cubeNormalize(lightTs[k]);
+#elif defined(GSB_NAIVE)
     l = normalize(lightTs[k]);
 #else
     if (!safeNormalize(lightTs[k], l)) continue;
 #endif
     float nl = max(dot(nHat, l), 0.0);
     vec3 term = base;
-#if defined(GSB_SPECULAR) && defined(GSB_NAIVE)
+#if defined(GSB_SPECULAR) && defined(GSB_CUBE_NORMALIZE)
+    h = cubeNormalize(l + v);
+    term += specular * pow(max(dot(nHat, h), 0.0), shininess);
+#elif defined(GSB_SPECULAR) && defined(GSB_NAIVE)
     h = normalize(l + v);
     term += specular * pow(max(dot(nHat, h), 0.0), shininess);
 #elif defined(GSB_SPECULAR)

@@ -104,6 +104,7 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
   add(Path::kGsKilgard, Path::kGs, kilgardIsLengyel);
   add(Path::kCpuSmooth, Path::kCpu, smoothIsCorner);
   add(Path::kAnalytic, Path::kCpu, false);
+  add(Path::kDerivative, Path::kGs, false);
   if (options.budgetChecks)
     if (Status st = addBudgetChecks(renderer, scene, width, height, options, r); !st) return st;
   return r;

@@ -4,7 +4,7 @@
 
 namespace gsb {
 namespace {
-constexpr std::array<Path, 5> kPaths = {Path::kGs, Path::kGsKilgard, Path::kCpu, Path::kCpuSmooth, Path::kAnalytic};
+constexpr std::array<Path, 6> kPaths = {Path::kGs, Path::kGsKilgard, Path::kCpu, Path::kCpuSmooth, Path::kAnalytic, Path::kDerivative};
 }
 
 std::string_view pathName(Path p) {
@@ -14,6 +14,7 @@ std::string_view pathName(Path p) {
     case Path::kCpu: return "cpu";
     case Path::kCpuSmooth: return "cpu-smooth";
     case Path::kAnalytic: return "analytic";
+    case Path::kDerivative: return "derivative";
   }
   return "?";
 }

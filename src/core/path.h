@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace gsb {
@@ -17,6 +18,7 @@ enum class Path {
   kCpu,         // CPU Lengyel per triangle corner (double), uploaded as attributes, no geometry stage
   kCpuSmooth,   // CPU Lengyel per vertex, accumulated over shared vertices
   kAnalytic,    // analytic frame as attributes (only where the scene has one: torus)
+  kDerivative,  // per-pixel cotangent frame from screen-space derivatives (Schüler 2013), no geometry stage
 };
 
 std::string_view pathName(Path p);
@@ -25,5 +27,7 @@ std::span<const Path> allPaths();
 
 // True for the paths whose frame is built in a geometry shader.
 constexpr bool usesGeometryStage(Path p) { return p == Path::kGs || p == Path::kGsKilgard; }
+// True for the paths that upload a tangent attribute computed on the CPU.
+constexpr bool usesTangentAttribute(Path p) { return p == Path::kCpu || p == Path::kCpuSmooth || p == Path::kAnalytic; }
 
 }  // namespace gsb

@@ -155,6 +155,22 @@ bool isRigid(const glm::mat4& m) {
 
 }  // namespace
 
+std::shared_ptr<const std::vector<ImageRGBA8>> makeNormalizationCubeMap(int size) {
+  auto faces = std::make_shared<std::vector<ImageRGBA8>>();
+  for (int f = 0; f < 6; ++f) {
+    ImageF face(size, size, 3);
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i) {
+        const float sc = 2.0f * (float(i) + 0.5f) / float(size) - 1.0f, tc = 2.0f * (float(j) + 0.5f) / float(size) - 1.0f;
+        const glm::vec3 dirs[6] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc}, {sc, -1, -tc}, {sc, -tc, 1}, {-sc, -tc, -1}};
+        const glm::vec3 n = glm::normalize(dirs[f]);
+        for (int c = 0; c < 3; ++c) face.at(i, j, c) = n[c] * 0.5f + 0.5f;
+      }
+    faces->push_back(toRGBA8(face));
+  }
+  return faces;
+}
+
 Scene makeCaseScene(const std::string& name, const Mesh& mesh, bool zeroTexelMap) {
   Scene s;
   s.name = name;
@@ -241,6 +257,8 @@ Status validateScene(const Scene& s) {
     if ((s.features & kFeatureBaseTexture) && bad(m.baseColor))
       return makeError(ErrorCode::kInvalidInput, "material '" + m.name + "': base-colour texture missing or malformed");
   }
+  if ((s.features & kFeatureCubeNormalize) && (!s.normalizeCube || s.normalizeCube->size() != 6))
+    return makeError(ErrorCode::kInvalidInput, "scene '" + s.name + "': normalization cube map missing");
   return Status::ok();
 }
 

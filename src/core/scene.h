@@ -30,6 +30,7 @@ enum Feature : std::uint32_t {
   kFeatureNormalMap = 1u << 0,    // sample a tangent-space normal map (else the flat normal)
   kFeatureBaseTexture = 1u << 1,  // sample a base-colour texture (else a constant colour)
   kFeatureSpecular = 1u << 2,     // Blinn-Phong specular term
+  kFeatureCubeNormalize = 1u << 3,  // normalise l, v, h by a normalization cube map (the Cg book's), not normalize()
 };
 constexpr int kMaxLights = 4;
 constexpr std::uint32_t kLightCountShift = 8;
@@ -62,6 +63,11 @@ struct Draw {
   glm::mat4 model{1.0f};  // rigid: rotation, translation, uniform scale
 };
 
+// The Cg book's normalization cube map: each texel of the six faces (GL order +X, -X,
+// +Y, -Y, +Z, -Z; face coordinates per OpenGL 4.5 table 8.19) holds the unit vector of
+// its direction, encoded rgb = n*0.5 + 0.5.
+std::shared_ptr<const std::vector<ImageRGBA8>> makeNormalizationCubeMap(int size);
+
 struct Scene {
   std::string name;
   std::string description;
@@ -73,6 +79,7 @@ struct Scene {
   Camera camera;
   std::uint32_t features = 0;           // material bits | lightCountBits(lights.size())
   std::optional<TorusParams> torus;     // set when meshes[0] is the analytic torus
+  std::shared_ptr<const std::vector<ImageRGBA8>> normalizeCube;  // required when kFeatureCubeNormalize
 };
 
 // Inputs a user can change from the command line.

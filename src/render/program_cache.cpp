@@ -8,6 +8,7 @@ Setup setupOf(Path p) {
   switch (p) {
     case Path::kGs: return Setup::kGsLengyel;
     case Path::kGsKilgard: return Setup::kGsKilgard;
+    case Path::kDerivative: return Setup::kDerivative;
     default: return Setup::kAttribute;
   }
 }
@@ -27,6 +28,7 @@ std::string describeVariant(const VariantKey& key) {
   std::string s = key.setup == Setup::kGsLengyel   ? "gs"
                   : key.setup == Setup::kGsKilgard ? "gs-kilgard"
                   : key.setup == Setup::kAttribute ? "attribute"
+                  : key.setup == Setup::kDerivative ? "derivative"
                                                    : "visibility";
   std::string f;
   const auto add = [&](const std::string& n) {
@@ -36,6 +38,7 @@ std::string describeVariant(const VariantKey& key) {
   if (key.features & kFeatureNormalMap) add("normal-map");
   if (key.features & kFeatureBaseTexture) add("base-texture");
   if (key.features & kFeatureSpecular) add("specular");
+  if (key.features & kFeatureCubeNormalize) add("cube-normalize");
   add("lights=" + std::to_string(lightCountOf(key.features)));
   if (key.capture) add("capture");
   if (key.naive) add("naive");
@@ -68,6 +71,8 @@ std::vector<std::string> fragmentDefines(const VariantKey& key) {
   if (key.features & kFeatureNormalMap) d.push_back("GSB_NORMAL_MAP");
   if (key.features & kFeatureBaseTexture) d.push_back("GSB_BASE_TEXTURE");
   if (key.features & kFeatureSpecular) d.push_back("GSB_SPECULAR");
+  if (key.features & kFeatureCubeNormalize) d.push_back("GSB_CUBE_NORMALIZE");
+  if (key.setup == Setup::kDerivative) d.push_back("GSB_DERIVATIVE_FRAME");  // the frame is built in this stage
   if (key.naive) d.push_back("GSB_NAIVE");
   return d;
 }

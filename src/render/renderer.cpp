@@ -171,15 +171,34 @@ std::string glString(GLenum e) {
 // Textures of every material, uploaded once per pass.
 struct SceneTextures {
   std::vector<std::unique_ptr<GpuTexture>> normalMaps, baseColors;
+  GLuint cube = 0;
   explicit SceneTextures(const Scene& scene) {
     for (const Material& m : scene.materials) {
       normalMaps.push_back((scene.features & kFeatureNormalMap) ? std::make_unique<GpuTexture>(*m.normalMap) : nullptr);
       baseColors.push_back((scene.features & kFeatureBaseTexture) ? std::make_unique<GpuTexture>(*m.baseColor) : nullptr);
     }
+    if ((scene.features & kFeatureCubeNormalize) && scene.normalizeCube) {
+      const std::vector<ImageRGBA8>& faces = *scene.normalizeCube;
+      glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &cube);
+      glTextureStorage2D(cube, 1, GL_RGBA8, faces[0].width, faces[0].height);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      for (int f = 0; f < 6; ++f)
+        glTextureSubImage3D(cube, 0, 0, 0, f, faces[0].width, faces[0].height, 1, GL_RGBA, GL_UNSIGNED_BYTE, faces[std::size_t(f)].data.data());
+      glTextureParameteri(cube, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTextureParameteri(cube, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTextureParameteri(cube, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTextureParameteri(cube, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    }
   }
+  ~SceneTextures() {
+    if (cube) glDeleteTextures(1, &cube);
+  }
+  SceneTextures(const SceneTextures&) = delete;
+  SceneTextures& operator=(const SceneTextures&) = delete;
   void bind(int material) const {
     if (normalMaps[std::size_t(material)]) glBindTextureUnit(0, normalMaps[std::size_t(material)]->id());
     if (baseColors[std::size_t(material)]) glBindTextureUnit(1, baseColors[std::size_t(material)]->id());
+    if (cube) glBindTextureUnit(2, cube);
   }
 };
 
@@ -295,7 +314,7 @@ Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path
   const auto start = std::chrono::steady_clock::now();
   i.textures = std::make_unique<SceneTextures>(scene);
   for (const Draw& d : scene.draws)
-    i.meshes.push_back(std::make_unique<GpuMesh>(meshFor(scene, d.mesh, path, setup.formulation), !usesGeometryStage(path)));
+    i.meshes.push_back(std::make_unique<GpuMesh>(meshFor(scene, d.mesh, path, setup.formulation), usesTangentAttribute(path)));
   glFinish();
   pass->setupMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   i.viewProj = viewProjection(scene, width, height);

@@ -50,6 +50,7 @@ TEST_F(GpuTest, AttributePathsHaveNoGeometryStage) {
   const Scene s = scene("torus");
   for (Path p : allPaths()) {
     const Program& prog = programFor(*renderer_, s, p);
+    if (p == Path::kAnalytic && !s.torus) continue;
     EXPECT_EQ(prog.hasGeometryStage, usesGeometryStage(p)) << pathName(p);
     EXPECT_EQ(attachedOfType(prog.id, GL_GEOMETRY_SHADER), usesGeometryStage(p) ? 1 : 0) << pathName(p);
     EXPECT_EQ(attachedOfType(prog.id, GL_VERTEX_SHADER), 1);
@@ -65,18 +66,18 @@ TEST_F(GpuTest, GsPathHasNoTangentAttribute) {
 }
 
 TEST_F(GpuTest, EveryVariantCompilesAndLinks) {
-  // All material-bit combinations x 1..kMaxLights lights x the three setups: a superset
-  // of what the scenes reach.
+  // All material-bit combinations x 1..kMaxLights lights x the four shading setups: a
+  // superset of what the scenes and the benchmark reach.
   int linked = 0;
-  for (gsb::Setup setup : {gsb::Setup::kGsLengyel, gsb::Setup::kGsKilgard, gsb::Setup::kAttribute})
-    for (std::uint32_t bits = 0; bits < 8; ++bits)
+  for (gsb::Setup setup : {gsb::Setup::kGsLengyel, gsb::Setup::kGsKilgard, gsb::Setup::kAttribute, gsb::Setup::kDerivative})
+    for (std::uint32_t bits = 0; bits < 16; ++bits)
       for (int lights = 1; lights <= kMaxLights; ++lights) {
         const VariantKey key{setup, bits | lightCountBits(lights)};
         auto p = renderer_->programs().get(key);
         ASSERT_TRUE(p.isOk()) << describeVariant(key) << ": " << p.status().message;
         ++linked;
       }
-  EXPECT_EQ(linked, 3 * 8 * kMaxLights);
+  EXPECT_EQ(linked, 4 * 16 * kMaxLights);
   EXPECT_EQ(renderer_->programs().size(), std::size_t(linked));
 }
 
