@@ -39,6 +39,8 @@ add_library(gsbump_core STATIC
   src/core/frame_check.cpp
   src/core/reference_shading.cpp
   src/core/stability_battery.cpp
+  src/core/analytic_reference.cpp
+  src/core/svg_plot.cpp
 )
 target_include_directories(gsbump_core PUBLIC src)
 target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE gsbump_warnings)
@@ -85,6 +87,7 @@ add_library(gsbump_app STATIC
   src/app/args.cpp
   src/app/comparison.cpp
   src/app/stability.cpp
+  src/app/bench.cpp
   src/app/png_io.cpp
   src/app/commands.cpp
 )

@@ -1,6 +1,7 @@
 #include "app/commands.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +9,10 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "app/args.h"
+#include "app/bench.h"
 #include "app/comparison.h"
 #include "app/png_io.h"
 #include "app/stability.h"
@@ -33,6 +37,8 @@ usage:
   gsbump render  --scene S --path P --out FILE.png [--size WxH]
   gsbump compare --scene S|all [--out-dir DIR] [--size WxH] [--json]
   gsbump stability [--json]   the numerical-stability battery, robust vs naive, on egl and osmesa
+  gsbump bench [--quick] [--runs N] [--out-dir DIR] [--quiet]
+                              error against run time: CSV, table and log-log plots
   gsbump help
 
 common options:
@@ -352,8 +358,8 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
   return allPass ? 0 : 1;
 }
 
-const std::set<std::string> kValued = {"scene", "path", "backend", "size", "out", "out-dir", "tess", "normal-map", "height-map", "bump-strength", "formulation"};
-const std::set<std::string> kFlags = {"json", "verbose", "gl-debug", "help"};
+const std::set<std::string> kValued = {"scene", "path", "backend", "size", "out", "out-dir", "tess", "normal-map", "height-map", "bump-strength", "formulation", "runs"};
+const std::set<std::string> kFlags = {"json", "verbose", "gl-debug", "help", "quick", "quiet"};
 
 Status requireOnly(const Args& a, const std::set<std::string>& allowed) {
   for (const auto& [k, v] : a.values)
@@ -462,6 +468,51 @@ int cmdStability(const Args& a) {
   return allPass ? 0 : 1;
 }
 
+int cmdBench(const Args& a) {
+  auto backend = backendOf(a);
+  if (!backend.isOk()) return fail(backend.status());
+  BenchOptions o;
+  o.quick = a.has("quick");
+  if (auto r = a.get("runs")) {
+    auto v = parseIntPair("runs", *r + ",1", 1000);
+    if (!v.isOk()) return fail(makeError(ErrorCode::kUsage, "--runs: '" + *r + "' must be an integer in 1..1000"));
+    o.runs = v->x;
+  }
+  const fs::path dir = a.get("out-dir").value_or("gsbump-out/bench");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return fail(makeError(ErrorCode::kIo, "--out-dir: cannot create '" + dir.string() + "': " + ec.message()));
+  if (Status st = checkWritable((dir / "bench.csv").string()); !st) return fail(makeError(st.code, "--out-dir: " + st.message));
+  const bool progress = !a.has("quiet") && isatty(2);
+  const auto start = std::chrono::steady_clock::now();
+  if (progress)
+    o.progress = [&](std::size_t done, std::size_t total) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "\rbench: %zu/%zu cases, %.1f s elapsed, about %.0f s left   ", done, total, el,
+                   done ? el * double(total - done) / double(done) : 0.0);
+      if (done == total) std::fprintf(stderr, "\n");
+    };
+  auto session = openSession(backend.value(), a);
+  if (!session.isOk()) return fail(session.status());
+  auto rows = runBench(*session->renderer, o);
+  if (!rows.isOk()) return fail(rows.status());
+  std::fputs(benchTable(rows.value()).c_str(), stdout);
+  if (Status st = writeTextFile((dir / "bench.csv").string(), benchCsv(rows.value())); !st) return fail(st);
+  std::vector<std::pair<int, int>> sizes;
+  for (const BenchConfig& c : benchSweep(o.quick))
+    if (c.scene == "torus" && std::find(sizes.begin(), sizes.end(), std::make_pair(c.width, c.height)) == sizes.end())
+      sizes.push_back({c.width, c.height});
+  std::string files = (dir / "bench.csv").string();
+  for (auto [w, h] : sizes) {
+    const fs::path svg = dir / ("error-vs-time-" + std::to_string(w) + "x" + std::to_string(h) + ".svg");
+    if (Status st = writeTextFile(svg.string(), benchPlotSvg(rows.value(), w, h)); !st) return fail(st);
+    files += ", " + svg.string();
+  }
+  std::printf("backend %s (%s); medians of %d interleaved frames; wrote %s\n", std::string(backendName(backend.value())).c_str(),
+              session->renderer->info().renderer.c_str(), rows->empty() ? 0 : rows->front().runs, files.c_str());
+  return 0;
+}
+
 int cmdScenes() {
   for (const SceneInfo& i : sceneCatalog()) std::printf("%-11s %s\n", i.name, i.summary);
   return 0;
@@ -490,6 +541,10 @@ int runCli(int argc, char** argv) {
     if (Status st = requireOnly(a, with({"scene", "path", "out"})); !st) return fail(st);
     return cmdRender(a);
   }
+  if (cmd == "bench") {
+    if (Status st = requireOnly(a, {"backend", "quick", "quiet", "runs", "out-dir", "verbose", "gl-debug"}); !st) return fail(st);
+    return cmdBench(a);
+  }
   if (cmd == "stability") {
     if (Status st = requireOnly(a, {"backend", "json", "verbose", "gl-debug"}); !st) return fail(st);
     return cmdStability(a);
@@ -508,7 +563,7 @@ int runCli(int argc, char** argv) {
     if (scene.empty()) return fail(makeError(ErrorCode::kUsage, "compare needs --scene S or --scene all"));
     return compareScenes(a, sceneNames(scene), backends, a.has("json"));
   }
-  return fail(makeError(ErrorCode::kUsage, "unknown command '" + cmd + "' (commands: scenes, render, compare, stability, help)"));
+  return fail(makeError(ErrorCode::kUsage, "unknown command '" + cmd + "' (commands: scenes, render, compare, stability, bench, help)"));
 }
 
 }  // namespace gsb

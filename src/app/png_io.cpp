@@ -59,6 +59,27 @@ Status checkWritable(const std::string& path) {
   return Status::ok();
 }
 
+Status writeTextFile(const std::string& path, const std::string& text) {
+  if (Status st = checkWritable(path); !st) return st;
+  const std::string tmp = path + ".tmp" + std::to_string(getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out.good()) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      return makeError(ErrorCode::kIo, "could not write '" + path + "'");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    return makeError(ErrorCode::kIo, "could not move the finished file to '" + path + "'");
+  }
+  return Status::ok();
+}
+
 Status writePng(const std::string& path, const ImageF& rgba) {
   if (Status st = checkWritable(path); !st) return st;
   const ImageRGBA8 q = toRGBA8(rgba);

@@ -23,6 +23,9 @@ Result<ImageF> readPngHeight(const std::string& path);
 // Writes an RGBA float image (clamped to [0,1], rounded to 8 bits).
 Status writePng(const std::string& path, const ImageF& rgba);
 
+// Writes text through a temporary file renamed into place (never a partial file).
+Status writeTextFile(const std::string& path, const std::string& text);
+
 // Fails (kIo) unless `path` names a file that can be created in an existing directory.
 Status checkWritable(const std::string& path);
 

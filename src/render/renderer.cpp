@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <vector>
@@ -101,6 +102,10 @@ class GpuMesh {
   void draw() const {
     glBindVertexArray(vao_);
     glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
+  }
+  void drawTriangles(std::size_t first, std::size_t count) const {
+    glBindVertexArray(vao_);
+    glDrawElements(GL_TRIANGLES, GLsizei(3 * count), GL_UNSIGNED_INT, reinterpret_cast<const void*>(3 * first * sizeof(std::uint32_t)));
   }
 
  private:
@@ -387,22 +392,31 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
     const Mesh& m = scene.meshes[std::size_t(d.mesh)];
     setDrawUniforms(p, scene, d, viewProj);
     const std::size_t corners = m.indices.size();
+    // Captured in chunks, so that the feedback buffer stays small on million-triangle meshes.
+    constexpr std::size_t kChunk = 65536;
+    const std::size_t chunkTris = std::min(kChunk, m.triangleCount());
     GLuint buffer = 0;
     glCreateBuffers(1, &buffer);
-    glNamedBufferStorage(buffer, GLsizeiptr(corners * floatsPerCorner * sizeof(float)), nullptr, GL_MAP_READ_BIT);
+    glNamedBufferStorage(buffer, GLsizeiptr(3 * chunkTris * floatsPerCorner * sizeof(float)), nullptr, GL_MAP_READ_BIT);
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
+    std::vector<float> raw(corners * floatsPerCorner);
+    std::size_t written = 0;
     {
       const GpuMesh mesh(meshFor(scene, d.mesh, path, setup.formulation), false);
-      glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query);
-      glBeginTransformFeedback(GL_TRIANGLES);
-      mesh.draw();
-      glEndTransformFeedback();
-      glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+      for (std::size_t first = 0; first < m.triangleCount(); first += kChunk) {
+        const std::size_t count = std::min(kChunk, m.triangleCount() - first);
+        glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query);
+        glBeginTransformFeedback(GL_TRIANGLES);
+        mesh.drawTriangles(first, count);
+        glEndTransformFeedback();
+        glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+        GLuint n = 0;
+        glGetQueryObjectuiv(query, GL_QUERY_RESULT, &n);
+        written += n;
+        glGetNamedBufferSubData(buffer, 0, GLsizeiptr(3 * count * floatsPerCorner * sizeof(float)),
+                                raw.data() + 3 * first * floatsPerCorner);
+      }
     }
-    GLuint written = 0;
-    glGetQueryObjectuiv(query, GL_QUERY_RESULT, &written);
-    std::vector<float> raw(corners * floatsPerCorner);
-    glGetNamedBufferSubData(buffer, 0, GLsizeiptr(raw.size() * sizeof(float)), raw.data());
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
     glDeleteBuffers(1, &buffer);
     if (written != m.triangleCount()) {
