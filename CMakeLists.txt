@@ -3,6 +3,7 @@ project(gsbump VERSION 0.1.0 LANGUAGES C CXX)
 
 # Options default off; a requested part whose dependency is missing is a configure error.
 option(GSBUMP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(GSBUMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -95,7 +96,12 @@ target_link_libraries(gsbump_app PUBLIC gsbump_gl PRIVATE PkgConfig::STB gsbump_
 add_executable(gsbump src/app/main.cpp)
 target_link_libraries(gsbump PRIVATE gsbump_app gsbump_warnings)
 
-if(GSBUMP_BUILD_TESTS)
+if(GSBUMP_BUILD_TESTS OR GSBUMP_BUILD_BENCHMARKS)
   enable_testing()
+endif()
+if(GSBUMP_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(GSBUMP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()

@@ -18,6 +18,7 @@ PACKAGES=(
   python3-glad                # glad2: generates the GL 4.5 core loader at build time, offline
   libstb-dev                  # stb_image / stb_image_write for PNG
   libgtest-dev                # GoogleTest
+  libbenchmark-dev            # Google Benchmark (benchmarks/; CI only smoke-runs it)
 )
 
 missing=()

@@ -95,6 +95,8 @@ struct RobustTriangle {
   vec3 sdir;        // along dP/ds (any positive length)
   vec3 tdir;        // along dP/dt
   vec3 faceNormal;  // cross(e1, e2), scaled
+  vec3 sHat, tHat;  // unit sdir, tdir, once per triangle (valid when sOk, tOk)
+  bool sOk, tOk;
   int flags;
 };
 
@@ -115,6 +117,8 @@ RobustTriangle robustTriangle(vec3 p0, vec3 p1, vec3 p2, vec2 w0, vec2 w1, vec2 
   float sgn = det < 0.0 ? -1.0 : 1.0;
   r.sdir = (d2.y * e1 - d1.y * e2) * sgn;
   r.tdir = (d1.x * e2 - d2.x * e1) * sgn;
+  r.sOk = safeNormalize(r.sdir, r.sHat);
+  r.tOk = safeNormalize(r.tdir, r.tHat);
   return r;
 }
 
@@ -150,18 +154,17 @@ RobustCorner robustTangent(vec3 nIn, RobustTriangle tri) {
   c.normal = n;
   float w = dot(n, cross(tri.sdir, tri.tdir)) < 0.0 ? -1.0 : 1.0;
   if ((tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate)) == 0) {
-    vec3 s, t, tp, bp;
-    bool sOk = safeNormalize(tri.sdir, s), tOk = safeNormalize(tri.tdir, t);
+    vec3 tp, bp;
     float eps2 = kCollapseEps * kCollapseEps;
-    if (sOk) {
-      tp = s - n * dot(n, s);
+    if (tri.sOk) {
+      tp = tri.sHat - n * dot(n, tri.sHat);
       if (dot(tp, tp) > eps2 && safeNormalize(tp, tp)) {
         c.tangent = vec4(tp, w);
         return c;
       }
     }
-    if (tOk) {
-      bp = t - n * dot(n, t);
+    if (tri.tOk) {
+      bp = tri.tHat - n * dot(n, tri.tHat);
       if (dot(bp, bp) > eps2 && safeNormalize(bp, bp)) {
         c.flags |= kFlagFromBitangent;
         c.tangent = vec4(cross(bp, n) * w, w);  // so that w * cross(N, T) = B

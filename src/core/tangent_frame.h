@@ -23,7 +23,9 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -166,16 +168,37 @@ constexpr float kFloatMin = 1.17549435e-38f;       // FLT_MIN: smaller counts as
 
 enum class Formulation { kRobust, kNaive };
 
+// 2^k as T, exactly, for the range scaleToUnit needs (|k| <= 130); built from the
+// exponent bits instead of calling ldexp (a libm call per component cost the CPU path
+// 5x its time). Below T's normal range it takes two exact steps.
+template <class T>
+T exactPow2(int k) {
+  if constexpr (sizeof(T) == 4) {
+    if (k < -126) return exactPow2<T>(-64) * exactPow2<T>(k + 64);
+    return std::bit_cast<float>(std::uint32_t(k + 127) << 23);
+  } else {
+    return std::bit_cast<double>(std::uint64_t(k + 1023) << 52);
+  }
+}
+
+// Exponent e with m = f * 2^e, f in [0.5, 1), for a positive normal m (as frexp).
+template <class T>
+int frexpExponent(T m) {
+  if constexpr (sizeof(T) == 4) return int((std::bit_cast<std::uint32_t>(m) >> 23) & 0xffu) - 126;
+  else return int((std::bit_cast<std::uint64_t>(m) >> 52) & 0x7ffu) - 1022;
+}
+
 // x * 2^-e with e chosen so the largest |component| of x and y lands in [0.5, 1).
-// Returns false when that component is 0, below FLT_MIN or not finite.
+// Returns false when that component is 0, below FLT_MIN or not finite. The scaling is
+// exact (GLSL twin: frexp/ldexp), and multiplying by an exact power of two rounds like
+// ldexp where a result leaves the normal range.
 template <class T, int N>
 bool scaleToUnit(glm::vec<N, T, glm::defaultp>& x, glm::vec<N, T, glm::defaultp>& y) {
   T m = 0;
   for (int i = 0; i < N; ++i) m = std::max({m, std::abs(x[i]), std::abs(y[i])});
   if (!(m >= T(kFloatMin)) || !std::isfinite(m)) return false;
-  int e = 0;
-  std::frexp(m, &e);
-  for (int i = 0; i < N; ++i) x[i] = std::ldexp(x[i], -e), y[i] = std::ldexp(y[i], -e);
+  const T s = exactPow2<T>(-frexpExponent<T>(m));
+  for (int i = 0; i < N; ++i) x[i] *= s, y[i] *= s;
   return true;
 }
 
@@ -184,8 +207,13 @@ struct RobustTriangle {
   Vec3<T> sdir;        // along dP/ds (any positive length)
   Vec3<T> tdir;        // along dP/dt
   Vec3<T> faceNormal;  // cross(e1, e2), scaled
+  Vec3<T> sHat, tHat;  // unit sdir, tdir, once per triangle (valid when sOk, tOk)
+  bool sOk = false, tOk = false;
   int flags = kFlagNone;
 };
+
+template <class T>
+bool safeNormalize(Vec3<T> v, Vec3<T>& out);
 
 // GLSL: robustTriangle().
 template <class T>
@@ -204,6 +232,8 @@ RobustTriangle<T> robustTriangle(Vec3<T> p0, Vec3<T> p1, Vec3<T> p2, Vec2<T> w0,
   const T sgn = det < T(0) ? T(-1) : T(1);
   r.sdir = (d2.y * e1 - d1.y * e2) * sgn;
   r.tdir = (d1.x * e2 - d2.x * e1) * sgn;
+  r.sOk = safeNormalize<T>(r.sdir, r.sHat);
+  r.tOk = safeNormalize<T>(r.tdir, r.tHat);
   return r;
 }
 
@@ -253,18 +283,17 @@ RobustCorner<T> robustTangent(Vec3<T> nIn, const RobustTriangle<T>& tri) {
   c.normal = n;
   const T w = glm::dot(n, glm::cross(tri.sdir, tri.tdir)) < T(0) ? T(-1) : T(1);
   if (!(tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate))) {
-    Vec3<T> s(0), t(0), tp(0), bp(0);
-    const bool sOk = safeNormalize<T>(tri.sdir, s), tOk = safeNormalize<T>(tri.tdir, t);
+    Vec3<T> tp(0), bp(0);
     const T eps2 = T(kCollapseEps * kCollapseEps);
-    if (sOk) {
-      tp = s - n * glm::dot(n, s);
+    if (tri.sOk) {
+      tp = tri.sHat - n * glm::dot(n, tri.sHat);
       if (glm::dot(tp, tp) > eps2 && safeNormalize<T>(tp, tp)) {
         c.tangent = Vec4<T>(tp, w);
         return c;
       }
     }
-    if (tOk) {
-      bp = t - n * glm::dot(n, t);
+    if (tri.tOk) {
+      bp = tri.tHat - n * glm::dot(n, tri.tHat);
       if (glm::dot(bp, bp) > eps2 && safeNormalize<T>(bp, bp)) {
         c.flags |= kFlagFromBitangent;
         c.tangent = Vec4<T>(glm::cross(bp, n) * w, w);  // so that w * cross(N, T) = B

@@ -111,6 +111,26 @@ assert any(r["formulation"] == "naive" and r["verdict"] == "nan" for r in d["row
 print("ok: stability --json: every robust case passes, the naive one fails somewhere")
 PY
     ;;
+  bench_quick)
+    # A smoke run of the benchmark (CI runs only --quick); it asserts no time.
+    "$bin" bench --quick --quiet --out-dir bq > table.txt; rc=$?
+    [ "$rc" = 0 ] || { echo "FAIL: bench --quick exit $rc"; failures=$((failures+1)); }
+    /usr/bin/python3 - bq/bench.csv <<'PY' || failures=$((failures+1))
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+methods = {r["method"] for r in rows}
+assert methods == {"gs", "gs-kilgard", "cpu", "cpu-smooth", "analytic", "derivative", "cpu-cubemap"}, methods
+for r in rows:
+    assert float(r["frame_ms_median"]) > 0 and float(r["setup_ms"]) >= 0, r
+    assert math.isfinite(float(r["shade_rmse"])), r
+    if r["method"] == "analytic" and r["scene"] == "torus":
+        assert float(r["tangent_err_max_deg"]) < 1e-4, r  # the analytic frame is the ground truth
+torus = [r for r in rows if r["scene"] == "torus" and r["method"] == "gs"]
+assert float(torus[1]["shade_rmse"]) < float(torus[0]["shade_rmse"]), "error must fall with tessellation"
+print("ok: bench --quick wrote", len(rows), "rows")
+PY
+    grep -q "<svg" bq/error-vs-time-128x128.svg || { echo "FAIL: no plot"; failures=$((failures+1)); }
+    ;;
   *) echo "unknown group $group"; exit 2 ;;
 esac
 [ "$failures" = 0 ] && echo "all $group checks passed"

@@ -122,3 +122,29 @@ TEST(Stability, SafeNormalizeRefusesWhatHasNoDirection) {
 
 }  // namespace
 }  // namespace gsb
+
+namespace gsb {
+namespace {
+
+TEST(Stability, ExactPowerOfTwoScalingMatchesFrexpAndLdexp) {
+  // The bit-built scaling must give exactly what frexp/ldexp (the GLSL twin) give.
+  const unsigned seed = 7;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> mant(0.5, 1.0);
+  std::uniform_int_distribution<int> ex(-125, 127);
+  for (int i = 0; i < 20000; ++i) {
+    const float m = float(std::ldexp(mant(rng), ex(rng)));
+    if (!(m >= kFloatMin) || !std::isfinite(m)) continue;
+    int e = 0;
+    std::frexp(m, &e);
+    ASSERT_EQ(frexpExponent<float>(m), e) << m;
+    ASSERT_EQ(frexpExponent<double>(double(m)), e) << m;
+    const float small = m * 1e-7f;
+    ASSERT_EQ(small * exactPow2<float>(-e), std::ldexp(small, -e)) << "seed " << seed << " m " << m;
+    ASSERT_EQ(double(small) * exactPow2<double>(-e), std::ldexp(double(small), -e));
+  }
+  EXPECT_EQ(exactPow2<float>(-128), std::ldexp(1.0f, -128));  // below the normal range: two steps
+}
+
+}  // namespace
+}  // namespace gsb
