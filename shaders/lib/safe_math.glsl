@@ -2,12 +2,16 @@
 // C++ twins: scaleToUnit(), safeNormalize() in src/core/tangent_frame.h.
 
 const float kFloatMin = 1.17549435e-38;  // FLT_MIN: smaller counts as zero (GPUs may flush denormals)
+// Within [2^-40, 2^40] the scaling is skipped: results are bit-identical (C++ twin's comment).
+const float kScaleFreeLow = 1.0 / 1099511627776.0;
+const float kScaleFreeHigh = 1099511627776.0;
 
 // Scales x and y by one power of two (exact) so that their largest |component| lands in
 // [0.5, 1); false when that component is zero, below FLT_MIN or infinite.
 bool scaleToUnit(inout vec3 x, inout vec3 y) {
   vec3 a = max(abs(x), abs(y));
   float m = max(a.x, max(a.y, a.z));
+  if (m >= kScaleFreeLow && m <= kScaleFreeHigh) return true;
   if (!(m >= kFloatMin) || isinf(m)) return false;
   int e;
   frexp(m, e);
@@ -19,6 +23,7 @@ bool scaleToUnit(inout vec3 x, inout vec3 y) {
 bool scaleToUnit(inout vec2 x, inout vec2 y) {
   vec2 a = max(abs(x), abs(y));
   float m = max(a.x, a.y);
+  if (m >= kScaleFreeLow && m <= kScaleFreeHigh) return true;
   if (!(m >= kFloatMin) || isinf(m)) return false;
   int e;
   frexp(m, e);

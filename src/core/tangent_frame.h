@@ -192,10 +192,19 @@ int frexpExponent(T m) {
 // Returns false when that component is 0, below FLT_MIN or not finite. The scaling is
 // exact (GLSL twin: frexp/ldexp), and multiplying by an exact power of two rounds like
 // ldexp where a result leaves the normal range.
+//
+// Fast path: for m in [2^-40, 2^40] the scaling is skipped. Squares and products then stay
+// in [2^-80, 2^80], far inside float's normal range, and since scaling by a power of two
+// commutes with rounding, every later result is bit-identical to the scaled one (a
+// component small enough for its square to be denormal is below half an ulp of the sum).
+constexpr double kScaleFreeLow = 1.0 / 1099511627776.0;  // 2^-40
+constexpr double kScaleFreeHigh = 1099511627776.0;       // 2^40
+
 template <class T, int N>
 bool scaleToUnit(glm::vec<N, T, glm::defaultp>& x, glm::vec<N, T, glm::defaultp>& y) {
   T m = 0;
   for (int i = 0; i < N; ++i) m = std::max({m, std::abs(x[i]), std::abs(y[i])});
+  if (m >= T(kScaleFreeLow) && m <= T(kScaleFreeHigh)) return true;
   if (!(m >= T(kFloatMin)) || !std::isfinite(m)) return false;
   const T s = exactPow2<T>(-frexpExponent<T>(m));
   for (int i = 0; i < N; ++i) x[i] *= s, y[i] *= s;
