@@ -49,6 +49,8 @@ MeshUpload meshFor(const Scene& scene, int meshIndex, Path path, Formulation for
     // the normal that frame was built around.
     std::vector<glm::vec3> normals;
     const std::vector<glm::vec4> t = cornerTangents(m, formulation, &normals);
+    up.vertices.reserve(m.indices.size());
+    up.indices.reserve(m.indices.size());
     for (std::size_t c = 0; c < m.indices.size(); ++c) {
       const std::uint32_t v = m.indices[c];
       const glm::vec3 n = formulation == Formulation::kRobust ? normals[c] : m.normals[v];
@@ -60,6 +62,7 @@ MeshUpload meshFor(const Scene& scene, int meshIndex, Path path, Formulation for
   std::vector<glm::vec4> t(m.vertexCount(), glm::vec4(0));
   if (path == Path::kCpuSmooth) t = smoothVertexTangents(m);
   if (path == Path::kAnalytic) t = torusAnalyticTangents(*scene.torus);
+  up.vertices.reserve(m.vertexCount());
   for (std::size_t v = 0; v < m.vertexCount(); ++v) up.vertices.push_back({m.positions[v], m.normals[v], m.texcoords[v], t[v]});
   up.indices = m.indices;
   return up;
