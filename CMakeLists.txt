@@ -1,7 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
 project(gsbump VERSION 0.1.0 LANGUAGES C CXX)
 
-# Options default off; a requested part whose dependency is missing is a configure error.
+# Tests and benchmarks are on by default (CI builds both); a requested part whose
+# dependency is missing is a configure error, never silently dropped.
 option(GSBUMP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GSBUMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 

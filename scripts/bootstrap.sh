@@ -21,6 +21,12 @@ PACKAGES=(
   libbenchmark-dev            # Google Benchmark (benchmarks/; CI only smoke-runs it)
 )
 
+mode="${1:-run}"
+case "$mode" in
+  run|test|deps) ;;
+  *) echo "usage: scripts/bootstrap.sh run|test|deps" >&2; exit 2 ;;
+esac
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -33,7 +39,6 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-mode="${1:-run}"
 [ "$mode" = deps ] && exit 0
 
 BUILD_DIR="${GSBUMP_BUILD_DIR:-build}"
@@ -43,5 +48,4 @@ cmake --build "$BUILD_DIR" -j"$(nproc)"
 case "$mode" in
   run)  "$BUILD_DIR/gsbump" ;;
   test) ctest --test-dir "$BUILD_DIR" --output-on-failure ;;
-  *)    echo "usage: scripts/bootstrap.sh run|test|deps" >&2; exit 2 ;;
 esac

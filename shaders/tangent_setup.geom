@@ -27,7 +27,7 @@ out ShadeIn {
 
 #ifdef GSB_CAPTURE
 // One record per emitted corner, in primitive order: record 3*i + c is corner c of
-// triangle i of the draw (src/render/frame_capture.h reads it back).
+// triangle i of the draw (Renderer::captureFrames reads it back).
 layout(xfb_buffer = 0, xfb_offset = 0) out vec3 cap_t;
 layout(xfb_buffer = 0, xfb_offset = 12) out vec3 cap_b;
 layout(xfb_buffer = 0, xfb_offset = 24) out vec3 cap_n;

@@ -2,9 +2,10 @@
 // C++ twins: scaleToUnit(), safeNormalize() in src/core/tangent_frame.h.
 
 const float kFloatMin = 1.17549435e-38;  // FLT_MIN: smaller counts as zero (GPUs may flush denormals)
-// Within [2^-40, 2^40] the scaling is skipped: results are bit-identical (C++ twin's comment).
-const float kScaleFreeLow = 1.0 / 1099511627776.0;
-const float kScaleFreeHigh = 1099511627776.0;
+// Within [2^-20, 2^20] the scaling is skipped: the results are the scaled ones (the C++
+// twin's comment says why).
+const float kScaleFreeLow = 1.0 / 1048576.0;
+const float kScaleFreeHigh = 1048576.0;
 
 // Scales x and y by one power of two (exact) so that their largest |component| lands in
 // [0.5, 1); false when that component is zero, below FLT_MIN or infinite.
@@ -33,10 +34,17 @@ bool scaleToUnit(inout vec2 x, inout vec2 y) {
 }
 
 // Unit vector along v, or false when v is too short (or too long) to have a direction.
+// Fast path: |v|^2 in [2^-40, 2^40] needs no scaling (no component's square can then
+// overflow, and one whose square underflows is below half an ulp of the sum).
 bool safeNormalize(vec3 v, out vec3 o) {
+  float d = dot(v, v);
+  if (d >= kScaleFreeLow * kScaleFreeLow && d <= kScaleFreeHigh * kScaleFreeHigh) {
+    o = v * inversesqrt(d);
+    return true;
+  }
   vec3 dummy = vec3(0.0);
   o = vec3(0.0);
   if (!scaleToUnit(v, dummy)) return false;
-  o = v * (1.0 / sqrt(dot(v, v)));
+  o = v * inversesqrt(dot(v, v));
   return true;
 }

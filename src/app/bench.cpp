@@ -10,7 +10,6 @@
 #include "core/svg_plot.h"
 #include "core/tangent_frame.h"
 #include "core/torus.h"
-#include "render/gl.h"
 
 namespace gsb {
 
@@ -111,17 +110,10 @@ Result<std::vector<BenchRow>> runBench(Renderer& renderer, const BenchOptions& o
       if (!p.isOk()) return p.status();
       passes.push_back(std::move(p.value()));
     }
-    for (const auto& p : passes) p->draw();  // warm-up
-    glFinish();
+    for (const auto& p : passes) p->timedDraw();  // warm-up
     std::vector<std::vector<double>> times(passes.size());
     for (int r = 0; r < runs; ++r)
-      for (std::size_t i = 0; i < passes.size(); ++i) {
-        glFinish();
-        const auto t0 = std::chrono::steady_clock::now();
-        passes[i]->draw();
-        glFinish();
-        times[i].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      }
+      for (std::size_t i = 0; i < passes.size(); ++i) times[i].push_back(passes[i]->timedDraw());
     auto vis = renderer.renderVisibility(plain, cfg.width, cfg.height);
     if (!vis.isOk()) return vis.status();
     const std::vector<glm::dvec4> reference =

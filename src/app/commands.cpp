@@ -49,9 +49,9 @@ common options:
   --bump-strength X           height-map relief in texels (>= 0)
   --formulation robust|naive  frame setup of gs and cpu (default robust; naive = Lengyel as written)
   --gl-debug                  KHR_debug output; high-severity messages fail the run
-  --verbose                   log GL_VENDOR / RENDERER / VERSION and debug notes
+  --verbose                   log the context and GL_VENDOR / RENDERER / VERSION
 
-paths: gs, gs-kilgard, cpu, cpu-smooth, analytic (torus only)
+paths: gs, gs-kilgard, cpu, cpu-smooth, analytic (torus only), derivative
 exit codes: 0 ok, 1 failed check or GL failure, 2 usage or input error, 3 no GL context
 )";
 
@@ -373,7 +373,7 @@ int cmdRender(const Args& a) {
   const auto scene = a.get("scene"), path = a.get("path"), out = a.get("out");
   if (!scene || !path || !out) return fail(makeError(ErrorCode::kUsage, "render needs --scene, --path and --out"));
   const auto p = parsePath(*path);
-  if (!p) return fail(makeError(ErrorCode::kUsage, "--path: unknown path '" + *path + "' (known: gs, gs-kilgard, cpu, cpu-smooth, analytic)"));
+  if (!p) return fail(makeError(ErrorCode::kUsage, "--path: unknown path '" + *path + "' (known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative)"));
   auto size = sizeOf(a);
   if (!size.isOk()) return fail(size.status());
   auto backend = backendOf(a);
@@ -384,10 +384,10 @@ int cmdRender(const Args& a) {
   auto s = buildScene(*scene, options.value());
   if (!s.isOk()) return fail(s.status());
   if (Status st = pathAvailable(s.value(), *p); !st) return fail(st);
-  auto session = openSession(backend.value(), a);
-  if (!session.isOk()) return fail(session.status());
   auto formulation = formulationOf(a);
   if (!formulation.isOk()) return fail(formulation.status());
+  auto session = openSession(backend.value(), a);
+  if (!session.isOk()) return fail(session.status());
   auto img = session->renderer->render(s.value(), *p, size->x, size->y, {Fault::kNone, formulation.value()});
   if (!img.isOk()) return fail(img.status());
   if (Status st = writePng(*out, img.value()); !st) return fail(st);

@@ -65,7 +65,8 @@ Status writeTextFile(const std::string& path, const std::string& text) {
   {
     std::ofstream out(tmp, std::ios::binary);
     out << text;
-    if (!out.good()) {
+    out.close();  // flush and close before judging: a full disk shows up here
+    if (out.fail()) {
       std::error_code ec;
       fs::remove(tmp, ec);
       return makeError(ErrorCode::kIo, "could not write '" + path + "'");
@@ -87,19 +88,15 @@ Status writePng(const std::string& path, const ImageF& rgba) {
   const std::size_t row = std::size_t(q.width) * 4;
   for (int y = 0; y < q.height; ++y)
     std::copy_n(q.data.begin() + std::ptrdiff_t(std::size_t(q.height - 1 - y) * row), row, flipped.begin() + std::ptrdiff_t(std::size_t(y) * row));
-  const std::string tmp = path + ".tmp" + std::to_string(getpid());
-  if (!stbi_write_png(tmp.c_str(), q.width, q.height, 4, flipped.data(), int(row))) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    return makeError(ErrorCode::kIo, "could not write '" + path + "'");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return makeError(ErrorCode::kIo, "could not move the finished image to '" + path + "'");
-  }
-  return Status::ok();
+  // Encode in memory, then write through the checked path (stb's own file writer does
+  // not report fwrite/fclose failures).
+  std::string bytes;
+  const auto append = [](void* ctx, void* data, int size) {
+    static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), std::size_t(size));
+  };
+  if (!stbi_write_png_to_func(append, &bytes, q.width, q.height, 4, flipped.data(), int(row)))
+    return makeError(ErrorCode::kIo, "could not encode '" + path + "' as PNG");
+  return writeTextFile(path, bytes);
 }
 
 }  // namespace gsb

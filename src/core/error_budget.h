@@ -15,10 +15,10 @@
 // the frame may be flipped by 180 degrees: such a triangle has no finite budget.
 //
 // A tangent-space light or view vector then differs by
-//   eps = (dtheta_gs + dtheta_cpu + kDotUlps*u) * rho
-// relative to its length at the pixel, where rho = max corner length / distance of
-// the light (or eye) from the triangle's plane (the interpolated vector is never
-// shorter than that distance). Normalising doubles it (|d(x/|x|)| <= 2|dx|/|x|), and
+//   eps = (dtheta_gs + dtheta_cpu + (kDotUlps + kInterpUlps)*u) * rho
+// relative to its length at the pixel, where rho = max corner length / (distance of the
+// light or eye from the triangle, less what differing corner frames can shorten the
+// interpolated vector by): lengthRatio() in the .cpp, docs/equivalence.md sec. 2. Normalising doubles it (|d(x/|x|)| <= 2|dx|/|x|), and
 // the shading of shaders/lib/shading.glsl changes per channel by at most
 //   sum_k lightColor_k * 2 * (epsL_k*(1 + spec + spec*p) + epsV*spec*p)   (first order)
 // plus 2 * kShadeUlps * u for the rounding of the fragment code itself.
@@ -100,7 +100,7 @@ double pixelShadingBound(const PixelInputs& in, const PixelPerturbation& d);
 // Rasterisers interpolate with plane equations a0 + da/dx * dx + da/dy * dy. For a
 // triangle that is thin on screen the gradient terms are much larger than the values
 // they cancel to, and their rounding scales with them: the error relative to max |a_i|
-// grows with longest edge^2 / (2 * area) in window coordinates (1 for a right isosceles
+// grows with longest edge^2 / (2 * area) in window coordinates (2 for a right isosceles
 // triangle, large for an edge-on sliver near a silhouette). `clip` are the corners in
 // clip space; the result is at least 1.
 double screenSliverFactor(const glm::dvec4 clip[3], int width, int height);

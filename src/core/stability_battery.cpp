@@ -93,7 +93,7 @@ std::vector<StabilityCase> stabilityBattery() {
                        {0, 0}, off >= 1e7 ? (kFlagAreaDegenerate | kBasis) : 0));
   }
   // --- tiny and huge scale
-  for (double s : {1e-6, 1e-12, 1e-20}) {
+  for (double s : {1e-6, 1e-10, 1e-12, 1e-20}) {
     char n[64];
     std::snprintf(n, sizeof n, "tiny-%.0e", s);
     b.push_back(square(n, "squared lengths reach the denormal range (1e-20)", s, {0, 0, 0}, 1.0, {0, 0}, 0));

@@ -1,6 +1,6 @@
 // gsbump core: per-triangle tangent frames, the C++ twin of shaders/lib/tangent_frame.glsl.
 //
-// Notation (as in Lengyel 2001 and REFERENCES): P = position, (s,t) = texcoord,
+// Notation (as in Lengyel 2001 and the lecture): P = position, (s,t) = texcoord,
 // e1 = P1-P0, e2 = P2-P0, (s1,t1) = uv1-uv0, (s2,t2) = uv2-uv0,
 // det = s1*t2 - s2*t1 (twice the signed UV area).
 //
@@ -193,12 +193,14 @@ int frexpExponent(T m) {
 // exact (GLSL twin: frexp/ldexp), and multiplying by an exact power of two rounds like
 // ldexp where a result leaves the normal range.
 //
-// Fast path: for m in [2^-40, 2^40] the scaling is skipped. Squares and products then stay
-// in [2^-80, 2^80], far inside float's normal range, and since scaling by a power of two
-// commutes with rounding, every later result is bit-identical to the scaled one (a
-// component small enough for its square to be denormal is below half an ulp of the sum).
-constexpr double kScaleFreeLow = 1.0 / 1099511627776.0;  // 2^-40
-constexpr double kScaleFreeHigh = 1099511627776.0;       // 2^40
+//
+// Fast path: for m in [2^-20, 2^20] the scaling is skipped. Every later product of up to
+// four such values (the area test multiplies four lengths, then by eps^2 = 2^-36) stays in
+// float's normal range, and since scaling by a power of two commutes with rounding, the
+// results are the scaled ones (a component whose products underflow is far below half
+// an ulp of the sums it enters).
+constexpr double kScaleFreeLow = 1.0 / 1048576.0;  // 2^-20
+constexpr double kScaleFreeHigh = 1048576.0;       // 2^20
 
 template <class T, int N>
 bool scaleToUnit(glm::vec<N, T, glm::defaultp>& x, glm::vec<N, T, glm::defaultp>& y) {
@@ -259,8 +261,15 @@ void duffBasis(Vec3<T> n, Vec3<T>& b1, Vec3<T>& b2) {
 
 // Unit vector along v, or false when v is too short to have a direction.
 // GLSL: safeNormalize().
+// Fast path as in GLSL: |v|^2 in [2^-40, 2^40] needs no scaling. (GLSL's inversesqrt
+// may differ from 1/sqrt by 2 ulp; the error budget allows for it.)
 template <class T>
 bool safeNormalize(Vec3<T> v, Vec3<T>& out) {
+  const T d = glm::dot(v, v);
+  if (d >= T(kScaleFreeLow * kScaleFreeLow) && d <= T(kScaleFreeHigh * kScaleFreeHigh)) {
+    out = v * (T(1) / std::sqrt(d));
+    return true;
+  }
   Vec3<T> dummy(0);
   if (!scaleToUnit<T, 3>(v, dummy)) return false;
   out = v * (T(1) / std::sqrt(glm::dot(v, v)));

@@ -96,8 +96,10 @@ Result<std::unique_ptr<GlContext>> contextOn(EGLDisplay display, const std::stri
   EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
   if (ctx == EGL_NO_CONTEXT) return fail("eglCreateContext for OpenGL 4.5 core failed");
   if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
+    const std::string msg = what + ": eglMakeCurrent without a surface failed (" + eglErrorName(eglGetError()) + ")";
     eglDestroyContext(display, ctx);
-    return fail("eglMakeCurrent without a surface failed");
+    eglTerminate(display);
+    return makeError(ErrorCode::kContextFailed, msg);
   }
   return std::unique_ptr<GlContext>(std::make_unique<EglContext>(
       display, ctx, what + ", EGL " + std::to_string(major) + "." + std::to_string(minor)));

@@ -297,6 +297,14 @@ void PreparedPass::draw() const {
   }
 }
 
+double PreparedPass::timedDraw() const {
+  glFinish();
+  const auto t0 = std::chrono::steady_clock::now();
+  draw();
+  glFinish();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 ImageF PreparedPass::read() const {
   ImageF out(impl_->width, impl_->height, 4);
   glBindFramebuffer(GL_FRAMEBUFFER, impl_->target->fbo());

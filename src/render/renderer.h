@@ -49,6 +49,7 @@ class PreparedPass {
   PreparedPass(const PreparedPass&) = delete;
   PreparedPass& operator=(const PreparedPass&) = delete;
   void draw() const;    // one frame into the pass's RGBA32F target (no readback, no finish)
+  double timedDraw() const;  // glFinish, draw, glFinish: wall milliseconds of one frame
   ImageF read() const;  // the target's pixels, row 0 = bottom
   double setupMs = 0;   // CPU frame work (tangents for the attribute paths) + upload, glFinish to glFinish
 

@@ -43,8 +43,10 @@ TEST_P(FaultInjection, FrameCheckAndImageChecksFail) {
   EXPECT_FALSE(r->pass());
   // The untouched gs-kilgard side must still pass: the checks blame the faulty path only.
   EXPECT_TRUE(findCheck(r.value(), "frames:gs-kilgard")->pass());
+  const std::string where = fc.tess.x > 0 ? std::string(fc.scene) + " " + std::to_string(fc.tess.x) + "x" + std::to_string(fc.tess.y)
+                                          : std::string(fc.scene);
   std::printf("%s on %s: first failure: %s; %zu/%zu corners and %zu/%zu pixels over budget\n", faultName(fc.fault),
-              fc.scene, frames->frames.firstFailure.c_str(), frames->frames.cornersOverBudget, frames->frames.corners,
+              where.c_str(), frames->frames.firstFailure.c_str(), frames->frames.cornersOverBudget, frames->frames.corners,
               pixels->pixels.pixelsOverBudget, pixels->pixels.covered);
 }
 

@@ -5,6 +5,7 @@
 
 #include "app/stability.h"
 #include "core/frame_check.h"
+#include "core/tangent_frame.h"
 #include "gpu_fixture.h"
 
 namespace gsb {
@@ -72,6 +73,36 @@ TEST_F(GpuTest, FrameCaptureReportsWhichTrianglesTookWhichFallback) {
     return;
   }
   FAIL() << "case zero-normal not in the battery";
+}
+
+}  // namespace
+}  // namespace gsb
+
+namespace gsb {
+namespace {
+
+TEST_F(GpuTest, RobustDecisionsAgreeAcrossSixtyOrdersOfMagnitude) {
+  // The same triangle scaled from 1e-30 to 1e30 in steps of 3.7x: the geometry shader
+  // (float, possibly flushing denormals) and the cpu path (double) must take the same
+  // fallback at every size, through both the scaled and the scale-free code paths.
+  int sizes = 0;
+  for (double s = 1e-30; s < 1e30; s *= 3.7, ++sizes) {
+    Mesh m;
+    m.positions = {{0, 0, 0}, {float(s * 0.866), float(s * 0.5), 0}, {float(-s * 0.5), float(s * 0.866), 0}};
+    m.texcoords = {{0, 0}, {1, 0}, {0, 1}};
+    m.normals.assign(3, glm::vec3(0, 0, 1));
+    m.indices = {0, 1, 2};
+    const Scene sc = makeCaseScene("scaled", m, false);
+    auto cap = renderer_->captureFrames(sc, Path::kGs);
+    ASSERT_TRUE(cap.isOk()) << cap.status().message;
+    std::vector<int> flags;
+    cornerTangents(m, Formulation::kRobust, nullptr, &flags);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_EQ(cap.value()[0][std::size_t(c)].flags, flags[std::size_t(c)])
+          << "size " << s << ": gpu " << frameFlagNames(cap.value()[0][std::size_t(c)].flags) << ", cpu "
+          << frameFlagNames(flags[std::size_t(c)]);
+  }
+  EXPECT_GT(sizes, 100);
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ TEST(Budget, NeedleInPositionCancelsInTheNumerator) {
 }
 
 // The float32 twin of the shader's frame code against the double reference, on random
-// triangles: the measured angle must stay under u*(2*alpha + kFrameOps)/sinGs.
+// triangles: the measured angle must stay under u*(3*alpha + kFrameOps)/sinGs.
 TEST(Budget, Float32FrameStaysWithinTheDerivedBound) {
   const unsigned seed = 20261214;
   std::mt19937 rng(seed);
