@@ -34,8 +34,10 @@ vec3 shadeTangentSpace(vec3 n, vec3 base, vec3 viewTs, vec3 lightTs[GSB_LIGHT_CO
   nHat = normalize(n);
   v = normalize(viewTs);
 #else
-  if (!safeNormalize(n, nHat)) nHat = vec3(0.0, 0.0, 1.0);
-  if (!safeNormalize(viewTs, v)) v = vec3(0.0, 0.0, 1.0);
+  // No branches (a SIMD rasteriser would run both sides): a failed safeNormalize leaves
+  // the zero vector, which contributes nothing below; n and v fall back to +z.
+  nHat = safeNormalize(n, nHat) ? nHat : vec3(0.0, 0.0, 1.0);
+  v = safeNormalize(viewTs, v) ? v : vec3(0.0, 0.0, 1.0);
 #endif
 #ifdef GSB_CUBE_NORMALIZE
   v = cubeNormalize(viewTs);
@@ -47,7 +49,7 @@ vec3 shadeTangentSpace(vec3 n, vec3 base, vec3 viewTs, vec3 lightTs[GSB_LIGHT_CO
 #elif defined(GSB_NAIVE)
     l = normalize(lightTs[k]);
 #else
-    if (!safeNormalize(lightTs[k], l)) continue;
+    safeNormalize(lightTs[k], l);  // zero when the light has no direction: nl = 0
 #endif
     float nl = max(dot(nHat, l), 0.0);
     vec3 term = base;
@@ -58,7 +60,8 @@ vec3 shadeTangentSpace(vec3 n, vec3 base, vec3 viewTs, vec3 lightTs[GSB_LIGHT_CO
     h = normalize(l + v);
     term += specular * pow(max(dot(nHat, h), 0.0), shininess);
 #elif defined(GSB_SPECULAR)
-    if (safeNormalize(l + v, h)) term += specular * pow(max(dot(nHat, h), 0.0), shininess);
+    safeNormalize(l + v, h);  // zero when l = -v: no highlight (pow(0, p) = 0 for p >= 1)
+    term += specular * pow(max(dot(nHat, h), 0.0), shininess);
 #endif
     color += lightColor[k] * (nl * term);
   }

@@ -18,6 +18,7 @@ const std::vector<BenchMethod>& benchMethods() {
       {"gs", Path::kGs, false},           {"gs-kilgard", Path::kGsKilgard, false}, {"cpu", Path::kCpu, false},
       {"cpu-smooth", Path::kCpuSmooth, false}, {"analytic", Path::kAnalytic, false}, {"derivative", Path::kDerivative, false},
       {"cpu-cubemap", Path::kCpu, true},
+      {"gs-naive", Path::kGs, false, Formulation::kNaive},  // what the robust formulation costs
   };
   return m;
 }
@@ -68,7 +69,7 @@ Result<AngleAccum> tangentError(Renderer& renderer, const Scene& scene, const Be
   }
   std::vector<glm::dvec3> got(mesh.indices.size());
   if (usesGeometryStage(m.path)) {
-    auto cap = renderer.captureFrames(scene, m.path);
+    auto cap = renderer.captureFrames(scene, m.path, {Fault::kNone, m.formulation});
     if (!cap.isOk()) return cap.status();
     for (std::size_t c = 0; c < got.size(); ++c) got[c] = glm::dvec3(cap.value()[0][c].t);
   } else if (m.path == Path::kCpu) {
@@ -106,7 +107,7 @@ Result<std::vector<BenchRow>> runBench(Renderer& renderer, const BenchOptions& o
     // Prepare every method first, then time them interleaved: one frame of each per round.
     std::vector<std::unique_ptr<PreparedPass>> passes;
     for (const BenchMethod* m : methods) {
-      auto p = renderer.prepare(m->cubeNormalize ? cube : plain, m->path, cfg.width, cfg.height);
+      auto p = renderer.prepare(m->cubeNormalize ? cube : plain, m->path, cfg.width, cfg.height, {Fault::kNone, m->formulation});
       if (!p.isOk()) return p.status();
       passes.push_back(std::move(p.value()));
     }

@@ -15,6 +15,7 @@ struct BenchMethod {
   const char* name;
   Path path;
   bool cubeNormalize;  // the lecture's normalization cube map instead of normalize()
+  Formulation formulation = Formulation::kRobust;
 };
 const std::vector<BenchMethod>& benchMethods();
 

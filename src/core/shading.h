@@ -20,19 +20,18 @@ Vec3<T> shadeTangentSpace(Vec3<T> n, Vec3<T> base, Vec3<T> viewTs, const std::ar
     nHat = normalizeMirror<T>(n);
     v = normalizeMirror<T>(viewTs);
   } else {
-    if (!safeNormalize<T>(n, nHat)) nHat = Vec3<T>(0, 0, 1);
-    if (!safeNormalize<T>(viewTs, v)) v = Vec3<T>(0, 0, 1);
+    nHat = safeNormalize<T>(n, nHat) ? nHat : Vec3<T>(0, 0, 1);
+    v = safeNormalize<T>(viewTs, v) ? v : Vec3<T>(0, 0, 1);
   }
   Vec3<T> color = base * ambient;
   for (int k = 0; k < lightCount; ++k) {
     if (naive) l = normalizeMirror<T>(lightTs[std::size_t(k)]);
-    else if (!safeNormalize<T>(lightTs[std::size_t(k)], l)) continue;
+    else safeNormalize<T>(lightTs[std::size_t(k)], l);  // zero when the light has no direction: nl = 0
     const T nl = std::max(glm::dot(nHat, l), T(0));
     Vec3<T> term = base;
-    if (specularOn && naive) {
-      h = normalizeMirror<T>(l + v);
-      term += specular * std::pow(std::max(glm::dot(nHat, h), T(0)), shininess);
-    } else if (specularOn && safeNormalize<T>(l + v, h)) {
+    if (specularOn) {
+      if (naive) h = normalizeMirror<T>(l + v);
+      else safeNormalize<T>(l + v, h);  // zero when l = -v: no highlight
       term += specular * std::pow(std::max(glm::dot(nHat, h), T(0)), shininess);
     }
     color += lightColor[std::size_t(k)] * (nl * term);

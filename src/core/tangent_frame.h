@@ -271,6 +271,7 @@ bool safeNormalize(Vec3<T> v, Vec3<T>& out) {
     return true;
   }
   Vec3<T> dummy(0);
+  out = Vec3<T>(0);
   if (!scaleToUnit<T, 3>(v, dummy)) return false;
   out = v * (T(1) / std::sqrt(glm::dot(v, v)));
   return true;
