@@ -138,43 +138,32 @@ struct RobustCorner {
 };
 
 // C++: robustTangent(). nIn is the vertex normal as stored (any length).
+// Same decisions and results as the C++ twin, written as selects instead of early
+// returns: a SIMD geometry stage runs every branch under a mask anyway.
 RobustCorner robustTangent(vec3 nIn, RobustTriangle tri) {
   RobustCorner c;
-  c.flags = tri.flags;
-  vec3 n;
-  if (!safeNormalize(nIn, n)) {
-    if ((tri.flags & kFlagAreaDegenerate) != 0 || !safeNormalize(tri.faceNormal, n)) {
-      c.flags |= kFlagUnperturbed;
-      c.tangent = vec4(1.0, 0.0, 0.0, 1.0);
-      c.normal = vec3(0.0, 0.0, 1.0);
-      return c;
-    }
-    c.flags |= kFlagFaceNormal;
-  }
-  c.normal = n;
+  vec3 nv, nf;
+  bool vertexOk = safeNormalize(nIn, nv);
+  bool faceOk = (tri.flags & kFlagAreaDegenerate) == 0 && safeNormalize(tri.faceNormal, nf);
+  bool haveNormal = vertexOk || faceOk;
+  vec3 n = vertexOk ? nv : nf;
   float w = dot(n, cross(tri.sdir, tri.tdir)) < 0.0 ? -1.0 : 1.0;
-  if ((tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate)) == 0) {
-    vec3 tp, bp;
-    float eps2 = kCollapseEps * kCollapseEps;
-    if (tri.sOk) {
-      tp = tri.sHat - n * dot(n, tri.sHat);
-      if (dot(tp, tp) > eps2 && safeNormalize(tp, tp)) {
-        c.tangent = vec4(tp, w);
-        return c;
-      }
-    }
-    if (tri.tOk) {
-      bp = tri.tHat - n * dot(n, tri.tHat);
-      if (dot(bp, bp) > eps2 && safeNormalize(bp, bp)) {
-        c.flags |= kFlagFromBitangent;
-        c.tangent = vec4(cross(bp, n) * w, w);  // so that w * cross(N, T) = B
-        return c;
-      }
-    }
-  }
+  bool uvOk = (tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate)) == 0;
+  float eps2 = kCollapseEps * kCollapseEps;
+  vec3 tp = tri.sHat - n * dot(n, tri.sHat);
+  vec3 bp = tri.tHat - n * dot(n, tri.tHat);
+  vec3 tpn, bpn;
+  bool fromS = uvOk && tri.sOk && dot(tp, tp) > eps2 && safeNormalize(tp, tpn);
+  bool fromT = !fromS && uvOk && tri.tOk && dot(bp, bp) > eps2 && safeNormalize(bp, bpn);
   vec3 b1, b2;
   duffBasis(n, b1, b2);
-  c.flags |= kFlagBasisFromNormal;
-  c.tangent = vec4(b1, 1.0);
+  c.flags = tri.flags | (vertexOk ? 0 : (haveNormal ? kFlagFaceNormal : kFlagUnperturbed)) |
+            (!haveNormal ? 0 : (fromS ? 0 : (fromT ? kFlagFromBitangent : kFlagBasisFromNormal)));
+  c.tangent = fromS ? vec4(tpn, w) : (fromT ? vec4(cross(bpn, n) * w, w) : vec4(b1, 1.0));
+  c.normal = n;
+  if (!haveNormal) {
+    c.tangent = vec4(1.0, 0.0, 0.0, 1.0);
+    c.normal = vec3(0.0, 0.0, 1.0);
+  }
   return c;
 }
