@@ -19,6 +19,7 @@ const std::vector<BenchMethod>& benchMethods() {
       {"cpu-smooth", Path::kCpuSmooth, false}, {"analytic", Path::kAnalytic, false}, {"derivative", Path::kDerivative, false},
       {"cpu-cubemap", Path::kCpu, true},
       {"gs-naive", Path::kGs, false, Formulation::kNaive},  // what the robust formulation costs
+      {"cpu+gs-pass", Path::kCpu, false, Formulation::kRobust, true},  // what a geometry stage costs by itself
   };
   return m;
 }
@@ -107,7 +108,8 @@ Result<std::vector<BenchRow>> runBench(Renderer& renderer, const BenchOptions& o
     // Prepare every method first, then time them interleaved: one frame of each per round.
     std::vector<std::unique_ptr<PreparedPass>> passes;
     for (const BenchMethod* m : methods) {
-      auto p = renderer.prepare(m->cubeNormalize ? cube : plain, m->path, cfg.width, cfg.height, {Fault::kNone, m->formulation});
+      auto p = renderer.prepare(m->cubeNormalize ? cube : plain, m->path, cfg.width, cfg.height,
+                                {Fault::kNone, m->formulation, m->passthroughGs});
       if (!p.isOk()) return p.status();
       passes.push_back(std::move(p.value()));
     }

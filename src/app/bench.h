@@ -16,6 +16,7 @@ struct BenchMethod {
   Path path;
   bool cubeNormalize;  // the lecture's normalization cube map instead of normalize()
   Formulation formulation = Formulation::kRobust;
+  bool passthroughGs = false;  // diagnostic: cpu plus a geometry stage that only re-emits
 };
 const std::vector<BenchMethod>& benchMethods();
 

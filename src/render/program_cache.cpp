@@ -29,6 +29,7 @@ std::string describeVariant(const VariantKey& key) {
                   : key.setup == Setup::kGsKilgard ? "gs-kilgard"
                   : key.setup == Setup::kAttribute ? "attribute"
                   : key.setup == Setup::kDerivative ? "derivative"
+                  : key.setup == Setup::kAttributePassthroughGs ? "attribute+passthrough-gs"
                                                    : "visibility";
   std::string f;
   const auto add = [&](const std::string& n) {
@@ -79,13 +80,15 @@ std::vector<std::string> fragmentDefines(const VariantKey& key) {
 
 const char* vertexEntry(const VariantKey& key) {
   switch (key.setup) {
-    case Setup::kAttribute: return "attrib_tangent.vert";
+    case Setup::kAttribute:
+    case Setup::kAttributePassthroughGs: return "attrib_tangent.vert";
     case Setup::kVisibility: return "visibility.vert";
     default: return "passthrough.vert";
   }
 }
 
 const char* geometryEntry(const VariantKey& key) {
+  if (key.setup == Setup::kAttributePassthroughGs) return "passthrough.geom";
   return key.setup == Setup::kGsLengyel || key.setup == Setup::kGsKilgard ? "tangent_setup.geom" : nullptr;
 }
 
@@ -135,7 +138,8 @@ Result<const Program*> ProgramCache::get(const VariantKey& key) {
     return Status::ok();
   };
   Status st = add(GL_VERTEX_SHADER, vertexEntry(key), vertexDefines(key));
-  if (st && geometryEntry(key)) st = add(GL_GEOMETRY_SHADER, geometryEntry(key), geometryDefines(key));
+  if (st && geometryEntry(key))
+    st = add(GL_GEOMETRY_SHADER, geometryEntry(key), key.setup == Setup::kAttributePassthroughGs ? vertexDefines(key) : geometryDefines(key));
   if (st) st = add(GL_FRAGMENT_SHADER, fragmentEntry(key), fragmentDefines(key));
   if (!st) {
     cleanup();

@@ -22,7 +22,11 @@ namespace gsb {
 // Where the frame is built: in the geometry stage (two conventions) or from attributes.
 // kVisibility is the visibility pass of the CPU reference (no shading at all).
 // kDerivative builds a per-pixel frame in the fragment stage from dFdx/dFdy.
-enum class Setup : std::uint32_t { kGsLengyel = 1, kGsKilgard = 2, kAttribute = 3, kVisibility = 4, kDerivative = 5 };
+// kAttributePassthroughGs is a benchmark diagnostic: the attribute path plus a geometry
+// stage that only re-emits (passthrough.geom).
+enum class Setup : std::uint32_t {
+  kGsLengyel = 1, kGsKilgard = 2, kAttribute = 3, kVisibility = 4, kDerivative = 5, kAttributePassthroughGs = 6
+};
 Setup setupOf(Path p);
 
 // Known bugs that can be injected into the gs (Lengyel) geometry shader, so that tests

@@ -34,6 +34,7 @@ struct GlInfo {
 struct SetupOptions {
   Fault fault = Fault::kNone;
   Formulation formulation = Formulation::kRobust;
+  bool passthroughGs = false;  // cpu only: add a geometry stage that only re-emits (benchmark diagnostic)
 };
 
 class GpuMesh;
@@ -89,8 +90,8 @@ class Renderer {
 
   // The variant a (scene, path) pair uses.
   static VariantKey variantFor(const Scene& scene, Path path, const SetupOptions& setup = {}) {
-    return {setupOf(path), scene.features, false, setup.fault,
-            setup.formulation == Formulation::kNaive && (path == Path::kGs || path == Path::kCpu)};
+    const Setup s = setup.passthroughGs && path == Path::kCpu ? Setup::kAttributePassthroughGs : setupOf(path);
+    return {s, scene.features, false, setup.fault, setup.formulation == Formulation::kNaive && (path == Path::kGs || path == Path::kCpu)};
   }
 
  private:

@@ -119,7 +119,7 @@ PY
 import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 methods = {r["method"] for r in rows}
-assert methods == {"gs", "gs-kilgard", "cpu", "cpu-smooth", "analytic", "derivative", "cpu-cubemap", "gs-naive"}, methods
+assert methods == {"gs", "gs-kilgard", "cpu", "cpu-smooth", "analytic", "derivative", "cpu-cubemap", "gs-naive", "cpu+gs-pass"}, methods
 for r in rows:
     assert float(r["frame_ms_median"]) > 0 and float(r["setup_ms"]) >= 0, r
     assert math.isfinite(float(r["shade_rmse"])), r

@@ -69,7 +69,8 @@ TEST_F(GpuTest, EveryVariantCompilesAndLinks) {
   // All material-bit combinations x 1..kMaxLights lights x the four shading setups: a
   // superset of what the scenes and the benchmark reach.
   int linked = 0;
-  for (gsb::Setup setup : {gsb::Setup::kGsLengyel, gsb::Setup::kGsKilgard, gsb::Setup::kAttribute, gsb::Setup::kDerivative})
+  for (gsb::Setup setup : {gsb::Setup::kGsLengyel, gsb::Setup::kGsKilgard, gsb::Setup::kAttribute, gsb::Setup::kDerivative,
+                           gsb::Setup::kAttributePassthroughGs})
     for (std::uint32_t bits = 0; bits < 16; ++bits)
       for (int lights = 1; lights <= kMaxLights; ++lights) {
         const VariantKey key{setup, bits | lightCountBits(lights)};
@@ -77,7 +78,7 @@ TEST_F(GpuTest, EveryVariantCompilesAndLinks) {
         ASSERT_TRUE(p.isOk()) << describeVariant(key) << ": " << p.status().message;
         ++linked;
       }
-  EXPECT_EQ(linked, 4 * 16 * kMaxLights);
+  EXPECT_EQ(linked, 5 * 16 * kMaxLights);
   EXPECT_EQ(renderer_->programs().size(), std::size_t(linked));
 }
 
