@@ -32,37 +32,30 @@ void counters(benchmark::State& state, const gsb::Mesh& m, std::size_t outBytes)
   state.counters["bytes"] = double(in + outBytes);
 }
 
-void BM_CornerTangentsRobust(benchmark::State& state) {
+// Runs `generate(mesh)` per iteration; `extraBytes` is working memory beyond the output.
+template <class Generate>
+void run(benchmark::State& state, Generate generate, std::size_t extraBytesPerVertex = 0) {
   const gsb::Mesh& m = torusMesh(int(state.range(0)));
   std::size_t out = 0;
   for (auto _ : state) {
-    std::vector<glm::vec4> t = gsb::cornerTangents(m, gsb::Formulation::kRobust);
-    out = t.size() * sizeof(glm::vec4);
+    std::vector<glm::vec4> t = generate(m);
+    out = t.size() * sizeof(glm::vec4) + m.positions.size() * extraBytesPerVertex;
     benchmark::DoNotOptimize(t.data());
   }
   counters(state, m, out);
+}
+
+void BM_CornerTangentsRobust(benchmark::State& state) {
+  run(state, [](const gsb::Mesh& m) { return gsb::cornerTangents(m, gsb::Formulation::kRobust); });
 }
 
 void BM_CornerTangentsNaive(benchmark::State& state) {
-  const gsb::Mesh& m = torusMesh(int(state.range(0)));
-  std::size_t out = 0;
-  for (auto _ : state) {
-    std::vector<glm::vec4> t = gsb::cornerTangents(m, gsb::Formulation::kNaive);
-    out = t.size() * sizeof(glm::vec4);
-    benchmark::DoNotOptimize(t.data());
-  }
-  counters(state, m, out);
+  run(state, [](const gsb::Mesh& m) { return gsb::cornerTangents(m, gsb::Formulation::kNaive); });
 }
 
 void BM_SmoothVertexTangents(benchmark::State& state) {
-  const gsb::Mesh& m = torusMesh(int(state.range(0)));
-  std::size_t out = 0;
-  for (auto _ : state) {
-    std::vector<glm::vec4> t = gsb::smoothVertexTangents(m);
-    out = t.size() * sizeof(glm::vec4) + m.positions.size() * 2 * sizeof(glm::dvec3);
-    benchmark::DoNotOptimize(t.data());
-  }
-  counters(state, m, out);
+  // tan1 and tan2 accumulators: two dvec3 per vertex.
+  run(state, [](const gsb::Mesh& m) { return gsb::smoothVertexTangents(m); }, 2 * sizeof(glm::dvec3));
 }
 
 }  // namespace
