@@ -30,6 +30,7 @@ add_library(gsbump_core STATIC
   src/core/mesh.cpp
   src/core/path.cpp
   src/core/tangent_frame.cpp
+  src/core/fast_tangents.cpp
   src/core/torus.cpp
   src/core/image.cpp
   src/core/height_map.cpp
@@ -45,6 +46,7 @@ add_library(gsbump_core STATIC
   src/core/svg_plot.cpp
 )
 target_include_directories(gsbump_core PUBLIC src)
+set_source_files_properties(src/core/fast_tangents.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")  # sqrt inline (IEEE), never -ffast-math
 target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE gsbump_warnings)
 
 # ---------------------------------------------------------------- GL loader (glad2, generated offline)
