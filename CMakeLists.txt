@@ -23,6 +23,7 @@ find_package(glm REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)  # gsbump demo's window (docs/dependencies.md)
 
 # ---------------------------------------------------------------- core (GL-free)
 add_library(gsbump_core STATIC
@@ -82,9 +83,15 @@ add_library(gsbump_gl STATIC
   src/render/program_cache.cpp
   src/render/gl_debug.cpp
   src/render/renderer.cpp
+  src/render/debug_views.cpp
 )
 target_include_directories(gsbump_gl PUBLIC src)
 target_link_libraries(gsbump_gl PUBLIC gsbump_core gsbump_glad PRIVATE PkgConfig::EGL PkgConfig::OSMESA gsbump_warnings)
+
+# ---------------------------------------------------------------- the demo's window (the only GLFW user)
+add_library(gsbump_window STATIC src/platform/glfw_window.cpp)
+target_include_directories(gsbump_window PUBLIC src)
+target_link_libraries(gsbump_window PUBLIC gsbump_core PRIVATE PkgConfig::GLFW gsbump_warnings)
 
 # ---------------------------------------------------------------- the executable
 add_library(gsbump_app STATIC
@@ -94,7 +101,10 @@ add_library(gsbump_app STATIC
   src/app/bench.cpp
   src/app/png_io.cpp
   src/app/commands.cpp
+  src/app/demo.cpp
+  src/app/study.cpp
 )
+target_link_libraries(gsbump_app PRIVATE gsbump_window)
 target_link_libraries(gsbump_app PUBLIC gsbump_gl PRIVATE PkgConfig::STB gsbump_warnings)
 add_executable(gsbump src/app/main.cpp)
 target_link_libraries(gsbump PRIVATE gsbump_app gsbump_warnings)

@@ -77,4 +77,21 @@ Result<float> parseFloat(const std::string& option, const std::string& text) {
   return v;
 }
 
+Result<glm::vec3> parseFloatTriple(const std::string& option, const std::string& text) {
+  const auto bad = [&] { return makeError(ErrorCode::kUsage, "--" + option + ": '" + text + "' is malformed (expected three finite numbers X,Y,Z)"); };
+  glm::vec3 v(0.0f);
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t end = i < 2 ? text.find(',', start) : text.size();
+    if (end == std::string::npos) return bad();
+    const std::string part = text.substr(start, end - start);
+    float x = 0;
+    auto [p, ec] = std::from_chars(part.data(), part.data() + part.size(), x);
+    if (ec != std::errc() || p != part.data() + part.size() || part.empty() || !std::isfinite(x)) return bad();
+    v[i] = x;
+    start = end + 1;
+  }
+  return v;
+}
+
 }  // namespace gsb

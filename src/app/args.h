@@ -35,5 +35,7 @@ Result<glm::ivec2> parseSize(const std::string& option, const std::string& text,
 // "S,T" with 1 <= S,T <= limit.
 Result<glm::ivec2> parseIntPair(const std::string& option, const std::string& text, int limit);
 Result<float> parseFloat(const std::string& option, const std::string& text);
+// "X,Y,Z": three finite numbers (--orbit, --light).
+Result<glm::vec3> parseFloatTriple(const std::string& option, const std::string& text);
 
 }  // namespace gsb

@@ -14,8 +14,10 @@
 #include "app/args.h"
 #include "app/bench.h"
 #include "app/comparison.h"
+#include "app/demo.h"
 #include "app/png_io.h"
 #include "app/stability.h"
+#include "app/study.h"
 #include "platform/context.h"
 #include "render/renderer.h"
 
@@ -39,6 +41,14 @@ usage:
   gsbump stability [--json]   the numerical-stability battery, robust vs naive, on egl and osmesa
   gsbump bench [--quick] [--runs N] [--out-dir DIR] [--quiet]
                               error against run time: CSV, table and log-log plots
+  gsbump demo [--scene S] [--path P] [--view V] [--size WxH] [--frames N --screenshot FILE.png]
+              [--window-shot FILE.png] [--script "KEYS"]
+                              a window (GLFW, GL 4.5 core): orbit, light, scene/path/bump/view
+                              switching, live gs-vs-cpu difference; H shows the keys; exit 3
+                              without a display
+  gsbump study --scene S --out DIR [--size WxH]
+                              what docs/study shows, for any scene: per-triangle frames (CSV),
+                              height, normal, frame, handedness and difference images, index.html
   gsbump help
 
 common options:
@@ -47,6 +57,8 @@ common options:
   --normal-map FILE.png       replace every material's normal map
   --height-map FILE.png       replace every material's height map (red channel)
   --bump-strength X           height-map relief in texels (>= 0)
+  --orbit YAW,PITCH,DIST      (render, demo) camera around the scene's target, degrees and units
+  --light X,Y,Z               (render, demo) world position of the first light
   --formulation robust|naive  frame setup of gs and cpu (default robust; naive = Lengyel as written)
   --gl-debug                  KHR_debug output; high-severity messages fail the run
   --verbose                   log the context and GL_VENDOR / RENDERER / VERSION
@@ -383,6 +395,9 @@ int cmdRender(const Args& a) {
   if (!options.isOk()) return fail(options.status());
   auto s = buildScene(*scene, options.value());
   if (!s.isOk()) return fail(s.status());
+  auto view = viewOptionsOf(a);  // --orbit, --light: the same camera and light as `gsbump demo`
+  if (!view.isOk()) return fail(view.status());
+  applyView(s.value(), view.value());
   if (Status st = pathAvailable(s.value(), *p); !st) return fail(st);
   auto formulation = formulationOf(a);
   if (!formulation.isOk()) return fail(formulation.status());
@@ -521,7 +536,9 @@ int cmdScenes() {
 }  // namespace
 
 int runCli(int argc, char** argv) {
-  auto parsed = parseArgs(argc, argv, kValued, kFlags);
+  std::set<std::string> valued = kValued;
+  for (const char* o : {"orbit", "light", "frames", "screenshot", "window-shot", "script", "view"}) valued.insert(o);
+  auto parsed = parseArgs(argc, argv, valued, kFlags);
   if (!parsed.isOk()) return fail(parsed.status());
   const Args& a = parsed.value();
   const std::string& cmd = a.command;
@@ -538,7 +555,7 @@ int runCli(int argc, char** argv) {
     return cmdScenes();
   }
   if (cmd == "render") {
-    if (Status st = requireOnly(a, with({"scene", "path", "out"})); !st) return fail(st);
+    if (Status st = requireOnly(a, with({"scene", "path", "out", "orbit", "light"})); !st) return fail(st);
     return cmdRender(a);
   }
   if (cmd == "bench") {
@@ -563,7 +580,17 @@ int runCli(int argc, char** argv) {
     if (scene.empty()) return fail(makeError(ErrorCode::kUsage, "compare needs --scene S or --scene all"));
     return compareScenes(a, sceneNames(scene), backends, a.has("json"));
   }
-  return fail(makeError(ErrorCode::kUsage, "unknown command '" + cmd + "' (commands: scenes, render, compare, stability, bench, help)"));
+  if (cmd == "demo") {
+    if (Status st = requireOnly(a, {"scene", "path", "size", "tess", "normal-map", "height-map", "bump-strength", "gl-debug", "verbose",
+                                    "orbit", "light", "frames", "screenshot", "window-shot", "script", "view"}); !st)
+      return fail(st);
+    return runDemo(a);
+  }
+  if (cmd == "study") {
+    if (Status st = requireOnly(a, {"scene", "out", "size", "backend", "tess", "gl-debug", "verbose"}); !st) return fail(st);
+    return runStudy(a);
+  }
+  return fail(makeError(ErrorCode::kUsage, "unknown command '" + cmd + "' (commands: scenes, render, compare, stability, bench, demo, study, help)"));
 }
 
 }  // namespace gsb

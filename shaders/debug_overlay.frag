@@ -1,0 +1,8 @@
+// Demo window: the colour of the overlay triangle (blended over the image).
+in vec4 v_color;
+
+out vec4 o_color;
+
+void main() {
+  o_color = v_color;
+}

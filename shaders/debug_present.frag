@@ -1,0 +1,11 @@
+// Demo window: the rendered RGBA32F image, texel for texel (nearest), clamped to [0,1]
+// as the PNG writer clamps it.
+in vec2 v_uv;
+
+layout(binding = 0) uniform sampler2D u_image;
+
+out vec4 o_color;
+
+void main() {
+  o_color = vec4(clamp(texture(u_image, v_uv).rgb, 0.0, 1.0), 1.0);
+}

@@ -1,0 +1,675 @@
+#include "app/demo.h"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "app/png_io.h"
+#include "core/error_budget.h"
+#include "core/height_map.h"
+#include "core/image_compare.h"
+#include "core/reference_shading.h"
+#include "platform/glfw_window.h"
+#include "render/debug_views.h"
+#include "render/renderer.h"
+
+namespace gsb {
+
+// ------------------------------------------------------------------ view options
+
+namespace {
+
+struct OrbitBasis {
+  glm::vec3 up, forward, side;  // forward: the scene camera's direction from the target, in the plane normal to up
+};
+
+OrbitBasis basisOf(const Camera& c) {
+  OrbitBasis b;
+  b.up = glm::normalize(c.up);
+  glm::vec3 d = c.eye - c.target;
+  glm::vec3 h = d - b.up * glm::dot(d, b.up);
+  if (glm::dot(h, h) < 1e-12f * std::max(glm::dot(d, d), 1e-30f)) {
+    // Looking along up: any direction normal to it will do.
+    h = std::abs(b.up.x) < 0.9f ? glm::cross(b.up, glm::vec3(1, 0, 0)) : glm::cross(b.up, glm::vec3(0, 1, 0));
+  }
+  b.forward = glm::normalize(h);
+  b.side = glm::cross(b.up, b.forward);
+  return b;
+}
+
+}  // namespace
+
+Orbit defaultOrbit(const Camera& base) {
+  const OrbitBasis b = basisOf(base);
+  const glm::vec3 d = base.eye - base.target;
+  const float dist = glm::length(d);
+  const float s = std::clamp(glm::dot(d, b.up) / dist, -1.0f, 1.0f);
+  return {0.0f, std::clamp(glm::degrees(std::asin(s)), -kMaxPitchDeg, kMaxPitchDeg), dist};
+}
+
+Camera orbitCamera(const Camera& base, const Orbit& o) {
+  const OrbitBasis b = basisOf(base);
+  const float yaw = glm::radians(o.yawDeg), pitch = glm::radians(o.pitchDeg);
+  const glm::vec3 dir = std::cos(pitch) * (std::cos(yaw) * b.forward + std::sin(yaw) * b.side) + std::sin(pitch) * b.up;
+  Camera c = base;
+  c.eye = base.target + o.distance * dir;
+  return c;
+}
+
+Result<ViewOptions> viewOptionsOf(const Args& args) {
+  ViewOptions v;
+  if (auto o = args.get("orbit")) {
+    auto t = parseFloatTriple("orbit", *o);
+    if (!t.isOk()) return makeError(ErrorCode::kUsage, "--orbit: '" + *o + "' is malformed (expected YAW,PITCH,DIST in degrees and scene units)");
+    const glm::vec3 x = t.value();
+    if (std::abs(x.y) > kMaxPitchDeg) return makeError(ErrorCode::kUsage, "--orbit: pitch " + std::to_string(x.y) + " is outside -89..89 degrees");
+    if (!(x.z > 0.0f)) return makeError(ErrorCode::kUsage, "--orbit: distance must be > 0");
+    v.orbit = Orbit{x.x, x.y, x.z};
+  }
+  if (auto l = args.get("light")) {
+    auto t = parseFloatTriple("light", *l);
+    if (!t.isOk()) return t.status();
+    v.light = t.value();
+  }
+  return v;
+}
+
+void applyView(Scene& scene, const ViewOptions& view) {
+  if (view.orbit) scene.camera = orbitCamera(scene.camera, *view.orbit);
+  if (view.light && !scene.lights.empty()) scene.lights[0].position = *view.light;
+}
+
+// ------------------------------------------------------------------ names
+
+std::string_view demoViewName(DemoView v) {
+  switch (v) {
+    case DemoView::kShaded: return "shaded";
+    case DemoView::kNormalMap: return "normal-map";
+    case DemoView::kFrames: return "frames";
+    case DemoView::kHandedness: return "handedness";
+    case DemoView::kDifference: return "difference";
+    case DemoView::kFallback: return "fallback";
+  }
+  return "?";
+}
+
+std::optional<DemoView> parseDemoView(std::string_view name) {
+  for (int i = 0; i < kDemoViewCount; ++i)
+    if (demoViewName(DemoView(i)) == name) return DemoView(i);
+  return std::nullopt;
+}
+
+std::string_view bumpName(BumpChoice b) {
+  switch (b) {
+    case BumpChoice::kScene: return "scene";
+    case BumpChoice::kStucco: return "stucco";
+    case BumpChoice::kBrick: return "brick";
+    case BumpChoice::kFile: return "file";
+  }
+  return "?";
+}
+
+// ------------------------------------------------------------------ scene of a state
+
+namespace {
+
+constexpr int kBumpSize = 256;          // the built-in maps' size (src/core/scene.cpp)
+constexpr float kBrickRelief = 4.0f;    // the scenes' default strengths (src/core/scene.cpp)
+constexpr float kStuccoRelief = 24.0f;
+
+float defaultStrength(BumpChoice b) { return b == BumpChoice::kStucco ? kStuccoRelief : kBrickRelief; }
+
+}  // namespace
+
+Result<Scene> buildDemoScene(const DemoState& st, const SceneOptions& fileOptions) {
+  SceneOptions o;
+  o.tess = fileOptions.tess;
+  o.bumpStrength = st.strength;
+  switch (st.bump) {
+    case BumpChoice::kScene: break;
+    case BumpChoice::kStucco:
+      o.heightMap = std::make_shared<const ImageF>(makeStuccoHeight(kBumpSize));
+      o.bumpStrength = st.strength.value_or(kStuccoRelief);
+      break;
+    case BumpChoice::kBrick: o.heightMap = std::make_shared<const ImageF>(makeBrickHeight(kBumpSize)); break;
+    case BumpChoice::kFile:
+      o.heightMap = fileOptions.heightMap;
+      o.normalMap = fileOptions.normalMap;
+      break;
+  }
+  auto s = buildScene(st.scene, o);
+  if (!s.isOk()) return s.status();
+  applyView(s.value(), st.view3d);
+  return s;
+}
+
+void syncWithScene(DemoState& st, const Scene& scene) {
+  st.hasAnalytic = pathAvailable(scene, Path::kAnalytic).isOk();
+  if (!pathAvailable(scene, st.path)) st.path = Path::kGs;
+  if (!pathAvailable(scene, st.diffPath)) st.diffPath = Path::kCpu;
+  st.baseCamera = scene.camera;
+  st.baseLight = scene.lights.empty() ? glm::vec3(0) : scene.lights[0].position;
+}
+
+// ------------------------------------------------------------------ controls
+
+namespace {
+
+template <class T>
+T cycle(T v, int count, int step) { return T(((int(v) + step) % count + count) % count); }
+
+Path nextPath(Path p, int step, bool analytic) {
+  const auto all = allPaths();
+  const int n = int(all.size());
+  int i = int(std::find(all.begin(), all.end(), p) - all.begin());
+  do i = ((i + step) % n + n) % n;
+  while (all[std::size_t(i)] == Path::kAnalytic && !analytic);
+  return all[std::size_t(i)];
+}
+
+Orbit& orbitOf(DemoState& s) {
+  if (!s.view3d.orbit) s.view3d.orbit = defaultOrbit(s.baseCamera);
+  return *s.view3d.orbit;
+}
+
+glm::vec3& lightOf(DemoState& s) {
+  if (!s.view3d.light) s.view3d.light = s.baseLight;
+  return *s.view3d.light;
+}
+
+// Camera right and up for moving the light in the view plane.
+void viewAxes(DemoState& s, glm::vec3& right, glm::vec3& up) {
+  const Camera c = s.view3d.orbit ? orbitCamera(s.baseCamera, *s.view3d.orbit) : s.baseCamera;
+  const glm::vec3 f = glm::normalize(c.target - c.eye);
+  right = glm::normalize(glm::cross(f, c.up));
+  up = glm::cross(right, f);
+}
+
+float sceneScale(DemoState& s) { return glm::length(s.baseCamera.eye - s.baseCamera.target); }
+
+void zoom(DemoState& s, float factor) {
+  Orbit& o = orbitOf(s);
+  const float d0 = sceneScale(s);
+  o.distance = std::clamp(o.distance * factor, 0.2f * d0, 5.0f * d0);
+}
+
+void changeStrength(DemoState& s, float factor) { s.strength = s.strength.value_or(defaultStrength(s.bump)) * factor; }
+
+}  // namespace
+
+bool demoKey(DemoState& s, int key, int mods) {
+  const bool shift = (mods & kModShift) != 0;
+  const int step = shift ? -1 : 1;
+  const auto sceneIndex = [&] {
+    const auto cat = sceneCatalog();
+    for (std::size_t i = 0; i < cat.size(); ++i)
+      if (s.scene == cat[i].name) return int(i);
+    return 0;
+  };
+  switch (key) {
+    case 'H': s.help = !s.help; return true;
+    case 'T': s.overlay = !s.overlay; return true;
+    case 'Q': case kKeyEscape: s.quit = true; return true;
+    case 'S': {
+      const auto cat = sceneCatalog();
+      const int n = int(cat.size());
+      s.scene = cat[std::size_t(((sceneIndex() + step) % n + n) % n)].name;
+      s.view3d = {};  // a new scene starts from its own camera and light
+      s.strength.reset();
+      return true;
+    }
+    case 'P': s.path = nextPath(s.path, step, s.hasAnalytic); return true;
+    case 'C': s.diffPath = nextPath(s.diffPath, step, s.hasAnalytic); return true;
+    case 'B': {
+      BumpChoice b = s.bump;
+      do b = cycle(b, 4, step);
+      while (b == BumpChoice::kFile && !s.fileBump);
+      s.bump = b;
+      s.strength.reset();
+      return true;
+    }
+    case ']': changeStrength(s, 1.25f); return true;
+    case '[': changeStrength(s, 0.8f); return true;
+    case 'V': s.view = cycle(s.view, kDemoViewCount, step); return true;
+    case '1': case '2': case '3': case '4': case '5': case '6': s.view = DemoView(key - '1'); return true;
+    case kKeyLeft: orbitOf(s).yawDeg -= 10.0f; return true;
+    case kKeyRight: orbitOf(s).yawDeg += 10.0f; return true;
+    case kKeyUp: {
+      Orbit& o = orbitOf(s);
+      o.pitchDeg = std::min(o.pitchDeg + 10.0f, kMaxPitchDeg);
+      return true;
+    }
+    case kKeyDown: {
+      Orbit& o = orbitOf(s);
+      o.pitchDeg = std::max(o.pitchDeg - 10.0f, -kMaxPitchDeg);
+      return true;
+    }
+    case '=': case kKeyPageUp: zoom(s, 0.85f); return true;
+    case '-': case kKeyPageDown: zoom(s, 1.0f / 0.85f); return true;
+    case 'J': case 'L': case 'I': case 'K': case 'U': case 'O': {
+      const float d = 0.1f * sceneScale(s);
+      glm::vec3& l = lightOf(s);
+      if (key == 'J') l.x -= d;
+      if (key == 'L') l.x += d;
+      if (key == 'I') l.y += d;
+      if (key == 'K') l.y -= d;
+      if (key == 'U') l.z -= d;
+      if (key == 'O') l.z += d;
+      return true;
+    }
+    case 'R': s.view3d = {}; return true;
+    default: return false;
+  }
+}
+
+void demoDrag(DemoState& s, double dx, double dy, int button, int mods) {
+  if (button == kButtonRight || (mods & kModControl)) {
+    // The light moves in the view plane, 0.5% of the camera distance per pixel.
+    glm::vec3 right, up;
+    viewAxes(s, right, up);
+    const float k = 0.005f * sceneScale(s);
+    lightOf(s) += k * (float(dx) * right - float(dy) * up);
+    return;
+  }
+  Orbit& o = orbitOf(s);
+  o.yawDeg -= 0.4f * float(dx);
+  o.pitchDeg = std::clamp(o.pitchDeg + 0.4f * float(dy), -kMaxPitchDeg, kMaxPitchDeg);
+}
+
+void demoScroll(DemoState& s, double dy) { zoom(s, std::pow(0.9f, float(dy))); }
+
+std::vector<std::string> demoHelpLines() {
+  return {
+      "keys:",
+      " S / shift+S   next / previous scene",
+      " P / shift+P   next / previous path",
+      " C             next path of the difference view",
+      " B             bump map: scene, stucco, brick, file",
+      " [ ]           bump strength / 1.25, * 1.25",
+      " V, 1-6        view: shaded, normal-map, frames,",
+      "               handedness, difference, fallback",
+      " drag, arrows  orbit;  scroll, = -  zoom",
+      " ctrl+drag, right drag, J L I K U O  move the light",
+      " R reset view   T overlay   H help   Q quit",
+  };
+}
+
+// ------------------------------------------------------------------ scripts
+
+Result<std::vector<ScriptStep>> parseScript(const std::string& text) {
+  std::vector<ScriptStep> steps;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (text[i] == ' ') {
+      ++i;
+      continue;
+    }
+    const std::size_t end = std::min(text.find(' ', i), text.size());
+    ScriptStep st;
+    st.text = text.substr(i, end - i);
+    i = end;
+    std::string t = st.text;
+    const auto bad = [&](const std::string& why) {
+      return makeError(ErrorCode::kUsage, "--script: token '" + st.text + "' " + why);
+    };
+    for (;;) {
+      if (t.rfind("shift+", 0) == 0 && t.size() > 6) st.mods |= kModShift, t = t.substr(6);
+      else if (t.rfind("ctrl+", 0) == 0 && t.size() > 5) st.mods |= kModControl, t = t.substr(5);
+      else break;
+    }
+    const auto numbers = [&](const std::string& s, int want, double out[2]) {
+      std::size_t at = 0;
+      for (int k = 0; k < want; ++k) {
+        const std::size_t e = k + 1 < want ? s.find(',', at) : s.size();
+        if (e == std::string::npos) return false;
+        auto [p, ec] = std::from_chars(s.data() + at, s.data() + e, out[k]);
+        if (ec != std::errc() || p != s.data() + e || e == at || !std::isfinite(out[k])) return false;
+        at = e + 1;
+      }
+      return true;
+    };
+    double v[2] = {0, 0};
+    if (t.rfind("drag:", 0) == 0 || t.rfind("rdrag:", 0) == 0) {
+      const bool right = t[0] == 'r';
+      if (!numbers(t.substr(right ? 6 : 5), 2, v)) return bad("is malformed (expected drag:DX,DY)");
+      st.kind = ScriptStep::kDrag, st.button = right ? kButtonRight : kButtonLeft, st.dx = v[0], st.dy = v[1];
+    } else if (t.rfind("scroll:", 0) == 0) {
+      if (!numbers(t.substr(7), 1, v)) return bad("is malformed (expected scroll:N)");
+      st.kind = ScriptStep::kScroll, st.dy = v[0];
+    } else if (t == "left" || t == "right" || t == "up" || t == "down" || t == "esc" || t == "pageup" || t == "pagedown") {
+      st.key = t == "left" ? kKeyLeft : t == "right" ? kKeyRight : t == "up" ? kKeyUp : t == "down" ? kKeyDown
+               : t == "esc" ? kKeyEscape : t == "pageup" ? kKeyPageUp : kKeyPageDown;
+    } else if (t.size() == 1 && t[0] > ' ' && t[0] <= '~') {
+      st.key = (t[0] >= 'a' && t[0] <= 'z') ? t[0] - 'a' + 'A' : t[0];
+      DemoState probe;
+      if (!demoKey(probe, st.key, st.mods)) return bad("is not a bound key (H shows the keys)");
+    } else {
+      return bad("is not a key, drag:DX,DY, rdrag:DX,DY or scroll:N");
+    }
+    steps.push_back(st);
+  }
+  if (steps.empty()) return makeError(ErrorCode::kUsage, "--script: no tokens");
+  return steps;
+}
+
+void applyStep(DemoState& s, const ScriptStep& st) {
+  switch (st.kind) {
+    case ScriptStep::kKey: demoKey(s, st.key, st.mods); break;
+    case ScriptStep::kDrag: demoDrag(s, st.dx, st.dy, st.button, st.mods); break;
+    case ScriptStep::kScroll: demoScroll(s, st.dy); break;
+  }
+}
+
+// ------------------------------------------------------------------ rendering a view
+
+namespace {
+
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2e", v);
+  return b;
+}
+
+}  // namespace
+
+Result<DemoImage> renderDemoView(Renderer& renderer, DebugViews& debug, const Scene& scene, DemoView view, Path path,
+                                 Path diffPath, int width, int height) {
+  DemoImage out;
+  switch (view) {
+    case DemoView::kShaded: {
+      auto img = renderer.render(scene, path, width, height);
+      if (!img.isOk()) return img.status();
+      out.image = std::move(img.value());
+      return out;
+    }
+    case DemoView::kNormalMap:
+    case DemoView::kHandedness:
+    case DemoView::kFrames: {
+      const DebugView dv = view == DemoView::kNormalMap ? DebugView::kNormalMap
+                           : view == DemoView::kHandedness ? DebugView::kHandedness : DebugView::kTangentFrames;
+      auto img = debug.render(scene, dv, path, width, height);
+      if (!img.isOk()) return img.status();
+      out.image = std::move(img.value());
+      out.note = std::string(path == Path::kGsKilgard ? "kilgard" : "lengyel (robust)") + " frame from the geometry stage";
+      if (view == DemoView::kFrames) out.note += "; T red, B green, N blue";
+      if (view == DemoView::kHandedness) out.note += "; green w=+1, red w=-1";
+      return out;
+    }
+    case DemoView::kDifference: {
+      auto a = renderer.render(scene, path, width, height);
+      if (!a.isOk()) return a.status();
+      auto b = renderer.render(scene, diffPath, width, height);
+      if (!b.isOk()) return b.status();
+      const double tol = sceneBudget(scene).channelTolerance;
+      const DiffStats d = compareImages(a.value(), b.value(), tol);
+      const double maxRgb = std::max({d.maxAbs[0], d.maxAbs[1], d.maxAbs[2]});
+      // Scaled to the larger of the largest difference and the tolerance: a pair within
+      // the tolerance stays dark, a pair that differs shows its pattern.
+      const double scale = std::max(maxRgb, tol);
+      std::vector<glm::dvec4> ref(a->data.size() / 4);
+      for (std::size_t p = 0; p < ref.size(); ++p)
+        ref[p] = glm::dvec4(b->data[4 * p], b->data[4 * p + 1], b->data[4 * p + 2], b->data[4 * p + 3]);
+      out.image = heatMap(a.value(), ref, std::vector<double>(ref.size(), scale));
+      out.note = "difference " + std::string(pathName(path)) + " - " + std::string(pathName(diffPath)) + ": max " + sci(maxRgb) +
+                 ", tolerance " + sci(tol) + ", " + std::to_string(d.pixelsOverTolerance) + " px over";
+      return out;
+    }
+    case DemoView::kFallback: {
+      auto shaded = renderer.render(scene, path, width, height);
+      if (!shaded.isOk()) return shaded.status();
+      auto mask = debug.render(scene, DebugView::kFallbackMask, path, width, height);
+      if (!mask.isOk()) return mask.status();
+      FallbackOverlay o = fallbackOverlay(shaded.value(), mask.value());
+      out.image = std::move(o.image);
+      out.note = "fallback: " + std::to_string(o.flaggedPixels) + " px on flagged triangles, " + std::to_string(o.nonFinitePixels) +
+                 " px NaN/Inf (magenta)";
+      return out;
+    }
+  }
+  return makeError(ErrorCode::kInternal, "unknown demo view");
+}
+
+// ------------------------------------------------------------------ the window loop
+
+namespace {
+
+int fail(const Status& st) {
+  std::fprintf(stderr, "gsbump: error: %s\n", st.message.c_str());
+  return st.exitCode();
+}
+
+Result<SceneOptions> fileOptionsOf(const Args& args) {
+  SceneOptions o;
+  if (auto t = args.get("tess")) {
+    auto v = parseIntPair("tess", *t, 4096);
+    if (!v.isOk()) return v.status();
+    o.tess = v.value();
+  }
+  if (auto f = args.get("normal-map")) {
+    auto img = readPngRGBA8(*f);
+    if (!img.isOk()) return makeError(img.status().code, "--normal-map: " + img.status().message);
+    o.normalMap = std::make_shared<const ImageRGBA8>(std::move(img.value()));
+  }
+  if (auto f = args.get("height-map")) {
+    auto img = readPngHeight(*f);
+    if (!img.isOk()) return makeError(img.status().code, "--height-map: " + img.status().message);
+    o.heightMap = std::make_shared<const ImageF>(std::move(img.value()));
+  }
+  return o;
+}
+
+std::string sceneKey(const DemoState& s) {
+  char b[64];
+  std::snprintf(b, sizeof b, "|%d|%.9g|", int(s.bump), s.strength ? double(*s.strength) : -1.0);
+  return s.scene + b;
+}
+
+std::string viewKey(const DemoState& s) {
+  char b[160];
+  const Orbit o = s.view3d.orbit.value_or(Orbit{-999, -999, -999});
+  const glm::vec3 l = s.view3d.light.value_or(glm::vec3(-999));
+  std::snprintf(b, sizeof b, "%.9g,%.9g,%.9g|%.9g,%.9g,%.9g", o.yawDeg, o.pitchDeg, o.distance, l.x, l.y, l.z);
+  return sceneKey(s) + b;
+}
+
+std::size_t changedPixels(const ImageF& a, const ImageF& b) {
+  if (a.width != b.width || a.height != b.height) return std::size_t(std::max(a.width * a.height, b.width * b.height));
+  std::size_t n = 0;
+  for (std::size_t p = 0; p + 3 < a.data.size(); p += 4)
+    if (a.data[p] != b.data[p] || a.data[p + 1] != b.data[p + 1] || a.data[p + 2] != b.data[p + 2]) ++n;
+  return n;
+}
+
+std::string describeState(const DemoState& s) {
+  char b[320];
+  const Orbit o = s.view3d.orbit.value_or(defaultOrbit(s.baseCamera));
+  const glm::vec3 l = s.view3d.light.value_or(s.baseLight);
+  std::snprintf(b, sizeof b, "scene=%s path=%s diff=%s bump=%s strength=%s view=%s orbit=%.1f,%.1f,%.3f light=%.3f,%.3f,%.3f help=%d overlay=%d",
+                s.scene.c_str(), std::string(pathName(s.path)).c_str(), std::string(pathName(s.diffPath)).c_str(),
+                std::string(bumpName(s.bump)).c_str(), s.strength ? sci(*s.strength).c_str() : "default",
+                std::string(demoViewName(s.view)).c_str(), o.yawDeg, o.pitchDeg, o.distance, l.x, l.y, l.z, int(s.help), int(s.overlay));
+  return b;
+}
+
+}  // namespace
+
+int runDemo(const Args& a) {
+  // Every option is checked before a window opens: bad input is exit 2 with or without a display.
+  DemoState st;
+  st.scene = a.get("scene").value_or("torus");
+  if (auto p = a.get("path")) {
+    const auto parsed = parsePath(*p);
+    if (!parsed) return fail(makeError(ErrorCode::kUsage, "--path: unknown path '" + *p + "' (known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative)"));
+    st.path = *parsed;
+  }
+  if (auto v = a.get("view")) {
+    const auto parsed = parseDemoView(*v);
+    if (!parsed) return fail(makeError(ErrorCode::kUsage, "--view: unknown view '" + *v + "' (known: shaded, normal-map, frames, handedness, difference, fallback)"));
+    st.view = *parsed;
+  }
+  glm::ivec2 size(512, 512);
+  if (auto s = a.get("size")) {
+    auto v = parseSize("size", *s, 4096);
+    if (!v.isOk()) return fail(v.status());
+    size = v.value();
+  }
+  int frames = 0;
+  if (auto f = a.get("frames")) {
+    auto v = parseIntPair("frames", *f + ",1", 1000000);
+    if (!v.isOk()) return fail(makeError(ErrorCode::kUsage, "--frames: '" + *f + "' must be an integer in 1..1000000"));
+    frames = v->x;
+  }
+  const auto shot = a.get("screenshot"), windowShot = a.get("window-shot");
+  if (shot)
+    if (Status s = checkWritable(*shot); !s) return fail(makeError(s.code, "--screenshot: " + s.message));
+  if (windowShot)
+    if (Status s = checkWritable(*windowShot); !s) return fail(makeError(s.code, "--window-shot: " + s.message));
+  std::vector<ScriptStep> script;
+  if (auto sc = a.get("script")) {
+    auto steps = parseScript(*sc);
+    if (!steps.isOk()) return fail(steps.status());
+    script = std::move(steps.value());
+  }
+  if (auto b = a.get("bump-strength")) {
+    auto v = parseFloat("bump-strength", *b);
+    if (!v.isOk()) return fail(v.status());
+    if (v.value() < 0) return fail(makeError(ErrorCode::kUsage, "--bump-strength: must be >= 0"));
+    st.strength = v.value();
+  }
+  auto view3d = viewOptionsOf(a);
+  if (!view3d.isOk()) return fail(view3d.status());
+  st.view3d = view3d.value();
+  auto fileOpts = fileOptionsOf(a);
+  if (!fileOpts.isOk()) return fail(fileOpts.status());
+  st.fileBump = fileOpts->normalMap || fileOpts->heightMap;
+  if (st.fileBump) st.bump = BumpChoice::kFile;
+  DemoState plain = st;
+  plain.view3d = {};
+  auto first = buildDemoScene(plain, fileOpts.value());
+  if (!first.isOk()) return fail(first.status());
+  if (Status s = pathAvailable(first.value(), st.path); !s) return fail(s);
+  syncWithScene(st, first.value());
+  const bool verbose = a.has("verbose");
+
+#ifndef NDEBUG
+  const bool debug = true;
+#else
+  const bool debug = a.has("gl-debug");
+#endif
+  auto window = GlfwWindow::open({size.x, size.y, "gsbump demo", debug});
+  if (!window.isOk()) return fail(window.status());
+  GlfwWindow& win = *window.value();
+  auto renderer = Renderer::create(win.getProcAddress(), debug);
+  if (!renderer.isOk()) return fail(makeError(renderer.status().code, "demo: " + renderer.status().message));
+  Renderer& r = *renderer.value();
+  if (verbose)
+    std::printf("demo: %s; %s, %s, %s\n", win.describe().c_str(), r.info().vendor.c_str(), r.info().renderer.c_str(), r.info().version.c_str());
+  DebugViews debugViews;
+  ScreenPresenter presenter;
+  if (Status s = presenter.init(); !s) return fail(s);
+
+  win.setHandlers({[&](int key, int mods) { demoKey(st, key, mods); },
+                   [&](double dx, double dy, int button, int mods) { demoDrag(st, dx, dy, button, mods); },
+                   [&](double dy) { demoScroll(st, dy); }});
+
+  Scene scene, baseScene;
+  std::string baseKey, builtKey, liveKey;
+  double liveMax = 0, liveTol = 0;
+  ImageF viewImage, previous;
+  std::size_t previousOverlayLines = 0;
+  double frameMs = 0;
+  auto lastPrint = std::chrono::steady_clock::now();
+  std::size_t scriptAt = 0;
+  for (int frame = 0;; ++frame) {
+    win.pollEvents();
+    if (win.shouldClose() || st.quit) break;
+    const ScriptStep* step = nullptr;
+    if (frame > 0 && scriptAt < script.size()) {
+      step = &script[scriptAt++];
+      applyStep(st, *step);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    if (sceneKey(st) != baseKey) {
+      // A new scene, bump map or strength: built once, without the camera and light overrides.
+      DemoState noView = st;
+      noView.view3d = {};
+      auto s = buildDemoScene(noView, fileOpts.value());
+      if (!s.isOk()) return fail(s.status());
+      baseScene = std::move(s.value());
+      syncWithScene(st, baseScene);
+      baseKey = sceneKey(st);
+    }
+    if (viewKey(st) != builtKey) {
+      scene = baseScene;
+      applyView(scene, st.view3d);
+      builtKey = viewKey(st);
+    }
+    const glm::ivec2 fb = win.framebufferSize();
+    if (fb.x < 1 || fb.y < 1) continue;  // minimised
+    auto img = renderDemoView(r, debugViews, scene, st.view, st.path, st.diffPath, fb.x, fb.y);
+    if (!img.isOk()) return fail(img.status());
+    frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    // The live gs vs cpu difference, whenever the scene, camera or light changed.
+    const std::string lk = builtKey + std::to_string(fb.x) + "x" + std::to_string(fb.y);
+    if (lk != liveKey) {
+      auto g = r.render(scene, Path::kGs, fb.x, fb.y);
+      auto c = r.render(scene, Path::kCpu, fb.x, fb.y);
+      if (!g.isOk()) return fail(g.status());
+      if (!c.isOk()) return fail(c.status());
+      liveTol = sceneBudget(scene).channelTolerance;
+      const DiffStats d = compareImages(g.value(), c.value(), liveTol);
+      liveMax = std::max({d.maxAbs[0], d.maxAbs[1], d.maxAbs[2]});
+      liveKey = lk;
+    }
+    previous = std::move(viewImage);
+    viewImage = std::move(img->image);
+    presenter.drawImage(viewImage, fb.x, fb.y);
+    const bool last = frames > 0 && frame + 1 >= frames;
+    const bool scriptDone = !script.empty() && scriptAt >= script.size();
+    char status[256];
+    std::snprintf(status, sizeof status, "%s | %s | %s | bump %s%s | %.1f ms", st.scene.c_str(), std::string(pathName(st.path)).c_str(),
+                  std::string(demoViewName(st.view)).c_str(), std::string(bumpName(st.bump)).c_str(),
+                  st.strength ? (" x" + sci(*st.strength)).c_str() : "", frameMs);
+    const std::string live = "gs vs cpu max " + sci(liveMax) + " (tolerance " + sci(liveTol) + ")";
+    std::vector<std::string> lines = {status, live};
+    if (!img->note.empty()) lines.push_back(img->note);
+    if (st.help)
+      for (const std::string& h : demoHelpLines()) lines.push_back(h);
+    else
+      lines.push_back("H: keys");
+    if (st.overlay) presenter.drawText(lines, fb.x, fb.y, std::max(1, std::min(fb.x, fb.y) / 256));
+    if (windowShot && (last || (frames == 0 && scriptDone))) {
+      // What the window shows, overlay included (the tests check that it is the
+      // screenshot outside the overlay's box).
+      if (Status s = writePng(*windowShot, presenter.readBackBuffer(fb.x, fb.y)); !s) return fail(s);
+    }
+    win.setTitle("gsbump demo - " + std::string(status) + " - " + live);
+    win.swapBuffers();
+    if (Status s = r.debugLog().take("demo frame"); !s) return fail(s);
+    const std::size_t overlayLines = st.overlay ? lines.size() : 0;
+    if (step) {
+      const std::size_t changed = changedPixels(previous, viewImage);
+      std::printf("script: %-14s view_changed_pixels=%zu overlay_lines=%zu->%zu %s\n", step->text.c_str(), changed,
+                  previousOverlayLines, overlayLines, describeState(st).c_str());
+      std::fflush(stdout);
+    }
+    previousOverlayLines = overlayLines;
+    const auto now = std::chrono::steady_clock::now();
+    if (verbose && std::chrono::duration<double>(now - lastPrint).count() >= 1.0) {
+      std::printf("demo: %s | %s\n", status, live.c_str());
+      std::fflush(stdout);
+      lastPrint = now;
+    }
+    if (last) break;
+    if (frames == 0 && scriptDone) break;
+  }
+  if (shot && !viewImage.data.empty())
+    if (Status s = writePng(*shot, viewImage); !s) return fail(s);
+  if (verbose) std::printf("demo: %s | gs vs cpu max %s (tolerance %s)\n", describeState(st).c_str(), sci(liveMax).c_str(), sci(liveTol).c_str());
+  return 0;
+}
+
+}  // namespace gsb

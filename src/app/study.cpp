@@ -1,0 +1,236 @@
+#include "app/study.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "app/demo.h"
+#include "app/png_io.h"
+#include "core/error_budget.h"
+#include "core/height_map.h"
+#include "core/image_compare.h"
+#include "core/reference_shading.h"
+#include "platform/context.h"
+#include "render/debug_views.h"
+#include "render/renderer.h"
+
+namespace gsb {
+namespace fs = std::filesystem;
+
+std::vector<StudyImage> studyImageList() {
+  return {
+      {"height.png", "height map of the first material (grey, 1 = high)"},
+      {"normal-map.png", "the normal map made from it: rgb = n * 0.5 + 0.5, tangent space"},
+      {"shaded-gs.png", "gs: frame built per triangle in the geometry shader (Lengyel, robust)"},
+      {"shaded-cpu.png", "cpu: the same frame in double on the CPU, uploaded per corner"},
+      {"shaded-gs-kilgard.png", "gs-kilgard: Kilgard's gradient frame in the geometry shader"},
+      {"view-normal-map.png", "perturbed normal in object space, n_obj * 0.5 + 0.5 (gs frame)"},
+      {"view-frames.png", "per-triangle frame at the centroid: T red, B green, N blue (geometry shader lines)"},
+      {"view-handedness.png", "handedness per triangle: green w = +1, red w = -1 (mirrored UVs)"},
+      {"view-fallback.png", "fallback overlay: flagged triangles coloured, NaN/Inf pixels magenta"},
+      {"heat-gs-vs-cpu.png", "|gs - cpu| as a heat map, scaled to max(largest difference, tolerance)"},
+      {"heat-gs-kilgard-vs-gs.png", "|gs-kilgard - gs| as a heat map, scaled the same way"},
+      {"shaded-gs-cube.png", "gs with l, v, h normalised by a 32x32-per-face normalization cube map"},
+      {"heat-cube-vs-normalize.png", "|cube map - normalize()| as a heat map: the cube map's error"},
+  };
+}
+
+namespace {
+
+int fail(const Status& st) {
+  std::fprintf(stderr, "gsbump: error: %s\n", st.message.c_str());
+  return st.exitCode();
+}
+
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3e", v);
+  return b;
+}
+
+ImageF toImageF(const ImageRGBA8& img) {
+  ImageF out(img.width, img.height, 4);
+  for (std::size_t i = 0; i < img.data.size(); ++i) out.data[i] = float(img.data[i]) / 255.0f;
+  return out;
+}
+
+ImageF greyImage(const ImageF& h) {
+  ImageF out(h.width, h.height, 4);
+  for (int y = 0; y < h.height; ++y)
+    for (int x = 0; x < h.width; ++x) {
+      for (int c = 0; c < 3; ++c) out.at(x, y, c) = h.at(x, y, 0);
+      out.at(x, y, 3) = 1.0f;
+    }
+  return out;
+}
+
+double maxRgb(const DiffStats& d) { return std::max({d.maxAbs[0], d.maxAbs[1], d.maxAbs[2]}); }
+
+ImageF heat(const ImageF& a, const ImageF& b, double tolerance, double* maxDiff) {
+  const DiffStats d = compareImages(a, b, tolerance);
+  *maxDiff = maxRgb(d);
+  std::vector<glm::dvec4> ref(b.data.size() / 4);
+  for (std::size_t p = 0; p < ref.size(); ++p) ref[p] = glm::dvec4(b.data[4 * p], b.data[4 * p + 1], b.data[4 * p + 2], b.data[4 * p + 3]);
+  return heatMap(a, ref, std::vector<double>(ref.size(), std::max(*maxDiff, tolerance)));
+}
+
+double angleDeg(glm::vec3 a, glm::vec3 b) {
+  const double la = glm::length(glm::dvec3(a)), lb = glm::length(glm::dvec3(b));
+  if (!(la > 0) || !(lb > 0)) return 0;
+  const double c = std::clamp(glm::dot(glm::dvec3(a), glm::dvec3(b)) / (la * lb), -1.0, 1.0);
+  return glm::degrees(std::acos(c));
+}
+
+std::string htmlEscape(const std::string& s) {
+  std::string o;
+  for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return o;
+}
+
+}  // namespace
+
+int runStudy(const Args& a) {
+  const auto sceneName = a.get("scene"), out = a.get("out");
+  if (!sceneName || !out) return fail(makeError(ErrorCode::kUsage, "study needs --scene S and --out DIR"));
+  glm::ivec2 size(256, 256);
+  if (auto s = a.get("size")) {
+    auto v = parseSize("size", *s, 4096);
+    if (!v.isOk()) return fail(v.status());
+    size = v.value();
+  }
+  const std::string backendText = a.get("backend").value_or("egl");
+  const auto backend = parseBackend(backendText);
+  if (!backend) return fail(makeError(ErrorCode::kUsage, "--backend: unknown backend '" + backendText + "' (known: egl, osmesa)"));
+  SceneOptions options;
+  if (auto t = a.get("tess")) {
+    auto v = parseIntPair("tess", *t, 4096);
+    if (!v.isOk()) return fail(v.status());
+    options.tess = v.value();
+  }
+  auto built = buildScene(*sceneName, options);
+  if (!built.isOk()) return fail(built.status());
+  const Scene& scene = built.value();
+  if (fs::exists(*out) && !fs::is_directory(*out)) return fail(makeError(ErrorCode::kIo, "--out: '" + *out + "' exists and is not a directory"));
+  std::error_code ec;
+  fs::create_directories(*out, ec);
+  if (ec) return fail(makeError(ErrorCode::kIo, "--out: cannot create '" + *out + "': " + ec.message()));
+  const fs::path dir(*out);
+  if (Status st = checkWritable((dir / "index.html").string()); !st) return fail(makeError(st.code, "--out: " + st.message));
+
+#ifndef NDEBUG
+  const bool debug = true;
+#else
+  const bool debug = a.has("gl-debug");
+#endif
+  auto ctx = createContext({*backend, debug});
+  if (!ctx.isOk()) return fail(ctx.status());
+  auto rr = Renderer::create(ctx.value()->getProcAddress(), debug);
+  if (!rr.isOk()) return fail(makeError(rr.status().code, "backend " + backendText + ": " + rr.status().message));
+  Renderer& r = *rr.value();
+  DebugViews views;
+  std::map<std::string, ImageF> images;
+  const int w = size.x, h = size.y;
+
+  // Inputs: the height map of the first material and the normal map made from it.
+  const bool stucco = !scene.materials.empty() && scene.materials[0].name == "stucco";
+  images["height.png"] = greyImage(stucco ? makeStuccoHeight(256) : makeBrickHeight(256));
+  if (!scene.materials.empty() && scene.materials[0].normalMap) images["normal-map.png"] = toImageF(*scene.materials[0].normalMap);
+
+  // The shaded paths and the debug views (the same code as the demo's views).
+  const auto view = [&](DemoView v, Path p, Path q) -> Result<ImageF> {
+    auto img = renderDemoView(r, views, scene, v, p, q, w, h);
+    if (!img.isOk()) return img.status();
+    return std::move(img->image);
+  };
+  struct Job {
+    const char* file;
+    DemoView view;
+    Path path;
+  };
+  const Job jobs[] = {{"shaded-gs.png", DemoView::kShaded, Path::kGs},
+                      {"shaded-cpu.png", DemoView::kShaded, Path::kCpu},
+                      {"shaded-gs-kilgard.png", DemoView::kShaded, Path::kGsKilgard},
+                      {"view-normal-map.png", DemoView::kNormalMap, Path::kGs},
+                      {"view-frames.png", DemoView::kFrames, Path::kGs},
+                      {"view-handedness.png", DemoView::kHandedness, Path::kGs},
+                      {"view-fallback.png", DemoView::kFallback, Path::kGs}};
+  for (const Job& j : jobs) {
+    auto img = view(j.view, j.path, Path::kCpu);
+    if (!img.isOk()) return fail(img.status());
+    images[j.file] = std::move(img.value());
+  }
+  const double tol = sceneBudget(scene).channelTolerance;
+  double gsCpu = 0, kilgardGs = 0, cubeErr = 0;
+  images["heat-gs-vs-cpu.png"] = heat(images["shaded-gs.png"], images["shaded-cpu.png"], tol, &gsCpu);
+  images["heat-gs-kilgard-vs-gs.png"] = heat(images["shaded-gs-kilgard.png"], images["shaded-gs.png"], tol, &kilgardGs);
+  // The normalization cube map (kFeatureCubeNormalize), 32x32 per face as in bench.
+  Scene cube = scene;
+  cube.features |= kFeatureCubeNormalize;
+  cube.normalizeCube = makeNormalizationCubeMap(32);
+  auto cubeImg = r.render(cube, Path::kGs, w, h);
+  if (!cubeImg.isOk()) return fail(cubeImg.status());
+  images["shaded-gs-cube.png"] = std::move(cubeImg.value());
+  images["heat-cube-vs-normalize.png"] = heat(images["shaded-gs-cube.png"], images["shaded-gs.png"], tol, &cubeErr);
+
+  // Per-triangle frames from the frame capture (transform feedback), corner 0 of each
+  // triangle, with Kilgard's frame at the same corner for comparison.
+  auto gsFrames = r.captureFrames(scene, Path::kGs);
+  if (!gsFrames.isOk()) return fail(gsFrames.status());
+  auto kgFrames = r.captureFrames(scene, Path::kGsKilgard);
+  if (!kgFrames.isOk()) return fail(kgFrames.status());
+  std::string csv = "draw,triangle,t_x,t_y,t_z,b_x,b_y,b_z,n_x,n_y,n_z,handedness,flags,kilgard_t_deg,kilgard_b_deg\n";
+  std::size_t triangles = 0, mirrored = 0, flagged = 0;
+  double kilgardMaxDeg = 0, kilgardSumDeg = 0;
+  for (std::size_t d = 0; d < gsFrames->size(); ++d) {
+    const std::vector<CapturedCorner>& g = gsFrames.value()[d];
+    const std::vector<CapturedCorner>& k = kgFrames.value()[d];
+    for (std::size_t t = 0; t + 2 < g.size(); t += 3) {
+      const CapturedCorner& c = g[t];
+      const int flags = g[t].flags | g[t + 1].flags | g[t + 2].flags;
+      const int hand = glm::dot(glm::cross(c.t, c.b), c.n) < 0 ? -1 : 1;
+      const double kt = angleDeg(c.t, k[t].t), kb = angleDeg(c.b, k[t].b);
+      char row[400];
+      std::snprintf(row, sizeof row, "%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%.6g,%.6g\n", d, t / 3, c.t.x, c.t.y,
+                    c.t.z, c.b.x, c.b.y, c.b.z, c.n.x, c.n.y, c.n.z, hand, flags, kt, kb);
+      csv += row;
+      ++triangles;
+      mirrored += hand < 0;
+      flagged += flags != 0;
+      kilgardMaxDeg = std::max(kilgardMaxDeg, kt);
+      kilgardSumDeg += kt;
+    }
+  }
+
+  for (const auto& [file, img] : images)
+    if (Status st = writePng((dir / file).string(), img); !st) return fail(st);
+  if (Status st = writeTextFile((dir / "frames.csv").string(), csv); !st) return fail(st);
+
+  const std::string summary = "scene " + scene.name + ", " + std::to_string(w) + "x" + std::to_string(h) + ", " + std::to_string(triangles) +
+                              " triangles (" + std::to_string(mirrored) + " mirrored, " + std::to_string(flagged) +
+                              " with a fallback); gs vs cpu max " + sci(gsCpu) + " (tolerance " + sci(tol) + "); gs-kilgard vs gs max " +
+                              sci(kilgardGs) + ", Kilgard's T off Lengyel's by up to " + sci(kilgardMaxDeg) + " deg (mean " +
+                              sci(triangles ? kilgardSumDeg / double(triangles) : 0.0) + "); cube map vs normalize() max " + sci(cubeErr);
+  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>gsbump study: " + htmlEscape(scene.name) +
+                     "</title>\n<style>body{font-family:sans-serif;background:#222;color:#ddd}figure{display:inline-block;margin:8px;"
+                     "width:" + std::to_string(std::max(w, 256)) + "px;vertical-align:top}img{image-rendering:pixelated;width:100%}"
+                     "figcaption{font-size:13px}a{color:#8cf}</style></head><body>\n<h1>gsbump study: " + htmlEscape(scene.name) +
+                     "</h1>\n<p>" + htmlEscape(scene.description) + "</p>\n<p>" + htmlEscape(summary) +
+                     "</p>\n<p>Per-triangle frames from the geometry shader's frame capture: <a href=\"frames.csv\">frames.csv</a> "
+                     "(corner 0 of each triangle; handedness = sign(dot(cross(T, B), N)); flags = FrameFlag bits of the three "
+                     "corners; kilgard_*_deg = angle to Kilgard's frame at the same corner).</p>\n";
+  for (const StudyImage& i : studyImageList()) {
+    if (!images.count(i.file)) continue;
+    html += "<figure><img src=\"" + i.file + "\" alt=\"" + htmlEscape(i.caption) + "\"><figcaption><b>" + i.file + "</b>: " +
+            htmlEscape(i.caption) + "</figcaption></figure>\n";
+  }
+  html += "<p>Made by <code>gsbump study --scene " + htmlEscape(scene.name) + " --out DIR --size " + std::to_string(w) + "x" +
+          std::to_string(h) + "</code>.</p>\n</body></html>\n";
+  if (Status st = writeTextFile((dir / "index.html").string(), html); !st) return fail(st);
+  if (Status st = r.debugLog().take("study"); !st) return fail(st);
+  std::printf("study: %s\nstudy: wrote %zu images, frames.csv and index.html to %s\n", summary.c_str(), images.size(), dir.string().c_str());
+  return 0;
+}
+
+}  // namespace gsb
