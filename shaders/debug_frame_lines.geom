@@ -32,7 +32,7 @@ void segment(vec3 from, vec3 dir, vec3 color) {
 
 void main() {
   vec3 p0 = gs_in[0].position, p1 = gs_in[1].position, p2 = gs_in[2].position;
-  vec3 centroid = (p0 + p1 + p2) / 3.0;
+  vec3 mid = (p0 + p1 + p2) / 3.0;
   vec3 nMean = gs_in[0].normal + gs_in[1].normal + gs_in[2].normal;
 #if defined(GSB_PATH_GS)
   RobustTriangle rt = robustTriangle(p0, p1, p2, gs_in[0].uv, gs_in[1].uv, gs_in[2].uv);
@@ -45,7 +45,7 @@ void main() {
 #error "debug_frame_lines.geom needs GSB_PATH_GS or GSB_PATH_GS_KILGARD"
 #endif
   float len = u_lineScale * sqrt(0.5 * length(cross(p1 - p0, p2 - p0)));
-  segment(centroid, len * f.t, vec3(1.0, 0.0, 0.0));
-  segment(centroid, len * f.b, vec3(0.0, 1.0, 0.0));
-  segment(centroid, len * f.n, vec3(0.0, 0.3, 1.0));
+  segment(mid, len * f.t, vec3(1.0, 0.0, 0.0));
+  segment(mid, len * f.b, vec3(0.0, 1.0, 0.0));
+  segment(mid, len * f.n, vec3(0.0, 0.3, 1.0));
 }

@@ -581,7 +581,7 @@ int runDemo(const Args& a) {
   ImageF viewImage, previous;
   std::size_t previousOverlayLines = 0;
   double frameMs = 0;
-  auto lastPrint = std::chrono::steady_clock::now();
+  auto lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(2);  // the first frame prints at once
   std::size_t scriptAt = 0;
   for (int frame = 0;; ++frame) {
     win.pollEvents();
