@@ -15,10 +15,8 @@
 #include "app/bench.h"
 #include "app/comparison.h"
 #include "app/demo.h"
-#include "app/demo.h"
 #include "app/png_io.h"
 #include "app/stability.h"
-#include "app/study.h"
 #include "app/study.h"
 #include "platform/context.h"
 #include "render/renderer.h"
@@ -51,14 +49,6 @@ usage:
   gsbump study --scene S --out DIR [--size WxH]
                               what docs/study shows, for any scene: per-triangle frames (CSV),
                               height, normal, frame, handedness and difference images, index.html
-  gsbump demo [--scene S] [--path P] [--view V] [--size WxH] [--frames N --screenshot FILE.png]
-              [--window-shot FILE.png] [--script "KEYS"]
-                              a window (GLFW, GL 4.5 core): orbit, light, scene/path/bump/view
-                              switching, live gs-vs-cpu difference; H shows the keys; exit 3
-                              without a display
-  gsbump study --scene S --out DIR [--size WxH]
-                              what docs/study shows, for any scene: per-triangle frames (CSV),
-                              height, normal, frame, handedness and difference images, index.html
   gsbump help
 
 common options:
@@ -67,8 +57,6 @@ common options:
   --normal-map FILE.png       replace every material's normal map
   --height-map FILE.png       replace every material's height map (red channel)
   --bump-strength X           height-map relief in texels (>= 0)
-  --orbit YAW,PITCH,DIST      (render, demo) camera around the scene's target, degrees and units
-  --light X,Y,Z               (render, demo) world position of the first light
   --orbit YAW,PITCH,DIST      (render, demo) camera around the scene's target, degrees and units
   --light X,Y,Z               (render, demo) world position of the first light
   --formulation robust|naive  frame setup of gs and cpu (default robust; naive = Lengyel as written)
