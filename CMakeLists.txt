@@ -45,6 +45,7 @@ add_library(gsbump_core STATIC
   src/core/stability_battery.cpp
   src/core/analytic_reference.cpp
   src/core/svg_plot.cpp
+  src/core/displacement.cpp
 )
 target_include_directories(gsbump_core PUBLIC src)
 set_source_files_properties(src/core/fast_tangents.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")  # sqrt inline (IEEE), never -ffast-math

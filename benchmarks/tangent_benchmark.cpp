@@ -1,10 +1,23 @@
 // CPU tangent generation on indexed tori of 1e3 to 1e6 triangles, single-threaded.
-// Counters: ns_per_tri (time per iteration / triangles) and bytes (input + output).
+// Counters: ns_per_tri (time per iteration / triangles), bytes (input + output +
+// working memory), staging (working memory beyond input and output) and rss_delta (the
+// process's peak resident set while the benchmark ran, minus its resident set before:
+// the peak is reset through /proc/self/clear_refs; 0 where that is not available).
+//
+// The fast generators (core/fast_tangents.h) run twice: writing into output (and
+// workspace) buffers allocated once, which is the generator's own cost, and returning a
+// freshly allocated std::vector per call ("Alloc"), which is how the reference
+// generators above are called (so that part of their time is the allocation, zeroing
+// and first-touch page faults of the output).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <map>
+#include <memory>
 
+#include "core/fast_tangents.h"
 #include "core/tangent_frame.h"
 #include "core/torus.h"
 
@@ -23,6 +36,36 @@ const gsb::Mesh& torusMesh(int triangles) {
 
 // ns_per_tri prints with an 's' suffix (Google Benchmark's unit for inverted rates); the
 // number is nanoseconds per triangle.
+// Resident-set figures of this process in bytes from /proc/self/status ("VmRSS:",
+// "VmHWM:"), or -1.
+long long procStatusBytes(const char* key) {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return -1;
+  char line[256];
+  long long kb = -1;
+  const std::size_t n = std::strlen(key);
+  while (std::fgets(line, sizeof line, f))
+    if (std::strncmp(line, key, n) == 0) kb = std::atoll(line + n);
+  std::fclose(f);
+  return kb < 0 ? -1 : kb * 1024;
+}
+
+// Resets the peak resident set (Linux: writing 5 to clear_refs) and returns the
+// current one, or -1 where either is unavailable.
+long long resetPeakRss() {
+  std::FILE* f = std::fopen("/proc/self/clear_refs", "w");
+  if (!f) return -1;
+  const bool ok = std::fputs("5", f) >= 0;
+  if (std::fclose(f) != 0 || !ok) return -1;
+  return procStatusBytes("VmRSS:");
+}
+
+void memoryCounters(benchmark::State& state, long long rssBefore, std::size_t stagingBytes) {
+  const long long peak = procStatusBytes("VmHWM:");
+  state.counters["rss_delta"] = rssBefore < 0 || peak < 0 ? 0.0 : double(peak - rssBefore);
+  state.counters["staging"] = double(stagingBytes);
+}
+
 void counters(benchmark::State& state, const gsb::Mesh& m, std::size_t outBytes) {
   const double tris = double(m.triangleCount());
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(m.triangleCount()));
@@ -34,16 +77,21 @@ void counters(benchmark::State& state, const gsb::Mesh& m, std::size_t outBytes)
 
 // Runs `generate(mesh)` per iteration; `extraBytes` is working memory beyond the output.
 template <class Generate>
-void run(benchmark::State& state, Generate generate, std::size_t extraBytesPerVertex = 0) {
+void run(benchmark::State& state, Generate generate, std::size_t extraBytesPerVertex = 0, std::size_t fixedExtraBytes = 0) {
   const gsb::Mesh& m = torusMesh(int(state.range(0)));
   std::size_t out = 0;
+  const long long rss = resetPeakRss();
   for (auto _ : state) {
     std::vector<glm::vec4> t = generate(m);
-    out = t.size() * sizeof(glm::vec4) + m.positions.size() * extraBytesPerVertex;
+    out = t.size() * sizeof(glm::vec4) + m.positions.size() * extraBytesPerVertex + fixedExtraBytes;
     benchmark::DoNotOptimize(t.data());
   }
   counters(state, m, out);
+  memoryCounters(state, rss, m.positions.size() * extraBytesPerVertex + fixedExtraBytes);
 }
+
+// Output storage allocated once and not zeroed (the generators overwrite every entry).
+std::unique_ptr<glm::vec4[]> uninitialised(std::size_t n) { return std::unique_ptr<glm::vec4[]>(new glm::vec4[n]); }
 
 void BM_CornerTangentsRobust(benchmark::State& state) {
   run(state, [](const gsb::Mesh& m) { return gsb::cornerTangents(m, gsb::Formulation::kRobust); });
@@ -58,10 +106,81 @@ void BM_SmoothVertexTangents(benchmark::State& state) {
   run(state, [](const gsb::Mesh& m) { return gsb::smoothVertexTangents(m); }, 2 * sizeof(glm::dvec3));
 }
 
+// Fast per-corner into a reused output buffer: the generator's own cost.
+void BM_FastCornerTangents(benchmark::State& state) {
+  const gsb::Mesh& m = torusMesh(int(state.range(0)));
+  const long long rss = resetPeakRss();
+  auto out = uninitialised(m.indices.size());
+  const std::span<glm::vec4> o(out.get(), m.indices.size());
+  gsb::FastTangentStats st;
+  for (auto _ : state) {
+    st = gsb::fastCornerTangents(m, o);
+    benchmark::DoNotOptimize(out.get());
+    benchmark::ClobberMemory();
+  }
+  counters(state, m, o.size_bytes() + gsb::fastCornerStagingBytes());
+  memoryCounters(state, rss, gsb::fastCornerStagingBytes());
+  state.counters["fallbacks"] = double(st.fallbackCount);
+}
+
+// The same with the FrameFlag output (one int per corner), as the cpu path asks for it.
+void BM_FastCornerTangentsFlags(benchmark::State& state) {
+  const gsb::Mesh& m = torusMesh(int(state.range(0)));
+  const long long rss = resetPeakRss();
+  auto out = uninitialised(m.indices.size());
+  std::unique_ptr<int[]> flags(new int[m.indices.size()]);
+  const std::span<glm::vec4> o(out.get(), m.indices.size());
+  const std::span<int> f(flags.get(), m.indices.size());
+  for (auto _ : state) {
+    gsb::fastCornerTangents(m, o, f);
+    benchmark::DoNotOptimize(out.get());
+    benchmark::DoNotOptimize(flags.get());
+    benchmark::ClobberMemory();
+  }
+  counters(state, m, o.size_bytes() + f.size_bytes() + gsb::fastCornerStagingBytes());
+  memoryCounters(state, rss, gsb::fastCornerStagingBytes());
+}
+
+// Fast per-corner returning a new std::vector per call, like the references above.
+void BM_FastCornerTangentsAlloc(benchmark::State& state) {
+  run(state, [](const gsb::Mesh& m) { return gsb::fastCornerTangents(m); }, 0, gsb::fastCornerStagingBytes());
+}
+
+// Fast per-vertex into a reused output buffer and workspace.
+void BM_FastVertexTangents(benchmark::State& state) {
+  const gsb::Mesh& m = torusMesh(int(state.range(0)));
+  const long long rss = resetPeakRss();
+  auto out = uninitialised(m.vertexCount());
+  const std::span<glm::vec4> o(out.get(), m.vertexCount());
+  gsb::FastVertexWorkspace work;
+  gsb::FastTangentStats st;
+  for (auto _ : state) {
+    st = gsb::fastVertexTangents(m, o, work);
+    benchmark::DoNotOptimize(out.get());
+    benchmark::ClobberMemory();
+  }
+  const std::size_t staging = work.bytes() + gsb::fastVertexStagingBytes();
+  counters(state, m, o.size_bytes() + staging);
+  memoryCounters(state, rss, staging);
+  state.counters["fallbacks"] = double(st.fallbackCount);
+}
+
+// Fast per-vertex returning a new std::vector (and a new workspace) per call.
+void BM_FastVertexTangentsAlloc(benchmark::State& state) {
+  // The workspace: 8 floats and one count per vertex, plus the block staging.
+  run(state, [](const gsb::Mesh& m) { return gsb::fastVertexTangents(m); }, 8 * sizeof(float) + sizeof(std::uint32_t),
+      gsb::fastVertexStagingBytes());
+}
+
 }  // namespace
 
 BENCHMARK(BM_CornerTangentsRobust)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CornerTangentsNaive)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothVertexTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastCornerTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastCornerTangentsFlags)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastCornerTangentsAlloc)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastVertexTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastVertexTangentsAlloc)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

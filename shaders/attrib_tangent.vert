@@ -1,5 +1,6 @@
 // Vertex stage of the attribute paths (cpu, cpu-smooth, analytic): the tangent arrives
 // as an attribute (xyz, w = handedness), computed on the CPU; no geometry stage.
+// Displaced scenes arrive here already displaced on the CPU (displaceMesh()).
 #include "lib/tangent_frame.glsl"
 #include "lib/tangent_space_outputs.glsl"
 
@@ -14,6 +15,9 @@ out ShadeIn {
   vec2 uv;
   vec3 viewTs;
   vec3 lightTs[GSB_LIGHT_COUNT];
+#ifdef GSB_SHADOW
+  vec4 shadowCoord;
+#endif
 } vs_out;
 
 invariant gl_Position;
@@ -25,5 +29,8 @@ void main() {
   vs_out.uv = a_texcoord;
   vs_out.viewTs = o.viewTs;
   for (int k = 0; k < GSB_LIGHT_COUNT; ++k) vs_out.lightTs[k] = o.lightTs[k];
+#ifdef GSB_SHADOW
+  vs_out.shadowCoord = o.shadowCoord;
+#endif
   gl_Position = u_mvp * vec4(a_position, 1.0);
 }

@@ -9,12 +9,18 @@ in ShadeIn {
   vec2 uv;
   vec3 viewTs;
   vec3 lightTs[GSB_LIGHT_COUNT];
+#ifdef GSB_SHADOW
+  vec4 shadowCoord;
+#endif
 } gs_in[];
 
 out ShadeIn {
   vec2 uv;
   vec3 viewTs;
   vec3 lightTs[GSB_LIGHT_COUNT];
+#ifdef GSB_SHADOW
+  vec4 shadowCoord;
+#endif
 } gs_out;
 
 void main() {
@@ -22,6 +28,9 @@ void main() {
     gs_out.uv = gs_in[i].uv;
     gs_out.viewTs = gs_in[i].viewTs;
     for (int k = 0; k < GSB_LIGHT_COUNT; ++k) gs_out.lightTs[k] = gs_in[i].lightTs[k];
+#ifdef GSB_SHADOW
+    gs_out.shadowCoord = gs_in[i].shadowCoord;
+#endif
     gl_Position = gl_in[i].gl_Position;
     EmitVertex();
   }

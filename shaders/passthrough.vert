@@ -1,5 +1,11 @@
 // Vertex stage of the geometry-shader paths (gs, gs-kilgard): no tangent attribute.
 // Passes object-space position, normal and texcoord to tangent_setup.geom.
+//   GSB_DISPLACE  move the vertex along its normal by the height map first
+//                 (lib/displace.glsl); the geometry stage then builds the frame and the
+//                 normal of the displaced triangle.
+#ifdef GSB_DISPLACE
+#include "lib/displace.glsl"
+#endif
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_texcoord;
@@ -15,8 +21,13 @@ out SetupIn {
 invariant gl_Position;
 
 void main() {
-  vs_out.position = a_position;
+#ifdef GSB_DISPLACE
+  vec3 p = displacedPosition(a_position, a_normal, a_texcoord);
+#else
+  vec3 p = a_position;
+#endif
+  vs_out.position = p;
   vs_out.normal = a_normal;
   vs_out.uv = a_texcoord;
-  gl_Position = u_mvp * vec4(a_position, 1.0);
+  gl_Position = u_mvp * vec4(p, 1.0);
 }

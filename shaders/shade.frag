@@ -17,7 +17,17 @@ in ShadeIn {
   vec2 uv;
   vec3 viewTs;
   vec3 lightTs[GSB_LIGHT_COUNT];
+#ifdef GSB_SHADOW
+  vec4 shadowCoord;
+#endif
 } fs_in;
+#endif
+#if defined(GSB_SHADOW) && defined(GSB_DERIVATIVE_FRAME)
+uniform mat4 u_shadowMvp;
+#endif
+#ifdef GSB_SHADOW
+// Light 0's shadow map (shadow_depth.vert), depth compare with 2x2 bilinear PCF.
+layout(binding = 4) uniform sampler2DShadow u_shadowMap;
 #endif
 
 uniform vec3 u_lightColor[GSB_LIGHT_COUNT];
@@ -66,5 +76,11 @@ void main() {
   vec3 specular = vec3(0.0);
   float shininess = 1.0;
 #endif
-  fragColor = vec4(shadeTangentSpace(n, base, viewTs, lightTs, u_lightColor, u_ambient, specular, shininess), 1.0);
+  vec3 lightColor[GSB_LIGHT_COUNT] = u_lightColor;
+#if defined(GSB_SHADOW) && defined(GSB_DERIVATIVE_FRAME)
+  lightColor[0] *= textureProj(u_shadowMap, u_shadowMvp * vec4(fs_in.position, 1.0));  // per pixel: no setup stage
+#elif defined(GSB_SHADOW)
+  lightColor[0] *= textureProj(u_shadowMap, fs_in.shadowCoord);  // 0 in shadow .. 1 lit
+#endif
+  fragColor = vec4(shadeTangentSpace(n, base, viewTs, lightTs, lightColor, u_ambient, specular, shininess), 1.0);
 }

@@ -4,6 +4,9 @@
 //   GSB_PATH_GS          Lengyel's dP/ds, dP/dt, Gram-Schmidt against each vertex normal, in the
 //                        robust formulation (GSB_NAIVE: Lengyel's text as written)
 //   GSB_PATH_GS_KILGARD  Kilgard 2007: normalised texcoord gradients crossed with the normal
+//   GSB_DISPLACE         the vertex stage displaced the corners: the normal is the displaced
+//                        triangle's own, cross(p1 - p0, p2 - p0) (src/core/displacement.h)
+//   GSB_SHADOW           also emit the light-0 shadow-map coordinate (lib/tangent_space_outputs.glsl)
 // Test-only variants (never reached from a scene):
 //   GSB_CAPTURE          also write the frame and the emitted vectors to transform feedback
 //   GSB_FAULT_*          a known bug, injected to show the equivalence checks catch it
@@ -23,6 +26,9 @@ out ShadeIn {
   vec2 uv;
   vec3 viewTs;
   vec3 lightTs[GSB_LIGHT_COUNT];
+#ifdef GSB_SHADOW
+  vec4 shadowCoord;
+#endif
 } gs_out;
 
 #ifdef GSB_CAPTURE
@@ -34,6 +40,7 @@ layout(xfb_buffer = 0, xfb_offset = 24) out vec3 cap_n;
 layout(xfb_buffer = 0, xfb_offset = 36) out vec3 cap_viewTs;
 layout(xfb_buffer = 0, xfb_offset = 48) out vec3 cap_lightTs[GSB_LIGHT_COUNT];
 layout(xfb_buffer = 0, xfb_offset = 48 + 12 * GSB_LIGHT_COUNT) out float cap_flags;
+layout(xfb_buffer = 0, xfb_offset = 52 + 12 * GSB_LIGHT_COUNT) out vec3 cap_position;
 #endif
 
 void main() {
@@ -54,20 +61,29 @@ void main() {
 #else
 #error "tangent_setup.geom needs GSB_PATH_GS or GSB_PATH_GS_KILGARD"
 #endif
+#ifdef GSB_DISPLACE
+  // C++: faceNormal(). Unnormalised; robustTangent normalises it (or falls back).
+  precise vec3 e1 = gs_in[1].position - gs_in[0].position;
+  precise vec3 e2 = gs_in[2].position - gs_in[0].position;
+  precise vec3 faceN = vec3(e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z, e1.x * e2.y - e1.y * e2.x);
+  vec3 cornerNormal[3] = vec3[3](faceN, faceN, faceN);
+#else
+  vec3 cornerNormal[3] = vec3[3](gs_in[0].normal, gs_in[1].normal, gs_in[2].normal);
+#endif
   for (int i = 0; i < 3; ++i) {
     int flags = 0;
 #if defined(GSB_PATH_GS) && defined(GSB_NAIVE)
-    vec3 n = normalize(gs_in[i].normal);
+    vec3 n = normalize(cornerNormal[i]);
     vec4 tangent = lengyelTangent(n, d.sdir, d.tdir);
     vec3 sdir = d.sdir;
 #elif defined(GSB_PATH_GS)
-    RobustCorner rc = robustTangent(gs_in[i].normal, rt);
+    RobustCorner rc = robustTangent(cornerNormal[i], rt);
     vec3 n = rc.normal;
     vec4 tangent = rc.tangent;
     vec3 sdir = rt.sdir;
     flags = rc.flags;
 #else
-    vec3 n = normalize(gs_in[i].normal);
+    vec3 n = normalize(cornerNormal[i]);
 #endif
 #if defined(GSB_PATH_GS)
 #if defined(GSB_FAULT_NO_GRAM_SCHMIDT)
@@ -90,10 +106,14 @@ void main() {
     cap_viewTs = o.viewTs;
     for (int k = 0; k < GSB_LIGHT_COUNT; ++k) cap_lightTs[k] = o.lightTs[k];
     cap_flags = float(flags);
+    cap_position = gs_in[i].position;
 #endif
     gs_out.uv = gs_in[i].uv;
     gs_out.viewTs = o.viewTs;
     for (int k = 0; k < GSB_LIGHT_COUNT; ++k) gs_out.lightTs[k] = o.lightTs[k];
+#ifdef GSB_SHADOW
+    gs_out.shadowCoord = o.shadowCoord;
+#endif
     gl_Position = gl_in[i].gl_Position;
     EmitVertex();
   }

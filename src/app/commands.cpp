@@ -57,6 +57,12 @@ common options:
   --normal-map FILE.png       replace every material's normal map
   --height-map FILE.png       replace every material's height map (red channel)
   --bump-strength X           height-map relief in texels (>= 0)
+  --displace AMOUNT           displacement mapping (brick-wall, two-planes, torus): vertices move
+                              along the normal by AMOUNT * height; normals from the displaced
+                              triangles; default tessellation 128x128 (torus 384x128), at most
+                              4194304 triangles
+  --detail-bump               with --displace: keep the normal map on the displaced surface
+  --shadows                   a shadow map for light 0, used by every path
   --orbit YAW,PITCH,DIST      (render, demo) camera around the scene's target, degrees and units
   --light X,Y,Z               (render, demo) world position of the first light
   --formulation robust|naive  frame setup of gs and cpu (default robust; naive = Lengyel as written)
@@ -127,6 +133,13 @@ Result<SceneOptions> sceneOptionsOf(const Args& args) {
     if (v.value() < 0) return makeError(ErrorCode::kUsage, "--bump-strength: must be >= 0");
     o.bumpStrength = v.value();
   }
+  if (auto d = args.get("displace")) {
+    auto v = parseFloat("displace", *d);
+    if (!v.isOk()) return v.status();
+    o.displace = v.value();
+  }
+  o.detailBump = args.has("detail-bump");
+  o.shadows = args.has("shadows");
   if (auto f = args.get("normal-map")) {
     auto img = readPngRGBA8(*f);
     if (!img.isOk()) return makeError(img.status().code, "--normal-map: " + img.status().message);
@@ -190,7 +203,11 @@ void printCheckLine(const ComparisonReport& r, Backend b, const BudgetCheck& c) 
     std::snprintf(maxs, sizeof maxs, "%.2e", p.maxAbs);
     std::snprintf(means, sizeof means, "%.2e", p.meanAbs);
     over = (long long)p.pixelsOverBudget, total = (long long)p.covered;
-    std::snprintf(detail, sizeof detail, "worst pixel (%d,%d)", p.worstX, p.worstY);
+    if (c.isPositions)
+      std::snprintf(detail, sizeof detail, "corners not bit-equal to the CPU displacement: %zu; worst corner %d (draw %d)",
+                    p.pixelsOverBudget, p.worstX, p.worstY);
+    else
+      std::snprintf(detail, sizeof detail, "worst pixel (%d,%d)", p.worstX, p.worstY);
   }
   char overs[40];
   std::snprintf(overs, sizeof overs, "%lld/%lld", over, total);
@@ -295,7 +312,7 @@ Status writeComparisonImages(const ComparisonReport& r, const fs::path& dir) {
   }
   // Heat maps of error / per-pixel budget (black 0 .. red 1, white over budget).
   for (const BudgetCheck& c : r.checks) {
-    if (c.isFrames) continue;
+    if (c.isFrames || c.isPositions) continue;
     std::string name = "heat-" + c.name.substr(std::string("pixels:").size()) + ".png";
     std::replace(name.begin(), name.end(), ':', '-');
     const ImageF h = heatMap(r.images.at(r.checkImage.at(c.name)), r.checkReference.at(c.name), r.checkBudget.at(c.name));
@@ -325,6 +342,7 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
     const Scene* scene;
     Backend backend;
     std::vector<BudgetCheck> checks;
+    std::vector<std::string> skipped;
   };
   std::vector<CheckLines> checkLines;
   if (!json) printHeader();
@@ -342,7 +360,7 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
       } else {
         for (const PairResult& p : report->pairs) printPairLine(report.value(), b, p);
         if (b == backends.front()) printConvention(report.value());
-        checkLines.push_back({&scene, b, report.value().checks});
+        checkLines.push_back({&scene, b, report.value().checks, report.value().skippedChecks});
       }
       const fs::path dir = outDir / (scene.name + "-" + std::string(backendName(b)));
       if (Status st = writeComparisonImages(report.value(), dir); !st) return fail(st);
@@ -358,10 +376,12 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
   } else {
     std::printf("\n");
     printCheckHeader();
-    for (const auto& [scene, b, checks] : checkLines) {
+    for (const auto& [scene, b, checks, skipped] : checkLines) {
       ComparisonReport header;
       header.scene = scene->name;
       for (const BudgetCheck& c : checks) printCheckLine(header, b, c);
+      for (const std::string& why : skipped)
+        std::printf("%-11s %-7s skipped: %s\n", scene->name.c_str(), std::string(backendName(b)).c_str(), why.c_str());
     }
     std::printf("images, difference maps and heat maps in %s/ (equal pairs: white = over tolerance; differing pairs: scaled to their max)\n",
                 outDir.string().c_str());
@@ -370,8 +390,8 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
   return allPass ? 0 : 1;
 }
 
-const std::set<std::string> kValued = {"scene", "path", "backend", "size", "out", "out-dir", "tess", "normal-map", "height-map", "bump-strength", "formulation", "runs"};
-const std::set<std::string> kFlags = {"json", "verbose", "gl-debug", "help", "quick", "quiet"};
+const std::set<std::string> kValued = {"scene", "path", "backend", "size", "out", "out-dir", "tess", "normal-map", "height-map", "bump-strength", "formulation", "runs", "displace"};
+const std::set<std::string> kFlags = {"json", "verbose", "gl-debug", "help", "quick", "quiet", "detail-bump", "shadows"};
 
 Status requireOnly(const Args& a, const std::set<std::string>& allowed) {
   for (const auto& [k, v] : a.values)
@@ -542,7 +562,8 @@ int runCli(int argc, char** argv) {
   if (!parsed.isOk()) return fail(parsed.status());
   const Args& a = parsed.value();
   const std::string& cmd = a.command;
-  const std::set<std::string> gl = {"backend", "tess", "normal-map", "height-map", "bump-strength", "gl-debug", "verbose", "size", "formulation"};
+  const std::set<std::string> gl = {"backend", "tess", "normal-map", "height-map", "bump-strength", "gl-debug", "verbose", "size", "formulation",
+                                    "displace", "detail-bump", "shadows"};
   const auto with = [&](std::set<std::string> extra) { extra.insert(gl.begin(), gl.end()); return extra; };
 
   if (cmd == "help" || a.has("help")) {

@@ -33,9 +33,35 @@ const BudgetCheck* findCheck(const ComparisonReport& r, const std::string& name)
 
 namespace {
 
-Status addBudgetChecks(Renderer& renderer, const Scene& scene, int width, int height, const ComparisonOptions& o,
-                       ComparisonReport& r) {
-  Result<VisibilityBuffer> vis = renderer.renderVisibility(scene, width, height);
+// What the gs vertex stage displaced against displaceMesh(): expected equal to the bit
+// (src/core/displacement.h). Reported like a pixel check over corners.
+BudgetCheck positionCheck(const std::vector<std::vector<CapturedCorner>>& captured, const Scene& surface) {
+  BudgetCheck c;
+  c.name = "positions:gs";
+  c.isPositions = true;
+  PixelCheck& p = c.pixels;
+  for (std::size_t d = 0; d < captured.size(); ++d) {
+    const Mesh& m = surface.meshes[std::size_t(surface.draws[d].mesh)];
+    for (std::size_t k = 0; k < captured[d].size() && k < m.positions.size(); ++k) {
+      const glm::vec3 a = captured[d][k].position, b = m.positions[m.indices[k]];
+      const double err = glm::length(glm::dvec3(a) - glm::dvec3(b));
+      ++p.covered;
+      p.meanAbs += err;
+      if (!(a == b)) ++p.pixelsOverBudget;
+      if (!std::isfinite(err)) ++p.nonFinite;
+      if (err > p.maxAbs || !std::isfinite(err)) p.maxAbs = err, p.worstX = int(k), p.worstY = int(d);
+    }
+  }
+  if (p.covered) p.meanAbs /= double(p.covered);
+  p.maxErrorOverBudget = p.pixelsOverBudget ? INFINITY : 0.0;
+  return c;
+}
+
+Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surface, int width, int height,
+                       const ComparisonOptions& o, ComparisonReport& r) {
+  // The CPU references see the surface the attribute paths draw; the gs paths displace
+  // the scene's own meshes on the GPU.
+  Result<VisibilityBuffer> vis = renderer.renderVisibility(surface, width, height);
   if (!vis.isOk()) return vis.status();
   struct Side { Path path; FrameConvention convention; const char* name; };
   for (const Side& side : {Side{Path::kGs, FrameConvention::kLengyel, "gs"}, Side{Path::kGsKilgard, FrameConvention::kKilgard, "gs-kilgard"}}) {
@@ -45,11 +71,12 @@ Status addBudgetChecks(Renderer& renderer, const Scene& scene, int width, int he
     BudgetCheck frames;
     frames.name = std::string("frames:") + side.name;
     frames.isFrames = true;
-    frames.frames = checkFrames(scene, side.convention, captured.value(), o.formulation);
+    frames.frames = checkFrames(surface, side.convention, captured.value(), o.formulation);
     r.checks.push_back(std::move(frames));
+    if (scene.displacement && side.path == Path::kGs) r.checks.push_back(positionCheck(captured.value(), surface));
 
     const ImageF& img = r.images.at(side.path);
-    ReferenceImage ref = shadeReference(scene, side.convention, vis.value(), o.formulation);
+    ReferenceImage ref = shadeReference(surface, side.convention, vis.value(), o.formulation);
     if (side.path == Path::kGs) {
       BudgetCheck pc;
       pc.name = "pixels:gs:cpu";
@@ -58,6 +85,12 @@ Status addBudgetChecks(Renderer& renderer, const Scene& scene, int width, int he
       r.checkBudget[pc.name] = ref.pairTolerance;
       r.checkImage[pc.name] = side.path;
       r.checks.push_back(std::move(pc));
+    }
+    if (scene.features & kFeatureShadow) {
+      // The CPU reference shades without the shadow map; gs against cpu still holds,
+      // since both scale light 0 by the same shadow factor (same map, same coordinates).
+      r.skippedChecks.push_back(std::string("pixels:") + side.name + ":reference (the reference does not model shadows)");
+      continue;
     }
     BudgetCheck rc;
     rc.name = std::string("pixels:") + side.name + ":reference";
@@ -77,8 +110,9 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
   ComparisonReport r;
   r.scene = scene.name;
   r.width = width, r.height = height;
-  r.budget = sceneBudget(scene);
-  for (const Mesh& m : scene.meshes) {
+  const Scene surface = surfaceScene(scene);
+  r.budget = sceneBudget(surface);
+  for (const Mesh& m : surface.meshes) {
     const ConventionDifference c = kilgardVersusLengyel(m);
     r.convention.maxTangentDeg = std::max(r.convention.maxTangentDeg, c.maxTangentDeg);
     r.convention.maxBitangentDeg = std::max(r.convention.maxBitangentDeg, c.maxBitangentDeg);
@@ -94,7 +128,7 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
   }
   const double budgetDeg = r.budget.maxFrameAngle * 180.0 / 3.14159265358979;
   const bool kilgardIsLengyel = std::max(r.convention.maxTangentDeg, r.convention.maxBitangentDeg) <= budgetDeg;
-  const bool smoothIsCorner = smoothVersusCorner(scene) <= r.budget.maxFrameAngle;
+  const bool smoothIsCorner = smoothVersusCorner(surface) <= r.budget.maxFrameAngle;
   const auto add = [&](Path a, Path b, bool expectEqual) {
     if (!r.images.count(a) || !r.images.count(b)) return;
     PairResult pr{a, b, expectEqual, compareImages(r.images.at(a), r.images.at(b), r.budget.channelTolerance)};
@@ -106,7 +140,7 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
   add(Path::kAnalytic, Path::kCpu, false);
   add(Path::kDerivative, Path::kGs, false);
   if (options.budgetChecks)
-    if (Status st = addBudgetChecks(renderer, scene, width, height, options, r); !st) return st;
+    if (Status st = addBudgetChecks(renderer, scene, surface, width, height, options, r); !st) return st;
   return r;
 }
 

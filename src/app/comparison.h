@@ -15,7 +15,10 @@
 //   gs vs cpu  the two GPU images, per pixel budget of the covering triangle
 //   gs vs ref  the gs image against the CPU reference shading (visibility buffer +
 //              double precision shading), per pixel budget
-// each for gs (Lengyel) and for gs-kilgard against its own convention.
+// each for gs (Lengyel) and for gs-kilgard against its own convention. Displaced scenes
+// add "positions:gs", the GPU-displaced corners against displaceMesh() (bit-equal), and
+// compute every CPU reference on surfaceScene(); scenes with shadows skip the two
+// reference checks (the reference shades without the shadow map) and say so.
 #pragma once
 
 #include <cmath>
@@ -46,6 +49,7 @@ struct PairResult {
 struct BudgetCheck {
   std::string name;      // "frames:gs", "pixels:gs:cpu", "pixels:gs:reference", ...
   bool isFrames = false;
+  bool isPositions = false;  // "positions:gs": displaced corners, in `pixels` (covered = corners, over budget = not bit-equal)
   FrameCheckReport frames;
   PixelCheck pixels;
   bool pass() const { return isFrames ? frames.pass() : pixels.pass(); }
@@ -70,6 +74,7 @@ struct ComparisonReport {
   std::map<std::string, std::vector<glm::dvec4>> checkReference;
   std::map<std::string, std::vector<double>> checkBudget;
   std::map<std::string, Path> checkImage;
+  std::vector<std::string> skippedChecks;  // named, with the reason
   bool pass() const;
 };
 

@@ -23,16 +23,26 @@
 #endif
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#include <immintrin.h>
 #define GSB_HAVE_AVX2_CLONE 1
 #define GSB_TARGET_AVX2 __attribute__((target("avx2")))
 #else
 #define GSB_HAVE_AVX2_CLONE 0
 #endif
 
+// Scalar on purpose (data movement; the tails of blocks and the portable path): GCC's
+// vectoriser would emulate gathers and scatters lane by lane, which is slower.
+#if defined(__GNUC__) && !defined(__clang__)
+#define GSB_SCALAR_LOOP __attribute__((noinline, optimize("no-tree-vectorize", "no-tree-slp-vectorize")))
+#else
+#define GSB_SCALAR_LOOP __attribute__((noinline))
+#endif
+
 namespace gsb {
 namespace {
 
-constexpr int kBlock = 128;  // triangles per staging block (about 14 KiB of staging: stays in L1)
+constexpr int kBlock = 128;  // triangles per staging block (about 20 KiB of staging: stays in L1)
+constexpr std::size_t kStreamBytes = std::size_t(8) << 20;  // outputs this large are written around the caches
 
 // Certificate constants (docs/cpu-tangents.md derives each margin).
 constexpr float kRangeLow = 0x1p-40f;   // squared edge / texcoord-delta lengths
@@ -75,14 +85,15 @@ struct CornerStage {
   alignas(64) float u[3][kBlock], v[3][kBlock];
   alignas(64) float nx[3][kBlock], ny[3][kBlock], nz[3][kBlock];
   alignas(64) int ok[kBlock];
+  alignas(64) float ox[3][kBlock], oy[3][kBlock], oz[3][kBlock], ow[3][kBlock];  // kernel output, per corner
 };
 
-GSB_ALWAYS_INLINE void gatherCorners(const Mesh& mesh, std::size_t t0, int n, CornerStage& s) {
+GSB_SCALAR_LOOP void gatherCorners(const Mesh& mesh, std::size_t t0, int from, int n, CornerStage& s) {
   const float* P = &mesh.positions[0].x;
   const float* N = &mesh.normals[0].x;
   const float* W = &mesh.texcoords[0].x;
   const std::uint32_t* I = mesh.indices.data() + 3 * t0;
-  for (int i = 0; i < n; ++i) {
+  for (int i = from; i < n; ++i) {
     for (int c = 0; c < 3; ++c) {
       const std::size_t k = I[3 * i + c];
       s.px[c][i] = P[3 * k];
@@ -97,9 +108,66 @@ GSB_ALWAYS_INLINE void gatherCorners(const Mesh& mesh, std::size_t t0, int n, Co
   }
 }
 
+#if GSB_HAVE_AVX2_CLONE
+// 8 vertices' (x, y, z) at rows[k] -> three 8-float rows x, y, z (a 4x8 transpose).
+// The loads are masked to 3 floats, so nothing past a vertex is read.
+GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void transpose3(const float* const* p, float* x, float* y, float* z) {
+  const __m128i m3 = _mm_setr_epi32(-1, -1, -1, 0);
+  const __m256 r0 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_maskload_ps(p[0], m3)), _mm_maskload_ps(p[4], m3), 1);
+  const __m256 r1 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_maskload_ps(p[1], m3)), _mm_maskload_ps(p[5], m3), 1);
+  const __m256 r2 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_maskload_ps(p[2], m3)), _mm_maskload_ps(p[6], m3), 1);
+  const __m256 r3 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_maskload_ps(p[3], m3)), _mm_maskload_ps(p[7], m3), 1);
+  const __m256 t0 = _mm256_unpacklo_ps(r0, r1);  // x0 x1 y0 y1 | x4 x5 y4 y5
+  const __m256 t1 = _mm256_unpackhi_ps(r0, r1);  // z0 z1 0 0   | z4 z5 0 0
+  const __m256 t2 = _mm256_unpacklo_ps(r2, r3);
+  const __m256 t3 = _mm256_unpackhi_ps(r2, r3);
+  _mm256_store_ps(x, _mm256_shuffle_ps(t0, t2, 0x44));
+  _mm256_store_ps(y, _mm256_shuffle_ps(t0, t2, 0xEE));
+  _mm256_store_ps(z, _mm256_shuffle_ps(t1, t3, 0x44));
+}
+
+// 8 vertices' (u, v) -> two 8-float rows.
+GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void transpose2(const float* const* p, float* u, float* v) {
+  const auto pair = [](const float* a, const float* b) {
+    return _mm_castpd_ps(_mm_loadh_pd(_mm_load_sd(reinterpret_cast<const double*>(a)), reinterpret_cast<const double*>(b)));
+  };
+  const __m256 r0 = _mm256_insertf128_ps(_mm256_castps128_ps256(pair(p[0], p[1])), pair(p[4], p[5]), 1);  // u0 v0 u1 v1 | u4 v4 u5 v5
+  const __m256 r1 = _mm256_insertf128_ps(_mm256_castps128_ps256(pair(p[2], p[3])), pair(p[6], p[7]), 1);  // u2 v2 u3 v3 | u6 v6 u7 v7
+  _mm256_store_ps(u, _mm256_shuffle_ps(r0, r1, 0x88));
+  _mm256_store_ps(v, _mm256_shuffle_ps(r0, r1, 0xDD));
+}
+
+// The same staging as gatherCorners (the same values: data movement only), 8 triangles
+// at a time with vector transposes; the tail of the block is left to the scalar loop.
+GSB_TARGET_AVX2 int gatherCornersAvx2(const Mesh& mesh, std::size_t t0, int n, CornerStage& s, bool normals) {
+  const float* P = &mesh.positions[0].x;
+  const float* N = &mesh.normals[0].x;
+  const float* W = &mesh.texcoords[0].x;
+  const std::uint32_t* I = mesh.indices.data() + 3 * t0;
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    for (int c = 0; c < 3; ++c) {
+      const float* pp[8];
+      const float* np[8];
+      const float* wp[8];
+      for (int j = 0; j < 8; ++j) {
+        const std::size_t k = I[3 * (i + j) + c];
+        pp[j] = P + 3 * k;
+        np[j] = N + 3 * k;
+        wp[j] = W + 2 * k;
+      }
+      transpose3(pp, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
+      if (normals) transpose3(np, &s.nx[c][i], &s.ny[c][i], &s.nz[c][i]);
+      transpose2(wp, &s.u[c][i], &s.v[c][i]);
+    }
+  }
+  return i;
+}
+#endif
+
 // The branch-free loop: tangents of n triangles into out (12 floats per triangle), the
 // certificate into s.ok. Operation order is the one docs/cpu-tangents.md counts.
-GSB_ALWAYS_INLINE void cornerKernel(CornerStage& __restrict s, int n, float* __restrict out) {
+GSB_ALWAYS_INLINE void cornerKernel(CornerStage& __restrict s, int n) {
   for (int i = 0; i < n; ++i) {
     const float e1x = s.px[1][i] - s.px[0][i], e1y = s.py[1][i] - s.py[0][i], e1z = s.pz[1][i] - s.pz[0][i];
     const float e2x = s.px[2][i] - s.px[0][i], e2y = s.py[2][i] - s.py[0][i], e2z = s.pz[2][i] - s.pz[0][i];
@@ -140,7 +208,6 @@ GSB_ALWAYS_INLINE void cornerKernel(CornerStage& __restrict s, int n, float* __r
     const float hh = hx * hx + hy * hy + hz * hz;
     const float gg = gx * gx + gy * gy + gz * gz;
     const float cx = hy * gz - hz * gy, cy = hz * gx - hx * gz, cz = hx * gy - hy * gx;
-    float* o = out + 12 * i;
     for (int c = 0; c < 3; ++c) {
       const float nx = s.nx[c][i], ny = s.ny[c][i], nz = s.nz[c][i];
       const float nn = nx * nx + ny * ny + nz * nz;
@@ -153,14 +220,53 @@ GSB_ALWAYS_INLINE void cornerKernel(CornerStage& __restrict s, int n, float* __r
       ok &= int(pp > kCollapse2 * (nn * nn) * hh);
       ok &= int(h * h > kHanded2 * nn * (hh * gg));
       const float inv = 1.0f / std::sqrt(pp);
-      o[4 * c + 0] = px * inv;
-      o[4 * c + 1] = py * inv;
-      o[4 * c + 2] = pz * inv;
-      o[4 * c + 3] = h < 0.0f ? -1.0f : 1.0f;
+      s.ox[c][i] = px * inv;
+      s.oy[c][i] = py * inv;
+      s.oz[c][i] = pz * inv;
+      s.ow[c][i] = h < 0.0f ? -1.0f : 1.0f;
     }
     s.ok[i] = ok;
   }
 }
+
+// Staged output -> the caller's vec4 per corner (data movement only).
+GSB_SCALAR_LOOP void emitCorners(const CornerStage& s, int from, int n, glm::vec4* out) {
+  for (int i = from; i < n; ++i)
+    for (int c = 0; c < 3; ++c) out[3 * i + c] = glm::vec4(s.ox[c][i], s.oy[c][i], s.oz[c][i], s.ow[c][i]);
+}
+
+#if GSB_HAVE_AVX2_CLONE
+// The same with 4x8 transposes, 8 triangles at a time; non-temporal stores when the
+// output is large (it would only evict the input from the caches) and 16-byte aligned.
+GSB_TARGET_AVX2 int emitCornersAvx2(const CornerStage& s, int n, glm::vec4* out, bool stream) {
+  float* o = &out[0].x;
+  stream = stream && (reinterpret_cast<std::uintptr_t>(o) % 16 == 0);
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    __m256 q[3][4];  // q[c][j]: corner c of triangles i + j (low half) and i + j + 4 (high half)
+    for (int c = 0; c < 3; ++c) {
+      const __m256 x = _mm256_load_ps(&s.ox[c][i]), y = _mm256_load_ps(&s.oy[c][i]);
+      const __m256 z = _mm256_load_ps(&s.oz[c][i]), w = _mm256_load_ps(&s.ow[c][i]);
+      const __m256 t0 = _mm256_unpacklo_ps(x, y), t1 = _mm256_unpackhi_ps(x, y);
+      const __m256 t2 = _mm256_unpacklo_ps(z, w), t3 = _mm256_unpackhi_ps(z, w);
+      q[c][0] = _mm256_shuffle_ps(t0, t2, 0x44);
+      q[c][1] = _mm256_shuffle_ps(t0, t2, 0xEE);
+      q[c][2] = _mm256_shuffle_ps(t1, t3, 0x44);
+      q[c][3] = _mm256_shuffle_ps(t1, t3, 0xEE);
+    }
+    // In address order, so that write-combining fills whole cache lines.
+    float* d = o + 12 * i;
+    for (int j = 0; j < 8; ++j) {
+      for (int c = 0; c < 3; ++c) {
+        const __m128 v = j < 4 ? _mm256_castps256_ps128(q[c][j]) : _mm256_extractf128_ps(q[c][j - 4], 1);
+        if (stream) _mm_stream_ps(d + 4 * (3 * j + c), v);
+        else _mm_storeu_ps(d + 4 * (3 * j + c), v);
+      }
+    }
+  }
+  return i;
+}
+#endif
 
 // The reference's code for one triangle (cornerTangents, robust branch): bit-identical.
 void cornerFallback(const Mesh& mesh, std::size_t tri, glm::vec4* out, int* flags) {
@@ -175,14 +281,25 @@ void cornerFallback(const Mesh& mesh, std::size_t tri, glm::vec4* out, int* flag
   }
 }
 
+template <bool kAvx2>
 GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out, int* flags) {
   FastTangentStats st;
   CornerStage s;
   const std::size_t tris = mesh.triangleCount();
+  [[maybe_unused]] const bool stream = tris * 3 * sizeof(glm::vec4) >= kStreamBytes;
   for (std::size_t t0 = 0; t0 < tris; t0 += kBlock) {
     const int n = int(std::min<std::size_t>(kBlock, tris - t0));
-    gatherCorners(mesh, t0, n, s);
-    cornerKernel(s, n, &out[3 * t0].x);
+    int from = 0;
+#if GSB_HAVE_AVX2_CLONE
+    if constexpr (kAvx2) from = gatherCornersAvx2(mesh, t0, n, s, true);
+#endif
+    gatherCorners(mesh, t0, from, n, s);
+    cornerKernel(s, n);
+    int done = 0;
+#if GSB_HAVE_AVX2_CLONE
+    if constexpr (kAvx2) done = emitCornersAvx2(s, n, out + 3 * t0, stream);
+#endif
+    emitCorners(s, done, n, out + 3 * t0);
     if (flags) std::memset(flags + 3 * t0, 0, sizeof(int) * 3 * std::size_t(n));
     for (int i = 0; i < n; ++i) {
       if (s.ok[i]) continue;
@@ -190,13 +307,16 @@ GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out
       cornerFallback(mesh, t0 + std::size_t(i), out + 3 * (t0 + std::size_t(i)), flags ? flags + 3 * (t0 + std::size_t(i)) : nullptr);
     }
   }
+#if GSB_HAVE_AVX2_CLONE
+  if constexpr (kAvx2) if (stream) _mm_sfence();
+#endif
   st.fastCount = tris - st.fallbackCount;
   return st;
 }
 
-FastTangentStats cornerPortable(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver(mesh, out, flags); }
+FastTangentStats cornerPortable(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver<false>(mesh, out, flags); }
 #if GSB_HAVE_AVX2_CLONE
-GSB_TARGET_AVX2 FastTangentStats cornerAvx2(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver(mesh, out, flags); }
+GSB_TARGET_AVX2 FastTangentStats cornerAvx2(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver<true>(mesh, out, flags); }
 #endif
 
 // ---------------------------------------------------------------- per-vertex
@@ -204,14 +324,15 @@ GSB_TARGET_AVX2 FastTangentStats cornerAvx2(const Mesh& mesh, glm::vec4* out, in
 struct VertexStage {
   alignas(64) float px[3][kBlock], py[3][kBlock], pz[3][kBlock];
   alignas(64) float u[3][kBlock], v[3][kBlock];
-  alignas(64) float rec[kBlock][8];  // dP/ds (3), its error bound, dP/dt (3), its error bound
+  alignas(64) float rec[8][kBlock];  // per triangle: dP/ds (3), its error bound, dP/dt (3), its error bound
+  alignas(64) float recAos[kBlock][8];
 };
 
-GSB_ALWAYS_INLINE void gatherTriangles(const Mesh& mesh, std::size_t t0, int n, VertexStage& s) {
+GSB_SCALAR_LOOP void gatherTriangles(const Mesh& mesh, std::size_t t0, int from, int n, VertexStage& s) {
   const float* P = &mesh.positions[0].x;
   const float* W = &mesh.texcoords[0].x;
   const std::uint32_t* I = mesh.indices.data() + 3 * t0;
-  for (int i = 0; i < n; ++i) {
+  for (int i = from; i < n; ++i) {
     for (int c = 0; c < 3; ++c) {
       const std::size_t k = I[3 * i + c];
       s.px[c][i] = P[3 * k];
@@ -221,6 +342,66 @@ GSB_ALWAYS_INLINE void gatherTriangles(const Mesh& mesh, std::size_t t0, int n, 
       s.v[c][i] = W[2 * k + 1];
     }
   }
+}
+
+#if GSB_HAVE_AVX2_CLONE
+GSB_TARGET_AVX2 int gatherTrianglesAvx2(const Mesh& mesh, std::size_t t0, int n, VertexStage& s) {
+  const float* P = &mesh.positions[0].x;
+  const float* W = &mesh.texcoords[0].x;
+  const std::uint32_t* I = mesh.indices.data() + 3 * t0;
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    for (int c = 0; c < 3; ++c) {
+      const float* pp[8];
+      const float* wp[8];
+      for (int j = 0; j < 8; ++j) {
+        const std::size_t k = I[3 * (i + j) + c];
+        pp[j] = P + 3 * k;
+        wp[j] = W + 2 * k;
+      }
+      transpose3(pp, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
+      transpose2(wp, &s.u[c][i], &s.v[c][i]);
+    }
+  }
+  return i;
+}
+
+// 8x8 transpose of rows r[0..7] (8 floats each) into columns c[0..7].
+GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void transpose8(__m256 r[8]) {
+  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+  const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
+  const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
+  const __m256 u0 = _mm256_shuffle_ps(t0, t2, 0x44), u1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+  const __m256 u2 = _mm256_shuffle_ps(t1, t3, 0x44), u3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+  const __m256 u4 = _mm256_shuffle_ps(t4, t6, 0x44), u5 = _mm256_shuffle_ps(t4, t6, 0xEE);
+  const __m256 u6 = _mm256_shuffle_ps(t5, t7, 0x44), u7 = _mm256_shuffle_ps(t5, t7, 0xEE);
+  r[0] = _mm256_permute2f128_ps(u0, u4, 0x20);
+  r[1] = _mm256_permute2f128_ps(u1, u5, 0x20);
+  r[2] = _mm256_permute2f128_ps(u2, u6, 0x20);
+  r[3] = _mm256_permute2f128_ps(u3, u7, 0x20);
+  r[4] = _mm256_permute2f128_ps(u0, u4, 0x31);
+  r[5] = _mm256_permute2f128_ps(u1, u5, 0x31);
+  r[6] = _mm256_permute2f128_ps(u2, u6, 0x31);
+  r[7] = _mm256_permute2f128_ps(u3, u7, 0x31);
+}
+
+// rec (8 rows of kBlock) -> recAos (kBlock records of 8), 8 triangles at a time.
+GSB_TARGET_AVX2 int recordsToAosAvx2(VertexStage& s, int n) {
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    __m256 r[8];
+    for (int j = 0; j < 8; ++j) r[j] = _mm256_load_ps(&s.rec[j][i]);
+    transpose8(r);
+    for (int j = 0; j < 8; ++j) _mm256_store_ps(s.recAos[i + j], r[j]);
+  }
+  return i;
+}
+#endif
+
+GSB_SCALAR_LOOP void recordsToAos(VertexStage& s, int from, int n) {
+  for (int i = from; i < n; ++i)
+    for (int j = 0; j < 8; ++j) s.recAos[i][j] = s.rec[j][i];
 }
 
 // Per triangle: Lengyel's dP/ds, dP/dt (with 1/det, as smoothVertexTangents) and a
@@ -257,18 +438,18 @@ GSB_ALWAYS_INLINE void triangleKernel(VertexStage& __restrict s, int n) {
     const int ok = inRange(ee1, kRangeLow, kRangeHigh) & inRange(ee2, kRangeLow, kRangeHigh) &
                    inRange(dd1, kRangeLow, kRangeHigh) & inRange(dd2, kRangeLow, kRangeHigh) & int(terms >= kTiny) &
                    int(aa >= kTiny) & int(bb >= kTiny);
-    float* o = s.rec[i];
-    o[0] = ax * r;
-    o[1] = ay * r;
-    o[2] = az * r;
-    o[3] = ok ? ar * (3.0f * ls + kap * na) : nan;
-    o[4] = bx * r;
-    o[5] = by * r;
-    o[6] = bz * r;
-    o[7] = ok ? ar * (3.0f * lt + kap * nb) : nan;
+    s.rec[0][i] = ax * r;
+    s.rec[1][i] = ay * r;
+    s.rec[2][i] = az * r;
+    s.rec[3][i] = ok ? ar * (3.0f * ls + kap * na) : nan;
+    s.rec[4][i] = bx * r;
+    s.rec[5][i] = by * r;
+    s.rec[6][i] = bz * r;
+    s.rec[7][i] = ok ? ar * (3.0f * lt + kap * nb) : nan;
   }
 }
 
+// acc[v] += record of each triangle at v (8 floats: one 256-bit add where available).
 GSB_ALWAYS_INLINE void scatterTriangles(const Mesh& mesh, std::size_t t0, int n, const VertexStage& s, float* __restrict acc,
                                         std::uint32_t* __restrict count) {
   const std::uint32_t* I = mesh.indices.data() + 3 * t0;
@@ -276,29 +457,84 @@ GSB_ALWAYS_INLINE void scatterTriangles(const Mesh& mesh, std::size_t t0, int n,
     for (int c = 0; c < 3; ++c) {
       const std::size_t k = I[3 * i + c];
       float* a = acc + 8 * k;
-      for (int j = 0; j < 8; ++j) a[j] += s.rec[i][j];
+      for (int j = 0; j < 8; ++j) a[j] += s.recAos[i][j];
       ++count[k];
     }
   }
 }
 
-// Per vertex: Gram-Schmidt of the sums and the certificate; ok[v] = 0 where it fails.
-GSB_ALWAYS_INLINE void vertexKernel(const float* __restrict acc, const std::uint32_t* __restrict count, const float* __restrict N,
-                                    std::size_t v0, int n, float* __restrict out, int* __restrict okOut) {
-  for (int i = 0; i < n; ++i) {
+struct SumStage {
+  alignas(64) float a[8][kBlock];  // acc transposed: one row per component
+  alignas(64) float nx[kBlock], ny[kBlock], nz[kBlock];
+  alignas(64) float ox[kBlock], oy[kBlock], oz[kBlock], ow[kBlock];
+  alignas(64) int ok[kBlock];
+};
+
+GSB_SCALAR_LOOP void stageSums(const float* acc, const float* N, std::size_t v0, int from, int n, SumStage& s) {
+  for (int i = from; i < n; ++i) {
     const std::size_t v = v0 + std::size_t(i);
-    const float* a = acc + 8 * v;
-    const float nx = N[3 * v], ny = N[3 * v + 1], nz = N[3 * v + 2];
-    const std::uint32_t m = count[v];
-    const float m1 = std::max(std::fabs(a[0]), std::max(std::fabs(a[1]), std::fabs(a[2])));
-    const float m2 = std::max(std::fabs(a[4]), std::max(std::fabs(a[5]), std::fabs(a[6])));
+    for (int j = 0; j < 8; ++j) s.a[j][i] = acc[8 * v + std::size_t(j)];
+    s.nx[i] = N[3 * v];
+    s.ny[i] = N[3 * v + 1];
+    s.nz[i] = N[3 * v + 2];
+  }
+}
+
+GSB_SCALAR_LOOP void emitVertices(const SumStage& s, int from, int n, glm::vec4* out) {
+  for (int i = from; i < n; ++i) out[i] = glm::vec4(s.ox[i], s.oy[i], s.oz[i], s.ow[i]);
+}
+
+#if GSB_HAVE_AVX2_CLONE
+GSB_TARGET_AVX2 int stageSumsAvx2(const float* acc, const float* N, std::size_t v0, int n, SumStage& s) {
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    __m256 r[8];
+    for (int j = 0; j < 8; ++j) r[j] = _mm256_loadu_ps(acc + 8 * (v0 + std::size_t(i + j)));
+    transpose8(r);
+    for (int j = 0; j < 8; ++j) _mm256_store_ps(&s.a[j][i], r[j]);
+    const float* np[8];
+    for (int j = 0; j < 8; ++j) np[j] = N + 3 * (v0 + std::size_t(i + j));
+    transpose3(np, &s.nx[i], &s.ny[i], &s.nz[i]);
+  }
+  return i;
+}
+
+GSB_TARGET_AVX2 int emitVerticesAvx2(const SumStage& s, int n, glm::vec4* out) {
+  float* o = &out[0].x;
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256 x = _mm256_load_ps(&s.ox[i]), y = _mm256_load_ps(&s.oy[i]);
+    const __m256 z = _mm256_load_ps(&s.oz[i]), w = _mm256_load_ps(&s.ow[i]);
+    const __m256 t0 = _mm256_unpacklo_ps(x, y), t1 = _mm256_unpackhi_ps(x, y);
+    const __m256 t2 = _mm256_unpacklo_ps(z, w), t3 = _mm256_unpackhi_ps(z, w);
+    const __m256 q0 = _mm256_shuffle_ps(t0, t2, 0x44), q1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+    const __m256 q2 = _mm256_shuffle_ps(t1, t3, 0x44), q3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+    float* d = o + 4 * i;
+    _mm256_storeu_ps(d, _mm256_permute2f128_ps(q0, q1, 0x20));       // vertices i, i+1
+    _mm256_storeu_ps(d + 8, _mm256_permute2f128_ps(q2, q3, 0x20));   // i+2, i+3
+    _mm256_storeu_ps(d + 16, _mm256_permute2f128_ps(q0, q1, 0x31));  // i+4, i+5
+    _mm256_storeu_ps(d + 24, _mm256_permute2f128_ps(q2, q3, 0x31));  // i+6, i+7
+  }
+  return i;
+}
+#endif
+
+// Per vertex: Gram-Schmidt of the sums and the certificate; s.ok[i] = 0 where it fails.
+GSB_ALWAYS_INLINE void vertexKernel(SumStage& __restrict s, const std::uint32_t* __restrict count, int n) {
+  for (int i = 0; i < n; ++i) {
+    const float nx = s.nx[i], ny = s.ny[i], nz = s.nz[i];
+    const std::uint32_t m = count[i];
+    const float a0 = s.a[0][i], a1 = s.a[1][i], a2 = s.a[2][i], a3 = s.a[3][i];
+    const float a4 = s.a[4][i], a5 = s.a[5][i], a6 = s.a[6][i], a7 = s.a[7][i];
+    const float m1 = std::max(std::fabs(a0), std::max(std::fabs(a1), std::fabs(a2)));
+    const float m2 = std::max(std::fabs(a4), std::max(std::fabs(a5), std::fabs(a6)));
     const float k1 = pow2ScaleForMax(m1), k2 = pow2ScaleForMax(m2);
-    const float hx = a[0] * k1, hy = a[1] * k1, hz = a[2] * k1, e1 = a[3] * k1;
-    const float gx = a[4] * k2, gy = a[5] * k2, gz = a[6] * k2, e2 = a[7] * k2;
+    const float hx = a0 * k1, hy = a1 * k1, hz = a2 * k1, e1 = a3 * k1;
+    const float gx = a4 * k2, gy = a5 * k2, gz = a6 * k2, e2 = a7 * k2;
     const float q1 = hx * hx + hy * hy + hz * hz;
     const float q2 = gx * gx + gy * gy + gz * gz;
     // Summation error of m float32 terms: (m - 1) u sum|c|_1 <= (m - 1)/4 * u * bound.
-    const float sum = (1.0f + 0.25f * (float(std::int32_t(m)) - 1.0f)) * (kUnit * kBoundSlack);
+    const float sum = (1.0f + 0.25f * (float(std::int32_t(m & 0x3fffffffu)) - 1.0f)) * (kUnit * kBoundSlack);
     const float d1 = e1 * sum, d2 = e2 * sum;
     const float nn = nx * nx + ny * ny + nz * nz;
     const float ns = nx * hx + ny * hy + nz * hz;
@@ -312,15 +548,15 @@ GSB_ALWAYS_INLINE void vertexKernel(const float* __restrict acc, const std::uint
     ok &= int(pp > kVertexCollapse2 * (nn * nn) * q1);
     ok &= int(h * h > kHanded2 * nn * (q1 * q2));
     const float inv = 1.0f / std::sqrt(pp);
-    float* o = out + 4 * i;
-    o[0] = px * inv;
-    o[1] = py * inv;
-    o[2] = pz * inv;
-    o[3] = h < 0.0f ? -1.0f : 1.0f;
-    okOut[i] = ok;
+    s.ox[i] = px * inv;
+    s.oy[i] = py * inv;
+    s.oz[i] = pz * inv;
+    s.ow[i] = h < 0.0f ? -1.0f : 1.0f;
+    s.ok[i] = ok;
   }
 }
 
+template <bool kAvx2>
 GSB_ALWAYS_INLINE FastTangentStats vertexDriver(const Mesh& mesh, glm::vec4* out, float* acc, std::uint32_t* count,
                                                 std::vector<std::uint32_t>& redo) {
   const std::size_t tris = mesh.triangleCount(), verts = mesh.vertexCount();
@@ -329,17 +565,34 @@ GSB_ALWAYS_INLINE FastTangentStats vertexDriver(const Mesh& mesh, glm::vec4* out
   VertexStage s;
   for (std::size_t t0 = 0; t0 < tris; t0 += kBlock) {
     const int n = int(std::min<std::size_t>(kBlock, tris - t0));
-    gatherTriangles(mesh, t0, n, s);
+    int from = 0, done = 0;
+#if GSB_HAVE_AVX2_CLONE
+    if constexpr (kAvx2) from = gatherTrianglesAvx2(mesh, t0, n, s);
+#endif
+    gatherTriangles(mesh, t0, from, n, s);
     triangleKernel(s, n);
+#if GSB_HAVE_AVX2_CLONE
+    if constexpr (kAvx2) done = recordsToAosAvx2(s, n);
+#endif
+    recordsToAos(s, done, n);
     scatterTriangles(mesh, t0, n, s, acc, count);
   }
-  alignas(64) int ok[kBlock];
+  SumStage q;
   const float* N = &mesh.normals[0].x;
   for (std::size_t v0 = 0; v0 < verts; v0 += kBlock) {
     const int n = int(std::min<std::size_t>(kBlock, verts - v0));
-    vertexKernel(acc, count, N, v0, n, &out[v0].x, ok);
+    int from = 0, done = 0;
+#if GSB_HAVE_AVX2_CLONE
+    if constexpr (kAvx2) from = stageSumsAvx2(acc, N, v0, n, q);
+#endif
+    stageSums(acc, N, v0, from, n, q);
+    vertexKernel(q, count + v0, n);
+#if GSB_HAVE_AVX2_CLONE
+    if constexpr (kAvx2) done = emitVerticesAvx2(q, n, out + v0);
+#endif
+    emitVertices(q, done, n, out + v0);
     for (int i = 0; i < n; ++i)
-      if (!ok[i]) redo.push_back(std::uint32_t(v0 + std::size_t(i)));
+      if (!q.ok[i]) redo.push_back(std::uint32_t(v0 + std::size_t(i)));
   }
   FastTangentStats st;
   st.fallbackCount = redo.size();
@@ -348,12 +601,12 @@ GSB_ALWAYS_INLINE FastTangentStats vertexDriver(const Mesh& mesh, glm::vec4* out
 }
 
 FastTangentStats vertexPortable(const Mesh& mesh, glm::vec4* out, float* acc, std::uint32_t* count, std::vector<std::uint32_t>& redo) {
-  return vertexDriver(mesh, out, acc, count, redo);
+  return vertexDriver<false>(mesh, out, acc, count, redo);
 }
 #if GSB_HAVE_AVX2_CLONE
 GSB_TARGET_AVX2 FastTangentStats vertexAvx2(const Mesh& mesh, glm::vec4* out, float* acc, std::uint32_t* count,
                                             std::vector<std::uint32_t>& redo) {
-  return vertexDriver(mesh, out, acc, count, redo);
+  return vertexDriver<true>(mesh, out, acc, count, redo);
 }
 #endif
 
@@ -397,6 +650,7 @@ bool useAvx2(FastIsa isa) {
 const char* fastTangentIsa() { return useAvx2(FastIsa::kAuto) ? "avx2" : "portable"; }
 
 std::size_t fastCornerStagingBytes() { return sizeof(CornerStage); }
+std::size_t fastVertexStagingBytes() { return sizeof(VertexStage) + sizeof(SumStage); }
 
 FastTangentStats fastCornerTangents(const Mesh& mesh, std::span<glm::vec4> out, std::span<int> flags, FastIsa isa) {
   if (mesh.indices.empty()) return {};

@@ -113,9 +113,10 @@ FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, 
                                     FastIsa isa = FastIsa::kAuto);
 std::vector<glm::vec4> fastVertexTangents(const Mesh& mesh, FastIsa isa = FastIsa::kAuto);
 
-// Bytes of staging memory the generators use beyond their output: per-corner a fixed
-// block of structure-of-arrays staging; per-vertex that plus the workspace.
+// Bytes of fixed-size structure-of-arrays staging (on the stack, independent of the
+// mesh) each generator uses beyond its output; per-vertex adds its workspace.
 std::size_t fastCornerStagingBytes();
+std::size_t fastVertexStagingBytes();
 
 // The derived agreement budget, evaluated in double from the mesh (docs/cpu-tangents.md):
 // an upper bound on |xyz_fast - xyz_reference| (vector difference) for a corner or a

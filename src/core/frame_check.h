@@ -27,6 +27,7 @@ struct CapturedCorner {
   glm::vec3 t, b, n, viewTs;
   std::array<glm::vec3, kMaxLights> lightTs{};
   int flags = 0;  // FrameFlag bits (robust formulation)
+  glm::vec3 position{0.0f};  // the corner as the geometry stage received it (displaced when the scene is)
 };
 
 // The same quantities from the C++ twins in double, from the same float inputs

@@ -16,6 +16,7 @@ constexpr float kStuccoStrength = 24.0f;  // gentle noise needs more gain for vi
 
 struct MapSet {
   std::shared_ptr<const ImageRGBA8> brickNormal, stuccoNormal, brickColor, stuccoColor;
+  std::shared_ptr<const ImageF> brickHeight;  // what --displace moves the vertices by
 };
 
 MapSet makeMaps(const SceneOptions& o) {
@@ -29,6 +30,7 @@ MapSet makeMaps(const SceneOptions& o) {
   m.stuccoNormal = normalOf(stucco, kStuccoStrength);
   if (o.heightMap) m.brickNormal = m.stuccoNormal = normalOf(*o.heightMap, kBrickStrength);
   if (o.normalMap) m.brickNormal = m.stuccoNormal = o.normalMap;
+  m.brickHeight = o.heightMap ? o.heightMap : std::make_shared<const ImageF>(brick);
   m.brickColor = std::make_shared<const ImageRGBA8>(toRGBA8(makeBrickColor(brick)));
   m.stuccoColor = std::make_shared<const ImageRGBA8>(toRGBA8(makeStuccoColor(stucco)));
   return m;
@@ -53,7 +55,21 @@ Material stuccoMaterial(const MapSet& m) {
   return mat;
 }
 
-glm::ivec2 tessOr(const SceneOptions& o, glm::ivec2 fallback) { return o.tess.value_or(fallback); }
+glm::ivec2 tessOr(const SceneOptions& o, glm::ivec2 fallback) {
+  if (!o.tess && o.displace) return {kDisplacedTessDefault, kDisplacedTessDefault};
+  return o.tess.value_or(fallback);
+}
+
+// Triangles of the displaceable scenes at the tessellation `o` asks for, before any
+// mesh is built (so an absurd --tess is refused without allocating it).
+std::size_t plannedTriangles(const std::string& name, const SceneOptions& o) {
+  if (name == "torus") {
+    const glm::ivec2 t = o.tess.value_or(glm::ivec2(3 * kDisplacedTessDefault, kDisplacedTessDefault));
+    return 2 * std::size_t(t.x) * std::size_t(t.y);
+  }
+  const glm::ivec2 t = tessOr(o, {1, 1});
+  return (name == "two-planes" ? 4 : 2) * std::size_t(t.x) * std::size_t(t.y);
+}
 
 void finish(Scene& s, std::uint32_t materialBits) { s.features = materialBits | lightCountBits(int(s.lights.size())); }
 
@@ -90,6 +106,7 @@ Scene torusScene(const SceneOptions& o, const MapSet& maps) {
   Scene s;
   s.name = "torus";
   TorusParams p;
+  if (o.displace) p.tessS = 3 * kDisplacedTessDefault, p.tessT = kDisplacedTessDefault;
   if (o.tess) p.tessS = o.tess->x, p.tessT = o.tess->y;
   s.meshes.push_back(makeTorus(p));
   s.torus = p;
@@ -214,6 +231,16 @@ Result<Scene> buildScene(const std::string& name, const SceneOptions& options) {
     return makeError(ErrorCode::kUsage, "--tess: each count must be in 1..4096");
   if (options.bumpStrength && !(std::isfinite(*options.bumpStrength) && *options.bumpStrength >= 0.0f))
     return makeError(ErrorCode::kUsage, "--bump-strength: must be a finite number >= 0");
+  if (options.displace) {
+    if (name != "brick-wall" && name != "two-planes" && name != "torus")
+      return makeError(ErrorCode::kUsage, "--displace: scene '" + name + "' has no displaced variant (brick-wall, two-planes, torus)");
+    if (!std::isfinite(*options.displace)) return makeError(ErrorCode::kUsage, "--displace: the amount must be a finite number");
+    const std::size_t tris = plannedTriangles(name, options);
+    if (tris > kMaxDisplacedTriangles)
+      return makeError(ErrorCode::kUsage, "--tess: the displaced " + name + " would have " + std::to_string(tris) +
+                                              " triangles, more than the limit of " + std::to_string(kMaxDisplacedTriangles));
+  }
+  if (options.detailBump && !options.displace) return makeError(ErrorCode::kUsage, "--detail-bump needs --displace");
   const MapSet maps = makeMaps(options);
   Scene s;
   if (name == "brick-wall") s = brickWall(options, maps);
@@ -230,6 +257,15 @@ Result<Scene> buildScene(const std::string& name, const SceneOptions& options) {
   }
   for (const SceneInfo& i : sceneCatalog())
     if (s.name == i.name) s.description = i.summary;
+  if (options.displace) {
+    s.displacement = Displacement{maps.brickHeight, *options.displace};
+    s.name += "-displaced";
+    s.description += "; displaced by the height map (amount " + std::to_string(*options.displace) + "), per-face normals" +
+                     (options.detailBump ? ", normal map on top" : "");
+    s.features |= kFeatureDisplace;
+    if (!options.detailBump) s.features &= ~std::uint32_t(kFeatureNormalMap);
+  }
+  if (options.shadows) s.features |= kFeatureShadow;
   if (Status st = validateScene(s); !st) return st;
   return s;
 }
@@ -259,6 +295,15 @@ Status validateScene(const Scene& s) {
   }
   if ((s.features & kFeatureCubeNormalize) && (!s.normalizeCube || s.normalizeCube->size() != 6))
     return makeError(ErrorCode::kInvalidInput, "scene '" + s.name + "': normalization cube map missing");
+  if (bool(s.features & kFeatureDisplace) != s.displacement.has_value())
+    return makeError(ErrorCode::kInternal, "scene '" + s.name + "': displacement feature bit and data disagree");
+  if (s.displacement) {
+    if (Status st = validateDisplacement(*s.displacement); !st) return st;
+    for (const Mesh& m : s.meshes)
+      if (m.triangleCount() > kMaxDisplacedTriangles)
+        return makeError(ErrorCode::kUsage, "scene '" + s.name + "': a displaced mesh may have at most " +
+                                                std::to_string(kMaxDisplacedTriangles) + " triangles");
+  }
   return Status::ok();
 }
 
@@ -269,7 +314,64 @@ glm::mat4 viewProjection(const Scene& scene, int width, int height) {
   return proj * view;
 }
 
+float matchingBumpStrength(float amount) { return 256.0f * amount; }
+
+Scene surfaceScene(const Scene& scene) {
+  Scene s = scene;
+  if (!scene.displacement) return s;
+  for (Mesh& m : s.meshes) m = displaceMesh(m, *scene.displacement);
+  s.displacement.reset();
+  s.features &= ~std::uint32_t(kFeatureDisplace);
+  s.torus.reset();  // the analytic frame is the undisplaced torus's
+  return s;
+}
+
+glm::mat4 shadowViewProjection(const Scene& scene) {
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  float grow = 0.0f;
+  for (const Draw& d : scene.draws) {
+    const float scale = glm::length(glm::vec3(d.model[0]));
+    if (scene.displacement) grow = std::max(grow, std::abs(scene.displacement->amount) * scale);
+    for (const glm::vec3& p : scene.meshes[std::size_t(d.mesh)].positions) {
+      const glm::vec3 w(d.model * glm::vec4(p, 1.0f));
+      lo = glm::min(lo, w), hi = glm::max(hi, w);
+    }
+  }
+  lo -= glm::vec3(grow), hi += glm::vec3(grow);
+  const glm::vec3 centre = (lo + hi) * 0.5f;
+  const float radius = 0.5f * glm::length(hi - lo) + 1e-6f;
+  const glm::vec3 light = scene.lights[0].position;
+  const glm::vec3 dir = glm::normalize(centre - light + glm::vec3(0.0f, 0.0f, 1e-9f));
+  const glm::vec3 up = std::abs(dir.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+  const glm::mat4 view = glm::lookAt(light, centre, up);
+  // The frustum's half-angle and depth range from the eight corners of the bounds in
+  // the light's view (x, y against -z): tight for a light outside the scene; a light
+  // among the geometry gets at most 85 degrees, and what lies beyond stays lit.
+  constexpr float kMaxTan = 11.43f;  // tan(85 degrees)
+  float tanHalf = 0.0f, nearest = INFINITY, farthest = 0.0f;
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+    const glm::vec3 v(view * glm::vec4(corner, 1.0f));
+    const float depth = -v.z;
+    farthest = std::max(farthest, depth);
+    if (depth <= 1e-4f * radius) {
+      tanHalf = kMaxTan;
+      continue;
+    }
+    nearest = std::min(nearest, depth);
+    tanHalf = std::max({tanHalf, std::abs(v.x) / depth, std::abs(v.y) / depth});
+  }
+  tanHalf = std::min(tanHalf * 1.01f + 1e-6f, kMaxTan);
+  const float nearPlane = std::max(std::isfinite(nearest) ? 0.99f * nearest : 0.0f, 1e-3f * radius);
+  const float farPlane = std::max(1.01f * farthest, 2.0f * nearPlane);
+  return glm::perspective(2.0f * std::atan(tanHalf), 1.0f, nearPlane, farPlane) * view;
+}
+
 Status pathAvailable(const Scene& scene, Path path) {
+  if (scene.displacement && (path == Path::kAnalytic || path == Path::kDerivative))
+    return makeError(ErrorCode::kUsage, "path '" + std::string(pathName(path)) + "' is not available on the displaced scene '" +
+                                            scene.name + "' (" + (path == Path::kAnalytic ? "the analytic frame is the undisplaced torus's"
+                                                                                          : "it needs normals of the displaced surface per vertex") + ")");
   if (path == Path::kAnalytic && !scene.torus)
     return makeError(ErrorCode::kUsage, "path 'analytic' needs an analytic frame; scene '" + scene.name + "' has none (only torus)");
   return Status::ok();

@@ -16,6 +16,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/displacement.h"
 #include "core/image.h"
 #include "core/mesh.h"
 #include "core/path.h"
@@ -31,6 +32,8 @@ enum Feature : std::uint32_t {
   kFeatureBaseTexture = 1u << 1,  // sample a base-colour texture (else a constant colour)
   kFeatureSpecular = 1u << 2,     // Blinn-Phong specular term
   kFeatureCubeNormalize = 1u << 3,  // normalise l, v, h by a normalization cube map (the Cg book's), not normalize()
+  kFeatureDisplace = 1u << 4,       // vertices move along the normal by the height map; per-face normals
+  kFeatureShadow = 1u << 5,         // a shadow-map pass for light 0, looked up by every path
 };
 constexpr int kMaxLights = 4;
 constexpr std::uint32_t kLightCountShift = 8;
@@ -80,6 +83,7 @@ struct Scene {
   std::uint32_t features = 0;           // material bits | lightCountBits(lights.size())
   std::optional<TorusParams> torus;     // set when meshes[0] is the analytic torus
   std::shared_ptr<const std::vector<ImageRGBA8>> normalizeCube;  // required when kFeatureCubeNormalize
+  std::optional<Displacement> displacement;  // required when kFeatureDisplace (src/core/displacement.h)
 };
 
 // Inputs a user can change from the command line.
@@ -88,6 +92,10 @@ struct SceneOptions {
   std::optional<float> bumpStrength;               // --bump-strength (height-map relief in texels)
   std::shared_ptr<const ImageRGBA8> normalMap;     // --normal-map FILE (replaces every material's)
   std::shared_ptr<const ImageF> heightMap;         // --height-map FILE (converted with bumpStrength)
+  std::string meshFile;                            // --mesh FILE: io::buildSceneOrMesh loads it (buildScene ignores it)
+  std::optional<float> displace;                   // --displace AMOUNT (brick-wall, two-planes, torus)
+  bool detailBump = false;                         // --detail-bump: keep the normal map on the displaced surface
+  bool shadows = false;                            // --shadows: shadow map for light 0
 };
 
 struct SceneInfo {
@@ -111,6 +119,25 @@ Status validateScene(const Scene& scene);
 // Projection * view of the scene's camera for a width x height target (GL clip space).
 // The renderer draws with it and the CPU reference projects with it.
 glm::mat4 viewProjection(const Scene& scene, int width, int height);
+
+// The scene as the attribute paths draw it: every mesh replaced by displaceMesh() (de-
+// indexed, displaced, face normals) and kFeatureDisplace cleared. The CPU references
+// (frames, visibility, reference shading, budgets) are computed on it; for a scene
+// without displacement it is a copy.
+Scene surfaceScene(const Scene& scene);
+
+// The light-0 shadow map's projection * view: a perspective frustum from the light
+// towards the centre of the scene's bounds (displaced by at most |amount|), wide enough
+// to hold its bounding sphere. Every path's shadow pass and lookup use it.
+glm::mat4 shadowViewProjection(const Scene& scene);
+
+// Default tessellation of displaced scenes (cells per side), and the bump strength
+// (texels of relief, see heightToNormal) whose normal map matches a displacement of
+// `amount` on the brick wall: its 2x2 object units carry 2x2 repeats of a 256-texel
+// map, 256 texels per object unit, so a height step dh over one texel is a slope of
+// 256 * amount * dh either way.
+constexpr int kDisplacedTessDefault = 128;
+float matchingBumpStrength(float amount);
 
 // Whether `path` can run on `scene` (analytic needs an analytic frame).
 Status pathAvailable(const Scene& scene, Path path);

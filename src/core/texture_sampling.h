@@ -10,9 +10,12 @@
 // - the weights alpha and beta are quantised to 8 fractional bits (Direct3D 10+ class
 //   hardware and llvmpipe): rounding moves a weight by at most 2^-9, the value by at most
 //   2^-9 * (the largest change across the footprint along u + along v);
-// - the filtered value may be returned at the texel format's precision: llvmpipe rounds
+// - the filtered value may be kept at the texel format's precision: llvmpipe rounds
 //   RGBA8 results to 8 bits (a 2-texel ramp sampled at 1/64 steps read back exactly
-//   k/255), which moves it by at most half an LSB, 0.5/255.
+//   k/255), and it does so after each of the two lerps (along u, then along v), so the
+//   value moves by up to half an LSB twice, 1/255 in all. A one-axis ramp shows only one
+//   rounding; random texels at random 2D texcoords showed up to 0.90 LSB beyond the
+//   weight term (tests/gpu/texture_filter_test.cpp measures it on every run).
 // `error` is the sum, per channel: a bound on |GL's value - this value|.
 #pragma once
 
@@ -23,7 +26,7 @@
 namespace gsb {
 
 constexpr int kSubtexelBits = 8;
-constexpr double kFilteredValueError = 0.5 / 255.0;
+constexpr double kFilteredValueError = 2.0 * 0.5 / 255.0;  // two lerp stages, half an LSB each
 
 struct TexelSample {
   glm::dvec4 value;  // in [0, 1]

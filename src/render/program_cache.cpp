@@ -20,6 +20,7 @@ const char* faultName(Fault f) {
     case Fault::kNoGramSchmidt: return "no-gram-schmidt";
     case Fault::kSwapTexcoords: return "swap-texcoords";
     case Fault::kNoNormalize: return "no-normalize";
+    case Fault::kDisplaceNoHalfTexel: return "displace-no-half-texel";
   }
   return "?";
 }
@@ -30,6 +31,7 @@ std::string describeVariant(const VariantKey& key) {
                   : key.setup == Setup::kAttribute ? "attribute"
                   : key.setup == Setup::kDerivative ? "derivative"
                   : key.setup == Setup::kAttributePassthroughGs ? "attribute+passthrough-gs"
+                  : key.setup == Setup::kShadowDepth ? "shadow-depth"
                                                    : "visibility";
   std::string f;
   const auto add = [&](const std::string& n) {
@@ -40,6 +42,8 @@ std::string describeVariant(const VariantKey& key) {
   if (key.features & kFeatureBaseTexture) add("base-texture");
   if (key.features & kFeatureSpecular) add("specular");
   if (key.features & kFeatureCubeNormalize) add("cube-normalize");
+  if (key.features & kFeatureDisplace) add("displace");
+  if (key.features & kFeatureShadow) add("shadow");
   add("lights=" + std::to_string(lightCountOf(key.features)));
   if (key.capture) add("capture");
   if (key.naive) add("naive");
@@ -49,12 +53,26 @@ std::string describeVariant(const VariantKey& key) {
 
 namespace {
 std::string lightDefine(const VariantKey& key) { return "GSB_LIGHT_COUNT " + std::to_string(lightCountOf(key.features)); }
+
+bool isGsSetup(Setup s) { return s == Setup::kGsLengyel || s == Setup::kGsKilgard; }
+bool isAttributeSetup(Setup s) { return s == Setup::kAttribute || s == Setup::kAttributePassthroughGs; }
 }  // namespace
 
-std::vector<std::string> vertexDefines(const VariantKey& key) { return {lightDefine(key)}; }
+// Displacement runs in the vertex stage of the gs paths and of their shadow pass only:
+// the attribute paths upload a mesh the CPU displaced. The shadow coordinate is made
+// wherever the tangent-space outputs are (attribute vertex stage or geometry stage).
+std::vector<std::string> vertexDefines(const VariantKey& key) {
+  std::vector<std::string> d{lightDefine(key)};
+  if ((key.features & kFeatureDisplace) && (isGsSetup(key.setup) || key.setup == Setup::kShadowDepth)) d.push_back("GSB_DISPLACE");
+  if (key.fault == Fault::kDisplaceNoHalfTexel) d.push_back("GSB_FAULT_DISPLACE_NO_HALF_TEXEL");
+  if ((key.features & kFeatureShadow) && isAttributeSetup(key.setup)) d.push_back("GSB_SHADOW");
+  return d;
+}
 
 std::vector<std::string> geometryDefines(const VariantKey& key) {
   std::vector<std::string> d{lightDefine(key), key.setup == Setup::kGsLengyel ? "GSB_PATH_GS" : "GSB_PATH_GS_KILGARD"};
+  if (key.features & kFeatureDisplace) d.push_back("GSB_DISPLACE");
+  if (key.features & kFeatureShadow) d.push_back("GSB_SHADOW");
   if (key.capture) d.push_back("GSB_CAPTURE");
   if (key.naive) d.push_back("GSB_NAIVE");
   switch (key.fault) {
@@ -63,6 +81,7 @@ std::vector<std::string> geometryDefines(const VariantKey& key) {
     case Fault::kNoGramSchmidt: d.push_back("GSB_FAULT_NO_GRAM_SCHMIDT"); break;
     case Fault::kSwapTexcoords: d.push_back("GSB_FAULT_SWAP_TEXCOORDS"); break;
     case Fault::kNoNormalize: d.push_back("GSB_FAULT_NO_NORMALIZE"); break;
+    case Fault::kDisplaceNoHalfTexel: break;  // a vertex-stage fault
   }
   return d;
 }
@@ -73,6 +92,7 @@ std::vector<std::string> fragmentDefines(const VariantKey& key) {
   if (key.features & kFeatureBaseTexture) d.push_back("GSB_BASE_TEXTURE");
   if (key.features & kFeatureSpecular) d.push_back("GSB_SPECULAR");
   if (key.features & kFeatureCubeNormalize) d.push_back("GSB_CUBE_NORMALIZE");
+  if (key.features & kFeatureShadow) d.push_back("GSB_SHADOW");
   if (key.setup == Setup::kDerivative) d.push_back("GSB_DERIVATIVE_FRAME");  // the frame is built in this stage
   if (key.naive) d.push_back("GSB_NAIVE");
   return d;
@@ -83,6 +103,7 @@ const char* vertexEntry(const VariantKey& key) {
     case Setup::kAttribute:
     case Setup::kAttributePassthroughGs: return "attrib_tangent.vert";
     case Setup::kVisibility: return "visibility.vert";
+    case Setup::kShadowDepth: return "shadow_depth.vert";
     default: return "passthrough.vert";
   }
 }
@@ -93,6 +114,7 @@ const char* geometryEntry(const VariantKey& key) {
 }
 
 const char* fragmentEntry(const VariantKey& key) {
+  if (key.setup == Setup::kShadowDepth) return "shadow_depth.frag";
   return key.setup == Setup::kVisibility ? "visibility.frag" : "shade.frag";
 }
 

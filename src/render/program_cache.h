@@ -24,8 +24,11 @@ namespace gsb {
 // kDerivative builds a per-pixel frame in the fragment stage from dFdx/dFdy.
 // kAttributePassthroughGs is a benchmark diagnostic: the attribute path plus a geometry
 // stage that only re-emits (passthrough.geom).
+// kShadowDepth is the light-0 shadow-map pass (depth only); its features carry only
+// kFeatureDisplace, set when the vertex stage displaces (the gs paths' geometry).
 enum class Setup : std::uint32_t {
-  kGsLengyel = 1, kGsKilgard = 2, kAttribute = 3, kVisibility = 4, kDerivative = 5, kAttributePassthroughGs = 6
+  kGsLengyel = 1, kGsKilgard = 2, kAttribute = 3, kVisibility = 4, kDerivative = 5, kAttributePassthroughGs = 6,
+  kShadowDepth = 7
 };
 Setup setupOf(Path p);
 
@@ -37,6 +40,7 @@ enum class Fault : std::uint32_t {
   kNoGramSchmidt,   // T = normalize(dP/ds), not orthogonalised against N
   kSwapTexcoords,   // corners 1 and 2 exchange texcoords in the setup
   kNoNormalize,     // T = dP/ds - N (N.dP/ds), not normalised
+  kDisplaceNoHalfTexel,  // displaced scenes: the height map sampled without GL's half-texel offset
 };
 const char* faultName(Fault f);
 
@@ -60,7 +64,7 @@ std::string describeVariant(const VariantKey& key);
 std::vector<std::string> vertexDefines(const VariantKey& key);
 std::vector<std::string> geometryDefines(const VariantKey& key);
 std::vector<std::string> fragmentDefines(const VariantKey& key);
-const char* vertexEntry(const VariantKey& key);    // passthrough.vert or attrib_tangent.vert
+const char* vertexEntry(const VariantKey& key);    // passthrough.vert, attrib_tangent.vert, visibility.vert, shadow_depth.vert
 const char* geometryEntry(const VariantKey& key);  // tangent_setup.geom or nullptr
 const char* fragmentEntry(const VariantKey& key);  // shade.frag or visibility.frag
 
@@ -82,6 +86,7 @@ class ProgramCache {
   // feature list and the driver's log.
   Result<const Program*> get(const VariantKey& key);
   std::size_t size() const { return programs_.size(); }
+  bool has(const VariantKey& key) const { return programs_.count(key) != 0; }
 
  private:
   std::map<VariantKey, Program> programs_;

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/displacement.h"
 #include "core/tangent_frame.h"
 #include "core/shading.h"
 #include "core/torus.h"
@@ -41,8 +42,19 @@ MeshUpload visibilityMesh(const Mesh& m) {
   return up;
 }
 
-MeshUpload meshFor(const Scene& scene, int meshIndex, Path path, Formulation formulation) {
+// The surface a path draws: the scene's mesh, or for displaced scenes on the paths
+// without a geometry stage the mesh the CPU displaced (the gs paths displace in their
+// vertex stage). Returns `scratch` or the scene's own mesh.
+const Mesh& surfaceFor(const Scene& scene, int meshIndex, Path path, Mesh& scratch) {
   const Mesh& m = scene.meshes[std::size_t(meshIndex)];
+  if (!scene.displacement || usesGeometryStage(path)) return m;
+  scratch = displaceMesh(m, *scene.displacement);
+  return scratch;
+}
+
+MeshUpload meshFor(const Scene& scene, int meshIndex, Path path, Formulation formulation) {
+  Mesh scratch;
+  const Mesh& m = surfaceFor(scene, meshIndex, path, scratch);
   MeshUpload up;
   if (path == Path::kCpu) {
     // De-indexed: every triangle corner carries its own triangle's frame, and (robust)
@@ -138,6 +150,62 @@ class GpuTexture {
   GLuint id_ = 0;
 };
 
+// The displacement height map: one R32F level, read with texelFetch only
+// (shaders/lib/displace.glsl weights the four texels itself).
+class HeightTexture {
+ public:
+  explicit HeightTexture(const ImageF& h) {
+    glCreateTextures(GL_TEXTURE_2D, 1, &id_);
+    glTextureStorage2D(id_, 1, GL_R32F, h.width, h.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTextureSubImage2D(id_, 0, 0, 0, h.width, h.height, GL_RED, GL_FLOAT, h.data.data());
+    glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
+  ~HeightTexture() { glDeleteTextures(1, &id_); }
+  HeightTexture(const HeightTexture&) = delete;
+  HeightTexture& operator=(const HeightTexture&) = delete;
+  void bind() const { glBindTextureUnit(3, id_); }
+
+ private:
+  GLuint id_ = 0;
+};
+
+// Light 0's shadow map: a depth texture compared in the fragment stage (sampler2DShadow,
+// GL_LINEAR: 2x2 percentage-closer filtering), clamped to a border of depth 1 (lit).
+class ShadowMap {
+ public:
+  static constexpr int kSize = 2048;
+  ShadowMap() {
+    glCreateTextures(GL_TEXTURE_2D, 1, &depth_);
+    glTextureStorage2D(depth_, 1, GL_DEPTH_COMPONENT32F, kSize, kSize);
+    glTextureParameteri(depth_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(depth_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(depth_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTextureParameteri(depth_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float border[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    glTextureParameterfv(depth_, GL_TEXTURE_BORDER_COLOR, border);
+    glTextureParameteri(depth_, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTextureParameteri(depth_, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glCreateFramebuffers(1, &fbo_);
+    glNamedFramebufferTexture(fbo_, GL_DEPTH_ATTACHMENT, depth_, 0);
+    glNamedFramebufferDrawBuffer(fbo_, GL_NONE);
+    glNamedFramebufferReadBuffer(fbo_, GL_NONE);
+  }
+  ~ShadowMap() {
+    glDeleteFramebuffers(1, &fbo_);
+    glDeleteTextures(1, &depth_);
+  }
+  ShadowMap(const ShadowMap&) = delete;
+  ShadowMap& operator=(const ShadowMap&) = delete;
+  bool complete() const { return glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE; }
+  GLuint fbo() const { return fbo_; }
+  void bind() const { glBindTextureUnit(4, depth_); }
+
+ private:
+  GLuint depth_ = 0, fbo_ = 0;
+};
+
 class FloatTarget {
  public:
   FloatTarget(int w, int h, GLenum format) {
@@ -179,8 +247,10 @@ std::string glString(GLenum e) {
 // Textures of every material, uploaded once per pass.
 struct SceneTextures {
   std::vector<std::unique_ptr<GpuTexture>> normalMaps, baseColors;
+  std::unique_ptr<HeightTexture> height;  // only for a vertex stage that displaces
   GLuint cube = 0;
-  explicit SceneTextures(const Scene& scene) {
+  SceneTextures(const Scene& scene, bool displaceOnGpu) {
+    if (displaceOnGpu && scene.displacement) height = std::make_unique<HeightTexture>(*scene.displacement->height);
     for (const Material& m : scene.materials) {
       normalMaps.push_back((scene.features & kFeatureNormalMap) ? std::make_unique<GpuTexture>(*m.normalMap) : nullptr);
       baseColors.push_back((scene.features & kFeatureBaseTexture) ? std::make_unique<GpuTexture>(*m.baseColor) : nullptr);
@@ -207,6 +277,7 @@ struct SceneTextures {
     if (normalMaps[std::size_t(material)]) glBindTextureUnit(0, normalMaps[std::size_t(material)]->id());
     if (baseColors[std::size_t(material)]) glBindTextureUnit(1, baseColors[std::size_t(material)]->id());
     if (cube) glBindTextureUnit(2, cube);
+    if (height) height->bind();
   }
 };
 
@@ -222,10 +293,18 @@ void setSceneUniforms(const Program& p, const Scene& scene) {
   if (GLint loc = p.uniform("u_ambient"); loc >= 0) glUniform1f(loc, scene.ambient);
 }
 
+// Clip space [-1,1] to texture space [0,1], for the shadow-map lookup.
+const glm::mat4 kClipToTexture = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+
 void setDrawUniforms(const Program& p, const Scene& scene, const Draw& d, const glm::mat4& viewProj) {
   const Material& mat = scene.materials[std::size_t(d.material)];
   const glm::mat4 mvp = viewProj * d.model;
   glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+  if (GLint loc = p.uniform("u_displaceAmount"); loc >= 0) glUniform1f(loc, scene.displacement->amount);
+  if (GLint loc = p.uniform("u_shadowMvp"); loc >= 0) {
+    const glm::mat4 shadowMvp = kClipToTexture * shadowViewProjection(scene) * d.model;
+    glUniformMatrix4fv(loc, 1, GL_FALSE, glm::value_ptr(shadowMvp));
+  }
   const ObjectSpacePoints pts = objectSpacePoints(scene, d);
   setVec3(p.uniform("u_eyePosObj"), pts.eye);
   if (GLint loc = p.uniform("u_lightPosObj"); loc >= 0) glUniform3fv(loc, GLsizei(scene.lights.size()), glm::value_ptr(pts.lights[0]));
@@ -280,14 +359,46 @@ struct PreparedPass::Impl {
   std::unique_ptr<SceneTextures> textures;
   std::vector<std::unique_ptr<GpuMesh>> meshes;  // one per draw
   glm::mat4 viewProj{1.0f};
+  const Program* shadowProgram = nullptr;  // set when the scene asks for shadows
+  std::unique_ptr<ShadowMap> shadow;
+  void drawShadowPass() const;
 };
+
+// Light 0's depth from the same surface the pass shades (the same GpuMesh objects).
+void PreparedPass::Impl::drawShadowPass() const {
+  const Impl& i = *this;
+  const Program& p = *i.shadowProgram;
+  glBindFramebuffer(GL_FRAMEBUFFER, i.shadow->fbo());
+  glViewport(0, 0, ShadowMap::kSize, ShadowMap::kSize);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  // Slope-scaled bias against self-shadowing acne of lit surfaces; a lit flat surface
+  // must shade exactly as without shadows (tests/gpu/displacement_test.cpp).
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(2.0f, 4.0f);
+  glUseProgram(p.id);
+  const glm::mat4 lightViewProj = shadowViewProjection(*i.scene);
+  for (std::size_t d = 0; d < i.scene->draws.size(); ++d) {
+    const Draw& draw = i.scene->draws[d];
+    glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(lightViewProj * draw.model));
+    if (GLint loc = p.uniform("u_displaceAmount"); loc >= 0) glUniform1f(loc, i.scene->displacement->amount);
+    i.textures->bind(draw.material);
+    i.meshes[d]->draw();
+  }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
 
 PreparedPass::PreparedPass() : impl_(std::make_unique<Impl>()) {}
 PreparedPass::~PreparedPass() = default;
 
 void PreparedPass::draw() const {
   const Impl& i = *impl_;
+  if (i.shadowProgram) i.drawShadowPass();
   beginPass(*i.target, i.width, i.height, *i.program);
+  if (i.shadow) i.shadow->bind();
   setSceneUniforms(*i.program, *i.scene);
   for (std::size_t d = 0; d < i.scene->draws.size(); ++d) {
     const Draw& draw = i.scene->draws[d];
@@ -328,7 +439,15 @@ Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path
   if (!i.target->complete()) return makeError(ErrorCode::kGlError, "RGBA32F framebuffer is incomplete");
   glFinish();
   const auto start = std::chrono::steady_clock::now();
-  i.textures = std::make_unique<SceneTextures>(scene);
+  i.textures = std::make_unique<SceneTextures>(scene, usesGeometryStage(path));
+  if (scene.features & kFeatureShadow) {
+    const std::uint32_t displace = usesGeometryStage(path) ? (scene.features & kFeatureDisplace) : 0u;
+    Result<const Program*> sp = programs_.get({Setup::kShadowDepth, displace});
+    if (!sp.isOk()) return sp.status();
+    i.shadowProgram = sp.value();
+    i.shadow = std::make_unique<ShadowMap>();
+    if (!i.shadow->complete()) return makeError(ErrorCode::kGlError, "shadow-map framebuffer is incomplete");
+  }
   for (const Draw& d : scene.draws)
     i.meshes.push_back(std::make_unique<GpuMesh>(meshFor(scene, d.mesh, path, setup.formulation), usesTangentAttribute(path)));
   glFinish();
@@ -366,7 +485,8 @@ Result<VisibilityBuffer> Renderer::renderVisibility(const Scene& scene, int widt
     const Draw& d = scene.draws[di];
     glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(viewProj * d.model));
     glUniform1f(p.uniform("u_drawPlusOne"), float(di + 1));
-    const GpuMesh mesh(visibilityMesh(scene.meshes[std::size_t(d.mesh)]), true);
+    Mesh scratch;
+    const GpuMesh mesh(visibilityMesh(surfaceFor(scene, d.mesh, Path::kCpu, scratch)), true);
     mesh.draw();
   }
   VisibilityBuffer vis;
@@ -388,7 +508,8 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
   if (!prog.isOk()) return prog.status();
   const Program& p = *prog.value();
   const int lights = int(scene.lights.size());
-  const std::size_t floatsPerCorner = 3 * std::size_t(4 + lights) + 1;  // t, b, n, view, lights[], flags
+  const std::size_t floatsPerCorner = 3 * std::size_t(4 + lights) + 1 + 3;  // t, b, n, view, lights[], flags, position
+  const SceneTextures textures(scene, true);  // the height map, when the vertex stage displaces
   // A complete framebuffer must be bound even with rasterisation off: a surfaceless
   // context has no default framebuffer, and Mesa then skips the draw silently.
   FloatTarget target(1, 1, GL_RGBA32F);
@@ -402,6 +523,7 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
   for (const Draw& d : scene.draws) {
     const Mesh& m = scene.meshes[std::size_t(d.mesh)];
     setDrawUniforms(p, scene, d, viewProj);
+    textures.bind(d.material);
     const std::size_t corners = m.indices.size();
     // Captured in chunks, so that the feedback buffer stays small on million-triangle meshes.
     constexpr std::size_t kChunk = 65536;
@@ -444,6 +566,8 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
       draw[c].t = v3(0), draw[c].b = v3(1), draw[c].n = v3(2), draw[c].viewTs = v3(3);
       for (int k = 0; k < lights; ++k) draw[c].lightTs[std::size_t(k)] = v3(4 + k);
       draw[c].flags = int(f[3 * (4 + lights)]);
+      const float* pos = f + 3 * (4 + lights) + 1;
+      draw[c].position = glm::vec3(pos[0], pos[1], pos[2]);
     }
     out.push_back(std::move(draw));
   }

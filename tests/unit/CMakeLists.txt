@@ -8,6 +8,7 @@ add_executable(gsbump_unit_tests
   budget_test.cpp
   image_compare_test.cpp
   stability_test.cpp
+  displacement_test.cpp
   fast_tangents_test.cpp
 )
 target_link_libraries(gsbump_unit_tests PRIVATE gsbump_core GTest::gtest_main gsbump_warnings)

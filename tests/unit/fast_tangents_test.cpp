@@ -148,7 +148,9 @@ TEST(FastTangents, StabilityBatteryFlagsAreIdentical) {
       for (std::size_t i = 0; i < fastFlags.size(); ++i) EXPECT_EQ(fastFlags[i], c.expectedFlags) << c.name;
     }
     for (std::size_t i = 0; i < ref.size(); ++i) {
-      if (refFlags[i] != kFlagNone) EXPECT_TRUE(sameBits(fast[i], ref[i])) << c.name << ": a fallback must be the reference's result";
+      if (refFlags[i] != kFlagNone) {
+        EXPECT_TRUE(sameBits(fast[i], ref[i])) << c.name << ": a fallback must be the reference's result";
+      }
     }
     // Per-vertex: the same w and the same NaN as smoothVertexTangents (naive Lengyel).
     const std::vector<glm::vec4> vref = smoothVertexTangents(c.mesh);

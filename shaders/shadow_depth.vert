@@ -1,0 +1,21 @@
+// Shadow-map pass for light 0 (scenes with kFeatureShadow): depth only, from the light.
+// Draws the same surface as the shading pass of the path: the gs paths displace here
+// exactly as passthrough.vert does (GSB_DISPLACE), the attribute paths upload the
+// CPU-displaced mesh, and the two are equal to the bit (src/core/displacement.h).
+#ifdef GSB_DISPLACE
+#include "lib/displace.glsl"
+#endif
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_texcoord;
+
+uniform mat4 u_mvp;  // shadowViewProjection(scene) * model
+
+void main() {
+#ifdef GSB_DISPLACE
+  vec3 p = displacedPosition(a_position, a_normal, a_texcoord);
+#else
+  vec3 p = a_position;
+#endif
+  gl_Position = u_mvp * vec4(p, 1.0);
+}
