@@ -19,6 +19,8 @@ PACKAGES=(
   libstb-dev                  # stb_image / stb_image_write for PNG
   libgtest-dev                # GoogleTest
   libbenchmark-dev            # Google Benchmark (benchmarks/; CI only smoke-runs it)
+  libglfw3-dev                # GLFW: the window and GL 4.5 core context of gsbump demo
+  xvfb xauth                  # virtual X server (xvfb-run) so the demo's tests run without a display
 )
 
 mode="${1:-run}"
