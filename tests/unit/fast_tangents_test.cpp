@@ -26,7 +26,8 @@ bool finite4(glm::vec4 v) { return std::isfinite(v.x) && std::isfinite(v.y) && s
 // entries that fail; `worst` receives the largest difference/bound ratio.
 struct Agreement {
   std::size_t failures = 0;
-  double worst = 0;
+  double worst = 0;    // largest |dT| / bound
+  double maxDiff = 0;  // largest |dT|
   std::string first;  // the first failure, for the message
 };
 
@@ -53,6 +54,7 @@ Agreement agree(const std::vector<glm::vec4>& fast, const std::vector<glm::vec4>
     const double d = glm::length(glm::dvec3(fast[i]) - glm::dvec3(ref[i]));
     const double ratio = d / bound[i];
     a.worst = std::max(a.worst, ratio);
+    a.maxDiff = std::max(a.maxDiff, d);
     if (!(ratio <= 1.0)) fail(i, "|dT| = " + std::to_string(d) + " over its bound " + std::to_string(bound[i]));
   }
   return a;
@@ -88,7 +90,7 @@ std::vector<NamedMesh> torusAndSceneMeshes() {
 }
 
 TEST(FastTangents, CornerAgreesWithCornerTangentsOnTorusAndScenes) {
-  double worst = 0;
+  double worst = 0, maxDiff = 0;
   for (const NamedMesh& nm : torusAndSceneMeshes()) {
     std::vector<int> refFlags, fastFlags;
     const std::vector<glm::vec4> ref = cornerTangents(nm.mesh, Formulation::kRobust, nullptr, &refFlags);
@@ -101,13 +103,15 @@ TEST(FastTangents, CornerAgreesWithCornerTangentsOnTorusAndScenes) {
     // Well-conditioned meshes: every triangle takes the fast path.
     EXPECT_EQ(st.fallbackCount, 0u) << nm.name;
     worst = std::max(worst, a.worst);
+    maxDiff = std::max(maxDiff, a.maxDiff);
   }
-  std::printf("fast per-corner: largest |dT| / bound on the torus and scene meshes = %.3g\n", worst);
+  std::printf("fast per-corner: largest |dT| / bound on the torus and scene meshes = %.3g, largest |dT| = %.3g u\n", worst,
+              maxDiff / std::ldexp(1.0, -24));
   EXPECT_GT(worst, 0.0);  // the budget is not vacuous: the outputs differ somewhere
 }
 
 TEST(FastTangents, VertexAgreesWithSmoothVertexTangentsOnTorusAndScenes) {
-  double worst = 0;
+  double worst = 0, maxDiff = 0;
   for (const NamedMesh& nm : torusAndSceneMeshes()) {
     const std::vector<glm::vec4> ref = smoothVertexTangents(nm.mesh);
     std::vector<glm::vec4> fast(nm.mesh.vertexCount());
@@ -117,8 +121,10 @@ TEST(FastTangents, VertexAgreesWithSmoothVertexTangentsOnTorusAndScenes) {
     EXPECT_EQ(a.failures, 0u) << nm.name << ": " << a.first;
     EXPECT_EQ(st.fastCount + st.fallbackCount, nm.mesh.vertexCount()) << nm.name;
     worst = std::max(worst, a.worst);
+    maxDiff = std::max(maxDiff, a.maxDiff);
   }
-  std::printf("fast per-vertex: largest |dT| / bound on the torus and scene meshes = %.3g\n", worst);
+  std::printf("fast per-vertex: largest |dT| / bound on the torus and scene meshes = %.3g, largest |dT| = %.3g u\n", worst,
+              maxDiff / std::ldexp(1.0, -24));
   EXPECT_GT(worst, 0.0);
 }
 
