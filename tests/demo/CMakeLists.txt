@@ -10,3 +10,6 @@ foreach(group no_display bad_arguments screenshot controls study)
 endforeach()
 add_test(NAME demo.study_quotes_match_shaders
          COMMAND ${GSBUMP_PYTHON} ${CMAKE_SOURCE_DIR}/docs/study/quotes.py --check ${CMAKE_SOURCE_DIR})
+add_executable(gsbump_demo_tests debug_views_test.cpp)
+target_link_libraries(gsbump_demo_tests PRIVATE gsbump_app GTest::gtest_main gsbump_warnings)
+gtest_discover_tests(gsbump_demo_tests TEST_PREFIX "demo." DISCOVERY_TIMEOUT 60)
