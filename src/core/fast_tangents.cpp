@@ -78,6 +78,13 @@ GSB_ALWAYS_INLINE float pow2ScaleForMax(float m) {
 
 GSB_ALWAYS_INLINE int inRange(float x, float lo, float hi) { return int(x >= lo) & int(x <= hi); }
 
+// x where ok (0 or 1) is 1, else a quiet NaN; bit operations, so the loop stays
+// branch-free for the vectoriser.
+GSB_ALWAYS_INLINE float poisonUnless(int ok, float x) {
+  const std::uint32_t mask = (std::uint32_t(ok) - 1u) & 0x7fc00000u;
+  return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) | mask);
+}
+
 // ---------------------------------------------------------------- per-corner
 
 struct CornerStage {
@@ -409,7 +416,6 @@ GSB_SCALAR_LOOP void recordsToAos(VertexStage& s, int from, int n) {
 //   |dc| <= u |r| (3 Ls + (3 kappa + 4) |num|_1),  kappa = (|s1 t2| + |s2 t1|) / |det|.
 // A triangle outside the fast range gets a NaN bound, which poisons its vertices' sums.
 GSB_ALWAYS_INLINE void triangleKernel(VertexStage& __restrict s, int n) {
-  const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int i = 0; i < n; ++i) {
     const float e1x = s.px[1][i] - s.px[0][i], e1y = s.py[1][i] - s.py[0][i], e1z = s.pz[1][i] - s.pz[0][i];
     const float e2x = s.px[2][i] - s.px[0][i], e2y = s.py[2][i] - s.py[0][i], e2z = s.pz[2][i] - s.pz[0][i];
@@ -441,11 +447,11 @@ GSB_ALWAYS_INLINE void triangleKernel(VertexStage& __restrict s, int n) {
     s.rec[0][i] = ax * r;
     s.rec[1][i] = ay * r;
     s.rec[2][i] = az * r;
-    s.rec[3][i] = ok ? ar * (3.0f * ls + kap * na) : nan;
+    s.rec[3][i] = poisonUnless(ok, ar * (3.0f * ls + kap * na));
     s.rec[4][i] = bx * r;
     s.rec[5][i] = by * r;
     s.rec[6][i] = bz * r;
-    s.rec[7][i] = ok ? ar * (3.0f * lt + kap * nb) : nan;
+    s.rec[7][i] = poisonUnless(ok, ar * (3.0f * lt + kap * nb));
   }
 }
 
