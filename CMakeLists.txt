@@ -5,6 +5,11 @@ project(gsbump VERSION 0.1.0 LANGUAGES C CXX)
 # dependency is missing is a configure error, never silently dropped.
 option(GSBUMP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GSBUMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Off by default. SANITIZE: every target compiled and linked with ASan + UBSan (any
+# UB report aborts). FUZZ: libFuzzer targets under fuzz/ (needs clang; implies the
+# same sanitizers on the code they reach).
+option(GSBUMP_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+option(GSBUMP_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,6 +22,20 @@ endif()
 # float32 error budget and bit-reproducibility that the equivalence tests rely on).
 add_library(gsbump_warnings INTERFACE)
 target_compile_options(gsbump_warnings INTERFACE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion)
+
+if(GSBUMP_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "GSBUMP_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+endif()
+if(GSBUMP_SANITIZE OR GSBUMP_FUZZ)
+  # Directory-wide on purpose: every gsbump target (and the generated GL loader) must
+  # carry the same instrumentation, or ASan misses what crosses into a plain one.
+  set(GSBUMP_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(GSBUMP_FUZZ)
+    list(APPEND GSBUMP_SANITIZER_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${GSBUMP_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
@@ -50,6 +69,26 @@ add_library(gsbump_core STATIC
 target_include_directories(gsbump_core PUBLIC src)
 set_source_files_properties(src/core/fast_tangents.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")  # sqrt inline (IEEE), never -ffast-math
 target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE gsbump_warnings)
+
+# ---------------------------------------------------------------- io: users' meshes and textures (GL-free)
+# Debian's tinyobjloader and tinygltf are compiled shared libraries with CMake configs
+# (docs/dependencies.md); tinygltf's implementation, nlohmann-json and stb_image are
+# inside libtinygltf.so, so nothing here defines TINYGLTF_IMPLEMENTATION.
+find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
+add_library(gsbump_io STATIC
+  src/io/errors.cpp
+  src/io/asset.cpp
+  src/io/file_bytes.cpp
+  src/io/image_decode.cpp
+  src/io/obj_loader.cpp
+  src/io/gltf_loader.cpp
+  src/io/gltf_writer.cpp
+  src/io/tangent_export.cpp
+  src/io/mesh_scene.cpp
+)
+target_include_directories(gsbump_io PUBLIC src)
+target_link_libraries(gsbump_io PUBLIC gsbump_core PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PkgConfig::STB gsbump_warnings)
 
 # ---------------------------------------------------------------- GL loader (glad2, generated offline)
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
@@ -101,12 +140,13 @@ add_library(gsbump_app STATIC
   src/app/stability.cpp
   src/app/bench.cpp
   src/app/png_io.cpp
+  src/app/tangents_cmd.cpp
   src/app/commands.cpp
   src/app/demo.cpp
   src/app/study.cpp
 )
 target_link_libraries(gsbump_app PRIVATE gsbump_window)
-target_link_libraries(gsbump_app PUBLIC gsbump_gl PRIVATE PkgConfig::STB gsbump_warnings)
+target_link_libraries(gsbump_app PUBLIC gsbump_gl gsbump_io PRIVATE PkgConfig::STB gsbump_warnings)
 add_executable(gsbump src/app/main.cpp)
 target_link_libraries(gsbump PRIVATE gsbump_app gsbump_warnings)
 
@@ -118,4 +158,7 @@ if(GSBUMP_BUILD_TESTS)
 endif()
 if(GSBUMP_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(GSBUMP_FUZZ)
+  add_subdirectory(fuzz)
 endif()

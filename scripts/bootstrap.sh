@@ -19,6 +19,9 @@ PACKAGES=(
   libstb-dev                  # stb_image / stb_image_write for PNG
   libgtest-dev                # GoogleTest
   libbenchmark-dev            # Google Benchmark (benchmarks/; CI only smoke-runs it)
+  libtinyobjloader-dev        # Wavefront OBJ parser (--mesh)
+  libtinygltf-dev             # glTF 2.0 parser (--mesh), a compiled library with its JSON and stb_image inside
+  clang libclang-rt-dev       # libFuzzer and the sanitizer runtimes for fuzz/ (CI runs the fuzzers)
   libglfw3-dev                # GLFW: the window and GL 4.5 core context of gsbump demo
   xvfb xauth                  # virtual X server (xvfb-run) so the demo's tests run without a display
 )

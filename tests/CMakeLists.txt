@@ -2,6 +2,7 @@
 #   unit/  the GL-free core: hand-computed frames, torus, textures, budget (no context)
 #   gpu/   renders on a real context, once per backend: equivalence, variants, GL errors
 #   cli/   the executable: exit codes, error messages, no partial output files
+#   io/    mesh and texture loaders on files gsbump makes, and the bad-input catalogue
 #   demo/  gsbump demo under xvfb-run (screenshot, every control) and gsbump study
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -9,4 +10,5 @@ include(GoogleTest)
 add_subdirectory(unit)
 add_subdirectory(gpu)
 add_subdirectory(cli)
+add_subdirectory(io)
 add_subdirectory(demo)

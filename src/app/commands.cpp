@@ -14,12 +14,14 @@
 #include "app/args.h"
 #include "app/bench.h"
 #include "app/comparison.h"
+#include "app/tangents_cmd.h"
 #include "app/demo.h"
 #include "app/png_io.h"
 #include "app/stability.h"
 #include "app/study.h"
 #include "platform/context.h"
 #include "render/renderer.h"
+#include "io/mesh_scene.h"
 
 namespace gsb {
 namespace fs = std::filesystem;
@@ -49,6 +51,9 @@ usage:
   gsbump study --scene S --out DIR [--size WxH]
                               what docs/study shows, for any scene: per-triangle frames (CSV),
                               height, normal, frame, handedness and difference images, index.html
+  gsbump tangents MESH --method cpu|cpu-smooth|gs|gs-kilgard --out FILE
+                              export tangents with handedness: FILE.csv and FILE.gltf
+                              (docs/formats.md)
   gsbump help
 
 common options:
@@ -57,6 +62,8 @@ common options:
   --normal-map FILE.png       replace every material's normal map
   --height-map FILE.png       replace every material's height map (red channel)
   --bump-strength X           height-map relief in texels (>= 0)
+  --mesh FILE                 (render, compare) a Wavefront OBJ or glTF 2.0 (.gltf, .glb) file
+                              as the scene, instead of --scene
   --displace AMOUNT           displacement mapping (brick-wall, two-planes, torus): vertices move
                               along the normal by AMOUNT * height; normals from the displaced
                               triangles; default tessellation 128x128 (torus 384x128), at most
@@ -140,6 +147,10 @@ Result<SceneOptions> sceneOptionsOf(const Args& args) {
   }
   o.detailBump = args.has("detail-bump");
   o.shadows = args.has("shadows");
+  if (auto m = args.get("mesh")) {
+    if (args.has("scene")) return makeError(ErrorCode::kUsage, "--mesh and --scene are exclusive (--mesh FILE is the scene)");
+    o.meshFile = *m;
+  }
   if (auto f = args.get("normal-map")) {
     auto img = readPngRGBA8(*f);
     if (!img.isOk()) return makeError(img.status().code, "--normal-map: " + img.status().message);
@@ -331,9 +342,11 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
   if (!formulation.isOk()) return fail(formulation.status());
   std::vector<Scene> built;
   for (const std::string& name : scenes) {
-    auto s = buildScene(name, options.value());
+    auto s = io::buildSceneOrMesh(name, options.value());
     if (!s.isOk()) return fail(s.status());
-    built.push_back(std::move(s.value()));
+    if (args.has("verbose"))
+      for (const std::string& note : s->notes) std::fprintf(stderr, "gsbump: note: %s\n", note.c_str());
+    built.push_back(std::move(s->scene));
   }
   const fs::path outDir = args.get("out-dir").value_or("gsbump-out");
   bool allPass = true;
@@ -390,7 +403,7 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
   return allPass ? 0 : 1;
 }
 
-const std::set<std::string> kValued = {"scene", "path", "backend", "size", "out", "out-dir", "tess", "normal-map", "height-map", "bump-strength", "formulation", "runs", "displace"};
+const std::set<std::string> kValued = {"scene", "path", "backend", "size", "out", "out-dir", "tess", "normal-map", "height-map", "bump-strength", "formulation", "runs", "mesh", "displace"};
 const std::set<std::string> kFlags = {"json", "verbose", "gl-debug", "help", "quick", "quiet", "detail-bump", "shadows"};
 
 Status requireOnly(const Args& a, const std::set<std::string>& allowed) {
@@ -403,7 +416,8 @@ Status requireOnly(const Args& a, const std::set<std::string>& allowed) {
 
 int cmdRender(const Args& a) {
   const auto scene = a.get("scene"), path = a.get("path"), out = a.get("out");
-  if (!scene || !path || !out) return fail(makeError(ErrorCode::kUsage, "render needs --scene, --path and --out"));
+  if ((!scene && !a.has("mesh")) || !path || !out)
+    return fail(makeError(ErrorCode::kUsage, "render needs --scene, --path and --out (or --mesh FILE instead of --scene)"));
   const auto p = parsePath(*path);
   if (!p) return fail(makeError(ErrorCode::kUsage, "--path: unknown path '" + *path + "' (known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative)"));
   auto size = sizeOf(a);
@@ -413,8 +427,11 @@ int cmdRender(const Args& a) {
   if (Status st = checkWritable(*out); !st) return fail(makeError(st.code, "--out: " + st.message));
   auto options = sceneOptionsOf(a);
   if (!options.isOk()) return fail(options.status());
-  auto s = buildScene(*scene, options.value());
-  if (!s.isOk()) return fail(s.status());
+  auto loaded = io::buildSceneOrMesh(scene.value_or(""), options.value());
+  if (!loaded.isOk()) return fail(loaded.status());
+  if (a.has("verbose"))
+    for (const std::string& note : loaded->notes) std::fprintf(stderr, "gsbump: note: %s\n", note.c_str());
+  Result<Scene> s = std::move(loaded->scene);
   auto view = viewOptionsOf(a);  // --orbit, --light: the same camera and light as `gsbump demo`
   if (!view.isOk()) return fail(view.status());
   applyView(s.value(), view.value());
@@ -556,13 +573,14 @@ int cmdScenes() {
 }  // namespace
 
 int runCli(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "tangents") return runTangentsCommand(argc, argv);  // app/tangents_cmd.h
   std::set<std::string> valued = kValued;
   for (const char* o : {"orbit", "light", "frames", "screenshot", "window-shot", "script", "view"}) valued.insert(o);
   auto parsed = parseArgs(argc, argv, valued, kFlags);
   if (!parsed.isOk()) return fail(parsed.status());
   const Args& a = parsed.value();
   const std::string& cmd = a.command;
-  const std::set<std::string> gl = {"backend", "tess", "normal-map", "height-map", "bump-strength", "gl-debug", "verbose", "size", "formulation",
+  const std::set<std::string> gl = {"backend", "tess", "normal-map", "height-map", "bump-strength", "gl-debug", "verbose", "size", "formulation", "mesh",
                                     "displace", "detail-bump", "shadows"};
   const auto with = [&](std::set<std::string> extra) { extra.insert(gl.begin(), gl.end()); return extra; };
 
@@ -597,9 +615,9 @@ int runCli(int argc, char** argv) {
       if (!b.isOk()) return fail(b.status());
       backends = {b.value()};
     }
-    const std::string scene = a.get("scene").value_or(cmd.empty() ? "all" : "");
+    const std::string scene = a.get("scene").value_or(cmd.empty() || a.has("mesh") ? "all" : "");
     if (scene.empty()) return fail(makeError(ErrorCode::kUsage, "compare needs --scene S or --scene all"));
-    return compareScenes(a, sceneNames(scene), backends, a.has("json"));
+    return compareScenes(a, a.has("mesh") ? std::vector<std::string>{"mesh"} : sceneNames(scene), backends, a.has("json"));
   }
   if (cmd == "demo") {
     if (Status st = requireOnly(a, {"scene", "path", "size", "tess", "normal-map", "height-map", "bump-strength", "gl-debug", "verbose",

@@ -1,0 +1,78 @@
+// gsbump io: meshes and textures loaded from users' files (Wavefront OBJ, glTF 2.0).
+//
+// Everything here has been validated by gsbump itself after the third-party parser
+// returned (sizes, index ranges, finiteness, primitive modes, texture sizes): a
+// LoadedAsset that exists is safe to build a Scene from. Conventions are gsbump's
+// (core/mesh.h): texcoord v grows upwards and images are stored bottom row first, so
+// glTF's texcoords are loaded as (u, 1 - v); tangents keep glTF's meaning, w = +-1 and
+// bitangent = cross(normal, tangent.xyz) * w, which points along +v in gsbump's
+// convention exactly as it points along -v in glTF's (normal maps are +Y up in both).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/image.h"
+#include "core/mesh.h"
+#include "core/status.h"
+
+namespace gsb::io {
+
+// Where a part's normals came from.
+enum class NormalSource { kFile, kComputedSmooth, kComputedFlat };
+
+struct LoadedTexture {
+  std::shared_ptr<const ImageRGBA8> image;  // decoded, bottom row first
+  std::string encoded;                      // the file's bytes (PNG or JPEG), for copies
+  std::string mime;                         // "image/png" or "image/jpeg"
+};
+
+struct LoadedMaterial {
+  std::string name;
+  std::optional<LoadedTexture> normalMap;  // tangent-space, +Y up
+  float normalScale = 1.0f;                // glTF normalTexture.scale (1 for OBJ)
+  std::optional<LoadedTexture> baseColor;
+  glm::vec4 baseColorFactor{1.0f};
+};
+
+// One triangle list with one material (a glTF primitive, or the faces of an OBJ that
+// share a material).
+struct LoadedPart {
+  std::string name;
+  Mesh mesh;
+  int material = -1;                              // index into LoadedAsset::materials, -1 none
+  NormalSource normals = NormalSource::kFile;
+  std::optional<std::vector<glm::vec4>> tangents;  // authored (glTF TANGENT), per vertex
+};
+
+struct LoadedAsset {
+  std::string file;    // as given by the user; every message starts with it
+  std::string format;  // "obj", "gltf", "glb"
+  std::vector<LoadedPart> parts;
+  std::vector<LoadedMaterial> materials;
+
+  std::size_t triangleCount() const;
+  bool hasAuthoredTangents() const;
+};
+
+// Hard limits of the loaders (each also bounds what a corrupt file can make us allocate).
+constexpr std::uint64_t kMaxFileBytes = std::uint64_t(1) << 30;  // 1 GiB per file
+constexpr std::uint64_t kMaxVertices = std::uint64_t(1) << 26;   // 67M per part
+constexpr std::uint64_t kMaxIndices = std::uint64_t(3) << 26;    // 67M triangles per part
+constexpr int kMaxTextureSide = 16384;
+
+// Smooth, area-weighted vertex normals (the sum of the unnormalised face normals of the
+// triangles that use a vertex); a vertex whose sum vanishes gets its first face's
+// normal, or +Z when every face it touches is degenerate.
+std::vector<glm::vec3> computeSmoothNormals(const Mesh& mesh);
+
+// The final check every loader ends with: finiteness, index ranges, counts, tangents
+// w = +-1, texture sizes. `file` prefixes the message.
+Status validateAsset(const LoadedAsset& asset);
+
+}  // namespace gsb::io

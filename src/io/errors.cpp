@@ -1,0 +1,66 @@
+#include "io/errors.h"
+
+namespace gsb::io {
+
+namespace {
+constexpr BadInput kAll[] = {
+    BadInput::kMissingFile, BadInput::kNotRegularFile, BadInput::kUnreadable,   BadInput::kUnknownFormat,
+    BadInput::kBadMagic,    BadInput::kTruncated,      BadInput::kParse,        BadInput::kSchema,
+    BadInput::kAccessorRange, BadInput::kBufferViewRange, BadInput::kBadReference, BadInput::kIndexRange,
+    BadInput::kNotTriangles, BadInput::kNonFinite,     BadInput::kAbsurdCount,  BadInput::kBadTangent,
+    BadInput::kNoTexcoords, BadInput::kUnsupported,    BadInput::kImageDecode,  BadInput::kImageEmpty,
+    BadInput::kImageTooLarge, BadInput::kEmpty,
+};
+}  // namespace
+
+const char* badInputName(BadInput kind) {
+  switch (kind) {
+    case BadInput::kMissingFile: return "missing-file";
+    case BadInput::kNotRegularFile: return "not-a-file";
+    case BadInput::kUnreadable: return "unreadable";
+    case BadInput::kUnknownFormat: return "unknown-format";
+    case BadInput::kBadMagic: return "bad-magic";
+    case BadInput::kTruncated: return "truncated";
+    case BadInput::kParse: return "parse";
+    case BadInput::kSchema: return "schema";
+    case BadInput::kAccessorRange: return "accessor-range";
+    case BadInput::kBufferViewRange: return "buffer-view-range";
+    case BadInput::kBadReference: return "bad-reference";
+    case BadInput::kIndexRange: return "index-range";
+    case BadInput::kNotTriangles: return "not-triangles";
+    case BadInput::kNonFinite: return "non-finite";
+    case BadInput::kAbsurdCount: return "absurd-count";
+    case BadInput::kBadTangent: return "bad-tangent";
+    case BadInput::kNoTexcoords: return "no-texcoords";
+    case BadInput::kUnsupported: return "unsupported";
+    case BadInput::kImageDecode: return "image-decode";
+    case BadInput::kImageEmpty: return "image-empty";
+    case BadInput::kImageTooLarge: return "image-too-large";
+    case BadInput::kEmpty: return "empty";
+  }
+  return "unknown";
+}
+
+ErrorCode badInputCode(BadInput kind) {
+  switch (kind) {
+    case BadInput::kMissingFile:
+    case BadInput::kNotRegularFile:
+    case BadInput::kUnreadable: return ErrorCode::kIo;
+    case BadInput::kNonFinite: return ErrorCode::kNonFinite;
+    default: return ErrorCode::kInvalidInput;
+  }
+}
+
+Status badInput(const std::string& file, BadInput kind, const std::string& detail) {
+  std::string line = file + ": " + badInputName(kind) + ": " + detail;
+  for (char& c : line)
+    if (c == '\n' || c == '\r') c = ' ';  // one line, whatever a parser put in the detail
+  return makeError(badInputCode(kind), std::move(line));
+}
+
+const BadInput* allBadInputs(int* count) {
+  *count = int(sizeof kAll / sizeof kAll[0]);
+  return kAll;
+}
+
+}  // namespace gsb::io

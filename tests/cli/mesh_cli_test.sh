@@ -1,0 +1,154 @@
+#!/usr/bin/env bash
+# --mesh and `gsbump tangents` on files this script writes (an OBJ with mirrored UV
+# islands and a seam, and the glTF that `gsbump tangents` exports from it); bad mesh
+# files: exit 2, one line naming the file and the error kind, no output file.
+#   mesh_cli_test.sh GSBUMP GROUP
+set -u
+bin="$1"; group="$2"
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+cd "$work"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures+1)); }
+
+expect() {  # expect CODE "substring of stderr" args...
+  local code="$1" needle="$2"; shift 2
+  local err; err=$("$bin" "$@" 2>&1 >/dev/null); local rc=$?
+  if [ "$rc" != "$code" ]; then fail "gsbump $* -> exit $rc, expected $code; stderr: $err"; return; fi
+  if ! grep -qF -- "$needle" <<<"$err"; then fail "gsbump $* -> stderr lacks '$needle': $err"; return; fi
+  if [ "$code" != 0 ] && [ "$(grep -c . <<<"$err")" != 1 ]; then fail "gsbump $* -> error is not one line: $err"; return; fi
+  echo "ok: gsbump $* -> $rc"
+}
+no_file() { if ls "$1"* >/dev/null 2>&1; then fail "output left behind: $(ls "$1"*)"; else echo "ok: no $1"; fi; }
+is_png() { [ "$(head -c 8 "$1" 2>/dev/null | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$1 is not a PNG"; }
+
+# Two quads sharing the seam x = 0; the right island's u is mirrored (handedness -1).
+cat > m.obj <<'OBJ'
+v -1 -1 0
+v 0 -1 0
+v 0 1 0
+v -1 1 0
+v 1 -1 0
+v 1 1 0
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+vt 1 0
+vt 0 0
+vt 0 1
+vt 1 1
+vn 0 0 1
+f 1/1/1 2/2/1 3/3/1
+f 1/1/1 3/3/1 4/4/1
+f 2/5/1 5/6/1 6/7/1
+f 2/5/1 6/7/1 3/8/1
+OBJ
+
+case "$group" in
+  mesh_render)
+    # Every path on both backends, for the OBJ and for the glTF exported from it.
+    expect 0 "" tangents m.obj --method cpu-smooth --out exported
+    for mesh in m.obj exported.gltf; do
+      for backend in egl osmesa; do
+        for path in gs gs-kilgard cpu cpu-smooth derivative; do
+          out="r-${mesh%%.*}-$backend-$path.png"
+          expect 0 "" render --mesh "$mesh" --path "$path" --backend "$backend" --size 48x48 --out "$out"
+          is_png "$out"
+        done
+      done
+    done
+    expect 2 "'analytic' needs an analytic frame" render --mesh m.obj --path analytic --out a.png
+    no_file a.png
+    for mesh in m.obj exported.gltf; do
+      "$bin" compare --mesh "$mesh" --backend osmesa --size 64x64 --out-dir cmp --json > cmp.json; rc=$?
+      [ "$rc" = 0 ] || fail "compare --mesh $mesh exit $rc"
+      /usr/bin/python3 - cmp.json <<'PY' || failures=$((failures+1))
+import json, sys
+d = json.load(open(sys.argv[1]))
+pairs = {(p["a"], p["b"]): p for p in d["pairs"]}
+assert pairs[("gs", "cpu")]["pixels_over_tolerance"] == 0, pairs[("gs", "cpu")]
+checks = {c["name"]: c for c in d["checks"]}
+for name in ("frames:gs", "pixels:gs:cpu", "pixels:gs:reference"):
+    assert checks[name]["pass"] is True, name
+assert checks["frames:gs"]["corners"] == 12, checks["frames:gs"]["corners"]
+print("ok: compare --mesh", d["scene"])
+PY
+    done
+    ;;
+  mesh_tangents)
+    for m in cpu cpu-smooth gs gs-kilgard; do
+      expect 0 "" tangents m.obj --method "$m" --out "t-$m"
+      /usr/bin/python3 - "t-$m.csv" "t-$m.gltf" "$m" <<'PY' || failures=$((failures+1))
+# Round trip: the glTF copy's TANGENT accessor holds exactly the CSV's values.
+import base64, csv, json, struct, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+g = json.load(open(sys.argv[2]))
+method = sys.argv[3]
+per_corner = method != "cpu-smooth"
+assert len(rows) == (12 if per_corner else 8), len(rows)
+assert all(r["kind"] == ("corner" if per_corner else "vertex") for r in rows)
+buf = base64.b64decode(g["buffers"][0]["uri"].split(",", 1)[1])
+prim = g["meshes"][0]["primitives"][0]
+acc = g["accessors"][prim["attributes"]["TANGENT"]]
+view = g["bufferViews"][acc["bufferView"]]
+vals = struct.unpack_from("<%df" % (4 * acc["count"]), buf, view.get("byteOffset", 0))
+f32 = lambda x: struct.unpack("<f", struct.pack("<f", float(x)))[0]
+assert acc["count"] == len(rows)
+for i, r in enumerate(rows):
+    got = vals[4 * i: 4 * i + 4]
+    want = tuple(f32(r[k]) for k in ("tx", "ty", "tz", "w"))
+    assert got == want, (i, got, want)
+    assert r["w"] in ("1", "-1"), r
+# Handedness: the left island is +1, the mirrored right island -1.
+ws = {int(float(r["w"])) for r in rows}
+assert ws == {1, -1}, ws
+if per_corner:
+    assert [int(float(r["w"])) for r in rows] == [1] * 6 + [-1] * 6, [r["w"] for r in rows]
+print("ok: tangents", method, "CSV and glTF agree,", len(rows), "rows")
+PY
+    done
+    # The exported glTF loads back with its tangents and exports the same ones again.
+    expect 0 "" tangents t-cpu-smooth.gltf --method cpu-smooth --out again
+    cmp <(cut -d, -f5-9 t-cpu-smooth.csv) <(cut -d, -f5-9 again.csv) || fail "re-export differs"
+    expect 2 "unknown method 'fast'" tangents m.obj --method fast --out z
+    expect 2 "tangents needs a mesh file" tangents --method cpu --out z
+    expect 2 "output directory 'nodir' does not exist" tangents m.obj --method cpu --out nodir/z
+    no_file z
+    ;;
+  mesh_bad_files)
+    mkdir adir.obj
+    printf 'glTX\2\0\0\0\24\0\0\0\0\0\0\0JSON' > magic.glb
+    printf 'glTF\2\0\0\0\377\0\0\0' > trunc.glb
+    printf '{"asset": {"version": "2.0"}, "meshes": [' > broken.gltf
+    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > nouv.obj
+    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 7/1\n' > range.obj
+    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nl 1 2\nf 1/1 2/1 3/1\n' > lines.obj
+    printf 'mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n' > nomtl.obj
+    printf 'newmtl a\nnorm big.png\n' > big.mtl
+    printf '\211PNG\r\n\032\n\0\0\0\rIHDR\0\0\x4e\x20\0\0\x4e\x20\010\006\0\0\0\0\0\0\0' > big.png
+    printf 'mtllib big.mtl\nusemtl a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n' > bigtex.obj
+    printf 'solid s\n' > m.stl
+    R="render --path gs --size 16x16 --out a.png"
+    expect 2 "nope.gltf: missing-file" $R --mesh nope.gltf
+    expect 2 "adir.obj: not-a-file: the file is a directory" $R --mesh adir.obj
+    expect 2 "magic.glb: bad-magic" $R --mesh magic.glb
+    expect 2 "trunc.glb: truncated" $R --mesh trunc.glb
+    expect 2 "broken.gltf: parse" $R --mesh broken.gltf
+    expect 2 "nouv.obj: no-texcoords" $R --mesh nouv.obj
+    expect 2 "range.obj: index-range: face 1: vertex index 7" $R --mesh range.obj
+    expect 2 "lines.obj: not-triangles" $R --mesh lines.obj
+    expect 2 "nomtl.obj: missing-file: mtllib 'gone.mtl'" $R --mesh nomtl.obj
+    expect 2 "bigtex.obj: image-too-large" $R --mesh bigtex.obj
+    expect 2 "m.stl: unknown-format" $R --mesh m.stl
+    expect 2 "--mesh and --scene are exclusive" $R --mesh m.obj --scene torus
+    expect 2 "--tess does not apply to --mesh" $R --mesh m.obj --tess 4,4
+    expect 2 "nouv.obj: no-texcoords" compare --mesh nouv.obj --out-dir cmpbad
+    expect 2 "trunc.glb: truncated" tangents trunc.glb --method cpu --out t
+    no_file a.png
+    no_file t.
+    ls cmpbad >/dev/null 2>&1 && fail "compare wrote cmpbad/"
+    ;;
+  *) echo "unknown group $group"; exit 2 ;;
+esac
+[ "$failures" = 0 ] && echo "all $group checks passed"
+exit $(( failures > 0 ))

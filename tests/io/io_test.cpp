@@ -1,0 +1,297 @@
+// Loaders on files gsbump makes itself: glTF (embedded, external .bin, GLB), OBJ with
+// mirrored UV islands and seams, degenerate triangles; the round trip of exported
+// tangents.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "core/tangent_frame.h"
+#include "core/torus.h"
+#include "fixtures.h"
+#include "io/errors.h"
+#include "io/gltf_loader.h"
+#include "io/gltf_writer.h"
+#include "io/mesh_scene.h"
+#include "io/obj_loader.h"
+#include "io/tangent_export.h"
+
+namespace gsb::io {
+namespace {
+namespace fs = std::filesystem;
+using namespace gsb::fixtures;
+
+struct TempDir {
+  fs::path dir;
+  TempDir() {
+    dir = fs::temp_directory_path() / ("gsbump-io-" + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  std::string file(const std::string& name, const std::string& bytes) const {
+    writeFile(dir / name, bytes);
+    return (dir / name).string();
+  }
+};
+
+void expectQuad(const LoadedAsset& a) {
+  ASSERT_EQ(a.parts.size(), 1u);
+  const Mesh& m = a.parts[0].mesh;
+  ASSERT_EQ(m.positions.size(), 4u);
+  EXPECT_EQ(m.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+  EXPECT_EQ(m.positions[2], glm::vec3(1, 1, 0));
+  // glTF (0,1) is the bottom-left of the image; gsbump's v runs up: (0,0).
+  EXPECT_EQ(m.texcoords[0], glm::vec2(0, 0));
+  EXPECT_EQ(m.texcoords[2], glm::vec2(1, 1));
+  ASSERT_TRUE(a.parts[0].tangents);
+  EXPECT_EQ((*a.parts[0].tangents)[3], glm::vec4(1, 0, 0, 1));
+  EXPECT_EQ(a.parts[0].normals, NormalSource::kFile);
+}
+
+TEST(IoGltf, EmbeddedBufferLoads) {
+  TempDir t;
+  auto a = loadGltf(t.file("q.gltf", quadJson("data")));
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  expectQuad(a.value());
+  EXPECT_EQ(a->format, "gltf");
+}
+
+TEST(IoGltf, GlbLoads) {
+  TempDir t;
+  auto a = loadMesh(t.file("q.glb", quadGlb()));
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  expectQuad(a.value());
+  EXPECT_EQ(a->format, "glb");
+}
+
+TEST(IoGltf, ExternalBufferAndNormalTexture) {
+  TempDir t;
+  t.file("q.bin", quadBuffer());
+  t.file("n.png", png(4, 2, 128, 200, 200));  // n = (0, 0.57, 0.57): tilted towards +Y
+  auto a = loadGltf(t.file("q.gltf", quadJson("q.bin", true)));
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  expectQuad(a.value());
+  ASSERT_EQ(a->materials.size(), 1u);
+  ASSERT_TRUE(a->materials[0].normalMap);
+  EXPECT_EQ(a->materials[0].normalMap->image->width, 4);
+  EXPECT_EQ(a->materials[0].normalMap->image->height, 2);
+  EXPECT_EQ(a->materials[0].normalMap->mime, "image/png");
+  EXPECT_FLOAT_EQ(a->materials[0].normalScale, 0.5f);
+  // The scene bakes the scale into the texels: y halved, renormalised: (0, 0.45, 0.89), g = 185.
+  auto ms = sceneFromAsset(std::make_shared<const LoadedAsset>(a.value()), SceneOptions{});
+  ASSERT_TRUE(ms.isOk()) << ms.status().message;
+  const glm::u8vec4 texel = ms->scene.materials[0].normalMap->at(0, 0);
+  EXPECT_EQ(texel.r, 128);
+  EXPECT_NEAR(texel.g, 185, 1);
+  EXPECT_NEAR(texel.b, 242, 1);
+  EXPECT_EQ(ms->scene.draws.size(), 1u);
+  EXPECT_TRUE(ms->notes.empty());
+}
+
+TEST(IoGltf, MissingNormalsAreFlatAndUnwelded) {
+  TempDir t;
+  auto a = loadGltf(t.file("q.gltf", replaceOnce(quadJson("data"), "\"NORMAL\":1,", "")));
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  const LoadedPart& p = a->parts[0];
+  EXPECT_EQ(p.normals, NormalSource::kComputedFlat);
+  EXPECT_EQ(p.mesh.positions.size(), 6u);  // 3 per triangle
+  for (const glm::vec3& n : p.mesh.normals) EXPECT_EQ(n, glm::vec3(0, 0, 1));
+  ASSERT_TRUE(p.tangents);
+  EXPECT_EQ(p.tangents->size(), 6u);
+}
+
+TEST(IoGltf, NonIndexedPrimitive) {
+  TempDir t;
+  std::string j = replaceOnce(quadJson("data"), ",\"indices\":4", "");
+  j = replaceOnce(j, "\"count\":4,\"type\":\"VEC3\",\"min\"", "\"count\":3,\"type\":\"VEC3\",\"min\"");
+  j = replaceOnce(j, "{\"bufferView\":1,\"componentType\":5126,\"count\":4", "{\"bufferView\":1,\"componentType\":5126,\"count\":3");
+  j = replaceOnce(j, "{\"bufferView\":2,\"componentType\":5126,\"count\":4", "{\"bufferView\":2,\"componentType\":5126,\"count\":3");
+  j = replaceOnce(j, "{\"bufferView\":3,\"componentType\":5126,\"count\":4", "{\"bufferView\":3,\"componentType\":5126,\"count\":3");
+  auto a = loadGltf(t.file("q.gltf", j));
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  EXPECT_EQ(a->parts[0].mesh.indices, (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
+// A torus written by gsbump's own glTF writer loads back bit for bit (texcoords within
+// the rounding of 1 - (1 - v)).
+TEST(IoGltf, WrittenByGsbumpLoadsBack) {
+  TempDir t;
+  LoadedAsset a;
+  a.file = "torus";
+  LoadedPart part;
+  part.name = "torus";
+  TorusParams tp;
+  tp.tessS = 12, tp.tessT = 8;
+  part.mesh = makeTorus(tp);
+  a.parts.push_back(part);
+  const std::vector<glm::vec4> tangents = smoothVertexTangents(part.mesh);
+  auto back = loadGltf(t.file("torus.gltf", gltfText(a, {tangents})));
+  ASSERT_TRUE(back.isOk()) << back.status().message;
+  const Mesh& m = back->parts[0].mesh;
+  EXPECT_EQ(m.positions, part.mesh.positions);
+  EXPECT_EQ(m.normals, part.mesh.normals);
+  EXPECT_EQ(m.indices, part.mesh.indices);
+  ASSERT_EQ(m.texcoords.size(), part.mesh.texcoords.size());
+  for (std::size_t i = 0; i < m.texcoords.size(); ++i) EXPECT_NEAR(m.texcoords[i].y, part.mesh.texcoords[i].y, 1e-6 * (1 + std::abs(part.mesh.texcoords[i].y)));
+  ASSERT_TRUE(back->parts[0].tangents);
+  EXPECT_EQ(*back->parts[0].tangents, tangents);
+}
+
+TEST(IoObj, MirroredIslandsAndSeam) {
+  auto a = parseObj("m.obj", mirroredObj(), "", "");
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  ASSERT_EQ(a->parts.size(), 1u);
+  const Mesh& m = a->parts[0].mesh;
+  // 6 positions, but the seam's two positions carry two texcoords each: 8 vertices.
+  EXPECT_EQ(m.positions.size(), 8u);
+  EXPECT_EQ(m.triangleCount(), 4u);
+  const std::vector<glm::vec4> t = cornerTangents(m);
+  for (int c = 0; c < 6; ++c) EXPECT_EQ(t[std::size_t(c)].w, 1.0f) << c;        // left island
+  for (int c = 6; c < 12; ++c) EXPECT_EQ(t[std::size_t(c)].w, -1.0f) << c;      // mirrored island
+  EXPECT_NEAR(t[0].x, 1.0f, 1e-6f);   // u along +x on the left
+  EXPECT_NEAR(t[6].x, -1.0f, 1e-6f);  // and along -x on the right
+}
+
+TEST(IoObj, DegenerateTrianglesLoadAndGiveFiniteFlaggedFrames) {
+  auto a = parseObj("d.obj", degenerateObj(), "", "");
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  const LoadedPart& p = a->parts[0];
+  EXPECT_EQ(p.normals, NormalSource::kComputedSmooth);
+  EXPECT_EQ(p.mesh.triangleCount(), 4u);
+  std::vector<int> flags;
+  const std::vector<glm::vec4> t = cornerTangents(p.mesh, Formulation::kRobust, nullptr, &flags);
+  for (const glm::vec4& v : t)
+    for (int c = 0; c < 4; ++c) EXPECT_TRUE(std::isfinite(v[c]));
+  EXPECT_EQ(flags[0], kFlagNone);
+  EXPECT_NE(flags[3] & kFlagAreaDegenerate, 0);  // the repeated corner
+  EXPECT_NE(flags[9] & kFlagUvDegenerate, 0);    // collinear texcoords
+}
+
+TEST(IoObj, PolygonsAreFanTriangulatedAndNormalsComputed) {
+  auto a = parseObj("p.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.5 1.5 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0.5 1.5\nvt 0 1\nf 1/1 2/2 3/3 4/4 5/5\n", "", "");
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  EXPECT_EQ(a->parts[0].mesh.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3, 0, 3, 4}));
+  for (const glm::vec3& n : a->parts[0].mesh.normals) EXPECT_NEAR(n.z, 1.0f, 1e-6f);
+}
+
+TEST(IoObj, MaterialsAndTextures) {
+  TempDir t;
+  t.file("n.png", png(2, 2, 128, 128, 255));
+  t.file("c.png", png(2, 2, 200, 10, 10));
+  t.file("m.mtl", "newmtl wall\nKd 0.5 0.25 1\nnorm n.png\nmap_Kd c.png\n");
+  auto a = loadObj(t.file("m.obj", "mtllib m.mtl\nusemtl wall\n" + mirroredObj()));
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  ASSERT_EQ(a->materials.size(), 1u);
+  EXPECT_EQ(a->parts[0].material, 0);
+  EXPECT_TRUE(a->materials[0].normalMap);
+  ASSERT_TRUE(a->materials[0].baseColor);
+  EXPECT_EQ(a->materials[0].baseColor->image->at(0, 0), glm::u8vec4(200, 10, 10, 255));
+  EXPECT_EQ(a->materials[0].baseColorFactor, glm::vec4(0.5f, 0.25f, 1.0f, 1.0f));
+  auto ms = sceneFromAsset(std::make_shared<const LoadedAsset>(a.value()), SceneOptions{});
+  ASSERT_TRUE(ms.isOk()) << ms.status().message;
+  EXPECT_NE(ms->scene.features & kFeatureBaseTexture, 0u);
+}
+
+TEST(IoObj, GreyBumpMapIsAHeightMap) {
+  TempDir t;
+  t.file("h.png", png(4, 4, 90, 90, 90));
+  t.file("m.mtl", "newmtl b\nmap_Bump -bm 2 h.png\n");
+  auto a = loadObj(t.file("m.obj", "mtllib m.mtl\nusemtl b\n" + mirroredObj()));
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  ASSERT_TRUE(a->materials[0].normalMap);
+  // A constant height has no slope: the flat normal (0.5, 0.5, 1) encoded.
+  const glm::u8vec4 n = a->materials[0].normalMap->image->at(1, 1);
+  EXPECT_EQ(n.b, 255);
+  EXPECT_NEAR(n.r, 128, 1);
+}
+
+TEST(IoScene, MeshSceneIsFramedAndValid) {
+  auto a = parseObj("m.obj", mirroredObj(), "", "");
+  ASSERT_TRUE(a.isOk());
+  auto ms = sceneFromAsset(std::make_shared<const LoadedAsset>(a.value()), SceneOptions{});
+  ASSERT_TRUE(ms.isOk()) << ms.status().message;
+  const Scene& s = ms->scene;
+  EXPECT_EQ(s.name, "m");
+  EXPECT_EQ(s.camera.target, glm::vec3(0, 0, 0));
+  EXPECT_GT(glm::length(s.camera.eye), 2.0f);
+  EXPECT_NE(s.features & kFeatureNormalMap, 0u);
+  EXPECT_EQ(ms->notes.size(), 1u);  // the brick fallback (normals came from the file)
+  EXPECT_TRUE(validateScene(s).isOk());
+  EXPECT_FALSE(pathAvailable(s, Path::kAnalytic).isOk());
+}
+
+TEST(IoScene, MeshAndTessAreExclusive) {
+  SceneOptions o;
+  o.meshFile = "x.obj";
+  o.tess = glm::ivec2(2, 2);
+  auto ms = buildSceneOrMesh("", o);
+  ASSERT_FALSE(ms.isOk());
+  EXPECT_EQ(ms.status().code, ErrorCode::kUsage);
+}
+
+// ------------------------------------------------------------ tangent export
+
+TEST(IoTangents, CsvRoundTrip) {
+  auto a = parseObj("m.obj", mirroredObj(), "", "");
+  ASSERT_TRUE(a.isOk());
+  TangentSet set;
+  set.method = "cpu";
+  std::vector<int> flags;
+  set.tangents.push_back(cornerTangents(a->parts[0].mesh, Formulation::kRobust, nullptr, &flags));
+  set.flags.push_back(flags);
+  const std::string csv = tangentCsv(a.value(), set);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "part,kind,index,vertex,tx,ty,tz,w,flags");
+  auto rows = parseTangentCsv(csv);
+  ASSERT_TRUE(rows.isOk()) << rows.status().message;
+  ASSERT_EQ(rows->size(), 12u);
+  for (std::size_t i = 0; i < rows->size(); ++i) {
+    const TangentRow& r = rows.value()[i];
+    EXPECT_TRUE(r.corner);
+    EXPECT_EQ(r.index, i);
+    EXPECT_EQ(r.vertex, a->parts[0].mesh.indices[i]);
+    EXPECT_EQ(r.tangent, tangentForExport(set.tangents[0][i])) << i;  // %.9g: float exact
+  }
+  EXPECT_FALSE(parseTangentCsv("part,kind\n").isOk());
+  EXPECT_FALSE(parseTangentCsv(csv + "0,corner,1,2,x,0,0,1,0\n").isOk());
+}
+
+TEST(IoTangents, PerCornerGltfCopyUnweldsAndRoundTrips) {
+  auto a = parseObj("m.obj", mirroredObj(), "", "");
+  ASSERT_TRUE(a.isOk());
+  TangentSet set;
+  set.method = "cpu";
+  set.tangents.push_back(cornerTangents(a->parts[0].mesh));
+  std::vector<std::optional<std::vector<glm::vec4>>> tangents;
+  const LoadedAsset copy = assetWithTangents(a.value(), set, &tangents);
+  EXPECT_EQ(copy.parts[0].mesh.positions.size(), 12u);
+  auto back = parseGltf("copy.gltf", gltfText(copy, tangents), false, "");
+  ASSERT_TRUE(back.isOk()) << back.status().message;
+  ASSERT_TRUE(back->parts[0].tangents);
+  EXPECT_EQ(*back->parts[0].tangents, *tangents[0]);
+  EXPECT_EQ(back->parts[0].mesh.positions, copy.parts[0].mesh.positions);
+  // Per corner, the copy's tangent at vertex c is the method's tangent at corner c.
+  for (std::size_t c = 0; c < 12; ++c) EXPECT_EQ((*back->parts[0].tangents)[c], tangentForExport(set.tangents[0][c]));
+}
+
+TEST(IoTangents, PerVertexGltfCopyKeepsVertices) {
+  auto a = parseObj("m.obj", mirroredObj(), "", "");
+  ASSERT_TRUE(a.isOk());
+  TangentSet set;
+  set.method = "cpu-smooth";
+  set.perCorner = false;
+  set.tangents.push_back(smoothVertexTangents(a->parts[0].mesh));
+  std::vector<std::optional<std::vector<glm::vec4>>> tangents;
+  const LoadedAsset copy = assetWithTangents(a.value(), set, &tangents);
+  auto back = parseGltf("copy.gltf", gltfText(copy, tangents), false, "");
+  ASSERT_TRUE(back.isOk()) << back.status().message;
+  EXPECT_EQ(back->parts[0].mesh.indices, a->parts[0].mesh.indices);
+  EXPECT_EQ(*back->parts[0].tangents, *tangents[0]);
+}
+
+}  // namespace
+}  // namespace gsb::io
