@@ -26,6 +26,8 @@
 #include <immintrin.h>
 #define GSB_HAVE_AVX2_CLONE 1
 #define GSB_TARGET_AVX2 __attribute__((target("avx2")))
+// The same kernels with 16-lane vectors (the staging transposes stay AVX2).
+#define GSB_TARGET_AVX512 __attribute__((target("avx2,avx512f,avx512vl,avx512dq,avx512bw,prefer-vector-width=512")))
 #else
 #define GSB_HAVE_AVX2_CLONE 0
 #endif
@@ -324,6 +326,7 @@ GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out
 FastTangentStats cornerPortable(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver<false>(mesh, out, flags); }
 #if GSB_HAVE_AVX2_CLONE
 GSB_TARGET_AVX2 FastTangentStats cornerAvx2(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver<true>(mesh, out, flags); }
+GSB_TARGET_AVX512 FastTangentStats cornerAvx512(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver<true>(mesh, out, flags); }
 #endif
 
 // ---------------------------------------------------------------- per-vertex
@@ -614,6 +617,10 @@ GSB_TARGET_AVX2 FastTangentStats vertexAvx2(const Mesh& mesh, glm::vec4* out, fl
                                             std::vector<std::uint32_t>& redo) {
   return vertexDriver<true>(mesh, out, acc, count, redo);
 }
+GSB_TARGET_AVX512 FastTangentStats vertexAvx512(const Mesh& mesh, glm::vec4* out, float* acc, std::uint32_t* count,
+                                                std::vector<std::uint32_t>& redo) {
+  return vertexDriver<true>(mesh, out, acc, count, redo);
+}
 #endif
 
 // The reference's code (smoothVertexTangents) for the vertices in `redo`: the same
@@ -641,19 +648,30 @@ void vertexFallback(const Mesh& mesh, const std::vector<std::uint32_t>& redo, gl
   }
 }
 
-bool useAvx2(FastIsa isa) {
+// Which compilation runs: the one asked for where the CPU has it, else the best one
+// below it (kAuto: the best the CPU has).
+FastIsa resolveIsa(FastIsa isa) {
 #if GSB_HAVE_AVX2_CLONE
-  static const bool has = __builtin_cpu_supports("avx2");
-  return isa == FastIsa::kAuto && has;
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                             __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+  if ((isa == FastIsa::kAuto || isa == FastIsa::kAvx512) && avx512) return FastIsa::kAvx512;
+  if (isa != FastIsa::kPortable && avx2) return FastIsa::kAvx2;
 #else
   (void)isa;
-  return false;
 #endif
+  return FastIsa::kPortable;
 }
 
 }  // namespace
 
-const char* fastTangentIsa() { return useAvx2(FastIsa::kAuto) ? "avx2" : "portable"; }
+const char* fastTangentIsa(FastIsa isa) {
+  switch (resolveIsa(isa)) {
+    case FastIsa::kAvx512: return "avx512";
+    case FastIsa::kAvx2: return "avx2";
+    default: return "portable";
+  }
+}
 
 std::size_t fastCornerStagingBytes() { return sizeof(CornerStage); }
 std::size_t fastVertexStagingBytes() { return sizeof(VertexStage) + sizeof(SumStage); }
@@ -662,7 +680,11 @@ FastTangentStats fastCornerTangents(const Mesh& mesh, std::span<glm::vec4> out, 
   if (mesh.indices.empty()) return {};
   int* f = flags.empty() ? nullptr : flags.data();
 #if GSB_HAVE_AVX2_CLONE
-  if (useAvx2(isa)) return cornerAvx2(mesh, out.data(), f);
+  const FastIsa use = resolveIsa(isa);
+  if (use == FastIsa::kAvx512) return cornerAvx512(mesh, out.data(), f);
+  if (use == FastIsa::kAvx2) return cornerAvx2(mesh, out.data(), f);
+#else
+  (void)isa;
 #endif
   return cornerPortable(mesh, out.data(), f);
 }
@@ -682,9 +704,14 @@ FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, 
   std::vector<std::uint32_t> redo;
   FastTangentStats st;
 #if GSB_HAVE_AVX2_CLONE
-  if (useAvx2(isa))
+  const FastIsa use = resolveIsa(isa);
+  if (use == FastIsa::kAvx512)
+    st = vertexAvx512(mesh, out.data(), work.acc.data(), work.count.data(), redo);
+  else if (use == FastIsa::kAvx2)
     st = vertexAvx2(mesh, out.data(), work.acc.data(), work.count.data(), redo);
   else
+#else
+  (void)isa;
 #endif
     st = vertexPortable(mesh, out.data(), work.acc.data(), work.count.data(), redo);
   if (!redo.empty()) vertexFallback(mesh, redo, out.data(), work.count.data());

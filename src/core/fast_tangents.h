@@ -61,9 +61,9 @@
 //
 // Arithmetic: float32 only, no libm calls (sqrt is the IEEE instruction, the file is
 // built with -fno-math-errno, never -ffast-math), reciprocal square roots as 1/sqrt(x)
-// in plain float, no FMA contraction (ISO C++ mode). The same kernel is compiled twice,
-// for AVX2 (selected at run time when the CPU has it) and for the x86-64 baseline (or
-// any other target): both produce bit-identical results (tested).
+// in plain float, no FMA contraction (the file is built with -ffp-contract=off). The same kernel is compiled three
+// times, for AVX-512 and AVX2 (selected at run time by what the CPU has) and for the
+// x86-64 baseline (or any other target): all produce bit-identical results (tested).
 // Single-threaded; no global state.
 #pragma once
 
@@ -78,13 +78,16 @@
 
 namespace gsb {
 
+// Which compilation of the (one) kernel runs. All produce bit-identical results (tested).
 enum class FastIsa {
-  kAuto,      // AVX2 when the CPU supports it, else portable
-  kPortable,  // the baseline compilation of the same kernel (tests: must be bit-identical)
+  kAuto,      // the best the CPU supports
+  kPortable,  // the baseline compilation (x86-64: SSE2)
+  kAvx2,      // 8-lane kernels and transposes (or the best below it the CPU has)
+  kAvx512,    // 16-lane kernels, AVX2 transposes (F, VL, DQ, BW; or the best below it)
 };
 
-// The instruction set kAuto picks on this CPU: "avx2" or "portable".
-const char* fastTangentIsa();
+// The compilation `isa` resolves to on this CPU: "avx512", "avx2" or "portable".
+const char* fastTangentIsa(FastIsa isa = FastIsa::kAuto);
 
 struct FastTangentStats {
   std::size_t fastCount = 0;      // triangles (per-corner) or vertices (per-vertex) on the fast path

@@ -243,7 +243,7 @@ TEST(FastTangents, DecisionsAreIdenticalNearEveryBoundary) {
   EXPECT_EQ(va.failures, 0u) << "seed " << seed << " (per-vertex): " << va.first;
 }
 
-TEST(FastTangents, PortableAndAvx2CompilationsAreBitIdentical) {
+TEST(FastTangents, EveryCompilationIsBitIdenticalToThePortableOne) {
   std::printf("kernel selected on this CPU: %s\n", fastTangentIsa());
   std::vector<Mesh> meshes;
   TorusParams p;
@@ -251,16 +251,19 @@ TEST(FastTangents, PortableAndAvx2CompilationsAreBitIdentical) {
   p.tessS = 100;
   meshes.push_back(makeTorus(p));
   meshes.push_back(boundaryMesh(7, 20000));
-  for (const Mesh& m : meshes) {
-    std::vector<int> fa, fb;
-    const std::vector<glm::vec4> a = fastCornerTangents(m, &fa, FastIsa::kAuto);
-    const std::vector<glm::vec4> b = fastCornerTangents(m, &fb, FastIsa::kPortable);
-    ASSERT_EQ(a.size(), b.size());
-    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec4)), 0);
-    EXPECT_EQ(fa, fb);
-    const std::vector<glm::vec4> va = fastVertexTangents(m, FastIsa::kAuto);
-    const std::vector<glm::vec4> vb = fastVertexTangents(m, FastIsa::kPortable);
-    EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(glm::vec4)), 0);
+  for (FastIsa isa : {FastIsa::kAvx2, FastIsa::kAvx512}) {
+    if (std::string(fastTangentIsa(isa)) == "portable") continue;  // not on this CPU
+    for (const Mesh& m : meshes) {
+      std::vector<int> fa, fb;
+      const std::vector<glm::vec4> a = fastCornerTangents(m, &fa, isa);
+      const std::vector<glm::vec4> b = fastCornerTangents(m, &fb, FastIsa::kPortable);
+      ASSERT_EQ(a.size(), b.size());
+      EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec4)), 0) << fastTangentIsa(isa);
+      EXPECT_EQ(fa, fb) << fastTangentIsa(isa);
+      const std::vector<glm::vec4> va = fastVertexTangents(m, isa);
+      const std::vector<glm::vec4> vb = fastVertexTangents(m, FastIsa::kPortable);
+      EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(glm::vec4)), 0) << fastTangentIsa(isa);
+    }
   }
 }
 
