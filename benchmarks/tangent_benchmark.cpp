@@ -106,22 +106,29 @@ void BM_SmoothVertexTangents(benchmark::State& state) {
   run(state, [](const gsb::Mesh& m) { return gsb::smoothVertexTangents(m); }, 2 * sizeof(glm::dvec3));
 }
 
-// Fast per-corner into a reused output buffer: the generator's own cost.
-void BM_FastCornerTangents(benchmark::State& state) {
+// Fast per-corner into a reused output buffer (touched once before timing): the
+// generator's own cost. The label
+// names the compilation that ran (avx512, avx2 or portable).
+void fastCorner(benchmark::State& state, gsb::FastIsa isa) {
   const gsb::Mesh& m = torusMesh(int(state.range(0)));
   const long long rss = resetPeakRss();
   auto out = uninitialised(m.indices.size());
   const std::span<glm::vec4> o(out.get(), m.indices.size());
-  gsb::FastTangentStats st;
+  gsb::FastTangentStats st = gsb::fastCornerTangents(m, o, {}, isa);  // first touch of the buffer, untimed
   for (auto _ : state) {
-    st = gsb::fastCornerTangents(m, o);
+    st = gsb::fastCornerTangents(m, o, {}, isa);
     benchmark::DoNotOptimize(out.get());
     benchmark::ClobberMemory();
   }
   counters(state, m, o.size_bytes() + gsb::fastCornerStagingBytes());
   memoryCounters(state, rss, gsb::fastCornerStagingBytes());
   state.counters["fallbacks"] = double(st.fallbackCount);
+  state.SetLabel(gsb::fastTangentIsa(isa));
 }
+
+void BM_FastCornerTangents(benchmark::State& state) { fastCorner(state, gsb::FastIsa::kAuto); }
+// The baseline (SSE2) compilation of the same kernel, for comparison.
+void BM_FastCornerTangentsPortable(benchmark::State& state) { fastCorner(state, gsb::FastIsa::kPortable); }
 
 // The same with the FrameFlag output (one int per corner), as the cpu path asks for it.
 void BM_FastCornerTangentsFlags(benchmark::State& state) {
@@ -131,6 +138,7 @@ void BM_FastCornerTangentsFlags(benchmark::State& state) {
   std::unique_ptr<int[]> flags(new int[m.indices.size()]);
   const std::span<glm::vec4> o(out.get(), m.indices.size());
   const std::span<int> f(flags.get(), m.indices.size());
+  gsb::fastCornerTangents(m, o, f);  // first touch of the buffers, untimed
   for (auto _ : state) {
     gsb::fastCornerTangents(m, o, f);
     benchmark::DoNotOptimize(out.get());
@@ -147,15 +155,15 @@ void BM_FastCornerTangentsAlloc(benchmark::State& state) {
 }
 
 // Fast per-vertex into a reused output buffer and workspace.
-void BM_FastVertexTangents(benchmark::State& state) {
+void fastVertex(benchmark::State& state, gsb::FastIsa isa) {
   const gsb::Mesh& m = torusMesh(int(state.range(0)));
   const long long rss = resetPeakRss();
   auto out = uninitialised(m.vertexCount());
   const std::span<glm::vec4> o(out.get(), m.vertexCount());
   gsb::FastVertexWorkspace work;
-  gsb::FastTangentStats st;
+  gsb::FastTangentStats st = gsb::fastVertexTangents(m, o, work, isa);  // first touch, untimed
   for (auto _ : state) {
-    st = gsb::fastVertexTangents(m, o, work);
+    st = gsb::fastVertexTangents(m, o, work, isa);
     benchmark::DoNotOptimize(out.get());
     benchmark::ClobberMemory();
   }
@@ -163,7 +171,11 @@ void BM_FastVertexTangents(benchmark::State& state) {
   counters(state, m, o.size_bytes() + staging);
   memoryCounters(state, rss, staging);
   state.counters["fallbacks"] = double(st.fallbackCount);
+  state.SetLabel(gsb::fastTangentIsa(isa));
 }
+
+void BM_FastVertexTangents(benchmark::State& state) { fastVertex(state, gsb::FastIsa::kAuto); }
+void BM_FastVertexTangentsPortable(benchmark::State& state) { fastVertex(state, gsb::FastIsa::kPortable); }
 
 // Fast per-vertex returning a new std::vector (and a new workspace) per call.
 void BM_FastVertexTangentsAlloc(benchmark::State& state) {
@@ -180,7 +192,9 @@ BENCHMARK(BM_SmoothVertexTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000
 BENCHMARK(BM_FastCornerTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastCornerTangentsFlags)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastCornerTangentsAlloc)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastCornerTangentsPortable)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastVertexTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastVertexTangentsPortable)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastVertexTangentsAlloc)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
