@@ -582,9 +582,33 @@ int runDemo(const Args& a) {
   std::size_t previousOverlayLines = 0;
   double frameMs = 0;
   auto lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(2);  // the first frame prints at once
+  std::string lastStatus, lastLive;
   std::size_t scriptAt = 0;
+  // Interactive use renders only when something changed (or the window was exposed) and
+  // otherwise waits for input, waking once a second for --verbose; scripted runs and
+  // --frames render every frame.
+  const bool interactive = frames == 0 && script.empty();
+  std::string shownKey;
   for (int frame = 0;; ++frame) {
     win.pollEvents();
+    if (interactive && frame > 0) {
+      const glm::ivec2 fbNow = win.framebufferSize();
+      const std::string key = viewKey(st) + describeState(st) + std::to_string(fbNow.x) + "x" + std::to_string(fbNow.y);
+      if (key == shownKey && !win.takeDamage()) {
+        win.waitEvents(1.0);
+        const auto now = std::chrono::steady_clock::now();
+        if (verbose && std::chrono::duration<double>(now - lastPrint).count() >= 1.0) {
+          std::printf("demo: %s | %s (idle)\n", lastStatus.c_str(), lastLive.c_str());
+          std::fflush(stdout);
+          lastPrint = now;
+        }
+        if (!(win.shouldClose() || st.quit)) continue;
+      }
+      shownKey = key;
+    } else if (interactive) {
+      const glm::ivec2 fbNow = win.framebufferSize();
+      shownKey = viewKey(st) + describeState(st) + std::to_string(fbNow.x) + "x" + std::to_string(fbNow.y);
+    }
     if (win.shouldClose() || st.quit) break;
     const ScriptStep* step = nullptr;
     if (frame > 0 && scriptAt < script.size()) {
@@ -634,6 +658,7 @@ int runDemo(const Args& a) {
                   std::string(demoViewName(st.view)).c_str(), std::string(bumpName(st.bump)).c_str(),
                   st.strength ? (" x" + sci(*st.strength)).c_str() : "", frameMs);
     const std::string live = "gs vs cpu max " + sci(liveMax) + " (tolerance " + sci(liveTol) + ")";
+    lastStatus = status, lastLive = live;
     std::vector<std::string> lines = {status, live};
     if (!img->note.empty()) lines.push_back(img->note);
     if (st.help)

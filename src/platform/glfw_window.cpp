@@ -24,6 +24,7 @@ struct GlfwWindow::Impl {
   double lastX = 0, lastY = 0;
   bool havePos = false;
   int width = 0, height = 0;
+  bool damaged = false;  // the window system asked for a redraw
 };
 
 Result<std::unique_ptr<GlfwWindow>> GlfwWindow::open(const WindowOptions& o) {
@@ -77,6 +78,7 @@ Result<std::unique_ptr<GlfwWindow>> GlfwWindow::open(const WindowOptions& o) {
         break;
       }
   });
+  glfwSetWindowRefreshCallback(w, [](GLFWwindow* wnd) { static_cast<Impl*>(glfwGetWindowUserPointer(wnd))->damaged = true; });
   glfwSetScrollCallback(w, [](GLFWwindow* wnd, double, double dy) {
     auto* i = static_cast<Impl*>(glfwGetWindowUserPointer(wnd));
     if (i->handlers.scroll) i->handlers.scroll(dy);
@@ -106,7 +108,14 @@ void GlfwWindow::setTitle(const std::string& title) { glfwSetWindowTitle(impl_->
 bool GlfwWindow::shouldClose() const { return glfwWindowShouldClose(impl_->window); }
 void GlfwWindow::requestClose() { glfwSetWindowShouldClose(impl_->window, GLFW_TRUE); }
 void GlfwWindow::pollEvents() { glfwPollEvents(); }
+void GlfwWindow::waitEvents(double timeoutSeconds) { glfwWaitEventsTimeout(timeoutSeconds); }
 void GlfwWindow::swapBuffers() { glfwSwapBuffers(impl_->window); }
+
+bool GlfwWindow::takeDamage() {
+  const bool d = impl_->damaged;
+  impl_->damaged = false;
+  return d;
+}
 
 glm::ivec2 GlfwWindow::framebufferSize() const {
   int w = 0, h = 0;

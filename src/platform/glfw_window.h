@@ -55,8 +55,10 @@ class GlfwWindow {
   bool shouldClose() const;
   void requestClose();
   void pollEvents();
+  void waitEvents(double timeoutSeconds);  // until an event arrives or the timeout passes
   void swapBuffers();
   glm::ivec2 framebufferSize() const;
+  bool takeDamage();  // true once after the window system asked for a redraw (expose)
 
  private:
   GlfwWindow() = default;
