@@ -51,7 +51,9 @@
 //   (fastCornerTangentBound), and w is identical.
 //   per-vertex: the triangle sums are accumulated in float32 with a running error
 //   bound (sum of each term's float32 error, from its alpha and det condition, plus
-//   the summation error from the vertex's valence); a vertex stays on the fast path when
+//   the summation error from the vertex's valence); a triangle whose squared edge or
+//   texcoord-delta lengths leave [2^-40, 2^40], or whose |s1 t2| + |s2 t1| or squared
+//   numerators fall below 2^-100, poisons its vertices (NaN bound); a vertex stays on the fast path when
 //   that bound is below 2^-14 of |sum dP/ds| and of |sum dP/dt|, sin(N, sum dP/ds) >
 //   2^-6, the handedness triple product is above 2^-10 of its scale, |N|^2 is in
 //   [2^-16, 2^16] and everything is finite. Otherwise the vertex is recomputed by the
