@@ -113,11 +113,7 @@ int runStudy(const Args& a) {
   if (!built.isOk()) return fail(built.status());
   const Scene& scene = built.value();
   if (fs::exists(*out) && !fs::is_directory(*out)) return fail(makeError(ErrorCode::kIo, "--out: '" + *out + "' exists and is not a directory"));
-  std::error_code ec;
-  fs::create_directories(*out, ec);
-  if (ec) return fail(makeError(ErrorCode::kIo, "--out: cannot create '" + *out + "': " + ec.message()));
   const fs::path dir(*out);
-  if (Status st = checkWritable((dir / "index.html").string()); !st) return fail(makeError(st.code, "--out: " + st.message));
 
 #ifndef NDEBUG
   const bool debug = true;
@@ -129,6 +125,11 @@ int runStudy(const Args& a) {
   auto rr = Renderer::create(ctx.value()->getProcAddress(), debug);
   if (!rr.isOk()) return fail(makeError(rr.status().code, "backend " + backendText + ": " + rr.status().message));
   Renderer& r = *rr.value();
+  // The directory is made once the context exists, so a failed start leaves nothing behind.
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return fail(makeError(ErrorCode::kIo, "--out: cannot create '" + *out + "': " + ec.message()));
+  if (Status st = checkWritable((dir / "index.html").string()); !st) return fail(makeError(st.code, "--out: " + st.message));
   DebugViews views;
   std::map<std::string, ImageF> images;
   const int w = size.x, h = size.y;

@@ -42,6 +42,9 @@ case "$group" in
     expect 2 "--out-dir does not apply to 'demo'" "$bin" demo --out-dir x
     expect 2 "study needs --scene S and --out DIR" "$bin" study --scene torus
     expect 2 "unknown scene 'nope'" "$bin" study --scene nope --out st
+    echo x > plain-file
+    expect 2 "--out: 'plain-file' exists and is not a directory" "$bin" study --scene torus --out plain-file
+    expect 2 "--size: '0x4' must be positive" "$bin" study --scene torus --out st --size 0x4
     for f in r.png s.png; do [ -e "$f" ] && fail "partial output $f left behind"; done
     [ -e st ] && fail "study made its directory for a bad scene"
     ;;
