@@ -139,6 +139,7 @@ add_library(gsbump_app STATIC
   src/app/comparison.cpp
   src/app/stability.cpp
   src/app/bench.cpp
+  src/app/bench_displacement.cpp
   src/app/png_io.cpp
   src/app/tangents_cmd.cpp
   src/app/commands.cpp

@@ -13,6 +13,7 @@
 
 #include "app/args.h"
 #include "app/bench.h"
+#include "app/bench_displacement.h"
 #include "app/comparison.h"
 #include "app/tangents_cmd.h"
 #include "app/demo.h"
@@ -560,6 +561,15 @@ int cmdBench(const Args& a) {
     if (Status st = writeTextFile(svg.string(), benchPlotSvg(rows.value(), w, h)); !st) return fail(st);
     files += ", " + svg.string();
   }
+  // Displacement against bump mapping (src/app/bench_displacement.h).
+  auto disp = runDisplacementBench(*session->renderer, o);
+  if (!disp.isOk()) return fail(disp.status());
+  std::printf("\ndisplacement mapping against bump mapping (brick wall, amount 1/64, bump strength %.0f texels):\n",
+              double(matchingBumpStrength(kBenchDisplaceAmount)));
+  std::fputs(displacementTable(disp.value()).c_str(), stdout);
+  if (Status st = writeTextFile((dir / "displacement.csv").string(), displacementCsv(disp.value())); !st) return fail(st);
+  if (Status st = writeTextFile((dir / "displacement-vs-bump.svg").string(), displacementPlotSvg(disp.value())); !st) return fail(st);
+  files += ", " + (dir / "displacement.csv").string() + ", " + (dir / "displacement-vs-bump.svg").string();
   std::printf("backend %s (%s); medians of %d interleaved frames; wrote %s\n", std::string(backendName(backend.value())).c_str(),
               session->renderer->info().renderer.c_str(), rows->empty() ? 0 : rows->front().runs, files.c_str());
   return 0;
