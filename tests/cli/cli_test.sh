@@ -45,6 +45,16 @@ case "$group" in
     expect 2 "--out-dir does not apply to 'render'" $R --out a.png --out-dir x
     expect 2 "--formulation: unknown formulation 'sloppy'" $R --formulation sloppy --out a.png
     expect 2 "--scene does not apply to 'stability'" stability --scene torus
+    expect 2 "--displace: 'nan' is not a finite number" $R --displace nan --out a.png
+    expect 2 "--displace: 'inf' is not a finite number" $R --displace inf --out a.png
+    expect 2 "--displace: 'x' is not a finite number" $R --displace x --out a.png
+    expect 2 "scene 'instances' has no displaced variant" render --scene instances --path gs --displace 0.1 --out a.png
+    expect 2 "--tess: '-4,4' must be positive" $R --displace 0.1 --tess -4,4 --out a.png
+    expect 2 "more than the limit of 4194304" $R --displace 0.1 --tess 4096,4096 --out a.png
+    expect 2 "more than the limit of 4194304" render --scene torus --path gs --displace 0.1 --tess 4096,1025 --out a.png
+    expect 2 "--detail-bump needs --displace" $R --detail-bump --out a.png
+    expect 2 "is not available on the displaced scene" render --scene torus --path analytic --displace 0.1 --out a.png
+    expect 2 "is not available on the displaced scene" render --scene brick-wall --path derivative --displace 0.1 --out a.png
     no_file a.png
     ;;
   bad_files)
