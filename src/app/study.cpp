@@ -28,6 +28,7 @@ std::vector<StudyImage> studyImageList() {
       {"shaded-gs-kilgard.png", "gs-kilgard: Kilgard's gradient frame in the geometry shader"},
       {"view-normal-map.png", "perturbed normal in object space, n_obj * 0.5 + 0.5 (gs frame)"},
       {"view-frames.png", "per-triangle frame at the centroid: T red, B green, N blue (geometry shader lines)"},
+      {"view-frames-gs-kilgard.png", "the same lines for Kilgard's frame (gs-kilgard)"},
       {"view-handedness.png", "handedness per triangle: green w = +1, red w = -1 (mirrored UVs)"},
       {"view-fallback.png", "fallback overlay: flagged triangles coloured, NaN/Inf pixels magenta"},
       {"heat-gs-vs-cpu.png", "|gs - cpu| as a heat map, scaled to max(largest difference, tolerance)"},
@@ -155,6 +156,7 @@ int runStudy(const Args& a) {
                       {"shaded-gs-kilgard.png", DemoView::kShaded, Path::kGsKilgard},
                       {"view-normal-map.png", DemoView::kNormalMap, Path::kGs},
                       {"view-frames.png", DemoView::kFrames, Path::kGs},
+                      {"view-frames-gs-kilgard.png", DemoView::kFrames, Path::kGsKilgard},
                       {"view-handedness.png", DemoView::kHandedness, Path::kGs},
                       {"view-fallback.png", DemoView::kFallback, Path::kGs}};
   for (const Job& j : jobs) {

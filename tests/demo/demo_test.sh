@@ -108,7 +108,7 @@ case "$group" in
     "$bin" study --scene torus --out st --size 128x128 >out.txt 2>&1 || fail "study exited non-zero: $(cat out.txt)"
     "$check" csv torus st/frames.csv || fail "frames.csv"
     for f in index.html frames.csv height.png normal-map.png shaded-gs.png shaded-cpu.png shaded-gs-kilgard.png view-normal-map.png \
-             view-frames.png view-handedness.png view-fallback.png heat-gs-vs-cpu.png heat-gs-kilgard-vs-gs.png shaded-gs-cube.png \
+             view-frames.png view-frames-gs-kilgard.png view-handedness.png view-fallback.png heat-gs-vs-cpu.png heat-gs-kilgard-vs-gs.png shaded-gs-cube.png \
              heat-cube-vs-normalize.png; do
       [ -s "st/$f" ] || fail "study did not write $f"
       case "$f" in *.png) grep -q "src=\"$f\"" st/index.html || fail "index.html does not show $f" ;; esac
