@@ -12,9 +12,9 @@
 // Bit-identical on both sides. The GPU runs the same operations in the same order,
 // with four texelFetch of an R32F texture (exact) instead of the fixed-function
 // filter (whose weights llvmpipe rounds to 8 bits), and every expression is `precise`
-// in GLSL, so no multiply-add is fused. C++ here is ISO C++20 without
-// -ffp-contract=fast (GCC's default in ISO mode is off) and without -ffast-math, so
-// the float results of displacedPosition and faceNormal are the GPU's to the bit;
+// in GLSL, so no multiply-add is fused. displacement.cpp is compiled with
+// -ffp-contract=off (CMakeLists.txt) and never -ffast-math, so the float results of
+// displacedPosition and faceNormal are the GPU's to the bit on any -march;
 // tests/gpu/displacement_test.cpp asserts it from the frame capture.
 //
 // Preconditions: amount finite; height image 1..16384 texels a side with one channel;
