@@ -143,6 +143,7 @@ add_library(gsbump_app STATIC
   src/app/bench_displacement.cpp
   src/app/png_io.cpp
   src/app/tangents_cmd.cpp
+  src/app/authored_check.cpp
   src/app/commands.cpp
   src/app/demo.cpp
   src/app/study.cpp

@@ -14,6 +14,7 @@
 #include "app/args.h"
 #include "app/bench.h"
 #include "app/bench_displacement.h"
+#include "app/authored_check.h"
 #include "app/comparison.h"
 #include "app/tangents_cmd.h"
 #include "app/demo.h"
@@ -342,12 +343,14 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
   auto formulation = formulationOf(args);
   if (!formulation.isOk()) return fail(formulation.status());
   std::vector<Scene> built;
+  std::vector<std::shared_ptr<const io::LoadedAsset>> assets;  // per scene: its mesh file, or null
   for (const std::string& name : scenes) {
     auto s = io::buildSceneOrMesh(name, options.value());
     if (!s.isOk()) return fail(s.status());
     if (args.has("verbose"))
       for (const std::string& note : s->notes) std::fprintf(stderr, "gsbump: note: %s\n", note.c_str());
     built.push_back(std::move(s->scene));
+    assets.push_back(s->asset);
   }
   const fs::path outDir = args.get("out-dir").value_or("gsbump-out");
   bool allPass = true;
@@ -374,6 +377,12 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
       } else {
         for (const PairResult& p : report->pairs) printPairLine(report.value(), b, p);
         if (b == backends.front()) printConvention(report.value());
+        if (const auto& asset = assets[std::size_t(&scene - built.data())]; asset && asset->hasAuthoredTangents()) {
+          auto authored = compareWithAuthored(*session->renderer, scene, *asset, formulation.value());
+          if (!authored.isOk()) return fail(authored.status());
+          for (const AuthoredComparison& c : authored.value())
+            std::printf("%-11s %-7s %s\n", scene.name.c_str(), std::string(backendName(b)).c_str(), authoredLine(c).c_str());
+        }
         checkLines.push_back({&scene, b, report.value().checks, report.value().skippedChecks});
       }
       const fs::path dir = outDir / (scene.name + "-" + std::string(backendName(b)));

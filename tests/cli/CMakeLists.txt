@@ -5,3 +5,10 @@ endforeach()
 foreach(group mesh_render mesh_tangents mesh_bad_files)
   add_test(NAME cli.${group} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mesh_cli_test.sh $<TARGET_FILE:gsbump> ${group})
 endforeach()
+# Peak RSS of loading and rendering a 1M-triangle mesh (limit derived in the script).
+# Not under ASan: its shadow memory and quarantine change RSS by design.
+if(NOT GSBUMP_SANITIZE)
+  foreach(path gs cpu)
+    add_test(NAME cli.mesh_memory_${path} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mesh_memory_test.py $<TARGET_FILE:gsbump> osmesa ${path})
+  endforeach()
+endif()

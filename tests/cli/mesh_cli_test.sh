@@ -57,6 +57,17 @@ case "$group" in
         done
       done
     done
+    # The exported glTF carries TANGENT: compare reports gs and cpu against it. On these
+    # flat, uniformly mapped islands the per-vertex and per-triangle frames coincide.
+    "$bin" compare --mesh exported.gltf --backend egl --size 48x48 --out-dir cmp > table.txt; rc=$?
+    [ "$rc" = 0 ] || fail "compare --mesh exported.gltf exit $rc"
+    for m in cpu gs; do
+      line=$(grep "authored:$m " table.txt) || { fail "no authored:$m line: $(cat table.txt)"; continue; }
+      grep -q "over 12 corners; handedness mismatches 0 " <<<"$line" || fail "authored:$m: $line"
+      max=$(sed -E 's/.*max ([^ ]+) mean.*/\1/' <<<"$line")
+      /usr/bin/python3 -c "import sys; sys.exit(0 if float('$max') < 1e-3 else 1)" || fail "authored:$m max $max deg"
+      echo "ok: $line"
+    done
     expect 2 "'analytic' needs an analytic frame" render --mesh m.obj --path analytic --out a.png
     no_file a.png
     for mesh in m.obj exported.gltf; do
