@@ -61,6 +61,19 @@ double shadowedFraction(const ImageF& plain, const ImageF& shadowed, const Visib
   return covered ? double(dark) / double(covered) : 0.0;
 }
 
+
+// The brick wall seen head-on from far away through a narrow frustum: nearly
+// orthographic, so displacing along the view direction moves no pixel (parallax below
+// 1/300 of the displacement) and what is left of the difference is the normals.
+Scene headOn(Scene s) {
+  s.camera.eye = {0.0f, 0.0f, 300.0f};
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.camera.up = {0.0f, 1.0f, 0.0f};
+  s.camera.fovyDegrees = 2.0f * glm::degrees(std::atan(1.05f / 300.0f));
+  s.camera.nearPlane = 250.0f, s.camera.farPlane = 350.0f;
+  return s;
+}
+
 }  // namespace
 
 Result<std::vector<DisplacementRow>> runDisplacementBench(Renderer& renderer, const BenchOptions& o) {
@@ -81,6 +94,11 @@ Result<std::vector<DisplacementRow>> runDisplacementBench(Renderer& renderer, co
   if (!bumpPass.isOk()) return bumpPass.status();
   bumpPass.value()->draw();
   const ImageF bumpImage = bumpPass.value()->read();
+  const Scene bumpFar = headOn(bump.value());
+  auto farVis = renderer.renderVisibility(bumpFar, side, side);
+  if (!farVis.isOk()) return farVis.status();
+  auto farImage = renderer.render(bumpFar, Path::kGs, side, side);
+  if (!farImage.isOk()) return farImage.status();
 
   std::vector<DisplacementRow> rows;
   std::vector<double> bumpTimes;
@@ -96,6 +114,10 @@ Result<std::vector<DisplacementRow>> runDisplacementBench(Renderer& renderer, co
     auto vis = renderer.renderVisibility(surfaceScene(disp.value()), side, side);
     if (!vis.isOk()) return vis.status();
     const std::vector<bool> mask = interiorMask(bumpVis.value(), vis.value(), kEdgeMargin);
+    const Scene dispFar = headOn(disp.value());
+    auto visFar = renderer.renderVisibility(surfaceScene(dispFar), side, side);
+    if (!visFar.isOk()) return visFar.status();
+    const std::vector<bool> maskFar = interiorMask(farVis.value(), visFar.value(), kEdgeMargin);
     // Prepare, then time interleaved: one frame of each per round.
     std::vector<std::unique_ptr<PreparedPass>> passes;
     for (const Scene* s : {&disp.value(), &dispShadowed.value()})
@@ -104,6 +126,9 @@ Result<std::vector<DisplacementRow>> runDisplacementBench(Renderer& renderer, co
         if (!pass.isOk()) return pass.status();
         passes.push_back(std::move(pass.value()));
       }
+    auto far = renderer.prepare(dispFar, Path::kGs, side, side);
+    if (!far.isOk()) return far.status();
+    passes.push_back(std::move(far.value()));
     for (const auto& p : passes) p->timedDraw();
     std::vector<std::vector<double>> times(passes.size());
     for (int r = 0; r < runs; ++r) {
@@ -126,6 +151,14 @@ Result<std::vector<DisplacementRow>> runDisplacementBench(Renderer& renderer, co
       row.shadowedFraction = shadowedFraction(img, passes[i + 2]->read(), vis.value());
       rows.push_back(row);
     }
+    DisplacementRow row;
+    row.method = "displaced-gs-head-on";
+    row.tess = level, row.triangles = disp->meshes[0].triangleCount(), row.pixels = std::size_t(side) * std::size_t(side);
+    row.setupMs = passes[4]->setupMs, row.frameMsMedian = median(times[4]), row.runs = runs;
+    const Diff d = difference(passes[4]->read(), farImage.value(), maskFar);
+    row.diffRmse = d.rmse, row.diffMax = d.max, row.comparedPixels = d.pixels;
+    row.shadowedFraction = NAN;
+    rows.push_back(row);
     if (o.progress) o.progress(std::size_t(&level - &levels[0] + 1), levels.size());
     if (Status st = renderer.debugLog().take("displacement bench"); !st) return st;
   }
@@ -148,9 +181,11 @@ std::string displacementCsv(const std::vector<DisplacementRow>& rows) {
                   "diff_rmse_vs_bump,diff_max_vs_bump,shadowed_fraction\n";
   char line[400];
   for (const DisplacementRow& r : rows) {
-    std::snprintf(line, sizeof line, "%s,%d,%zu,%zu,%zu,%.4g,%.4g,%.4g,%d,%.4g,%.4g,%.4g\n", r.method.c_str(), r.tess, r.triangles,
+    char shadowed[32] = "";
+    if (!std::isnan(r.shadowedFraction)) std::snprintf(shadowed, sizeof shadowed, "%.4g", r.shadowedFraction);
+    std::snprintf(line, sizeof line, "%s,%d,%zu,%zu,%zu,%.4g,%.4g,%.4g,%d,%.4g,%.4g,%s\n", r.method.c_str(), r.tess, r.triangles,
                   r.pixels, r.comparedPixels, r.setupMs, r.frameMsMedian, r.shadowFrameMsMedian, r.runs, r.diffRmse, r.diffMax,
-                  r.shadowedFraction);
+                  shadowed);
     s += line;
   }
   return s;
@@ -158,12 +193,15 @@ std::string displacementCsv(const std::vector<DisplacementRow>& rows) {
 
 std::string displacementTable(const std::vector<DisplacementRow>& rows) {
   char line[400];
-  std::snprintf(line, sizeof line, "%-14s %6s %9s %10s %10s %12s %11s %11s %9s\n", "method", "tess", "triangles", "setup_ms", "frame_ms",
+  std::snprintf(line, sizeof line, "%-20s %6s %9s %10s %10s %12s %11s %11s %9s\n", "method", "tess", "triangles", "setup_ms", "frame_ms",
                 "shadow_ms", "rmse_vs_bump", "max_vs_bump", "shadowed");
   std::string s = line;
   for (const DisplacementRow& r : rows) {
-    std::snprintf(line, sizeof line, "%-14s %6d %9zu %10.3f %10.3f %12.3f %11.3e %11.3e %8.2f%%\n", r.method.c_str(), r.tess, r.triangles,
-                  r.setupMs, r.frameMsMedian, r.shadowFrameMsMedian, r.diffRmse, r.diffMax, 100.0 * r.shadowedFraction);
+    char shadowMs[32] = "-", shadowed[32] = "-";
+    if (r.shadowFrameMsMedian > 0) std::snprintf(shadowMs, sizeof shadowMs, "%.3f", r.shadowFrameMsMedian);
+    if (!std::isnan(r.shadowedFraction)) std::snprintf(shadowed, sizeof shadowed, "%.2f%%", 100.0 * r.shadowedFraction);
+    std::snprintf(line, sizeof line, "%-20s %6d %9zu %10.3f %10.3f %12s %11.3e %11.3e %9s\n", r.method.c_str(), r.tess, r.triangles,
+                  r.setupMs, r.frameMsMedian, shadowMs, r.diffRmse, r.diffMax, shadowed);
     s += line;
   }
   return s;
@@ -171,7 +209,7 @@ std::string displacementTable(const std::vector<DisplacementRow>& rows) {
 
 std::string displacementPlotSvg(const std::vector<DisplacementRow>& rows) {
   std::vector<PlotSeries> series;
-  for (const char* m : {"displaced-gs", "displaced-cpu"}) {
+  for (const char* m : {"displaced-gs", "displaced-cpu", "displaced-gs-head-on"}) {
     PlotSeries s;
     s.name = m;
     for (const DisplacementRow& r : rows)

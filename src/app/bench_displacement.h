@@ -10,7 +10,11 @@
 //     by both surfaces and at least kEdgeMargin pixels from the background: away from
 //     silhouettes), RMSE and max over r, g, b;
 //   - the fraction of covered pixels that the light-0 shadow map darkens by more than
-//     0.01 (self-shadowing: zero for the flat bump-mapped wall by construction).
+//     0.01 (self-shadowing: zero for the flat bump-mapped wall by construction);
+//   - "displaced-gs-head-on": the same difference with both walls seen head-on through
+//     a nearly orthographic camera (eye 300 units away), where displacement moves no
+//     pixel: what remains is the normals (face normals of the displaced mesh against
+//     the 8-bit normal map of central differences), without parallax.
 #pragma once
 
 #include <string>
@@ -24,7 +28,7 @@ constexpr float kBenchDisplaceAmount = 1.0f / 64.0f;
 constexpr int kEdgeMargin = 3;
 
 struct DisplacementRow {
-  std::string method;  // "bump-gs" (the reference), "displaced-gs", "displaced-cpu"
+  std::string method;  // "bump-gs" (the reference), "displaced-gs", "displaced-cpu", "displaced-gs-head-on"
   int tess = 0;        // cells per side (1 for the bump-mapped wall)
   std::size_t triangles = 0, pixels = 0, comparedPixels = 0;
   double setupMs = 0, frameMsMedian = 0, shadowFrameMsMedian = 0;
