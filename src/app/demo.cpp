@@ -247,8 +247,8 @@ bool demoKey(DemoState& s, int key, int mods) {
       o.pitchDeg = std::max(o.pitchDeg - 10.0f, -kMaxPitchDeg);
       return true;
     }
-    case '=': case kKeyPageUp: zoom(s, 0.85f); return true;
-    case '-': case kKeyPageDown: zoom(s, 1.0f / 0.85f); return true;
+    case '=': case kKeyPageUp: case kKeyKeypadAdd: zoom(s, 0.85f); return true;
+    case '-': case kKeyPageDown: case kKeyKeypadSubtract: zoom(s, 1.0f / 0.85f); return true;
     case 'J': case 'L': case 'I': case 'K': case 'U': case 'O': {
       const float d = 0.1f * sceneScale(s);
       glm::vec3& l = lightOf(s);

@@ -22,6 +22,7 @@ enum WindowKey : int {
   kKeyEscape = 256, kKeyEnter = 257, kKeyTab = 258,
   kKeyRight = 262, kKeyLeft = 263, kKeyDown = 264, kKeyUp = 265,
   kKeyPageUp = 266, kKeyPageDown = 267,
+  kKeyKeypadSubtract = 333, kKeyKeypadAdd = 334,
 };
 enum WindowMod : int { kModShift = 1, kModControl = 2, kModAlt = 4 };
 enum WindowButton : int { kButtonLeft = 0, kButtonRight = 1, kButtonMiddle = 2 };
