@@ -699,21 +699,25 @@ std::vector<glm::vec4> fastCornerTangents(const Mesh& mesh, std::vector<int>* fl
 FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, FastVertexWorkspace& work, FastIsa isa) {
   const std::size_t verts = mesh.vertexCount();
   if (verts == 0) return {};
-  work.acc.resize(8 * verts);
+  // 16 floats of slack so that the 32-byte records can start on a 64-byte boundary (a
+  // record split across two cache lines forwards stores to the next load slowly).
+  work.acc.resize(8 * verts + 16);
   work.count.resize(verts);
+  float* acc = work.acc.data();
+  acc += (64 - reinterpret_cast<std::uintptr_t>(acc) % 64) % 64 / sizeof(float);
   std::vector<std::uint32_t> redo;
   FastTangentStats st;
 #if GSB_HAVE_AVX2_CLONE
   const FastIsa use = resolveIsa(isa);
   if (use == FastIsa::kAvx512)
-    st = vertexAvx512(mesh, out.data(), work.acc.data(), work.count.data(), redo);
+    st = vertexAvx512(mesh, out.data(), acc, work.count.data(), redo);
   else if (use == FastIsa::kAvx2)
-    st = vertexAvx2(mesh, out.data(), work.acc.data(), work.count.data(), redo);
+    st = vertexAvx2(mesh, out.data(), acc, work.count.data(), redo);
   else
 #else
   (void)isa;
 #endif
-    st = vertexPortable(mesh, out.data(), work.acc.data(), work.count.data(), redo);
+    st = vertexPortable(mesh, out.data(), acc, work.count.data(), redo);
   if (!redo.empty()) vertexFallback(mesh, redo, out.data(), work.count.data());
   return st;
 }

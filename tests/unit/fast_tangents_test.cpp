@@ -320,7 +320,8 @@ TEST(FastTangents, AgreementCheckCatchesInjectedFaults) {
 TEST(FastTangents, WorkIsPerTriangleAndMemoryIsLinear) {
   // Linearity without a clock: the per-corner result of a mesh made of two meshes is the
   // two results side by side (each triangle is computed from its own data only, in
-  // fixed-size blocks), and the per-vertex workspace is 36 bytes per vertex.
+  // fixed-size blocks), and the per-vertex workspace is 36 bytes per vertex (plus 64 for
+  // alignment).
   TorusParams p;
   p.tessT = 20;
   p.tessS = 40;
@@ -336,7 +337,7 @@ TEST(FastTangents, WorkIsPerTriangleAndMemoryIsLinear) {
   FastVertexWorkspace work;
   std::vector<glm::vec4> out(ab.vertexCount());
   fastVertexTangents(ab, out, work);
-  EXPECT_EQ(work.acc.size() * sizeof(float) + work.count.size() * sizeof(std::uint32_t), 36 * ab.vertexCount());
+  EXPECT_EQ(work.acc.size() * sizeof(float) + work.count.size() * sizeof(std::uint32_t), 36 * ab.vertexCount() + 64);
   EXPECT_LT(fastCornerStagingBytes(), std::size_t(64) * 1024);  // fixed, independent of the mesh
 }
 
