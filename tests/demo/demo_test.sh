@@ -98,6 +98,11 @@ case "$group" in
     for p in gs-kilgard cpu cpu-smooth analytic derivative; do grep -q "path=$p " paths.txt || fail "path $p not reached on the torus"; done
     x "$bin" demo --scene brick-wall --size 96x96 --script "P P P P P" >paths2.txt 2>&1 || fail "path cycle on brick-wall"
     grep -q "path=analytic " paths2.txt && fail "analytic offered on brick-wall"
+    # Q and Esc end the demo: the tokens after them are never applied.
+    for quit in Q esc; do
+      x "$bin" demo --size 96x96 --script "S $quit S S" >quit.txt 2>&1 || fail "demo with $quit exited non-zero"
+      [ "$(grep -c '^script: ' quit.txt)" = 2 ] || fail "$quit did not end the demo: $(cat quit.txt)"
+    done
     # A loaded PNG is the fourth bump map.
     "$bin" render --scene brick-wall --path gs --size 64x64 --out bump.png >/dev/null
     x "$bin" demo --size 96x96 --normal-map bump.png --script "B B B B" >bump.txt 2>&1 || fail "bump cycle with a file"
