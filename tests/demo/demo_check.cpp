@@ -1,7 +1,8 @@
 // Checks on what `gsbump demo` and `gsbump study` write, for tests/demo/demo_test.sh.
 //
 //   demo_check equal SCENE A.png B.png     max |A - B| per channel <= the scene's compare
-//                                          tolerance (sceneBudget, as `gsbump compare` uses)
+//                                          tolerance (sceneBudget of the scene as built, with
+//                                          its own camera and lights, as `gsbump compare` uses)
 //   demo_check not-blank A.png             at least 10% of the pixels differ from the
 //                                          background colour and there are >= 64 colours
 //   demo_check overlay SHOT.png WINDOW.png the window equals the screenshot within 1/255
