@@ -8,6 +8,8 @@ foreach(group no_display bad_arguments screenshot controls study)
   add_test(NAME demo.${group}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:gsbump> $<TARGET_FILE:demo_check> ${XVFB_RUN} ${group})
 endforeach()
+# xvfb-run -a picks a free display number, but two starting at once can pick the same one.
+set_tests_properties(demo.screenshot demo.controls PROPERTIES RESOURCE_LOCK xvfb)
 add_test(NAME demo.study_quotes_match_shaders
          COMMAND ${GSBUMP_PYTHON} ${CMAKE_SOURCE_DIR}/docs/study/quotes.py --check ${CMAKE_SOURCE_DIR})
 add_executable(gsbump_demo_tests debug_views_test.cpp)
