@@ -217,8 +217,8 @@ std::string displacementPlotSvg(const std::vector<DisplacementRow>& rows) {
     series.push_back(std::move(s));
   }
   const int side = rows.empty() ? 0 : int(std::lround(std::sqrt(double(rows[0].pixels))));
-  return logLogPlotSvg("brick wall at " + std::to_string(side) + "x" + std::to_string(side) +
-                           ": displaced (amount 1/64) against bump mapped, interior pixels (labels: triangles)",
+  return logLogPlotSvg("brick wall " + std::to_string(side) + "x" + std::to_string(side) +
+                           ": displaced (1/64) vs bump mapped (labels: triangles)",
                        "median frame time, ms (llvmpipe)", "RMSE against the bump-mapped image", series);
 }
 
