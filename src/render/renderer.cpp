@@ -142,6 +142,15 @@ class GpuTexture {
     glTextureParameteri(id_, GL_TEXTURE_WRAP_T, GL_REPEAT);
   }
   ~GpuTexture() { glDeleteTextures(1, &id_); }
+  // One-channel float (the displacement height map): exact texelFetch, no filtering.
+  explicit GpuTexture(const ImageF& h) {
+    glCreateTextures(GL_TEXTURE_2D, 1, &id_);
+    glTextureStorage2D(id_, 1, GL_R32F, h.width, h.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTextureSubImage2D(id_, 0, 0, 0, h.width, h.height, GL_RED, GL_FLOAT, h.data.data());
+    glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
   GpuTexture(const GpuTexture&) = delete;
   GpuTexture& operator=(const GpuTexture&) = delete;
   GLuint id() const { return id_; }
@@ -151,24 +160,14 @@ class GpuTexture {
 };
 
 // The displacement height map: one R32F level, read with texelFetch only
-// (shaders/lib/displace.glsl weights the four texels itself).
+// (shaders/lib/displace.glsl weights the four texels itself), bound to unit 3.
 class HeightTexture {
  public:
-  explicit HeightTexture(const ImageF& h) {
-    glCreateTextures(GL_TEXTURE_2D, 1, &id_);
-    glTextureStorage2D(id_, 1, GL_R32F, h.width, h.height);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTextureSubImage2D(id_, 0, 0, 0, h.width, h.height, GL_RED, GL_FLOAT, h.data.data());
-    glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  }
-  ~HeightTexture() { glDeleteTextures(1, &id_); }
-  HeightTexture(const HeightTexture&) = delete;
-  HeightTexture& operator=(const HeightTexture&) = delete;
-  void bind() const { glBindTextureUnit(3, id_); }
+  explicit HeightTexture(const ImageF& h) : texture_(h) {}
+  void bind() const { glBindTextureUnit(3, texture_.id()); }
 
  private:
-  GLuint id_ = 0;
+  GpuTexture texture_;
 };
 
 // Light 0's shadow map: a depth texture compared in the fragment stage (sampler2DShadow,
