@@ -92,7 +92,7 @@ Result<MeshScene> sceneFromAsset(std::shared_ptr<const LoadedAsset> asset, const
   const glm::dvec3 centre = (lo + hi) * 0.5;
   double radius = glm::length(hi - lo) * 0.5;
   if (!(radius > 0) || !std::isfinite(radius)) radius = 1;
-  if (!std::isfinite(centre.x + centre.y + centre.z) || radius > 1e30)
+  if (!(glm::length(centre) + 3.0 * radius < 1e30))  // keeps every float conversion below in range
     return badInput(asset->file, BadInput::kNonFinite, "the bounds are too large to frame");
   const glm::dvec3 dir = glm::normalize(glm::dvec3(0.35, 0.45, 1.0));
   s.camera.eye = glm::vec3(centre + dir * (2.6 * radius));

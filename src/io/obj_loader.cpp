@@ -44,7 +44,8 @@ struct Key {
 };
 struct KeyHash {
   std::size_t operator()(const Key& k) const {
-    return std::hash<long long>()((static_cast<long long>(k.v) * 1000003 + k.vt) * 1000003 + k.vn);
+    const std::uint64_t h = (std::uint64_t(std::uint32_t(k.v)) * 1000003u + std::uint32_t(k.vt)) * 1000003u + std::uint32_t(k.vn);  // wraps: unsigned
+    return std::hash<std::uint64_t>()(h);
   }
 };
 
@@ -140,16 +141,16 @@ Result<LoadedAsset> parseObj(const std::string& file, const std::string& objText
       for (std::size_t c = 0; c < k; ++c) {
         const tinyobj::index_t& ix = m.indices[base + c];
         if (ix.vertex_index < 0 || std::size_t(ix.vertex_index) >= nv)
-          return badInput(file, BadInput::kIndexRange, face + ": vertex index " + std::to_string(ix.vertex_index + 1) +
+          return badInput(file, BadInput::kIndexRange, face + ": vertex index " + std::to_string(static_cast<long long>(ix.vertex_index) + 1) +
                                                            " but there are " + std::to_string(nv) + " vertices");
         if (ix.texcoord_index < 0)
           return badInput(file, BadInput::kNoTexcoords, face + " has a corner without a texture coordinate (v/vt); "
                                                         "the gs and Lengyel paths build frames from texcoords");
         if (std::size_t(ix.texcoord_index) >= nt)
-          return badInput(file, BadInput::kIndexRange, face + ": texcoord index " + std::to_string(ix.texcoord_index + 1) +
+          return badInput(file, BadInput::kIndexRange, face + ": texcoord index " + std::to_string(static_cast<long long>(ix.texcoord_index) + 1) +
                                                            " but there are " + std::to_string(nt) + " texcoords");
         if (ix.normal_index >= 0 && std::size_t(ix.normal_index) >= nn)
-          return badInput(file, BadInput::kIndexRange, face + ": normal index " + std::to_string(ix.normal_index + 1) +
+          return badInput(file, BadInput::kIndexRange, face + ": normal index " + std::to_string(static_cast<long long>(ix.normal_index) + 1) +
                                                            " but there are " + std::to_string(nn) + " normals");
       }
       if (k < 3) {

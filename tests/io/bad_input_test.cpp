@@ -178,7 +178,7 @@ const std::vector<Case>& cases() {
          return put(d, "q.gltf", quadJson("data", true));
        }},
       {"jpeg_garbage", BadInput::kImageDecode, "image/jpeg", [](const fs::path& d) {
-         put(d, "n.png", std::string("\xff\xd8\xff\xe0 not really a jpeg", 24));
+         put(d, "n.png", std::string("\xff\xd8\xff\xe0") + " not really a jpeg");
          return put(d, "q.gltf", quadJson("data", true));
        }},
       {"png_0x0", BadInput::kImageEmpty, "0x0", [](const fs::path& d) {
