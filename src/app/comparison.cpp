@@ -139,8 +139,29 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
   add(Path::kCpuSmooth, Path::kCpu, smoothIsCorner);
   add(Path::kAnalytic, Path::kCpu, false);
   add(Path::kDerivative, Path::kGs, false);
-  if (options.budgetChecks)
+  if (options.budgetChecks) {
     if (Status st = addBudgetChecks(renderer, scene, surface, width, height, options, r); !st) return st;
+    // The whole-image gs:cpu tolerance assumes both paths sample the textures at the same
+    // texcoords; llvmpipe interpolates the geometry stage's outputs and the vertex stage's
+    // differently at some sizes (1e-6 apart at 384x384 on the sheared plane), which can
+    // move a quantised filter weight by one step. Where the per-pixel pair budget allows
+    // that (TexelSample::pairError), it is the pixel's tolerance.
+    const auto budget = r.checkBudget.find("pixels:gs:cpu");
+    for (PairResult& p : r.pairs) {
+      if (p.a != Path::kGs || p.b != Path::kCpu || budget == r.checkBudget.end()) continue;
+      const ImageF &a = r.images.at(p.a), &b = r.images.at(p.b);
+      std::int64_t over = 0;
+      for (std::size_t px = 0; px < budget->second.size(); ++px) {
+        const double tol = std::max(p.diff.tolerance, budget->second[px]);
+        for (int c = 0; c < 3; ++c)
+          if (std::abs(double(a.data[4 * px + std::size_t(c)]) - double(b.data[4 * px + std::size_t(c)])) > tol) {
+            ++over;
+            break;
+          }
+      }
+      p.diff.pixelsOverTolerance = over;
+    }
+  }
   return r;
 }
 

@@ -10,6 +10,12 @@
 namespace gsb {
 namespace {
 
+// gs and cpu interpolate their texcoords in different pipeline stages, each within uvErr
+// of the exact value, as is the reference's (from the GPU barycentrics): both GPU
+// texcoords lie within 2 uvErr of the reference's, so a weight boundary between them
+// lies within 2 uvErr of it (TexelSample::pairError).
+constexpr double kPairUvFactor = 2.0;
+
 struct PixelHit {
   int draw = -1, tri = -1;
   glm::dvec3 bary{0};
@@ -116,6 +122,8 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
       n = glm::dvec3(s.value) * 2.0 - 1.0;  // decodeNormal()
       // rgb*2 - 1 doubles the sampling error; normalising doubles it again relative to |n|.
       ref.n = 2.0 * 2.0 * glm::length(glm::dvec3(s.error)) / glm::length(n);
+      const TexelSample sp = sampleLinearRepeat(*mat.normalMap, uv, kPairUvFactor * uvErr * std::max(mat.normalMap->width, mat.normalMap->height));
+      pair.n = 2.0 * 2.0 * glm::length(glm::dvec3(sp.pairError)) / glm::length(n);
     }
     glm::dvec3 base = glm::dvec3(mat.baseTint);
     const double tint = std::max({mat.baseTint.r, mat.baseTint.g, mat.baseTint.b});
@@ -123,6 +131,8 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
       const TexelSample s = sampleLinearRepeat(*mat.baseColor, uv, uvErr * std::max(mat.baseColor->width, mat.baseColor->height));
       base = glm::dvec3(s.value) * glm::dvec3(mat.baseTint);
       ref.base = std::max({s.error.r, s.error.g, s.error.b}) * tint;
+      const TexelSample sp = sampleLinearRepeat(*mat.baseColor, uv, kPairUvFactor * uvErr * std::max(mat.baseColor->width, mat.baseColor->height));
+      pair.base = std::max({sp.pairError.r, sp.pairError.g, sp.pairError.b}) * tint;
     }
     const glm::dvec3 c = shadeTangentSpace<double>(n, base, viewTs, lightTs, lightColor, lights, double(scene.ambient),
                                                    glm::dvec3(mat.specular), double(mat.shininess), specularOn);

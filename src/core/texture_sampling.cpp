@@ -24,6 +24,12 @@ TexelSample sampleLinearRepeat(const ImageRGBA8& img, glm::dvec2 uv, double uvEr
   const glm::dvec4 alongU = glm::max(glm::abs(t10 - t00), glm::abs(t11 - t01));
   const glm::dvec4 alongV = glm::max(glm::abs(t01 - t00), glm::abs(t11 - t10));
   s.error = step * (alongU + alongV) + kFilteredValueError;
+  // Distance of each weight, in units of its 1/256 step, to the nearest rounding boundary.
+  const double steps = double(1 << kSubtexelBits), reach = uvErrorTexels * steps;
+  const auto mayFlip = [&](double w) { return std::abs(w * steps - std::floor(w * steps) - 0.5) <= reach; };
+  const bool flipU = mayFlip(a), flipV = mayFlip(b);
+  if (flipU || flipV)
+    s.pairError = (flipU ? alongU : glm::dvec4(0.0)) / steps + (flipV ? alongV : glm::dvec4(0.0)) / steps + kFilteredValueError;
   return s;
 }
 

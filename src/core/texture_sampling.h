@@ -31,6 +31,13 @@ constexpr double kFilteredValueError = 2.0 * 0.5 / 255.0;  // two lerp stages, h
 struct TexelSample {
   glm::dvec4 value;  // in [0, 1]
   glm::dvec4 error;  // bound from the implementation's filtering precision
+  // How far two GPU samples at texcoords within uvErrorTexels of `uv` may differ from
+  // each other (gs against cpu). Where the same quantised weights result, the integer
+  // filter gives the same bits, so 0; where a weight may round to the neighbouring
+  // 1/256 step, 2^-8 times the change along that axis, plus one LSB per lerp stage for
+  // the roundings that may then differ. The two paths' texcoords are interpolated by
+  // different pipeline stages (vertex or geometry outputs) and need not be bit-equal.
+  glm::dvec4 pairError{0.0};
 };
 
 // `uvErrorTexels` widens the weight error for an uncertainty in the texcoord itself

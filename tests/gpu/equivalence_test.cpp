@@ -2,6 +2,8 @@
 // orthogonal UVs and measurably different on sheared ones.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "app/comparison.h"
 #include "gpu_fixture.h"
 
@@ -92,6 +94,27 @@ TEST_F(GpuTest, KilgardDiffersMeasurablyOnShearedUvs) {
   // Not a rounding effect: a large share of pixels, and a mean far above the budget.
   EXPECT_GT(double(p.diff.pixelsOverTolerance), 0.2 * kSize * kSize);
   EXPECT_GT(p.diff.meanAbs[0], 10 * p.diff.tolerance);
+}
+
+TEST_F(GpuTest, GsEqualsCpuWhereTheStagesInterpolateDifferently) {
+  // At 384x384 llvmpipe interpolates the geometry stage's texcoords and the vertex
+  // stage's about 1e-6 apart on the sheared plane, and a few pixels then filter the
+  // normal map with a neighbouring quantised weight (a jump of up to 6e-3). The pair
+  // budget allows that jump only where a weight lies that close to a rounding boundary.
+  auto r = runComparison(*renderer_, scene("sheared"), 384, 384);
+  ASSERT_TRUE(r.isOk()) << r.status().message;
+  const PairResult& p = pair(r.value(), Path::kGs, Path::kCpu);
+  EXPECT_GT(p.diff.maxAbs[0], 1e-3) << "the case this test is about did not occur";
+  EXPECT_TRUE(p.pass()) << p.diff.pixelsOverTolerance << " pixels over";
+  const BudgetCheck* c = findCheck(r.value(), "pixels:gs:cpu");
+  ASSERT_NE(c, nullptr);
+  EXPECT_TRUE(c->pass()) << c->maxErrorOverBudget();
+  // The allowance is local: where no weight is near a rounding boundary the pixel keeps
+  // the float32 budget of sec. 3 (44% of the covered pixels here, docs/equivalence.md).
+  const std::vector<double>& budget = r->checkBudget.at("pixels:gs:cpu");
+  const std::size_t tight =
+      std::size_t(std::count_if(budget.begin(), budget.end(), [&](double b) { return b > 0 && b <= 10 * p.diff.tolerance; }));
+  EXPECT_GT(double(tight), 0.25 * double(c->pixels.covered));
 }
 
 TEST_F(GpuTest, AnalyticFrameIsCloseToPerTriangleFramesOnAFineTorus) {
