@@ -53,8 +53,9 @@
 //   bound (sum of each term's float32 error, from its alpha and det condition, plus
 //   the summation error from the vertex's valence); a triangle whose squared edge or
 //   texcoord-delta lengths leave [2^-40, 2^40], or whose |s1 t2| + |s2 t1| or squared
-//   numerators fall below 2^-100, poisons its vertices (NaN bound); a vertex stays on the fast path when
-//   that bound is below 2^-14 of |sum dP/ds| and of |sum dP/dt|, sin(N, sum dP/ds) >
+//   numerators fall below 2^-100, poisons its vertices (NaN bound); a vertex stays on
+//   the fast path when that bound is below 2^-14 of |sum dP/ds| and of |sum dP/dt|,
+//   sin(N, sum dP/ds) >
 //   2^-6, the handedness triple product is above 2^-10 of its scale, |N|^2 is in
 //   [2^-16, 2^16] and everything is finite. Otherwise the vertex is recomputed by the
 //   reference's own double code (same summation order: bit-identical to
@@ -63,10 +64,11 @@
 //
 // Arithmetic: float32 only, no libm calls (sqrt is the IEEE instruction, the file is
 // built with -fno-math-errno, never -ffast-math), reciprocal square roots as 1/sqrt(x)
-// in plain float, no FMA contraction (the file is built with -ffp-contract=off). The same kernel is compiled three
-// times, for AVX-512 and AVX2 (selected at run time by what the CPU has) and for the
+// in plain float, no FMA contraction (the file is built with -ffp-contract=off). The
+// same kernel is compiled three times, for AVX-512 and AVX2 (selected at run time by
+// what the CPU has) and for the
 // x86-64 baseline (or any other target): all produce bit-identical results (tested).
-// Single-threaded; no global state.
+// Single-threaded; the only global state is the CPU-feature check, made once.
 #pragma once
 
 #include <cstddef>
