@@ -578,6 +578,7 @@ int runDemo(const Args& a) {
   Scene scene, baseScene;
   std::string baseKey, builtKey, liveKey;
   double liveMax = 0, liveTol = 0;
+  PixelCheck livePixels;
   ImageF viewImage, previous;
   std::size_t previousOverlayLines = 0;
   double frameMs = 0;
@@ -646,6 +647,13 @@ int runDemo(const Args& a) {
       liveTol = sceneBudget(scene).channelTolerance;
       const DiffStats d = compareImages(g.value(), c.value(), liveTol);
       liveMax = std::max({d.maxAbs[0], d.maxAbs[1], d.maxAbs[2]});
+      // The per-pixel pair budget of `gsbump compare` (docs/equivalence.md), which also
+      // allows for the two paths' texcoords landing on either side of a filter weight's
+      // rounding boundary; the whole-image tolerance does not.
+      auto vis = r.renderVisibility(scene, fb.x, fb.y);
+      if (!vis.isOk()) return fail(vis.status());
+      const ReferenceImage ref = shadeReference(scene, FrameConvention::kLengyel, vis.value());
+      livePixels = checkPixels(g.value(), toDouble(c.value()), ref.pairTolerance);
       liveKey = lk;
     }
     previous = std::move(viewImage);
@@ -657,7 +665,10 @@ int runDemo(const Args& a) {
     std::snprintf(status, sizeof status, "%s | %s | %s | bump %s%s | %.1f ms", st.scene.c_str(), std::string(pathName(st.path)).c_str(),
                   std::string(demoViewName(st.view)).c_str(), std::string(bumpName(st.bump)).c_str(),
                   st.strength ? (" x" + sci(*st.strength)).c_str() : "", frameMs);
-    const std::string live = "gs vs cpu max " + sci(liveMax) + " (tolerance " + sci(liveTol) + ")";
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%.3f", livePixels.maxErrorOverBudget);
+    const std::string live = "gs vs cpu max " + sci(liveMax) + ": " + std::to_string(livePixels.pixelsOverBudget) +
+                             " px over the pair budget (max " + ratio + " of it)";
     lastStatus = status, lastLive = live;
     std::vector<std::string> lines = {status, live};
     if (!img->note.empty()) lines.push_back(img->note);
@@ -693,7 +704,7 @@ int runDemo(const Args& a) {
   }
   if (shot && !viewImage.data.empty())
     if (Status s = writePng(*shot, viewImage); !s) return fail(s);
-  if (verbose) std::printf("demo: %s | gs vs cpu max %s (tolerance %s)\n", describeState(st).c_str(), sci(liveMax).c_str(), sci(liveTol).c_str());
+  if (verbose) std::printf("demo: %s | %s\n", describeState(st).c_str(), lastLive.c_str());
   return 0;
 }
 
