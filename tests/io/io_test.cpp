@@ -295,3 +295,51 @@ TEST(IoTangents, PerVertexGltfCopyKeepsVertices) {
 
 }  // namespace
 }  // namespace gsb::io
+
+namespace gsb::io {
+namespace {
+
+std::string jpeg(int w, int h, std::uint8_t grey) {
+  std::vector<std::uint8_t> px(std::size_t(w) * h * 3, grey);
+  std::string out;
+  stbi_write_jpg_to_func([](void* ctx, void* data, int size) { static_cast<std::string*>(ctx)->append(static_cast<char*>(data), std::size_t(size)); },
+                         &out, w, h, 3, px.data(), 95);
+  return out;
+}
+
+// A JPEG base-colour texture as a data URI and a PNG normal map in the GLB's BIN chunk
+// (image.bufferView), the two other ways glTF stores images.
+TEST(IoGltf, JpegDataUriAndPngInGlbBufferView) {
+  const std::string normal = png(2, 2, 128, 128, 255);
+  std::string bin = quadBuffer();  // 204 bytes; the PNG follows at 204
+  bin += normal;
+  std::string j = quadJson("", true);
+  j = replaceOnce(j, "\"images\":[{\"uri\":\"n.png\"}]",
+                  "\"images\":[{\"bufferView\":5,\"mimeType\":\"image/png\"},{\"uri\":\"data:image/jpeg;base64," + base64(jpeg(4, 4, 200)) + "\"}]");
+  j = replaceOnce(j, "\"textures\":[{\"source\":0}]", "\"textures\":[{\"source\":0},{\"source\":1}]");
+  j = replaceOnce(j, "\"normalTexture\":{\"index\":0,\"scale\":0.5}}",
+                  "\"normalTexture\":{\"index\":0,\"scale\":0.5},\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":1}}}");
+  j = replaceOnce(j, "\"byteLength\":204}", "\"byteLength\":" + std::to_string(bin.size()) + "}");
+  j = replaceOnce(j, "{\"buffer\":0,\"byteOffset\":192,\"byteLength\":12}]",
+                  "{\"buffer\":0,\"byteOffset\":192,\"byteLength\":12},{\"buffer\":0,\"byteOffset\":204,\"byteLength\":" + std::to_string(normal.size()) + "}]");
+  auto a = parseGltf("q.glb", glb(j, bin), true, "");
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  ASSERT_EQ(a->materials.size(), 1u);
+  ASSERT_TRUE(a->materials[0].normalMap);
+  EXPECT_EQ(a->materials[0].normalMap->mime, "image/png");
+  EXPECT_EQ(a->materials[0].normalMap->image->at(1, 1), glm::u8vec4(128, 128, 255, 255));
+  ASSERT_TRUE(a->materials[0].baseColor);
+  EXPECT_EQ(a->materials[0].baseColor->mime, "image/jpeg");
+  EXPECT_EQ(a->materials[0].baseColor->image->width, 4);
+  EXPECT_NEAR(a->materials[0].baseColor->image->at(2, 2).r, 200, 3);  // JPEG is lossy
+
+  // The same image view reaching 8 bytes past the buffer is refused before a byte is read.
+  std::string bad = replaceOnce(j, "\"byteOffset\":204,\"byteLength\":" + std::to_string(normal.size()),
+                                "\"byteOffset\":204,\"byteLength\":" + std::to_string(normal.size() + 8));
+  auto b = parseGltf("q.glb", glb(bad, bin), true, "");
+  ASSERT_FALSE(b.isOk());
+  EXPECT_NE(b.status().message.find("buffer-view-range"), std::string::npos) << b.status().message;
+}
+
+}  // namespace
+}  // namespace gsb::io
