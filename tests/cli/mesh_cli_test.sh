@@ -48,10 +48,22 @@ case "$group" in
   mesh_render)
     # Every path on both backends, for the OBJ and for the glTF exported from it.
     expect 0 "" tangents m.obj --method cpu-smooth --out exported
-    for mesh in m.obj exported.gltf; do
+    # The same glTF as a GLB: the buffer moves into the BIN chunk.
+    /usr/bin/python3 - exported.gltf exported.glb <<'PY' || failures=$((failures+1))
+import base64, json, struct, sys
+g = json.load(open(sys.argv[1]))
+binary = base64.b64decode(g["buffers"][0].pop("uri").split(",", 1)[1])
+binary += b"\0" * (-len(binary) % 4)
+js = json.dumps(g).encode()
+js += b" " * (-len(js) % 4)
+out = b"glTF" + struct.pack("<II", 2, 28 + len(js) + len(binary)) + struct.pack("<I", len(js)) + b"JSON" + js
+out += struct.pack("<I", len(binary)) + b"BIN\0" + binary
+open(sys.argv[2], "wb").write(out)
+PY
+    for mesh in m.obj exported.gltf exported.glb; do
       for backend in egl osmesa; do
         for path in gs gs-kilgard cpu cpu-smooth derivative; do
-          out="r-${mesh%%.*}-$backend-$path.png"
+          out="r-${mesh//./-}-$backend-$path.png"
           expect 0 "" render --mesh "$mesh" --path "$path" --backend "$backend" --size 48x48 --out "$out"
           is_png "$out"
         done
