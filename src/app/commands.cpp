@@ -372,17 +372,21 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
       auto report = runComparison(*session->renderer, scene, size->x, size->y, co);
       if (!report.isOk()) return fail(report.status());
       allPass = allPass && report->pass();
+      std::vector<AuthoredComparison> authored;  // a mesh file's TANGENTs against gs and cpu (report only)
+      if (const auto& asset = assets[std::size_t(&scene - built.data())]; asset && asset->hasAuthoredTangents()) {
+        auto a = compareWithAuthored(*session->renderer, scene, *asset, formulation.value());
+        if (!a.isOk()) return fail(a.status());
+        authored = std::move(a.value());
+      }
       if (json) {
         jsons.push_back(jsonOf(report.value(), b));
+        if (!authored.empty() && !jsons.back().empty() && jsons.back().back() == '}')
+          jsons.back().insert(jsons.back().size() - 1, ", " + authoredJson(authored));
       } else {
         for (const PairResult& p : report->pairs) printPairLine(report.value(), b, p);
         if (b == backends.front()) printConvention(report.value());
-        if (const auto& asset = assets[std::size_t(&scene - built.data())]; asset && asset->hasAuthoredTangents()) {
-          auto authored = compareWithAuthored(*session->renderer, scene, *asset, formulation.value());
-          if (!authored.isOk()) return fail(authored.status());
-          for (const AuthoredComparison& c : authored.value())
-            std::printf("%-11s %-7s %s\n", scene.name.c_str(), std::string(backendName(b)).c_str(), authoredLine(c).c_str());
-        }
+        for (const AuthoredComparison& c : authored)
+          std::printf("%-11s %-7s %s\n", scene.name.c_str(), std::string(backendName(b)).c_str(), authoredLine(c).c_str());
         checkLines.push_back({&scene, b, report.value().checks, report.value().skippedChecks});
       }
       const fs::path dir = outDir / (scene.name + "-" + std::string(backendName(b)));

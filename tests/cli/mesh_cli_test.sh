@@ -94,6 +94,13 @@ checks = {c["name"]: c for c in d["checks"]}
 for name in ("frames:gs", "pixels:gs:cpu", "pixels:gs:reference"):
     assert checks[name]["pass"] is True, name
 assert checks["frames:gs"]["corners"] == 12, checks["frames:gs"]["corners"]
+if d["scene"] == "exported":  # the file has TANGENT (cpu-smooth): the report is in the JSON too
+    authored = {a["method"]: a for a in d["authored"]}
+    assert set(authored) == {"cpu", "gs"}, authored
+    for a in authored.values():
+        assert a["corners"] == 12 and a["handedness_mismatches"] == 0 and a["max_deg"] < 1e-3, a
+else:
+    assert "authored" not in d
 print("ok: compare --mesh", d["scene"])
 PY
     done
