@@ -150,9 +150,19 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
     for (PairResult& p : r.pairs) {
       if (p.a != Path::kGs || p.b != Path::kCpu || budget == r.checkBudget.end()) continue;
       const ImageF &a = r.images.at(p.a), &b = r.images.at(p.b);
+      // Where the whole-image bound is unbounded (lengthRatio: a coarse mesh whose corner
+      // normals spread so far that the light may vanish between them), the per-pixel
+      // budget alone decides; the reported tolerance is then its largest value.
+      const bool wholeImage = std::isfinite(p.diff.tolerance);
       std::int64_t over = 0;
+      double largest = 0;
       for (std::size_t px = 0; px < budget->second.size(); ++px) {
-        const double tol = std::max(p.diff.tolerance, budget->second[px]);
+        const double tol = wholeImage ? std::max(p.diff.tolerance, budget->second[px]) : budget->second[px];
+        if (!wholeImage && !std::isfinite(tol)) {  // no bound at all: cannot be vouched for
+          ++over;
+          continue;
+        }
+        largest = std::max(largest, budget->second[px]);
         for (int c = 0; c < 3; ++c)
           if (std::abs(double(a.data[4 * px + std::size_t(c)]) - double(b.data[4 * px + std::size_t(c)])) > tol) {
             ++over;
@@ -160,6 +170,7 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
           }
       }
       p.diff.pixelsOverTolerance = over;
+      if (!wholeImage) p.diff.tolerance = largest;
     }
   }
   return r;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "app/comparison.h"
 #include "gpu_fixture.h"
@@ -115,6 +116,22 @@ TEST_F(GpuTest, GsEqualsCpuWhereTheStagesInterpolateDifferently) {
   const std::size_t tight =
       std::size_t(std::count_if(budget.begin(), budget.end(), [&](double b) { return b > 0 && b <= 10 * p.diff.tolerance; }));
   EXPECT_GT(double(tight), 0.25 * double(c->pixels.covered));
+}
+
+TEST_F(GpuTest, CoarseSmoothMeshIsJudgedByThePerPixelBudget) {
+  // On a 24x12 torus the corner normals of a triangle are 15 to 30 degrees apart and the
+  // whole-image bound of sceneBudget is unbounded (lengthRatio); gs:cpu must then be
+  // judged per pixel, not failed for want of a whole-image tolerance.
+  SceneOptions o;
+  o.tess = glm::ivec2(24, 12);
+  const Scene s = scene("torus", o);
+  ASSERT_FALSE(std::isfinite(sceneBudget(s).channelTolerance)) << "the case this test is about did not occur";
+  auto r = runComparison(*renderer_, s, kSize, kSize);
+  ASSERT_TRUE(r.isOk()) << r.status().message;
+  const PairResult& p = pair(r.value(), Path::kGs, Path::kCpu);
+  EXPECT_TRUE(std::isfinite(p.diff.tolerance));
+  EXPECT_TRUE(p.pass()) << p.diff.pixelsOverTolerance << " pixels over";
+  EXPECT_TRUE(r->pass());
 }
 
 TEST_F(GpuTest, AnalyticFrameIsCloseToPerTriangleFramesOnAFineTorus) {
