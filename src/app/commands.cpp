@@ -50,7 +50,7 @@ usage:
                               a window (GLFW, GL 4.5 core): orbit, light, scene/path/bump/view
                               switching, live gs-vs-cpu difference; H shows the keys; exit 3
                               without a display
-  gsbump study --scene S --out DIR [--size WxH]
+  gsbump study --scene S|--mesh FILE --out DIR [--size WxH]
                               what docs/study shows, for any scene: per-triangle frames (CSV),
                               height, normal, frame, handedness and difference images, index.html
   gsbump tangents MESH --method cpu|cpu-smooth|gs|gs-kilgard --out FILE
@@ -649,7 +649,7 @@ int runCli(int argc, char** argv) {
     return runDemo(a);
   }
   if (cmd == "study") {
-    if (Status st = requireOnly(a, {"scene", "out", "size", "backend", "tess", "gl-debug", "verbose"}); !st) return fail(st);
+    if (Status st = requireOnly(a, {"scene", "mesh", "out", "size", "backend", "tess", "gl-debug", "verbose"}); !st) return fail(st);
     return runStudy(a);
   }
   return fail(makeError(ErrorCode::kUsage, "unknown command '" + cmd + "' (commands: scenes, render, compare, stability, bench, demo, study, help)"));

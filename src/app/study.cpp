@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "app/demo.h"
 #include "app/png_io.h"
@@ -12,6 +13,7 @@
 #include "core/height_map.h"
 #include "core/image_compare.h"
 #include "core/reference_shading.h"
+#include "io/mesh_scene.h"
 #include "platform/context.h"
 #include "render/debug_views.h"
 #include "render/renderer.h"
@@ -93,8 +95,10 @@ std::string htmlEscape(const std::string& s) {
 }  // namespace
 
 int runStudy(const Args& a) {
-  const auto sceneName = a.get("scene"), out = a.get("out");
-  if (!sceneName || !out) return fail(makeError(ErrorCode::kUsage, "study needs --scene S and --out DIR"));
+  const auto out = a.get("out");
+  const auto sceneName = a.has("mesh") ? std::optional<std::string>("mesh") : a.get("scene");
+  if (a.has("mesh") && a.has("scene")) return fail(makeError(ErrorCode::kUsage, "study takes --scene S or --mesh FILE, not both"));
+  if (!sceneName || !out) return fail(makeError(ErrorCode::kUsage, "study needs --scene S (or --mesh FILE) and --out DIR"));
   glm::ivec2 size(256, 256);
   if (auto s = a.get("size")) {
     auto v = parseSize("size", *s, 4096);
@@ -110,9 +114,10 @@ int runStudy(const Args& a) {
     if (!v.isOk()) return fail(v.status());
     options.tess = v.value();
   }
-  auto built = buildScene(*sceneName, options);
+  if (auto m = a.get("mesh")) options.meshFile = *m;
+  auto built = io::buildSceneOrMesh(*sceneName, options);
   if (!built.isOk()) return fail(built.status());
-  const Scene& scene = built.value();
+  const Scene& scene = built.value().scene;
   if (fs::exists(*out) && !fs::is_directory(*out)) return fail(makeError(ErrorCode::kIo, "--out: '" + *out + "' exists and is not a directory"));
   const fs::path dir(*out);
 

@@ -104,6 +104,12 @@ else:
 print("ok: compare --mesh", d["scene"])
 PY
     done
+    # The shader study of a file's mesh: one CSV row per triangle (4 in m.obj).
+    expect 0 "" study --mesh m.obj --out study --size 64x64
+    [ "$(($(wc -l < study/frames.csv) - 1))" = 4 ] || fail "study --mesh: frames.csv has $(wc -l < study/frames.csv) lines, expected a header and 4 rows"
+    [ -f study/index.html ] || fail "study --mesh wrote no index.html"
+    expect 2 "not both" study --mesh m.obj --scene torus --out study2
+    no_file study2
     ;;
   mesh_tangents)
     for m in cpu cpu-smooth gs gs-kilgard; do
