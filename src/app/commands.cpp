@@ -643,7 +643,7 @@ int runCli(int argc, char** argv) {
     return compareScenes(a, a.has("mesh") ? std::vector<std::string>{"mesh"} : sceneNames(scene), backends, a.has("json"));
   }
   if (cmd == "demo") {
-    if (Status st = requireOnly(a, {"scene", "path", "size", "tess", "normal-map", "height-map", "bump-strength", "gl-debug", "verbose",
+    if (Status st = requireOnly(a, {"scene", "mesh", "path", "size", "tess", "normal-map", "height-map", "bump-strength", "gl-debug", "verbose",
                                     "orbit", "light", "frames", "screenshot", "window-shot", "script", "view"}); !st)
       return fail(st);
     return runDemo(a);

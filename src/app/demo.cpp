@@ -12,6 +12,7 @@
 #include "core/height_map.h"
 #include "core/image_compare.h"
 #include "core/reference_shading.h"
+#include "io/mesh_scene.h"
 #include "platform/glfw_window.h"
 #include "render/debug_views.h"
 #include "render/renderer.h"
@@ -126,7 +127,9 @@ float defaultStrength(BumpChoice b) { return b == BumpChoice::kStucco ? kStuccoR
 
 Result<Scene> buildDemoScene(const DemoState& st, const SceneOptions& fileOptions) {
   SceneOptions o;
-  o.tess = fileOptions.tess;
+  const bool mesh = st.scene == "mesh";
+  if (!mesh) o.tess = fileOptions.tess;  // a file's mesh takes no tessellation
+  if (mesh) o.meshFile = fileOptions.meshFile;
   o.bumpStrength = st.strength;
   switch (st.bump) {
     case BumpChoice::kScene: break;
@@ -140,9 +143,10 @@ Result<Scene> buildDemoScene(const DemoState& st, const SceneOptions& fileOption
       o.normalMap = fileOptions.normalMap;
       break;
   }
-  auto s = buildScene(st.scene, o);
-  if (!s.isOk()) return s.status();
-  applyView(s.value(), st.view3d);
+  auto built = io::buildSceneOrMesh(st.scene, o);
+  if (!built.isOk()) return built.status();
+  Scene s = std::move(built.value().scene);
+  applyView(s, st.view3d);
   return s;
 }
 
@@ -203,10 +207,12 @@ void changeStrength(DemoState& s, float factor) { s.strength = s.strength.value_
 bool demoKey(DemoState& s, int key, int mods) {
   const bool shift = (mods & kModShift) != 0;
   const int step = shift ? -1 : 1;
+  std::vector<std::string> names;
+  for (const SceneInfo& i : sceneCatalog()) names.push_back(i.name);
+  if (s.hasMesh) names.push_back("mesh");
   const auto sceneIndex = [&] {
-    const auto cat = sceneCatalog();
-    for (std::size_t i = 0; i < cat.size(); ++i)
-      if (s.scene == cat[i].name) return int(i);
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (s.scene == names[i]) return int(i);
     return 0;
   };
   switch (key) {
@@ -214,9 +220,8 @@ bool demoKey(DemoState& s, int key, int mods) {
     case 'T': s.overlay = !s.overlay; return true;
     case 'Q': case kKeyEscape: s.quit = true; return true;
     case 'S': {
-      const auto cat = sceneCatalog();
-      const int n = int(cat.size());
-      s.scene = cat[std::size_t(((sceneIndex() + step) % n + n) % n)].name;
+      const int n = int(names.size());
+      s.scene = names[std::size_t(((sceneIndex() + step) % n + n) % n)];
       s.view3d = {};  // a new scene starts from its own camera and light
       s.strength.reset();
       return true;
@@ -443,6 +448,7 @@ int fail(const Status& st) {
 
 Result<SceneOptions> fileOptionsOf(const Args& args) {
   SceneOptions o;
+  if (auto m = args.get("mesh")) o.meshFile = *m;
   if (auto t = args.get("tess")) {
     auto v = parseIntPair("tess", *t, 4096);
     if (!v.isOk()) return v.status();
@@ -545,6 +551,9 @@ int runDemo(const Args& a) {
   auto fileOpts = fileOptionsOf(a);
   if (!fileOpts.isOk()) return fail(fileOpts.status());
   st.fileBump = fileOpts->normalMap || fileOpts->heightMap;
+  st.hasMesh = !fileOpts->meshFile.empty();
+  if (st.hasMesh && a.has("scene")) return fail(makeError(ErrorCode::kUsage, "demo takes --scene S or --mesh FILE, not both"));
+  if (st.hasMesh) st.scene = "mesh";
   if (st.fileBump) st.bump = BumpChoice::kFile;
   DemoState plain = st;
   plain.view3d = {};

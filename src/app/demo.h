@@ -72,13 +72,14 @@ struct DemoState {
   bool help = false, overlay = true, quit = false;
   // Filled in by whoever builds the scene (the handlers need them to start an orbit).
   bool fileBump = false;          // a --normal-map / --height-map was given
+  bool hasMesh = false;           // a --mesh FILE was given: scene "mesh" joins the cycle
   bool hasAnalytic = false;       // the current scene has an analytic frame
   Camera baseCamera{};
   glm::vec3 baseLight{0.0f};
 };
 
 // The scene a state shows: built with its bump map and strength, its camera and light.
-// `fileOptions` carries --tess and the loaded --normal-map / --height-map.
+// `fileOptions` carries --tess, --mesh and the loaded --normal-map / --height-map.
 Result<Scene> buildDemoScene(const DemoState& state, const SceneOptions& fileOptions);
 // Keeps the derived fields of `state` (base camera, light, hasAnalytic, a path the
 // scene can run) in line with a freshly built scene, built without the state's camera

@@ -110,6 +110,7 @@ PY
     [ -f study/index.html ] || fail "study --mesh wrote no index.html"
     expect 2 "not both" study --mesh m.obj --scene torus --out study2
     no_file study2
+    expect 2 "not both" demo --mesh m.obj --scene torus
     ;;
   mesh_tangents)
     for m in cpu cpu-smooth gs gs-kilgard; do

@@ -184,6 +184,21 @@ TEST(DemoControls, EveryBoundKeyChangesTheState) {
   EXPECT_FALSE(demoKey(s, 'Y', 0));
 }
 
+TEST(DemoControls, SceneKeyCyclesThroughTheMeshFileWhenGiven) {
+  DemoState s;
+  s.scene = "sheared";  // the catalogue's last scene
+  ASSERT_TRUE(demoKey(s, 'S', 0));
+  EXPECT_EQ(s.scene, "brick-wall") << "without --mesh the cycle wraps to the first scene";
+  s.scene = "sheared";
+  s.hasMesh = true;
+  ASSERT_TRUE(demoKey(s, 'S', 0));
+  EXPECT_EQ(s.scene, "mesh");
+  ASSERT_TRUE(demoKey(s, 'S', 0));
+  EXPECT_EQ(s.scene, "brick-wall");
+  ASSERT_TRUE(demoKey(s, 'S', kModShift));
+  EXPECT_EQ(s.scene, "mesh");
+}
+
 TEST(DemoControls, ResetReturnsToTheSceneView) {
   DemoState s = stateFor("sheared");
   demoDrag(s, 30, 10, kButtonLeft, 0);

@@ -40,7 +40,7 @@ case "$group" in
     expect 2 "'analytic' needs an analytic frame" "$bin" demo --scene brick-wall --path analytic
     expect 2 "--screenshot:" "$bin" demo --frames 1 --screenshot /nonexistent-dir/s.png
     expect 2 "--out-dir does not apply to 'demo'" "$bin" demo --out-dir x
-    expect 2 "study needs --scene S and --out DIR" "$bin" study --scene torus
+    expect 2 "study needs --scene S (or --mesh FILE) and --out DIR" "$bin" study --scene torus
     expect 2 "unknown scene 'nope'" "$bin" study --scene nope --out st
     echo x > plain-file
     expect 2 "--out: 'plain-file' exists and is not a directory" "$bin" study --scene torus --out plain-file
