@@ -87,17 +87,23 @@ Result<AngleAccum> tangentError(Renderer& renderer, const Scene& scene, const Be
 }  // namespace
 
 Result<std::vector<BenchRow>> runBench(Renderer& renderer, const BenchOptions& o) {
-  const std::vector<BenchConfig> sweep = benchSweep(o.quick);
+  const std::vector<BenchConfig> sweep =
+      o.scene ? std::vector<BenchConfig>{{o.scene->name, {0, 0}, 512, 512}} : benchSweep(o.quick);
   const int runs = o.runs > 0 ? o.runs : (o.quick ? 3 : 7);
   std::vector<BenchRow> rows;
   std::size_t done = 0;
   const std::size_t total = sweep.size() * benchMethods().size();
   for (const BenchConfig& cfg : sweep) {
-    SceneOptions so;
-    if (cfg.tess.x > 0) so.tess = cfg.tess;
-    auto built = buildScene(cfg.scene, so);
-    if (!built.isOk()) return built.status();
-    Scene plain = std::move(built.value());
+    Scene plain;
+    if (o.scene) {
+      plain = *o.scene;
+    } else {
+      SceneOptions so;
+      if (cfg.tess.x > 0) so.tess = cfg.tess;
+      auto built = buildScene(cfg.scene, so);
+      if (!built.isOk()) return built.status();
+      plain = std::move(built.value());
+    }
     Scene cube = plain;
     cube.features |= kFeatureCubeNormalize;
     cube.normalizeCube = makeNormalizationCubeMap(32);

@@ -42,6 +42,7 @@ struct BenchOptions {
   bool quick = false;
   int runs = 0;  // timed frames per method and configuration (0: 3 quick, 7 full)
   std::function<void(std::size_t done, std::size_t total)> progress;
+  const Scene* scene = nullptr;  // --mesh: this scene alone at 512x512 instead of the sweep
 };
 
 Result<std::vector<BenchRow>> runBench(Renderer& renderer, const BenchOptions& options);

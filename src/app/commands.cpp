@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <optional>
 #include <vector>
 
 #include <unistd.h>
@@ -42,8 +43,10 @@ usage:
   gsbump scenes               list the scenes
   gsbump render  --scene S --path P --out FILE.png [--size WxH]
   gsbump compare --scene S|all [--out-dir DIR] [--size WxH] [--json]
-  gsbump stability [--json]   the numerical-stability battery, robust vs naive, on egl and osmesa
-  gsbump bench [--quick] [--runs N] [--out-dir DIR] [--quiet]
+  gsbump stability [--json] [--mesh FILE]
+                              the numerical-stability battery, robust vs naive, on egl and osmesa
+                              (with --mesh: the file's mesh as one more case)
+  gsbump bench [--quick] [--runs N] [--out-dir DIR] [--quiet] [--mesh FILE]
                               error against run time: CSV, table and log-log plots
   gsbump demo [--scene S] [--path P] [--view V] [--size WxH] [--frames N --screenshot FILE.png]
               [--window-shot FILE.png] [--script "KEYS"]
@@ -494,6 +497,17 @@ int cmdStability(const Args& a) {
     backends = {Backend::kEgl, Backend::kOsmesa};
   }
   const bool json = a.has("json");
+  std::optional<Mesh> extra;
+  std::string extraName;
+  if (auto m = a.get("mesh")) {
+    SceneOptions so;
+    so.meshFile = *m;
+    auto built = io::buildSceneOrMesh("mesh", so);
+    if (!built.isOk()) return fail(built.status());
+    extra = Mesh{};
+    for (const Mesh& part : built->scene.meshes) appendMesh(*extra, part);
+    extraName = "mesh:" + fs::path(*m).filename().string();
+  }
   bool allPass = true;
   std::vector<std::string> jsons;
   if (!json)
@@ -502,7 +516,7 @@ int cmdStability(const Args& a) {
   for (Backend b : backends) {
     auto session = openSession(b, a);
     if (!session.isOk()) return fail(session.status());
-    auto rows = runStability(*session->renderer);
+    auto rows = runStability(*session->renderer, extra ? &*extra : nullptr, extraName);
     if (!rows.isOk()) return fail(rows.status());
     for (StabilityRow& r : rows.value()) {
       allPass = allPass && r.pass;
@@ -558,6 +572,15 @@ int cmdBench(const Args& a) {
                    done ? el * double(total - done) / double(done) : 0.0);
       if (done == total) std::fprintf(stderr, "\n");
     };
+  std::optional<io::MeshScene> meshScene;
+  if (auto m = a.get("mesh")) {
+    SceneOptions so;
+    so.meshFile = *m;
+    auto built = io::buildSceneOrMesh("mesh", so);
+    if (!built.isOk()) return fail(built.status());
+    meshScene = std::move(built.value());
+    o.scene = &meshScene->scene;
+  }
   auto session = openSession(backend.value(), a);
   if (!session.isOk()) return fail(session.status());
   auto rows = runBench(*session->renderer, o);
@@ -566,13 +589,18 @@ int cmdBench(const Args& a) {
   if (Status st = writeTextFile((dir / "bench.csv").string(), benchCsv(rows.value())); !st) return fail(st);
   std::vector<std::pair<int, int>> sizes;
   for (const BenchConfig& c : benchSweep(o.quick))
-    if (c.scene == "torus" && std::find(sizes.begin(), sizes.end(), std::make_pair(c.width, c.height)) == sizes.end())
+    if (!o.scene && c.scene == "torus" && std::find(sizes.begin(), sizes.end(), std::make_pair(c.width, c.height)) == sizes.end())
       sizes.push_back({c.width, c.height});
   std::string files = (dir / "bench.csv").string();
   for (auto [w, h] : sizes) {
     const fs::path svg = dir / ("error-vs-time-" + std::to_string(w) + "x" + std::to_string(h) + ".svg");
     if (Status st = writeTextFile(svg.string(), benchPlotSvg(rows.value(), w, h)); !st) return fail(st);
     files += ", " + svg.string();
+  }
+  if (o.scene) {  // a file's mesh: its table and CSV only (the plots and displacement are the torus's and the wall's)
+    std::printf("backend %s (%s); medians of %d interleaved frames; wrote %s\n", std::string(backendName(backend.value())).c_str(),
+                session->renderer->info().renderer.c_str(), rows->empty() ? 0 : rows->front().runs, files.c_str());
+    return 0;
   }
   // Displacement against bump mapping (src/app/bench_displacement.h).
   auto disp = runDisplacementBench(*session->renderer, o);
@@ -621,11 +649,11 @@ int runCli(int argc, char** argv) {
     return cmdRender(a);
   }
   if (cmd == "bench") {
-    if (Status st = requireOnly(a, {"backend", "quick", "quiet", "runs", "out-dir", "verbose", "gl-debug"}); !st) return fail(st);
+    if (Status st = requireOnly(a, {"backend", "quick", "quiet", "runs", "out-dir", "verbose", "gl-debug", "mesh"}); !st) return fail(st);
     return cmdBench(a);
   }
   if (cmd == "stability") {
-    if (Status st = requireOnly(a, {"backend", "json", "verbose", "gl-debug"}); !st) return fail(st);
+    if (Status st = requireOnly(a, {"backend", "json", "verbose", "gl-debug", "mesh"}); !st) return fail(st);
     return cmdStability(a);
   }
   if (cmd == "compare" || cmd.empty()) {

@@ -106,11 +106,25 @@ std::size_t zeroTexelCpuNaNs(bool naive) {
   return finite3(s) ? 0 : 1;
 }
 
+// expectedFlags of the --mesh case: decided by the CPU twin, compared corner by corner.
+constexpr int kUserMeshFlags = -2;
+
 }  // namespace
 
-Result<std::vector<StabilityRow>> runStability(Renderer& renderer) {
+Result<std::vector<StabilityRow>> runStability(Renderer& renderer, const Mesh* extra, const std::string& extraName) {
   std::vector<StabilityRow> rows;
-  for (const StabilityCase& c : stabilityBattery()) {
+  std::vector<StabilityCase> cases = stabilityBattery();
+  if (extra) {
+    StabilityCase u;
+    u.name = extraName, u.what = "a mesh file (--mesh): the fallbacks it needs are not known in advance";
+    u.mesh = *extra;
+    for (const glm::vec3& p : extra->positions) u.intendedPositions.push_back(glm::dvec3(p));
+    for (const glm::vec2& t : extra->texcoords) u.intendedTexcoords.push_back(glm::dvec2(t));
+    u.expectedFlags = kUserMeshFlags;
+    cases.push_back(std::move(u));
+  }
+  for (const StabilityCase& c : cases) {
+    const bool userMesh = c.expectedFlags == kUserMeshFlags;
     if (c.rejected) {
       StabilityRow r;
       r.caseName = c.name, r.what = c.what;
@@ -150,7 +164,9 @@ Result<std::vector<StabilityRow>> runStability(Renderer& renderer) {
       std::vector<int> cpuFlags;
       const std::vector<glm::vec4> cpuT = cornerTangents(c.mesh, f, &normals, &cpuFlags);
       r.gsFlags = r.cpuFlags = 0;
+      std::size_t flagMismatches = 0;
       for (std::size_t i = 0; i < g.size(); ++i) {
+        flagMismatches += g[i].flags != cpuFlags[i] ? 1 : 0;
         const double eg = frameAngle(glm::dvec3(g[i].t), glm::dvec3(g[i].b), glm::dvec3(g[i].n), ref[i]);
         const glm::dvec3 n = glm::dvec3(normals[i]), t = glm::dvec3(cpuT[i]);
         const double ec = frameAngle(t, double(cpuT[i].w) * glm::cross(n, t), n, ref[i]);
@@ -175,7 +191,10 @@ Result<std::vector<StabilityRow>> runStability(Renderer& renderer) {
         const FrameCheckReport check = checkFrames(scene, FrameConvention::kLengyel, cap.value(), Formulation::kRobust);
         r.maxErrorOverBudget = check.maxErrorOverBudget;
         std::string why;
-        if (r.gsFlags != c.expectedFlags || r.cpuFlags != c.expectedFlags || !r.flagsUniform)
+        if (userMesh) r.expectedFlags = r.cpuFlags;  // reported as what the CPU twin decided
+        if (userMesh && flagMismatches > 0)
+          why = std::to_string(flagMismatches) + " corners where gs and cpu took different fallbacks";
+        else if (!userMesh && (r.gsFlags != c.expectedFlags || r.cpuFlags != c.expectedFlags || !r.flagsUniform))
           why = "fallback gs " + frameFlagNames(r.gsFlags) + ", cpu " + frameFlagNames(r.cpuFlags) + ", expected " +
                 frameFlagNames(c.expectedFlags);
         else if (!check.pass())

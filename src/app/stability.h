@@ -31,6 +31,11 @@ struct StabilityRow {
 };
 
 // All cases, robust then naive row for each. Rejected cases have one row.
-Result<std::vector<StabilityRow>> runStability(Renderer& renderer);
+// `extra` (--mesh FILE, merged into one mesh) is run as one more case after the battery,
+// named `extraName`: no fallback is known in advance, so its robust row passes when the
+// gs and cpu paths took the same fallback at every corner, the frame check passes and
+// nothing is NaN or Inf.
+Result<std::vector<StabilityRow>> runStability(Renderer& renderer, const Mesh* extra = nullptr,
+                                               const std::string& extraName = "mesh");
 
 }  // namespace gsb

@@ -111,6 +111,11 @@ PY
     expect 2 "not both" study --mesh m.obj --scene torus --out study2
     no_file study2
     expect 2 "not both" demo --mesh m.obj --scene torus
+    # bench and stability on the file's mesh: every method one row; one more stability case.
+    expect 0 "" bench --mesh m.obj --runs 1 --quiet --out-dir bench
+    [ "$(grep -c '^[a-z+-]*,m,' bench/bench.csv)" -ge 8 ] || fail "bench --mesh: bench.csv lacks the methods' rows: $(cat bench/bench.csv)"
+    "$bin" stability --mesh m.obj --backend egl > stab.txt 2>&1 || fail "stability --mesh exit $?: $(tail -3 stab.txt)"
+    grep -q "^mesh:m.obj .* robust .* pass" stab.txt || fail "stability --mesh: no passing robust row for mesh:m.obj: $(grep mesh: stab.txt)"
     ;;
   mesh_tangents)
     for m in cpu cpu-smooth gs gs-kilgard; do
