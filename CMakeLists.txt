@@ -121,6 +121,7 @@ add_library(gsbump_gl STATIC
   src/platform/osmesa_context.cpp
   src/render/shader_library.cpp
   ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp
+  src/render/gl_program.cpp
   src/render/program_cache.cpp
   src/render/gl_debug.cpp
   src/render/renderer.cpp
@@ -144,6 +145,7 @@ add_library(gsbump_app STATIC
   src/app/png_io.cpp
   src/app/tangents_cmd.cpp
   src/app/authored_check.cpp
+  src/app/scene_options.cpp
   src/app/commands.cpp
   src/app/demo.cpp
   src/app/study.cpp

@@ -7,57 +7,13 @@
 
 #include "core/reference_shading.h"
 #include "core/shading.h"
-#include "render/shader_library.h"
+#include "render/gl_program.h"
 
 namespace gsb {
 namespace {
 
-Result<GLuint> compile(GLenum type, const char* entry, const std::vector<std::string>& defines) {
-  Result<StageSource> src = assembleStage(entry, defines);
-  if (!src.isOk()) return src.status();
-  std::vector<const char*> ptrs;
-  for (const std::string& s : src->strings) ptrs.push_back(s.c_str());
-  const GLuint sh = glCreateShader(type);
-  glShaderSource(sh, GLsizei(ptrs.size()), ptrs.data(), nullptr);
-  glCompileShader(sh);
-  GLint ok = GL_FALSE, len = 0;
-  glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-  if (ok == GL_TRUE) return sh;
-  glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
-  std::string log(std::size_t(len > 0 ? len : 1), '\0');
-  glGetShaderInfoLog(sh, GLsizei(log.size()), nullptr, log.data());
-  glDeleteShader(sh);
-  return makeError(ErrorCode::kShaderFailed, std::string("shader ") + entry + " failed to compile (GLSL 450 core):\n" + log.c_str());
-}
-
-struct StageSpec {
-  GLenum type;
-  const char* entry;
-  std::vector<std::string> defines;
-};
-
 Result<GLuint> link(const std::vector<StageSpec>& stages, const std::string& what) {
-  std::vector<GLuint> shaders;
-  for (const StageSpec& s : stages) {
-    Result<GLuint> sh = compile(s.type, s.entry, s.defines);
-    if (!sh.isOk()) {
-      for (GLuint x : shaders) glDeleteShader(x);
-      return sh.status();
-    }
-    shaders.push_back(sh.value());
-  }
-  const GLuint prog = glCreateProgram();
-  for (GLuint s : shaders) glAttachShader(prog, s);
-  glLinkProgram(prog);
-  for (GLuint s : shaders) glDeleteShader(s);
-  GLint ok = GL_FALSE, len = 0;
-  glGetProgramiv(prog, GL_LINK_STATUS, &ok);
-  if (ok == GL_TRUE) return prog;
-  glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &len);
-  std::string log(std::size_t(len > 0 ? len : 1), '\0');
-  glGetProgramInfoLog(prog, GLsizei(log.size()), nullptr, log.data());
-  glDeleteProgram(prog);
-  return makeError(ErrorCode::kShaderFailed, "program '" + what + "' failed to link:\n" + log.c_str());
+  return buildProgram(stages, "debug view '" + what + "'");
 }
 
 Status glErrors(const char* where) {
@@ -122,25 +78,6 @@ GLuint uploadTexture(const ImageRGBA8& img) {
   return id;
 }
 
-struct Target {
-  GLuint fbo = 0, color = 0, depth = 0;
-  Target(int w, int h) {
-    glCreateFramebuffers(1, &fbo);
-    glCreateRenderbuffers(1, &color);
-    glCreateRenderbuffers(1, &depth);
-    glNamedRenderbufferStorage(color, GL_RGBA32F, w, h);
-    glNamedRenderbufferStorage(depth, GL_DEPTH_COMPONENT24, w, h);
-    glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-    glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-  }
-  ~Target() {
-    glDeleteFramebuffers(1, &fbo);
-    glDeleteRenderbuffers(1, &color);
-    glDeleteRenderbuffers(1, &depth);
-  }
-  Target(const Target&) = delete;
-  Target& operator=(const Target&) = delete;
-};
 
 }  // namespace
 
@@ -171,15 +108,15 @@ Result<ImageF> DebugViews::render(const Scene& scene, DebugView view, Path frame
   if (!surface.isOk()) return surface.status();
   Result<GLuint> lines = view == DebugView::kTangentFrames ? program(true, kilgard, normalMap) : Result<GLuint>(GLuint(0));
   if (!lines.isOk()) return lines.status();
-  Target target(width, height);
-  if (glCheckNamedFramebufferStatus(target.fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+  FloatTarget target(width, height, GL_RGBA32F);
+  if (!target.complete())
     return makeError(ErrorCode::kGlError, "debug view: RGBA32F framebuffer is incomplete");
   std::vector<GLuint> textures;
   for (const Material& m : scene.materials) textures.push_back(normalMap && m.normalMap ? uploadTexture(*m.normalMap) : 0);
   std::vector<std::unique_ptr<DebugMesh>> meshes;
   for (const Mesh& m : scene.meshes) meshes.push_back(std::make_unique<DebugMesh>(m));
 
-  glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.fbo());
   glViewport(0, 0, width, height);
   if (view == DebugView::kFallbackMask) glClearColor(0, 0, 0, 0);
   else glClearColor(kClearColor.r, kClearColor.g, kClearColor.b, kClearColor.a);

@@ -1,6 +1,6 @@
 #include "render/program_cache.h"
 
-#include "render/shader_library.h"
+#include "render/gl_program.h"
 
 namespace gsb {
 
@@ -118,70 +118,17 @@ const char* fragmentEntry(const VariantKey& key) {
   return key.setup == Setup::kVisibility ? "visibility.frag" : "shade.frag";
 }
 
-namespace {
-
-std::string filesOf(const StageSource& s) {
-  std::string f;
-  for (std::size_t i = 0; i < s.files.size(); ++i)
-    f += (i ? ", " : "") + std::to_string(i + 1) + "=" + s.files[i];
-  return f;
-}
-
-Result<GLuint> compileStage(GLenum type, const char* entry, const std::vector<std::string>& defines, const VariantKey& key) {
-  Result<StageSource> src = assembleStage(entry, defines);
-  if (!src.isOk()) return src.status();
-  std::vector<const char*> ptrs;
-  for (const std::string& s : src->strings) ptrs.push_back(s.c_str());
-  const GLuint sh = glCreateShader(type);
-  glShaderSource(sh, GLsizei(ptrs.size()), ptrs.data(), nullptr);
-  glCompileShader(sh);
-  GLint ok = GL_FALSE, len = 0;
-  glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-  if (ok == GL_TRUE) return sh;
-  glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
-  std::string log(std::size_t(len > 0 ? len : 1), '\0');
-  glGetShaderInfoLog(sh, GLsizei(log.size()), nullptr, log.data());
-  glDeleteShader(sh);
-  return makeError(ErrorCode::kShaderFailed, std::string("shader ") + entry + " failed to compile for variant '" +
-                                                 describeVariant(key) + "' (GLSL 450 core; log source numbers: " +
-                                                 filesOf(src.value()) + "):\n" + log.c_str());
-}
-
-}  // namespace
-
 Result<const Program*> ProgramCache::get(const VariantKey& key) {
   if (auto it = programs_.find(key); it != programs_.end()) return &it->second;
-  std::vector<GLuint> shaders;
-  const auto cleanup = [&] { for (GLuint s : shaders) glDeleteShader(s); };
-  const auto add = [&](GLenum type, const char* entry, const std::vector<std::string>& defs) -> Status {
-    Result<GLuint> sh = compileStage(type, entry, defs, key);
-    if (!sh.isOk()) return sh.status();
-    shaders.push_back(sh.value());
-    return Status::ok();
-  };
-  Status st = add(GL_VERTEX_SHADER, vertexEntry(key), vertexDefines(key));
-  if (st && geometryEntry(key))
-    st = add(GL_GEOMETRY_SHADER, geometryEntry(key), key.setup == Setup::kAttributePassthroughGs ? vertexDefines(key) : geometryDefines(key));
-  if (st) st = add(GL_FRAGMENT_SHADER, fragmentEntry(key), fragmentDefines(key));
-  if (!st) {
-    cleanup();
-    return st;
-  }
-  const GLuint prog = glCreateProgram();
-  for (GLuint s : shaders) glAttachShader(prog, s);
-  glLinkProgram(prog);
-  cleanup();  // flagged for deletion; they stay attached, so the program can be inspected
-  GLint ok = GL_FALSE, len = 0;
-  glGetProgramiv(prog, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &len);
-    std::string log(std::size_t(len > 0 ? len : 1), '\0');
-    glGetProgramInfoLog(prog, GLsizei(log.size()), nullptr, log.data());
-    glDeleteProgram(prog);
-    return makeError(ErrorCode::kShaderFailed, "program for variant '" + describeVariant(key) + "' failed to link:\n" + log.c_str());
-  }
+  std::vector<StageSpec> stages{{GL_VERTEX_SHADER, vertexEntry(key), vertexDefines(key)}};
+  if (geometryEntry(key))
+    stages.push_back({GL_GEOMETRY_SHADER, geometryEntry(key),
+                      key.setup == Setup::kAttributePassthroughGs ? vertexDefines(key) : geometryDefines(key)});
+  stages.push_back({GL_FRAGMENT_SHADER, fragmentEntry(key), fragmentDefines(key)});
+  Result<GLuint> prog = buildProgram(stages, "variant '" + describeVariant(key) + "'");
+  if (!prog.isOk()) return prog.status();
   Program p;
-  p.id = prog;
+  p.id = prog.value();
   p.key = key;
   p.hasGeometryStage = geometryEntry(key) != nullptr;
   return &programs_.emplace(key, p).first->second;

@@ -12,6 +12,7 @@
 #include "core/tangent_frame.h"
 #include "core/shading.h"
 #include "core/torus.h"
+#include "render/gl_program.h"
 
 namespace gsb {
 namespace {
@@ -205,30 +206,6 @@ class ShadowMap {
   GLuint depth_ = 0, fbo_ = 0;
 };
 
-class FloatTarget {
- public:
-  FloatTarget(int w, int h, GLenum format) {
-    glCreateFramebuffers(1, &fbo_);
-    glCreateRenderbuffers(1, &color_);
-    glCreateRenderbuffers(1, &depth_);
-    glNamedRenderbufferStorage(color_, format, w, h);
-    glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT24, w, h);
-    glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-    glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-  }
-  ~FloatTarget() {
-    glDeleteFramebuffers(1, &fbo_);
-    glDeleteRenderbuffers(1, &color_);
-    glDeleteRenderbuffers(1, &depth_);
-  }
-  FloatTarget(const FloatTarget&) = delete;
-  FloatTarget& operator=(const FloatTarget&) = delete;
-  GLuint fbo() const { return fbo_; }
-  bool complete() const { return glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE; }
-
- private:
-  GLuint fbo_ = 0, color_ = 0, depth_ = 0;
-};
 
 namespace {
 
