@@ -20,6 +20,7 @@
 #include "app/tangents_cmd.h"
 #include "app/demo.h"
 #include "app/png_io.h"
+#include "app/scene_options.h"
 #include "app/stability.h"
 #include "app/study.h"
 #include "platform/context.h"
@@ -130,43 +131,6 @@ Result<Formulation> formulationOf(const Args& args) {
   if (f == "robust") return Formulation::kRobust;
   if (f == "naive") return Formulation::kNaive;
   return makeError(ErrorCode::kUsage, "--formulation: unknown formulation '" + f + "' (known: robust, naive)");
-}
-
-Result<SceneOptions> sceneOptionsOf(const Args& args) {
-  SceneOptions o;
-  if (auto t = args.get("tess")) {
-    auto v = parseIntPair("tess", *t, 4096);
-    if (!v.isOk()) return v.status();
-    o.tess = v.value();
-  }
-  if (auto b = args.get("bump-strength")) {
-    auto v = parseFloat("bump-strength", *b);
-    if (!v.isOk()) return v.status();
-    if (v.value() < 0) return makeError(ErrorCode::kUsage, "--bump-strength: must be >= 0");
-    o.bumpStrength = v.value();
-  }
-  if (auto d = args.get("displace")) {
-    auto v = parseFloat("displace", *d);
-    if (!v.isOk()) return v.status();
-    o.displace = v.value();
-  }
-  o.detailBump = args.has("detail-bump");
-  o.shadows = args.has("shadows");
-  if (auto m = args.get("mesh")) {
-    if (args.has("scene")) return makeError(ErrorCode::kUsage, "--mesh and --scene are exclusive (--mesh FILE is the scene)");
-    o.meshFile = *m;
-  }
-  if (auto f = args.get("normal-map")) {
-    auto img = readPngRGBA8(*f);
-    if (!img.isOk()) return makeError(img.status().code, "--normal-map: " + img.status().message);
-    o.normalMap = std::make_shared<const ImageRGBA8>(std::move(img.value()));
-  }
-  if (auto f = args.get("height-map")) {
-    auto img = readPngHeight(*f);
-    if (!img.isOk()) return makeError(img.status().code, "--height-map: " + img.status().message);
-    o.heightMap = std::make_shared<const ImageF>(std::move(img.value()));
-  }
-  return o;
 }
 
 std::vector<std::string> sceneNames(const std::string& which) {

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/png_io.h"
+#include "app/scene_options.h"
 #include "core/error_budget.h"
 #include "core/height_map.h"
 #include "core/image_compare.h"
@@ -446,27 +447,6 @@ int fail(const Status& st) {
   return st.exitCode();
 }
 
-Result<SceneOptions> fileOptionsOf(const Args& args) {
-  SceneOptions o;
-  if (auto m = args.get("mesh")) o.meshFile = *m;
-  if (auto t = args.get("tess")) {
-    auto v = parseIntPair("tess", *t, 4096);
-    if (!v.isOk()) return v.status();
-    o.tess = v.value();
-  }
-  if (auto f = args.get("normal-map")) {
-    auto img = readPngRGBA8(*f);
-    if (!img.isOk()) return makeError(img.status().code, "--normal-map: " + img.status().message);
-    o.normalMap = std::make_shared<const ImageRGBA8>(std::move(img.value()));
-  }
-  if (auto f = args.get("height-map")) {
-    auto img = readPngHeight(*f);
-    if (!img.isOk()) return makeError(img.status().code, "--height-map: " + img.status().message);
-    o.heightMap = std::make_shared<const ImageF>(std::move(img.value()));
-  }
-  return o;
-}
-
 std::string sceneKey(const DemoState& s) {
   char b[64];
   std::snprintf(b, sizeof b, "|%d|%.9g|", int(s.bump), s.strength ? double(*s.strength) : -1.0);
@@ -548,11 +528,10 @@ int runDemo(const Args& a) {
   auto view3d = viewOptionsOf(a);
   if (!view3d.isOk()) return fail(view3d.status());
   st.view3d = view3d.value();
-  auto fileOpts = fileOptionsOf(a);
+  auto fileOpts = sceneOptionsOf(a);  // --tess, --mesh, --normal-map, --height-map (requireOnly keeps the rest out)
   if (!fileOpts.isOk()) return fail(fileOpts.status());
   st.fileBump = fileOpts->normalMap || fileOpts->heightMap;
   st.hasMesh = !fileOpts->meshFile.empty();
-  if (st.hasMesh && a.has("scene")) return fail(makeError(ErrorCode::kUsage, "demo takes --scene S or --mesh FILE, not both"));
   if (st.hasMesh) st.scene = "mesh";
   if (st.fileBump) st.bump = BumpChoice::kFile;
   DemoState plain = st;

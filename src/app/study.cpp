@@ -9,6 +9,7 @@
 
 #include "app/demo.h"
 #include "app/png_io.h"
+#include "app/scene_options.h"
 #include "core/error_budget.h"
 #include "core/height_map.h"
 #include "core/image_compare.h"
@@ -97,7 +98,6 @@ std::string htmlEscape(const std::string& s) {
 int runStudy(const Args& a) {
   const auto out = a.get("out");
   const auto sceneName = a.has("mesh") ? std::optional<std::string>("mesh") : a.get("scene");
-  if (a.has("mesh") && a.has("scene")) return fail(makeError(ErrorCode::kUsage, "study takes --scene S or --mesh FILE, not both"));
   if (!sceneName || !out) return fail(makeError(ErrorCode::kUsage, "study needs --scene S (or --mesh FILE) and --out DIR"));
   glm::ivec2 size(256, 256);
   if (auto s = a.get("size")) {
@@ -108,14 +108,9 @@ int runStudy(const Args& a) {
   const std::string backendText = a.get("backend").value_or("egl");
   const auto backend = parseBackend(backendText);
   if (!backend) return fail(makeError(ErrorCode::kUsage, "--backend: unknown backend '" + backendText + "' (known: egl, osmesa)"));
-  SceneOptions options;
-  if (auto t = a.get("tess")) {
-    auto v = parseIntPair("tess", *t, 4096);
-    if (!v.isOk()) return fail(v.status());
-    options.tess = v.value();
-  }
-  if (auto m = a.get("mesh")) options.meshFile = *m;
-  auto built = io::buildSceneOrMesh(*sceneName, options);
+  auto options = sceneOptionsOf(a);  // --tess, --mesh (requireOnly keeps the rest out)
+  if (!options.isOk()) return fail(options.status());
+  auto built = io::buildSceneOrMesh(*sceneName, options.value());
   if (!built.isOk()) return fail(built.status());
   const Scene& scene = built.value().scene;
   if (fs::exists(*out) && !fs::is_directory(*out)) return fail(makeError(ErrorCode::kIo, "--out: '" + *out + "' exists and is not a directory"));

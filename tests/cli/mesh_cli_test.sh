@@ -108,9 +108,9 @@ PY
     expect 0 "" study --mesh m.obj --out study --size 64x64
     [ "$(($(wc -l < study/frames.csv) - 1))" = 4 ] || fail "study --mesh: frames.csv has $(wc -l < study/frames.csv) lines, expected a header and 4 rows"
     [ -f study/index.html ] || fail "study --mesh wrote no index.html"
-    expect 2 "not both" study --mesh m.obj --scene torus --out study2
+    expect 2 "--mesh and --scene are exclusive" study --mesh m.obj --scene torus --out study2
     no_file study2
-    expect 2 "not both" demo --mesh m.obj --scene torus
+    expect 2 "--mesh and --scene are exclusive" demo --mesh m.obj --scene torus
     # bench and stability on the file's mesh: every method one row; one more stability case.
     expect 0 "" bench --mesh m.obj --runs 1 --quiet --out-dir bench
     [ "$(grep -c '^[a-z+-]*,m,' bench/bench.csv)" -ge 8 ] || fail "bench --mesh: bench.csv lacks the methods' rows: $(cat bench/bench.csv)"
