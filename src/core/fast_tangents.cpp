@@ -279,15 +279,7 @@ GSB_TARGET_AVX2 int emitCornersAvx2(const CornerStage& s, int n, glm::vec4* out,
 
 // The reference's code for one triangle (cornerTangents, robust branch): bit-identical.
 void cornerFallback(const Mesh& mesh, std::size_t tri, glm::vec4* out, int* flags) {
-  const auto raw = [&](int c) { return mesh.indices[3 * tri + std::size_t(c)]; };
-  const RobustTriangle<double> rt = robustTriangle<double>(
-      glm::dvec3(mesh.positions[raw(0)]), glm::dvec3(mesh.positions[raw(1)]), glm::dvec3(mesh.positions[raw(2)]),
-      glm::dvec2(mesh.texcoords[raw(0)]), glm::dvec2(mesh.texcoords[raw(1)]), glm::dvec2(mesh.texcoords[raw(2)]));
-  for (int c = 0; c < 3; ++c) {
-    const RobustCorner<double> rc = robustTangent<double>(glm::dvec3(mesh.normals[raw(c)]), rt);
-    out[c] = glm::vec4(rc.tangent);
-    if (flags) flags[c] = rc.flags;
-  }
+  robustTriangleCorners(mesh, tri, out, nullptr, flags);
 }
 
 template <bool kAvx2>

@@ -44,18 +44,22 @@ std::vector<glm::vec4> cornerTangents(const Mesh& mesh, Formulation f, std::vect
       }
       continue;
     }
-    const auto raw = [&](int c) { return mesh.indices[3 * tri + std::size_t(c)]; };
-    const RobustTriangle<double> rt = robustTriangle<double>(
-        glm::dvec3(mesh.positions[raw(0)]), glm::dvec3(mesh.positions[raw(1)]), glm::dvec3(mesh.positions[raw(2)]),
-        glm::dvec2(mesh.texcoords[raw(0)]), glm::dvec2(mesh.texcoords[raw(1)]), glm::dvec2(mesh.texcoords[raw(2)]));
-    for (int c = 0; c < 3; ++c) {
-      const RobustCorner<double> rc = robustTangent<double>(glm::dvec3(mesh.normals[raw(c)]), rt);
-      out[3 * tri + std::size_t(c)] = glm::vec4(rc.tangent);
-      if (normals) (*normals)[3 * tri + std::size_t(c)] = glm::vec3(rc.normal);
-      if (flags) (*flags)[3 * tri + std::size_t(c)] = rc.flags;
-    }
+    robustTriangleCorners(mesh, tri, &out[3 * tri], normals ? &(*normals)[3 * tri] : nullptr, flags ? &(*flags)[3 * tri] : nullptr);
   }
   return out;
+}
+
+void robustTriangleCorners(const Mesh& mesh, std::size_t tri, glm::vec4* tangents, glm::vec3* normals, int* flags) {
+  const auto raw = [&](int c) { return mesh.indices[3 * tri + std::size_t(c)]; };
+  const RobustTriangle<double> rt = robustTriangle<double>(
+      glm::dvec3(mesh.positions[raw(0)]), glm::dvec3(mesh.positions[raw(1)]), glm::dvec3(mesh.positions[raw(2)]),
+      glm::dvec2(mesh.texcoords[raw(0)]), glm::dvec2(mesh.texcoords[raw(1)]), glm::dvec2(mesh.texcoords[raw(2)]));
+  for (int c = 0; c < 3; ++c) {
+    const RobustCorner<double> rc = robustTangent<double>(glm::dvec3(mesh.normals[raw(c)]), rt);
+    tangents[c] = glm::vec4(rc.tangent);
+    if (normals) normals[c] = glm::vec3(rc.normal);
+    if (flags) flags[c] = rc.flags;
+  }
 }
 
 std::vector<glm::vec4> smoothVertexTangents(const Mesh& mesh) {

@@ -343,6 +343,11 @@ CornerD cornerOf(const Mesh& mesh, std::size_t tri, int c);
 // normal was unusable) and `flags` the FrameFlag bits per corner.
 std::vector<glm::vec4> cornerTangents(const Mesh& mesh, Formulation f = Formulation::kRobust,
                                       std::vector<glm::vec3>* normals = nullptr, std::vector<int>* flags = nullptr);
+// One triangle of cornerTangents (robust): its three corners' tangents, normals and
+// flags (normals, flags may be null). The fast generators' fallback (fast_tangents.h)
+// calls the same function, so their uncertified triangles are the reference's by
+// construction.
+void robustTriangleCorners(const Mesh& mesh, std::size_t tri, glm::vec4* tangents, glm::vec3* normals, int* flags);
 
 // The `cpu-smooth` path: classic per-vertex Lengyel. dP/ds and dP/dt are summed over
 // the triangles sharing a vertex, then Gram-Schmidt and w = sign(dot(cross(N,tan1),tan2)).
