@@ -28,6 +28,13 @@ bool LoadedAsset::hasAuthoredTangents() const {
   return false;
 }
 
+std::vector<LoadedInstance> instancesOf(const LoadedAsset& asset) {
+  if (!asset.instances.empty()) return asset.instances;
+  std::vector<LoadedInstance> out;
+  for (std::size_t i = 0; i < asset.parts.size(); ++i) out.push_back({int(i), glm::dmat4(1.0), ""});
+  return out;
+}
+
 std::vector<glm::vec3> computeSmoothNormals(const Mesh& mesh) {
   // Sum of cross(e1, e2) over the incident triangles: |cross| is twice the area, so the
   // sum is area-weighted (Gouraud's average with area weights).

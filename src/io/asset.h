@@ -48,6 +48,22 @@ struct LoadedPart {
   int material = -1;                              // index into LoadedAsset::materials, -1 none
   NormalSource normals = NormalSource::kFile;
   std::optional<std::vector<glm::vec4>> tangents;  // authored (glTF TANGENT), per vertex
+  // False when these faces have no texture coordinates (a glTF primitive without the
+  // TEXCOORD_n its normal texture names, or the OBJ faces written without `vt`): the
+  // texcoords are then all zero and the part is drawn without bump mapping on every path.
+  bool hasTexcoords = true;
+  // Vertices whose normal in the file was zero-length or non-finite, replaced by the
+  // normalised sum of their faces' normals (repairNormals); exports flag them.
+  std::vector<std::uint32_t> repairedNormals;
+};
+
+// One placement of a part in the world: a glTF node that references the part's mesh
+// (composed down the node tree), or the identity for OBJ. A part placed by several
+// nodes has several instances and is still one part.
+struct LoadedInstance {
+  int part = 0;
+  glm::dmat4 world{1.0};  // column-major, glTF's convention; any invertible affine matrix
+  std::string node;       // the node's name, or "node N"; empty for OBJ
 };
 
 struct LoadedAsset {
@@ -55,6 +71,11 @@ struct LoadedAsset {
   std::string format;  // "obj", "gltf", "glb"
   std::vector<LoadedPart> parts;
   std::vector<LoadedMaterial> materials;
+  std::vector<LoadedInstance> instances;  // empty: every part once, identity (instancesOf)
+  // What was skipped or replaced while loading, one line each ("FILE: ..."): lines and
+  // points, a missing MTL or texture, a texCoord set that is not there. Commands print
+  // them; --strict turns the first into an error (exit 2).
+  std::vector<std::string> warnings;
 
   std::size_t triangleCount() const;
   bool hasAuthoredTangents() const;
@@ -65,6 +86,9 @@ constexpr std::uint64_t kMaxFileBytes = std::uint64_t(1) << 30;  // 1 GiB per fi
 constexpr std::uint64_t kMaxVertices = std::uint64_t(1) << 26;   // 67M per part
 constexpr std::uint64_t kMaxIndices = std::uint64_t(3) << 26;    // 67M triangles per part
 constexpr int kMaxTextureSide = 16384;
+
+// The asset's instances, or one identity instance per part when it lists none.
+std::vector<LoadedInstance> instancesOf(const LoadedAsset& asset);
 
 // Smooth, area-weighted vertex normals (the sum of the unnormalised face normals of the
 // triangles that use a vertex); a vertex whose sum vanishes gets its first face's
