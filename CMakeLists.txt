@@ -65,10 +65,11 @@ add_library(gsbump_core STATIC
   src/core/analytic_reference.cpp
   src/core/svg_plot.cpp
   src/core/displacement.cpp
+  src/core/placement.cpp
 )
 target_include_directories(gsbump_core PUBLIC src)
 set_source_files_properties(src/core/fast_tangents.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")  # sqrt inline (IEEE), no FMA contraction: every ISA rounds alike; never -ffast-math
-set_source_files_properties(src/core/displacement.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")  # bit-equal to the GPU's precise displacement, whatever -march
+set_source_files_properties(src/core/displacement.cpp src/core/placement.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")  # bit-equal to the GPU's precise displacement, whatever -march
 target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE gsbump_warnings)
 
 # ---------------------------------------------------------------- io: users' meshes and textures (GL-free)

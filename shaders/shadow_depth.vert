@@ -5,6 +5,9 @@
 #ifdef GSB_DISPLACE
 #include "lib/displace.glsl"
 #endif
+#ifdef GSB_PLACE
+#include "lib/placement.glsl"
+#endif
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_texcoord;
@@ -16,6 +19,9 @@ void main() {
   vec3 p = displacedPosition(a_position, a_normal, a_texcoord);
 #else
   vec3 p = a_position;
+#endif
+#ifdef GSB_PLACE
+  p = placedPosition(p);
 #endif
   gl_Position = u_mvp * vec4(p, 1.0);
 }

@@ -51,21 +51,29 @@ constexpr int kUvFallback = kFlagUvDegenerate | kFlagAreaDegenerate;
 
 Result<std::vector<AuthoredComparison>> compareWithAuthored(Renderer& renderer, const Scene& scene, const io::LoadedAsset& asset,
                                                             Formulation formulation) {
-  if (scene.draws.size() != asset.parts.size()) return makeError(ErrorCode::kInternal, "authored tangents: draws and parts differ");
+  // sceneFromAsset makes one draw per instance, in instancesOf's order.
+  const std::vector<io::LoadedInstance> instances = io::instancesOf(asset);
+  if (scene.draws.size() != instances.size()) return makeError(ErrorCode::kInternal, "authored tangents: draws and instances differ");
   auto captured = renderer.captureFrames(scene, Path::kGs, {Fault::kNone, formulation});
   if (!captured.isOk()) return captured.status();
   Accumulator cpu, gs;
   cpu.c.method = "cpu", gs.c.method = "gs";
-  for (std::size_t p = 0; p < asset.parts.size(); ++p) {
-    const io::LoadedPart& part = asset.parts[p];
-    if (!part.tangents) continue;
-    const Mesh& m = part.mesh;
+  for (std::size_t p = 0; p < scene.draws.size(); ++p) {
+    const Draw& draw = scene.draws[p];
+    const io::LoadedPart& part = asset.parts[std::size_t(instances[p].part)];
+    if (!part.tangents || !draw.bump) continue;
+    // The file's tangents placed as the frames are: xyz by the placement's 3x3 (a
+    // tangent is a vector along the surface), w mirrored with it.
+    const Mesh m = surfaceMesh(scene, draw);
+    const glm::dmat3 linear(glm::dmat4(draw.placement));
+    const float mirror = glm::determinant(linear) < 0 ? -1.0f : 1.0f;
     std::vector<int> flags;
     const std::vector<glm::vec4> corner = cornerTangents(m, formulation, nullptr, &flags);
     const std::vector<CapturedCorner>& g = captured.value()[p];
     for (std::size_t c = 0; c < m.indices.size(); ++c) {
       const std::uint32_t v = m.indices[c];
-      const glm::vec4 a = (*part.tangents)[v];
+      const glm::vec4 file = (*part.tangents)[v];
+      const glm::vec4 a(glm::vec3(linear * glm::dvec3(file)), file.w * mirror);
       const glm::dvec3 ref = orthonormal(glm::dvec3(a), glm::dvec3(m.normals[v]));
       const bool flagged = flags.size() > c && (flags[c] & kUvFallback);
       cpu.add(angleDeg(glm::dvec3(corner[c]), ref), corner[c].w == a.w, flagged);

@@ -8,7 +8,9 @@ namespace {
 // Largest angle (radians) between the smooth per-vertex tangent and the per-corner one.
 double smoothVersusCorner(const Scene& scene) {
   double worst = 0;
-  for (const Mesh& m : scene.meshes) {
+  for (const Draw& d : scene.draws) {
+    if (!d.bump) continue;
+    const Mesh& m = scene.meshes[std::size_t(d.mesh)];
     const std::vector<glm::vec4> corner = cornerTangents(m), smooth = smoothVertexTangents(m);
     for (std::size_t c = 0; c < m.indices.size(); ++c) {
       const glm::vec4 a = corner[c], b = smooth[m.indices[c]];
@@ -112,8 +114,9 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
   r.width = width, r.height = height;
   const Scene surface = surfaceScene(scene);
   r.budget = sceneBudget(surface);
-  for (const Mesh& m : surface.meshes) {
-    const ConventionDifference c = kilgardVersusLengyel(m);
+  for (const Draw& d : surface.draws) {
+    if (!d.bump) continue;
+    const ConventionDifference c = kilgardVersusLengyel(surface.meshes[std::size_t(d.mesh)]);
     r.convention.maxTangentDeg = std::max(r.convention.maxTangentDeg, c.maxTangentDeg);
     r.convention.maxBitangentDeg = std::max(r.convention.maxBitangentDeg, c.maxBitangentDeg);
     r.convention.meanTangentDeg = std::max(r.convention.meanTangentDeg, c.meanTangentDeg);

@@ -99,6 +99,9 @@ TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw
   const double p = specular ? double(mat.shininess) : 0.0;
   TriangleShadingBudget b;
   b.frame = triangleBudget(mesh, tri);
+  // Without bump mapping every path shades the normal alone, in a frame made from it by
+  // the fixed rule of the fallback (no texcoords enter).
+  if (!draw.bump) b.frame = TriangleBudget{.frameAngle = kFallbackUlps * kUnitRoundoff};
   b.gainLight = 1.0 + spec + spec * p;
   b.gainView = spec * p;
   const CornerD c[3] = {cornerOf(mesh, tri, 0), cornerOf(mesh, tri, 1), cornerOf(mesh, tri, 2)};

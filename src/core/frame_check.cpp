@@ -77,6 +77,7 @@ FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
   const int lights = int(scene.lights.size());
   for (std::size_t di = 0; di < scene.draws.size() && di < captured.size(); ++di) {
     const Draw& draw = scene.draws[di];
+    if (!draw.bump) continue;  // drawn without tangent setup on every path
     const Mesh& mesh = scene.meshes[std::size_t(draw.mesh)];
     const std::vector<ReferenceCorner> ref = referenceCorners(scene, draw, convention, formulation);
     const std::vector<CapturedCorner>& cap = captured[di];

@@ -117,7 +117,8 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
 
     glm::dvec3 n(0, 0, 1);
     PixelPerturbation ref, pair;
-    if (scene.features & kFeatureNormalMap) {
+    const std::uint32_t features = drawFeatures(scene, draw);
+    if (features & kFeatureNormalMap) {
       const TexelSample s = sampleLinearRepeat(*mat.normalMap, uv, uvErr * std::max(mat.normalMap->width, mat.normalMap->height));
       n = glm::dvec3(s.value) * 2.0 - 1.0;  // decodeNormal()
       // rgb*2 - 1 doubles the sampling error; normalising doubles it again relative to |n|.
@@ -127,7 +128,7 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
     }
     glm::dvec3 base = glm::dvec3(mat.baseTint);
     const double tint = std::max({mat.baseTint.r, mat.baseTint.g, mat.baseTint.b});
-    if (scene.features & kFeatureBaseTexture) {
+    if (features & kFeatureBaseTexture) {
       const TexelSample s = sampleLinearRepeat(*mat.baseColor, uv, uvErr * std::max(mat.baseColor->width, mat.baseColor->height));
       base = glm::dvec3(s.value) * glm::dvec3(mat.baseTint);
       ref.base = std::max({s.error.r, s.error.g, s.error.b}) * tint;

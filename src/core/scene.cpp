@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/height_map.h"
+#include "core/placement.h"
 
 namespace gsb {
 namespace {
@@ -276,12 +277,18 @@ Status validateScene(const Scene& s) {
   const int lights = lightCountOf(s.features);
   if (lights < 1 || lights > kMaxLights || std::size_t(lights) != s.lights.size())
     return makeError(ErrorCode::kInvalidInput, "scene '" + s.name + "': light count must be 1.." + std::to_string(kMaxLights));
+  bool placed = false;
   for (const Draw& d : s.draws) {
     if (d.mesh < 0 || std::size_t(d.mesh) >= s.meshes.size() || d.material < 0 || std::size_t(d.material) >= s.materials.size())
       return makeError(ErrorCode::kInternal, "scene '" + s.name + "': draw refers to a missing mesh or material");
     if (!isRigid(d.model))
       return makeError(ErrorCode::kInvalidInput, "scene '" + s.name + "': a model matrix is not rigid (rotation, translation, uniform scale)");
+    if (!isValidPlacement(d.placement))
+      return makeError(ErrorCode::kInvalidInput, "scene '" + s.name + "': a placement is not a finite, invertible affine matrix");
+    placed = placed || !isIdentity(d.placement);
   }
+  if (placed != bool(s.features & kFeaturePlacement))
+    return makeError(ErrorCode::kInternal, "scene '" + s.name + "': placement feature bit and draws disagree");
   for (const Material& m : s.materials) {
     if (!(std::isfinite(m.shininess) && m.shininess >= 1.0f))
       return makeError(ErrorCode::kInvalidInput, "material '" + m.name + "': shininess must be a finite number >= 1");
@@ -316,13 +323,40 @@ glm::mat4 viewProjection(const Scene& scene, int width, int height) {
 
 float matchingBumpStrength(float amount) { return 256.0f * amount; }
 
+std::uint32_t drawFeatures(const Scene& scene, const Draw& draw) {
+  return draw.bump ? scene.features : scene.features & ~std::uint32_t(kFeatureNormalMap | kFeatureBaseTexture);
+}
+
+Mesh surfaceMesh(const Scene& scene, const Draw& draw) {
+  const Mesh& base = scene.meshes[std::size_t(draw.mesh)];
+  if (isIdentity(draw.placement)) return scene.displacement ? displaceMesh(base, *scene.displacement) : base;
+  Mesh m = placeMesh(scene.displacement ? displaceMesh(base, *scene.displacement) : base, draw.placement);
+  if (scene.displacement)
+    for (std::size_t c = 0; c + 2 < m.indices.size(); c += 3) {
+      const glm::vec3 n = faceNormal(m.positions[m.indices[c]], m.positions[m.indices[c + 1]], m.positions[m.indices[c + 2]]);
+      for (std::size_t k = 0; k < 3; ++k) m.normals[m.indices[c + k]] = n;
+    }
+  return m;
+}
+
 Scene surfaceScene(const Scene& scene) {
   Scene s = scene;
-  if (!scene.displacement) return s;
-  for (Mesh& m : s.meshes) m = displaceMesh(m, *scene.displacement);
+  const bool placed = (scene.features & kFeaturePlacement) != 0;
+  if (!scene.displacement && !placed) return s;
+  if (placed) {
+    s.meshes.clear();
+    s.meshes.reserve(scene.draws.size());
+    for (Draw& d : s.draws) {
+      s.meshes.push_back(surfaceMesh(scene, d));
+      d.mesh = int(s.meshes.size()) - 1;
+      d.placement = glm::mat4(1.0f);
+    }
+  } else {
+    for (Mesh& m : s.meshes) m = displaceMesh(m, *scene.displacement);
+  }
+  s.features &= ~std::uint32_t(kFeatureDisplace | kFeaturePlacement);
+  if (scene.displacement) s.torus.reset();  // the analytic frame is the undisplaced torus's
   s.displacement.reset();
-  s.features &= ~std::uint32_t(kFeatureDisplace);
-  s.torus.reset();  // the analytic frame is the undisplaced torus's
   return s;
 }
 
@@ -333,7 +367,7 @@ glm::mat4 shadowViewProjection(const Scene& scene) {
     const float scale = glm::length(glm::vec3(d.model[0]));
     if (scene.displacement) grow = std::max(grow, std::abs(scene.displacement->amount) * scale);
     for (const glm::vec3& p : scene.meshes[std::size_t(d.mesh)].positions) {
-      const glm::vec3 w(d.model * glm::vec4(p, 1.0f));
+      const glm::vec3 w(d.model * glm::vec4(placedPosition(p, d.placement), 1.0f));
       lo = glm::min(lo, w), hi = glm::max(hi, w);
     }
   }

@@ -34,6 +34,7 @@ enum Feature : std::uint32_t {
   kFeatureCubeNormalize = 1u << 3,  // normalise l, v, h by a normalization cube map (the Cg book's), not normalize()
   kFeatureDisplace = 1u << 4,       // vertices move along the normal by the height map; per-face normals
   kFeatureShadow = 1u << 5,         // a shadow-map pass for light 0, looked up by every path
+  kFeaturePlacement = 1u << 6,      // some draw has a placement (core/placement.h): the gs vertex stage places
 };
 constexpr int kMaxLights = 4;
 constexpr std::uint32_t kLightCountShift = 8;
@@ -64,6 +65,14 @@ struct Draw {
   int mesh = 0;
   int material = 0;
   glm::mat4 model{1.0f};  // rigid: rotation, translation, uniform scale
+  // Applied to the mesh before any frame is built (core/placement.h): any invertible
+  // affine matrix, e.g. a glTF node's world matrix. Frames live in the placed space,
+  // which `model` then maps to the world. Not the identity -> kFeaturePlacement.
+  glm::mat4 placement{1.0f};
+  // False for a part without texture coordinates: it cannot carry a normal map, so it is
+  // drawn on every path by one variant without tangent setup, shaded with its
+  // interpolated normal (no normal map, no base texture; see drawFeatures).
+  bool bump = true;
 };
 
 // The Cg book's normalization cube map: each texel of the six faces (GL order +X, -X,
@@ -96,6 +105,7 @@ struct SceneOptions {
   std::optional<float> displace;                   // --displace AMOUNT (brick-wall, two-planes, torus)
   bool detailBump = false;                         // --detail-bump: keep the normal map on the displaced surface
   bool shadows = false;                            // --shadows: shadow map for light 0
+  bool strict = false;                             // --strict: a mesh file's first load warning is an error (exit 2)
 };
 
 struct SceneInfo {
@@ -113,7 +123,18 @@ Result<Scene> buildScene(const std::string& name, const SceneOptions& options);
 // zero vector (columns alternating 127 and 128). Not validated: the caller decides.
 Scene makeCaseScene(const std::string& name, const Mesh& mesh, bool zeroTexelMap);
 
-// Sizes, indices, finiteness, rigid model matrices, feature/texture consistency.
+// The feature bits one draw is shaded with: the scene's, less the normal map and base
+// texture when the draw has no bump mapping (Draw::bump false).
+std::uint32_t drawFeatures(const Scene& scene, const Draw& draw);
+
+// The triangles of one draw as the attribute paths and every CPU reference see them:
+// the draw's mesh, displaced (displaceMesh) when the scene displaces, then placed
+// (placeMesh; a displaced mesh's face normals are then taken from the placed corners,
+// as the geometry stage takes them).
+Mesh surfaceMesh(const Scene& scene, const Draw& draw);
+
+// Sizes, indices, finiteness, rigid model matrices, valid placements (and
+// kFeaturePlacement set exactly when one is not the identity), feature/texture consistency.
 Status validateScene(const Scene& scene);
 
 // Projection * view of the scene's camera for a width x height target (GL clip space).
@@ -121,7 +142,9 @@ Status validateScene(const Scene& scene);
 glm::mat4 viewProjection(const Scene& scene, int width, int height);
 
 // The scene as the attribute paths draw it: every mesh replaced by displaceMesh() (de-
-// indexed, displaced, face normals) and kFeatureDisplace cleared. The CPU references
+// indexed, displaced, face normals) and kFeatureDisplace cleared; every placed draw
+// given its own placed mesh (surfaceMesh), its placement the identity and
+// kFeaturePlacement cleared. The CPU references
 // (frames, visibility, reference shading, budgets) are computed on it; for a scene
 // without displacement it is a copy.
 Scene surfaceScene(const Scene& scene);

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/height_map.h"
+#include "core/placement.h"
 #include "io/errors.h"
 #include "io/gltf_loader.h"
 #include "io/obj_loader.h"
@@ -77,17 +78,54 @@ Result<MeshScene> sceneFromAsset(std::shared_ptr<const LoadedAsset> asset, const
   for (const LoadedMaterial& m : asset->materials) s.materials.push_back(makeMaterial(&m));
   const int defaultMaterial = int(s.materials.size());
   s.materials.push_back(makeMaterial(nullptr));
+  // One scene mesh per part, plus one with reversed winding for the parts that a
+  // mirroring node places (core/placement.h), shared by all such nodes.
+  std::vector<int> meshOf(asset->parts.size(), -1), mirroredMeshOf(asset->parts.size(), -1);
+  for (std::size_t i = 0; i < asset->parts.size(); ++i) {
+    meshOf[i] = int(s.meshes.size());
+    s.meshes.push_back(asset->parts[i].mesh);
+  }
   glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  bool placed = false;
+  for (const LoadedInstance& inst : instancesOf(*asset)) {
+    const LoadedPart& p = asset->parts[std::size_t(inst.part)];
+    const glm::mat4 placement(inst.world);
+    if (!isValidPlacement(placement))
+      return badInput(asset->file, BadInput::kNonFinite, "the world matrix of " + (inst.node.empty() ? std::string("a node") : inst.node) +
+                                                             " is not a finite, invertible affine matrix in float");
+    int mesh = meshOf[std::size_t(inst.part)];
+    if (glm::determinant(glm::dmat3(inst.world)) < 0) {
+      if (mirroredMeshOf[std::size_t(inst.part)] < 0) {
+        mirroredMeshOf[std::size_t(inst.part)] = int(s.meshes.size());
+        s.meshes.push_back(reversedWinding(p.mesh));
+      }
+      mesh = mirroredMeshOf[std::size_t(inst.part)];
+    }
+    Draw d;
+    d.mesh = mesh;
+    d.material = p.material >= 0 ? p.material : defaultMaterial;
+    d.placement = placement;
+    d.bump = p.hasTexcoords;
+    placed = placed || !isIdentity(placement);
+    s.draws.push_back(d);
+    ms.drawPart.push_back(inst.part);
+    for (const glm::vec3& v : p.mesh.positions) {
+      const glm::dvec3 w(placedPosition(v, placement));
+      lo = glm::min(lo, w), hi = glm::max(hi, w);
+    }
+  }
   for (std::size_t i = 0; i < asset->parts.size(); ++i) {
     const LoadedPart& p = asset->parts[i];
-    s.meshes.push_back(p.mesh);
-    s.draws.push_back({int(i), p.material >= 0 ? p.material : defaultMaterial, glm::mat4(1.0f)});
-    for (const glm::vec3& v : p.mesh.positions) lo = glm::min(lo, glm::dvec3(v)), hi = glm::max(hi, glm::dvec3(v));
+    const std::string part = "part " + std::to_string(i) + (p.name.empty() ? "" : " '" + p.name + "'");
     if (p.normals != NormalSource::kFile)
-      ms.notes.push_back(asset->file + ": part " + std::to_string(i) + " has no normals; computed " + normalSourceText(p.normals));
+      ms.notes.push_back(asset->file + ": " + part + " has no normals; computed " + normalSourceText(p.normals));
+    if (!p.hasTexcoords) ms.bumpLeftOut.push_back(asset->file + ": " + part + ": no texcoords, bump mapping left out");
   }
-  bool fallbacks = false;
-  for (const Draw& d : s.draws) fallbacks = fallbacks || usesFallback[std::size_t(d.material)];
+  bool fallbacks = false, anyBump = false;
+  for (const Draw& d : s.draws) {
+    fallbacks = fallbacks || (d.bump && usesFallback[std::size_t(d.material)]);
+    anyBump = anyBump || d.bump;
+  }
   if (fallbacks) ms.notes.push_back(asset->file + ": no normal map in the file; using gsbump's brick normal map");
   const glm::dvec3 centre = (lo + hi) * 0.5;
   double radius = glm::length(hi - lo) * 0.5;
@@ -102,7 +140,10 @@ Result<MeshScene> sceneFromAsset(std::shared_ptr<const LoadedAsset> asset, const
   s.camera.nearPlane = float(0.05 * radius);
   s.camera.farPlane = float(10.0 * radius);
   s.lights.push_back({glm::vec3(centre + glm::dvec3(1.2, 1.6, 2.4) * radius), {1.0f, 1.0f, 0.97f}});
-  s.features = kFeatureNormalMap | kFeatureSpecular | (anyBase ? kFeatureBaseTexture : 0u) | lightCountBits(1);
+  // Leave out what no draw needs: without a part that has texcoords, no normal map and
+  // no base texture are compiled at all.
+  s.features = kFeatureSpecular | lightCountBits(1) | (placed ? kFeaturePlacement : 0u);
+  if (anyBump) s.features |= kFeatureNormalMap | (anyBase ? kFeatureBaseTexture : 0u);
   if (Status st = validateScene(s); !st) return badInput(asset->file, BadInput::kSchema, st.message);
   return ms;
 }

@@ -44,6 +44,7 @@ std::string describeVariant(const VariantKey& key) {
   if (key.features & kFeatureCubeNormalize) add("cube-normalize");
   if (key.features & kFeatureDisplace) add("displace");
   if (key.features & kFeatureShadow) add("shadow");
+  if (key.features & kFeaturePlacement) add("placement");
   add("lights=" + std::to_string(lightCountOf(key.features)));
   if (key.capture) add("capture");
   if (key.naive) add("naive");
@@ -58,12 +59,13 @@ bool isGsSetup(Setup s) { return s == Setup::kGsLengyel || s == Setup::kGsKilgar
 bool isAttributeSetup(Setup s) { return s == Setup::kAttribute || s == Setup::kAttributePassthroughGs; }
 }  // namespace
 
-// Displacement runs in the vertex stage of the gs paths and of their shadow pass only:
-// the attribute paths upload a mesh the CPU displaced. The shadow coordinate is made
+// Displacement and placement run in the vertex stage of the gs paths and of their
+// shadow pass only: the other paths upload the surface the CPU displaced and placed. The shadow coordinate is made
 // wherever the tangent-space outputs are (attribute vertex stage or geometry stage).
 std::vector<std::string> vertexDefines(const VariantKey& key) {
   std::vector<std::string> d{lightDefine(key)};
   if ((key.features & kFeatureDisplace) && (isGsSetup(key.setup) || key.setup == Setup::kShadowDepth)) d.push_back("GSB_DISPLACE");
+  if ((key.features & kFeaturePlacement) && (isGsSetup(key.setup) || key.setup == Setup::kShadowDepth)) d.push_back("GSB_PLACE");
   if (key.fault == Fault::kDisplaceNoHalfTexel) d.push_back("GSB_FAULT_DISPLACE_NO_HALF_TEXEL");
   if ((key.features & kFeatureShadow) && isAttributeSetup(key.setup)) d.push_back("GSB_SHADOW");
   return d;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cstddef>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/displacement.h"
+#include "core/placement.h"
 #include "core/tangent_frame.h"
 #include "core/shading.h"
 #include "core/torus.h"
@@ -43,19 +45,39 @@ MeshUpload visibilityMesh(const Mesh& m) {
   return up;
 }
 
-// The surface a path draws: the scene's mesh, or for displaced scenes on the paths
-// without a geometry stage the mesh the CPU displaced (the gs paths displace in their
-// vertex stage). Returns `scratch` or the scene's own mesh.
-const Mesh& surfaceFor(const Scene& scene, int meshIndex, Path path, Mesh& scratch) {
-  const Mesh& m = scene.meshes[std::size_t(meshIndex)];
-  if (!scene.displacement || usesGeometryStage(path)) return m;
-  scratch = displaceMesh(m, *scene.displacement);
-  return scratch;
+// Whether the path's vertex stage displaces and places the scene's own mesh (the gs
+// paths), or the path uploads the surface the CPU displaced and placed (surfaceMesh).
+bool gpuSurface(Path path, const Draw& draw) { return usesGeometryStage(path) && draw.bump; }
+
+// The frame of a draw without bump mapping, the same on every path: any unit tangent
+// perpendicular to the normal serves (the shading uses the normal alone), and Duff's
+// basis is a fixed rule.
+MeshUpload flatMesh(const Mesh& m) {
+  MeshUpload up;
+  up.vertices.reserve(m.vertexCount());
+  for (std::size_t v = 0; v < m.vertexCount(); ++v) {
+    glm::vec3 n, b1, b2;
+    if (!safeNormalize(m.normals[v], n)) n = glm::vec3(0, 0, 1);
+    duffBasis(n, b1, b2);
+    up.vertices.push_back({m.positions[v], n, m.texcoords[v], glm::vec4(b1, 1.0f)});
+  }
+  up.indices = m.indices;
+  return up;
 }
 
-MeshUpload meshFor(const Scene& scene, int meshIndex, Path path, Formulation formulation) {
+MeshUpload meshFor(const Scene& scene, const Draw& draw, Path path, Formulation formulation) {
+  if (gpuSurface(path, draw)) {
+    const Mesh& own = scene.meshes[std::size_t(draw.mesh)];
+    MeshUpload up;
+    up.vertices.reserve(own.vertexCount());
+    for (std::size_t v = 0; v < own.vertexCount(); ++v) up.vertices.push_back({own.positions[v], own.normals[v], own.texcoords[v], glm::vec4(0)});
+    up.indices = own.indices;
+    return up;
+  }
   Mesh scratch;
-  const Mesh& m = surfaceFor(scene, meshIndex, path, scratch);
+  const bool same = !scene.displacement && isIdentity(draw.placement);
+  const Mesh& m = same ? scene.meshes[std::size_t(draw.mesh)] : (scratch = surfaceMesh(scene, draw));
+  if (!draw.bump) return flatMesh(m);
   MeshUpload up;
   if (path == Path::kCpu) {
     // De-indexed: every triangle corner carries its own triangle's frame, and (robust)
@@ -272,11 +294,23 @@ void setSceneUniforms(const Program& p, const Scene& scene) {
 // Clip space [-1,1] to texture space [0,1], for the shadow-map lookup.
 const glm::mat4 kClipToTexture = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
 
-void setDrawUniforms(const Program& p, const Scene& scene, const Draw& d, const glm::mat4& viewProj) {
+// The vertex stage's surface uniforms: the draw's displacement and placement when it
+// draws the scene's own mesh (`onGpu`), else none (0 and the identity are exact).
+void setSurfaceUniforms(const Program& p, const Scene& scene, const Draw& d, bool onGpu) {
+  if (GLint loc = p.uniform("u_displaceAmount"); loc >= 0) glUniform1f(loc, onGpu ? scene.displacement->amount : 0.0f);
+  const glm::mat4 placement = onGpu ? d.placement : glm::mat4(1.0f);
+  if (GLint loc = p.uniform("u_placement"); loc >= 0) glUniformMatrix4fv(loc, 1, GL_FALSE, glm::value_ptr(placement));
+  if (GLint loc = p.uniform("u_placementNormal"); loc >= 0) {
+    const glm::mat3 nm = placementNormalMatrix(placement);
+    glUniformMatrix3fv(loc, 1, GL_FALSE, glm::value_ptr(nm));
+  }
+}
+
+void setDrawUniforms(const Program& p, const Scene& scene, const Draw& d, const glm::mat4& viewProj, bool onGpu) {
   const Material& mat = scene.materials[std::size_t(d.material)];
   const glm::mat4 mvp = viewProj * d.model;
   glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
-  if (GLint loc = p.uniform("u_displaceAmount"); loc >= 0) glUniform1f(loc, scene.displacement->amount);
+  setSurfaceUniforms(p, scene, d, onGpu);
   if (GLint loc = p.uniform("u_shadowMvp"); loc >= 0) {
     const glm::mat4 shadowMvp = kClipToTexture * shadowViewProjection(scene) * d.model;
     glUniformMatrix4fv(loc, 1, GL_FALSE, glm::value_ptr(shadowMvp));
@@ -333,7 +367,12 @@ struct PreparedPass::Impl {
   int width = 0, height = 0;
   std::unique_ptr<FloatTarget> target;
   std::unique_ptr<SceneTextures> textures;
-  std::vector<std::unique_ptr<GpuMesh>> meshes;  // one per draw
+  // Draws without bump mapping use `flatProgram` (the attribute variant without the
+  // normal map), whatever the path.
+  const Program* flatProgram = nullptr;
+  std::vector<std::unique_ptr<GpuMesh>> owned;  // the gs paths share one per mesh, the others have one per draw
+  std::vector<const GpuMesh*> meshes;           // one per draw
+  std::vector<bool> onGpu;                      // per draw: gpuSurface()
   glm::mat4 viewProj{1.0f};
   const Program* shadowProgram = nullptr;  // set when the scene asks for shadows
   std::unique_ptr<ShadowMap> shadow;
@@ -360,7 +399,7 @@ void PreparedPass::Impl::drawShadowPass() const {
   for (std::size_t d = 0; d < i.scene->draws.size(); ++d) {
     const Draw& draw = i.scene->draws[d];
     glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(lightViewProj * draw.model));
-    if (GLint loc = p.uniform("u_displaceAmount"); loc >= 0) glUniform1f(loc, i.scene->displacement->amount);
+    setSurfaceUniforms(p, *i.scene, draw, i.onGpu[d]);
     i.textures->bind(draw.material);
     i.meshes[d]->draw();
   }
@@ -375,12 +414,17 @@ void PreparedPass::draw() const {
   if (i.shadowProgram) i.drawShadowPass();
   beginPass(*i.target, i.width, i.height, *i.program);
   if (i.shadow) i.shadow->bind();
-  setSceneUniforms(*i.program, *i.scene);
-  for (std::size_t d = 0; d < i.scene->draws.size(); ++d) {
-    const Draw& draw = i.scene->draws[d];
-    setDrawUniforms(*i.program, *i.scene, draw, i.viewProj);
-    i.textures->bind(draw.material);
-    i.meshes[d]->draw();
+  for (const Program* p : {i.program, i.flatProgram}) {
+    if (!p) continue;
+    glUseProgram(p->id);
+    setSceneUniforms(*p, *i.scene);
+    for (std::size_t d = 0; d < i.scene->draws.size(); ++d) {
+      const Draw& draw = i.scene->draws[d];
+      if ((p == i.flatProgram) == draw.bump) continue;
+      setDrawUniforms(*p, *i.scene, draw, i.viewProj, i.onGpu[d]);
+      i.textures->bind(draw.material);
+      i.meshes[d]->draw();
+    }
   }
 }
 
@@ -417,15 +461,30 @@ Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path
   const auto start = std::chrono::steady_clock::now();
   i.textures = std::make_unique<SceneTextures>(scene, usesGeometryStage(path));
   if (scene.features & kFeatureShadow) {
-    const std::uint32_t displace = usesGeometryStage(path) ? (scene.features & kFeatureDisplace) : 0u;
-    Result<const Program*> sp = programs_.get({Setup::kShadowDepth, displace});
+    const std::uint32_t surface = usesGeometryStage(path) ? (scene.features & (kFeatureDisplace | kFeaturePlacement)) : 0u;
+    Result<const Program*> sp = programs_.get({Setup::kShadowDepth, surface});
     if (!sp.isOk()) return sp.status();
     i.shadowProgram = sp.value();
     i.shadow = std::make_unique<ShadowMap>();
     if (!i.shadow->complete()) return makeError(ErrorCode::kGlError, "shadow-map framebuffer is incomplete");
   }
-  for (const Draw& d : scene.draws)
-    i.meshes.push_back(std::make_unique<GpuMesh>(meshFor(scene, d.mesh, path, setup.formulation), usesTangentAttribute(path)));
+  std::map<int, const GpuMesh*> shared;  // by mesh index: the gs paths' placement is a uniform
+  for (const Draw& d : scene.draws) {
+    i.onGpu.push_back(gpuSurface(path, d));
+    if (!d.bump && !i.flatProgram) {
+      Result<const Program*> fp = programs_.get({Setup::kAttribute, drawFeatures(scene, d)});
+      if (!fp.isOk()) return fp.status();
+      i.flatProgram = fp.value();
+    }
+    if (i.onGpu.back())
+      if (auto it = shared.find(d.mesh); it != shared.end()) {
+        i.meshes.push_back(it->second);
+        continue;
+      }
+    i.owned.push_back(std::make_unique<GpuMesh>(meshFor(scene, d, path, setup.formulation), usesTangentAttribute(path) || !d.bump));
+    i.meshes.push_back(i.owned.back().get());
+    if (i.onGpu.back()) shared[d.mesh] = i.meshes.back();
+  }
   glFinish();
   pass->setupMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   i.viewProj = viewProjection(scene, width, height);
@@ -461,8 +520,7 @@ Result<VisibilityBuffer> Renderer::renderVisibility(const Scene& scene, int widt
     const Draw& d = scene.draws[di];
     glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(viewProj * d.model));
     glUniform1f(p.uniform("u_drawPlusOne"), float(di + 1));
-    Mesh scratch;
-    const GpuMesh mesh(visibilityMesh(surfaceFor(scene, d.mesh, Path::kCpu, scratch)), true);
+    const GpuMesh mesh(visibilityMesh(surfaceMesh(scene, d)), true);
     mesh.draw();
   }
   VisibilityBuffer vis;
@@ -497,8 +555,12 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
   GLuint query = 0;
   glCreateQueries(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, 1, &query);
   for (const Draw& d : scene.draws) {
+    if (!d.bump) {  // no geometry stage for it on any path: nothing to capture
+      out.emplace_back();
+      continue;
+    }
     const Mesh& m = scene.meshes[std::size_t(d.mesh)];
-    setDrawUniforms(p, scene, d, viewProj);
+    setDrawUniforms(p, scene, d, viewProj, true);
     textures.bind(d.material);
     const std::size_t corners = m.indices.size();
     // Captured in chunks, so that the feedback buffer stays small on million-triangle meshes.
@@ -511,7 +573,7 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
     std::vector<float> raw(corners * floatsPerCorner);
     std::size_t written = 0;
     {
-      const GpuMesh mesh(meshFor(scene, d.mesh, path, setup.formulation), false);
+      const GpuMesh mesh(meshFor(scene, d, path, setup.formulation), false);
       for (std::size_t first = 0; first < m.triangleCount(); first += kChunk) {
         const std::size_t count = std::min(kChunk, m.triangleCount() - first);
         glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query);

@@ -17,13 +17,20 @@ buffers: 2 more for the indexed paths, and for cpu, which de-indexes (3 corners 
 triangle, 48 bytes each with the tangent: 5.1 B) and computes the corner tangents first
 (1.7 B), about 12 more. k leaves a margin of 2 to 4 copies for allocator slack.
 
-    mesh_memory_test.py GSBUMP BACKEND PATH
+The `nodes` layout draws the same number of triangles as a glTF scene: one grid of
+354 x 354 quads (250,632 triangles) placed by four nodes (translated, rotated under a
+parent, scaled non-uniformly, mirrored), 1,002,528 triangles drawn. There B is the bytes
+of the mesh as drawn (four times the shared grid), so the limit is the one a file
+holding four separate grids would get: sharing may only save memory.
+
+    mesh_memory_test.py GSBUMP BACKEND PATH [grid|nodes]
 """
 import os, resource, struct, subprocess, sys, tempfile
 
 def main():
     gsbump, backend, path = sys.argv[1:4]
-    n = 708
+    layout = sys.argv[4] if len(sys.argv) > 4 else "grid"
+    n = 708 if layout == "grid" else 354
     verts = (n + 1) * (n + 1)
     pos = bytearray(); nor = bytearray(); uv = bytearray(); idx = bytearray()
     for j in range(n + 1):
@@ -40,7 +47,12 @@ def main():
     idx = struct.pack("<%dI" % len(tri), *tri)
     binary = bytes(pos) + bytes(nor) + bytes(uv) + idx
     o1, o2, o3 = len(pos), len(pos) + len(nor), len(pos) + len(nor) + len(uv)
-    json = ('{"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"TEXCOORD_0":2},"indices":3,"mode":4}]}],'
+    nodes = ''
+    if layout == "nodes":
+        nodes = ('"scene":0,"scenes":[{"nodes":[0,1,2,4]}],"nodes":[{"mesh":0,"translation":[-2.2,0,0]},'
+                 '{"rotation":[0,0.3826834,0,0.9238795],"children":[3]},{"mesh":0,"translation":[2.2,0,0],"scale":[-1,1,1]},'
+                 '{"mesh":0,"translation":[0,2.2,0]},{"mesh":0,"matrix":[1.5,0,0,0,0,0.5,0,0,0,0,1,0,0,-2.2,0,1]}],')
+    json = ('{"asset":{"version":"2.0"},' + nodes + '"meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"TEXCOORD_0":2},"indices":3,"mode":4}]}],'
             '"buffers":[{"byteLength":%d}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":%d},{"buffer":0,"byteOffset":%d,"byteLength":%d},'
             '{"buffer":0,"byteOffset":%d,"byteLength":%d},{"buffer":0,"byteOffset":%d,"byteLength":%d}],'
             '"accessors":[{"bufferView":0,"componentType":5126,"count":%d,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]},'
@@ -66,10 +78,11 @@ def main():
     assert rc == 0, "baseline render failed"
     rc, rss = peak([gsbump, "render", "--mesh", mesh, "--path", path, "--out", os.path.join(work, "m.png")] + common)
     assert rc == 0, "1M-triangle render failed"
-    mesh_bytes = len(binary)
+    instances = 4 if layout == "nodes" else 1
+    mesh_bytes = instances * len(binary)
     limit = base + (16 if path == "cpu" else 8) * mesh_bytes
-    print("%s %s: 1002528 triangles, mesh %.1f MB, baseline %.1f MB, peak RSS %.1f MB (%.1fx the mesh over the baseline), limit %.1f MB" % (
-        backend, path, mesh_bytes / 1e6, base / 1e6, rss / 1e6, (rss - base) / mesh_bytes, limit / 1e6))
+    print("%s %s %s: %d triangles drawn, mesh as drawn %.1f MB, baseline %.1f MB, peak RSS %.1f MB (%.1fx the mesh over the baseline), limit %.1f MB" % (
+        backend, path, layout, instances * len(tri) // 3, mesh_bytes / 1e6, base / 1e6, rss / 1e6, (rss - base) / mesh_bytes, limit / 1e6))
     if rss > limit:
         print("FAIL: peak RSS over the limit")
         return 1

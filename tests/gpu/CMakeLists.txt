@@ -7,6 +7,7 @@ add_executable(gsbump_gpu_tests
   stability_test.cpp
   displacement_test.cpp
   texture_filter_test.cpp
+  placement_test.cpp
 )
 target_link_libraries(gsbump_gpu_tests PRIVATE gsbump_app GTest::gtest_main gsbump_warnings)
 # Every GPU test runs once per backend; GSBUMP_TEST_BACKEND picks it.
