@@ -102,6 +102,9 @@ Result<GLuint> DebugViews::program(bool lines, bool kilgard, bool normalMap) {
 }
 
 Result<ImageF> DebugViews::render(const Scene& scene, DebugView view, Path framePath, int width, int height) {
+  // The views build their frames from the scene's meshes as they are: a placed scene is
+  // shown through its CPU-placed surface (the same floats the gs vertex stage makes).
+  if (scene.features & kFeaturePlacement) return render(surfaceScene(scene), view, framePath, width, height);
   const bool kilgard = framePath == Path::kGsKilgard;
   const bool normalMap = (scene.features & kFeatureNormalMap) != 0;
   Result<GLuint> surface = program(false, kilgard, normalMap);
