@@ -2,7 +2,7 @@
 // tangent_setup.geom builds it, handed per corner to debug_view.frag instead of the
 // tangent-space vectors. Same lib functions, so what is shown is the gs paths' frame.
 //   GSB_PATH_GS          robust Lengyel setup (robustTriangle, robustTangent, lengyelFrame)
-//   GSB_PATH_GS_KILGARD  Kilgard's gradients (kilgardGradients, kilgardFrame)
+//   GSB_PATH_GS_KILGARD  robust Kilgard setup (robustTriangle, robustKilgardFrame)
 #include "lib/tangent_frame.glsl"
 
 layout(triangles) in;
@@ -36,9 +36,13 @@ void main() {
     flags |= rc.flags;
   }
 #elif defined(GSB_PATH_GS_KILGARD)
-  KilgardGradients g = kilgardGradients(gs_in[0].position, gs_in[1].position, gs_in[2].position,
-                                        gs_in[0].uv, gs_in[1].uv, gs_in[2].uv);
-  for (int i = 0; i < 3; ++i) f[i] = kilgardFrame(normalize(gs_in[i].normal), g.cn, g.dn);
+  RobustTriangle rt = robustTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
+                                     gs_in[0].uv, gs_in[1].uv, gs_in[2].uv);
+  for (int i = 0; i < 3; ++i) {
+    RobustKilgardCorner kc = robustKilgardFrame(gs_in[i].normal, rt);
+    f[i] = kc.rows;
+    flags |= kc.flags;
+  }
 #else
 #error "debug_frame.geom needs GSB_PATH_GS or GSB_PATH_GS_KILGARD"
 #endif

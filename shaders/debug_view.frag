@@ -47,11 +47,12 @@ void main() {
       o_color = vec4(1.0, 0.0, 1.0, 1.0);
     } else if (fs_in.flags != 0) {
       // uv-degenerate yellow, area-degenerate orange, face-normal cyan, from-bitangent
-      // blue, basis-from-normal white, unperturbed grey; the first set bit wins.
+      // (and gs-kilgard's from-tangent) blue, basis-from-normal white, unperturbed grey;
+      // the first set bit wins.
       vec3 c = (fs_in.flags & kFlagUvDegenerate) != 0      ? vec3(1.0, 0.9, 0.1)
                : (fs_in.flags & kFlagAreaDegenerate) != 0  ? vec3(1.0, 0.5, 0.0)
                : (fs_in.flags & kFlagFaceNormal) != 0      ? vec3(0.1, 0.9, 0.9)
-               : (fs_in.flags & kFlagFromBitangent) != 0   ? vec3(0.3, 0.4, 1.0)
+               : (fs_in.flags & (kFlagFromBitangent | kFlagFromTangent)) != 0 ? vec3(0.3, 0.4, 1.0)
                : (fs_in.flags & kFlagBasisFromNormal) != 0 ? vec3(1.0)
                                                            : vec3(0.5);
       o_color = vec4(c, 1.0);

@@ -3,7 +3,8 @@
 // and light vectors per corner.
 //   GSB_PATH_GS          Lengyel's dP/ds, dP/dt, Gram-Schmidt against each vertex normal, in the
 //                        robust formulation (GSB_NAIVE: Lengyel's text as written)
-//   GSB_PATH_GS_KILGARD  Kilgard 2007: normalised texcoord gradients crossed with the normal
+//   GSB_PATH_GS_KILGARD  Kilgard 2007: normalised texcoord gradients crossed with the normal, in
+//                        the robust formulation (GSB_NAIVE: as published)
 //   GSB_DISPLACE         the vertex stage displaced the corners: the normal is the displaced
 //                        triangle's own, cross(p1 - p0, p2 - p0) (src/core/displacement.h)
 //   GSB_SHADOW           also emit the light-0 shadow-map coordinate (lib/tangent_space_outputs.glsl)
@@ -55,14 +56,17 @@ void main() {
 #elif defined(GSB_PATH_GS)
   RobustTriangle rt = robustTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
                                      gs_in[0].uv, w1, w2);
-#elif defined(GSB_PATH_GS_KILGARD)
+#elif defined(GSB_PATH_GS_KILGARD) && defined(GSB_NAIVE)
   KilgardGradients g = kilgardGradients(gs_in[0].position, gs_in[1].position, gs_in[2].position,
                                         gs_in[0].uv, w1, w2);
+#elif defined(GSB_PATH_GS_KILGARD)
+  RobustTriangle rt = robustTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
+                                     gs_in[0].uv, w1, w2);
 #else
 #error "tangent_setup.geom needs GSB_PATH_GS or GSB_PATH_GS_KILGARD"
 #endif
 #ifdef GSB_DISPLACE
-  // C++: faceNormal(). Unnormalised; robustTangent normalises it (or falls back).
+  // C++: faceNormal(). Unnormalised; robustTangent and robustKilgardFrame normalise it (or fall back).
   precise vec3 e1 = gs_in[1].position - gs_in[0].position;
   precise vec3 e2 = gs_in[2].position - gs_in[0].position;
   precise vec3 faceN = vec3(e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z, e1.x * e2.y - e1.y * e2.x);
@@ -82,8 +86,11 @@ void main() {
     vec4 tangent = rc.tangent;
     vec3 sdir = rt.sdir;
     flags = rc.flags;
-#else
+#elif defined(GSB_NAIVE)
     vec3 n = normalize(cornerNormal[i]);
+#else
+    RobustKilgardCorner kc = robustKilgardFrame(cornerNormal[i], rt);
+    flags = kc.flags;
 #endif
 #if defined(GSB_PATH_GS)
 #if defined(GSB_FAULT_NO_GRAM_SCHMIDT)
@@ -92,8 +99,10 @@ void main() {
     tangent.xyz = sdir - n * dot(n, sdir);  // fault: the projected tangent is not normalised
 #endif
     FrameRows f = lengyelFrame(n, tangent);
-#else
+#elif defined(GSB_NAIVE)
     FrameRows f = kilgardFrame(n, g.cn, g.dn);
+#else
+    FrameRows f = kc.rows;
 #endif
 #ifdef GSB_FAULT_FLIP_BITANGENT
     f.b = -f.b;  // fault: bitangent sign flipped

@@ -90,6 +90,7 @@ const int kFlagFaceNormal = 4;
 const int kFlagFromBitangent = 8;
 const int kFlagBasisFromNormal = 16;
 const int kFlagUnperturbed = 32;
+const int kFlagFromTangent = 64;
 
 struct RobustTriangle {
   vec3 sdir;        // along dP/ds (any positive length)
@@ -97,6 +98,7 @@ struct RobustTriangle {
   vec3 faceNormal;  // cross(e1, e2), scaled
   vec3 sHat, tHat;  // unit sdir, tdir, once per triangle (valid when sOk, tOk)
   bool sOk, tOk;
+  float detSign;    // sign(det), +1 for det = 0
   int flags;
 };
 
@@ -115,6 +117,7 @@ RobustTriangle robustTriangle(vec3 p0, vec3 p1, vec3 p2, vec2 w0, vec2 w1, vec2 
   float det = d1.x * d2.y - d2.x * d1.y;
   if (!uvOk || abs(det) <= eps * (abs(d1.x * d2.y) + abs(d2.x * d1.y))) r.flags |= kFlagUvDegenerate;
   float sgn = det < 0.0 ? -1.0 : 1.0;
+  r.detSign = sgn;
   r.sdir = (d2.y * e1 - d1.y * e2) * sgn;
   r.tdir = (d1.x * e2 - d2.x * e1) * sgn;
   r.sOk = safeNormalize(r.sdir, r.sHat);
@@ -164,6 +167,45 @@ RobustCorner robustTangent(vec3 nIn, RobustTriangle tri) {
   if (!haveNormal) {
     c.tangent = vec4(1.0, 0.0, 0.0, 1.0);
     c.normal = vec3(0.0, 0.0, 1.0);
+  }
+  return c;
+}
+
+struct RobustKilgardCorner {
+  FrameRows rows;  // T, B (Kilgard's lengths where no fallback), N unit
+  int flags;
+};
+
+// C++: robustKilgardFrame(). Kilgard's rows from the robust triangle step: his Cn, Dn are
+// -detSign * sHat and detSign * tHat; a collapsed row is rebuilt from the other, and no
+// UV direction gives gs's basis-from-normal frame. Selects, as robustTangent.
+RobustKilgardCorner robustKilgardFrame(vec3 nIn, RobustTriangle tri) {
+  RobustKilgardCorner c;
+  vec3 nv, nf;
+  bool vertexOk = safeNormalize(nIn, nv);
+  bool faceOk = (tri.flags & kFlagAreaDegenerate) == 0 && safeNormalize(tri.faceNormal, nf);
+  bool haveNormal = vertexOk || faceOk;
+  vec3 n = vertexOk ? nv : nf;
+  float w = dot(n, cross(tri.sdir, tri.tdir)) < 0.0 ? -1.0 : 1.0;
+  bool uvOk = (tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate)) == 0;
+  float eps2 = kCollapseEps * kCollapseEps;
+  vec3 cn = -tri.detSign * tri.sHat;
+  vec3 dn = tri.detSign * tri.tHat;
+  vec3 t = cross(dn, n);
+  vec3 b = cross(cn, n);
+  bool tOk = uvOk && tri.tOk && dot(t, t) > eps2;
+  bool bOk = uvOk && tri.sOk && dot(b, b) > eps2;
+  vec3 b1, b2;
+  duffBasis(n, b1, b2);
+  c.flags = tri.flags | (vertexOk ? 0 : (haveNormal ? kFlagFaceNormal : kFlagUnperturbed)) |
+            (!haveNormal ? 0 : (tOk ? (bOk ? 0 : kFlagFromBitangent) : (bOk ? kFlagFromTangent : kFlagBasisFromNormal)));
+  c.rows.t = tOk ? t : (bOk ? w * cross(b, n) : b1);
+  c.rows.b = bOk ? b : (tOk ? w * cross(n, t) : cross(n, b1));
+  c.rows.n = n;
+  if (!haveNormal) {
+    c.rows.t = vec3(1.0, 0.0, 0.0);
+    c.rows.b = vec3(0.0, 1.0, 0.0);
+    c.rows.n = vec3(0.0, 0.0, 1.0);
   }
   return c;
 }

@@ -26,8 +26,14 @@ std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& dr
       ReferenceCorner& r = out[3 * tri + std::size_t(i)];
       glm::dvec3 n = c[i].n;
       FrameRows<double> f;
-      if (convention == FrameConvention::kKilgard) {
+      if (convention == FrameConvention::kKilgard && formulation == Formulation::kNaive) {
         f = kilgardFrame<double>(n, g.cn, g.dn);
+      } else if (convention == FrameConvention::kKilgard) {
+        const RobustKilgardCorner<double> kc =
+            robustKilgardFrame<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]), rt);
+        f = kc.rows;
+        n = f.n;
+        r.flags = kc.flags;
       } else if (formulation == Formulation::kNaive) {
         f = lengyelFrame<double>(n, lengyelTangent<double>(n, d.sdir, d.tdir));
       } else {

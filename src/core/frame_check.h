@@ -26,7 +26,7 @@ enum class FrameConvention { kLengyel, kKilgard };
 struct CapturedCorner {
   glm::vec3 t, b, n, viewTs;
   std::array<glm::vec3, kMaxLights> lightTs{};
-  int flags = 0;  // FrameFlag bits (robust formulation)
+  int flags = 0;  // FrameFlag bits (robust formulation, gs and gs-kilgard)
   glm::vec3 position{0.0f};  // the corner as the geometry stage received it (displaced when the scene is)
 };
 
@@ -39,8 +39,8 @@ struct ReferenceCorner {
   double viewLength = 0;                          // |eye - P|
   int flags = 0;
 };
-// 3 per triangle, in index order. The Lengyel convention uses `formulation`; Kilgard's
-// has only the form he published.
+// 3 per triangle, in index order. Both conventions use `formulation`: robust
+// (robustTangent, robustKilgardFrame, with their FrameFlag bits) or naive (as published).
 std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention,
                                              Formulation formulation = Formulation::kRobust);
 

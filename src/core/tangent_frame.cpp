@@ -20,9 +20,10 @@ TriangleDerivatives<double> derivativesOf(const Mesh& mesh, std::size_t tri) {
 }  // namespace
 
 std::string frameFlagNames(int flags) {
-  static const char* names[] = {"uv-degenerate", "area-degenerate", "face-normal", "from-bitangent", "basis-from-normal", "unperturbed"};
+  static const char* names[] = {"uv-degenerate", "area-degenerate", "face-normal", "from-bitangent", "basis-from-normal", "unperturbed",
+                                "from-tangent"};
   std::string s;
-  for (int i = 0; i < 6; ++i)
+  for (int i = 0; i < 7; ++i)
     if (flags & (1 << i)) {
       if (!s.empty()) s += '+';
       s += names[i];
@@ -101,13 +102,16 @@ double angleDegrees(glm::dvec3 a, glm::dvec3 b) {
 ConventionDifference kilgardVersusLengyel(const Mesh& mesh) {
   ConventionDifference r;
   const std::size_t corners = mesh.indices.size();
+  // The robust frames of both (the gs and gs-kilgard defaults): Lengyel's and Kilgard's
+  // own frames wherever those are defined, and the same fallback frame elsewhere.
   for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
     const CornerD k[3] = {cornerOf(mesh, tri, 0), cornerOf(mesh, tri, 1), cornerOf(mesh, tri, 2)};
-    const TriangleDerivatives<double> d = lengyelTriangle<double>(k[0].p, k[1].p, k[2].p, k[0].uv, k[1].uv, k[2].uv);
-    const KilgardGradients<double> g = kilgardGradients<double>(k[0].p, k[1].p, k[2].p, k[0].uv, k[1].uv, k[2].uv);
-    for (const CornerD& c : k) {
-      const FrameRows<double> l = lengyelFrame<double>(c.n, lengyelTangent<double>(c.n, d.sdir, d.tdir));
-      const FrameRows<double> kf = kilgardFrame<double>(c.n, g.cn, g.dn);
+    const RobustTriangle<double> rt = robustTriangle<double>(k[0].p, k[1].p, k[2].p, k[0].uv, k[1].uv, k[2].uv);
+    for (int i = 0; i < 3; ++i) {
+      const glm::dvec3 nIn(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]);
+      const RobustCorner<double> rc = robustTangent<double>(nIn, rt);
+      const FrameRows<double> l = lengyelFrame<double>(rc.normal, rc.tangent);
+      const FrameRows<double> kf = robustKilgardFrame<double>(nIn, rt).rows;
       const double at = angleDegrees(l.t, kf.t), ab = angleDegrees(l.b, kf.b);
       r.maxTangentDeg = std::max(r.maxTangentDeg, at);
       r.maxBitangentDeg = std::max(r.maxBitangentDeg, ab);

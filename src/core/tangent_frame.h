@@ -20,6 +20,12 @@
 // - robust (robustTriangle, robustTangent): the default of the gs and cpu paths. The
 //   same frame wherever the naive one is well defined, and a documented fallback,
 //   flagged per corner, wherever it is not (see FrameFlag).
+// Kilgard's gradient frame likewise:
+// - naive (kilgardGradients, kilgardFrame): as published. Preconditions: C != 0, D != 0
+//   (det != 0 and a triangle of nonzero area), N not zero, no overflow in |C|^2, |D|^2.
+// - robust (robustTriangle, robustKilgardFrame): the default of the gs-kilgard path. The
+//   same triangle step, tests and flags as the robust Lengyel frame, the same rows as
+//   the naive Kilgard frame wherever those are well defined, and the same fallbacks.
 #pragma once
 
 #include <algorithm>
@@ -159,6 +165,7 @@ enum FrameFlag : int {
   kFlagFromBitangent = 8,      // Gram-Schmidt of dP/ds collapsed: T rebuilt from dP/dt
   kFlagBasisFromNormal = 16,   // no UV direction: Duff et al. basis around N
   kFlagUnperturbed = 32,       // no normal either: identity frame, flat shading
+  kFlagFromTangent = 64,       // Kilgard only: dP/dt parallel to N, T rebuilt from B (from dP/ds)
 };
 std::string frameFlagNames(int flags);  // "uv-degenerate+basis-from-normal", "none"
 
@@ -220,6 +227,7 @@ struct RobustTriangle {
   Vec3<T> faceNormal;  // cross(e1, e2), scaled
   Vec3<T> sHat, tHat;  // unit sdir, tdir, once per triangle (valid when sOk, tOk)
   bool sOk = false, tOk = false;
+  T detSign = T(1);    // sign(det) (+1 for det = 0): Kilgard's Cn = -detSign sHat, Dn = detSign tHat
   int flags = kFlagNone;
 };
 
@@ -241,6 +249,7 @@ RobustTriangle<T> robustTriangle(Vec3<T> p0, Vec3<T> p1, Vec3<T> p2, Vec2<T> w0,
   const T det = d1.x * d2.y - d2.x * d1.y;
   if (!uvOk || std::abs(det) <= eps * (std::abs(d1.x * d2.y) + std::abs(d2.x * d1.y))) r.flags |= kFlagUvDegenerate;
   const T sgn = det < T(0) ? T(-1) : T(1);
+  r.detSign = sgn;
   r.sdir = (d2.y * e1 - d1.y * e2) * sgn;
   r.tdir = (d1.x * e2 - d2.x * e1) * sgn;
   r.sOk = safeNormalize<T>(r.sdir, r.sHat);
@@ -327,6 +336,76 @@ RobustCorner<T> robustTangent(Vec3<T> nIn, const RobustTriangle<T>& tri) {
   return c;
 }
 
+// ------------------------------------------------------------ robust Kilgard frame
+//
+// The robust treatment of Kilgard's gradient frame (GLSL: robustKilgardFrame() in
+// shaders/lib/tangent_frame.glsl), on the same RobustTriangle as the Lengyel frame: the
+// same pre-scaled edge and texcoord differences, the same scale-relative UV and area
+// tests, so gs and gs-kilgard flag the same triangles uv-degenerate / area-degenerate.
+// Kilgard's C = -(t2 e1 - t1 e2) = -det dP/ds and D = s1 e2 - s2 e1 = det dP/dt, so his
+// normalised gradients are Cn = -sign(det) sHat and Dn = sign(det) tHat, and his rows
+// T = Dn x N, B = Cn x N (|T| = sin(dP/dt, N), |B| = sin(dP/ds, N): not unit where N
+// leans, as published). Where every step is defined these are the naive rows (scaling by
+// powers of two and by +-1 is exact). The fallback chain, flagged per corner:
+//   vertex normal unusable                      -> face normal          face-normal
+//   |B| <= kCollapseEps (dP/ds parallel to N)   -> B = w N x T          from-bitangent
+//     (the frame is built from dP/dt alone, the same test as gs's Gram-Schmidt collapse)
+//   |T| <= kCollapseEps (dP/dt parallel to N)   -> T = w B x N          from-tangent
+//   no usable UV direction (UV or area degenerate, or both rows collapse)
+//                                               -> (b1, N x b1, N), Duff et al.: the
+//                                                  frame gs's basis-from-normal gives
+//   no usable normal either                     -> identity rows        unperturbed
+// with w = sign(dot(N, cross(dP/ds, dP/dt))) as in robustTangent, so that the rebuilt row
+// keeps the triangle's handedness.
+template <class T>
+struct RobustKilgardCorner {
+  FrameRows<T> rows;  // T, B (Kilgard's lengths where no fallback), N unit
+  int flags = kFlagNone;
+};
+
+// GLSL: robustKilgardFrame(). `nIn` is the vertex normal as stored (any length).
+template <class T>
+RobustKilgardCorner<T> robustKilgardFrame(Vec3<T> nIn, const RobustTriangle<T>& tri) {
+  RobustKilgardCorner<T> c;
+  c.flags = tri.flags;
+  Vec3<T> n;
+  if (!safeNormalize<T>(nIn, n)) {
+    if ((tri.flags & kFlagAreaDegenerate) || !safeNormalize<T>(tri.faceNormal, n)) {
+      c.flags |= kFlagUnperturbed;
+      c.rows = {Vec3<T>(1, 0, 0), Vec3<T>(0, 1, 0), Vec3<T>(0, 0, 1)};
+      return c;
+    }
+    c.flags |= kFlagFaceNormal;
+  }
+  const T w = glm::dot(n, glm::cross(tri.sdir, tri.tdir)) < T(0) ? T(-1) : T(1);
+  if (!(tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate))) {
+    const Vec3<T> cn = -tri.detSign * tri.sHat, dn = tri.detSign * tri.tHat;
+    const Vec3<T> t = glm::cross(dn, n), b = glm::cross(cn, n);
+    const T eps2 = T(kCollapseEps * kCollapseEps);
+    const bool tOk = tri.tOk && glm::dot(t, t) > eps2;
+    const bool bOk = tri.sOk && glm::dot(b, b) > eps2;
+    if (tOk && bOk) {
+      c.rows = {t, b, n};
+      return c;
+    }
+    if (tOk) {
+      c.flags |= kFlagFromBitangent;
+      c.rows = {t, w * glm::cross(n, t), n};
+      return c;
+    }
+    if (bOk) {
+      c.flags |= kFlagFromTangent;
+      c.rows = {w * glm::cross(b, n), b, n};
+      return c;
+    }
+  }
+  Vec3<T> b1, b2;
+  duffBasis<T>(n, b1, b2);
+  c.flags |= kFlagBasisFromNormal;
+  c.rows = {b1, glm::cross(n, b1), n};
+  return c;
+}
+
 // ------------------------------------------------------------ mesh-level helpers
 
 // Corner c (0..2) of triangle tri, in double.
@@ -358,7 +437,8 @@ std::vector<glm::vec4> smoothVertexTangents(const Mesh& mesh);
 double uvJacobianCondition(const Mesh& mesh, std::size_t tri);
 
 // Angle in degrees between Lengyel's tangent and Kilgard's T_i at every corner, and
-// between the bitangents: how far the two conventions disagree on this mesh.
+// between the bitangents: how far the two conventions disagree on this mesh (robust
+// formulation of both, so a fallback corner, where both take the same frame, adds 0).
 struct ConventionDifference {
   double maxTangentDeg = 0, meanTangentDeg = 0;
   double maxBitangentDeg = 0, meanBitangentDeg = 0;

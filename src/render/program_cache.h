@@ -49,7 +49,7 @@ struct VariantKey {
   std::uint32_t features;  // kFeature* | lightCountBits(n)
   bool capture = false;    // geometry stage also writes its frames to transform feedback
   Fault fault = Fault::kNone;
-  bool naive = false;      // gs: Lengyel's text as written instead of the robust formulation
+  bool naive = false;      // gs, gs-kilgard: Lengyel's / Kilgard's text as written instead of the robust formulation
   std::uint32_t packed() const {
     return features | (std::uint32_t(setup) << 16) | (std::uint32_t(capture) << 20) | (std::uint32_t(fault) << 21) |
            (std::uint32_t(naive) << 24);

@@ -29,8 +29,9 @@ struct GlInfo {
   std::string vendor, renderer, version;
 };
 
-// How the gs and cpu paths build their frames: the formulation (robust by default, or
-// Lengyel's text as written) and, for tests of the checks, a fault injected into gs.
+// How the gs, gs-kilgard and cpu paths build their frames: the formulation (robust by
+// default, or Lengyel's and Kilgard's text as written) and, for tests of the checks, a
+// fault injected into gs.
 struct SetupOptions {
   Fault fault = Fault::kNone;
   Formulation formulation = Formulation::kRobust;
@@ -91,7 +92,8 @@ class Renderer {
   // The variant a (scene, path) pair uses.
   static VariantKey variantFor(const Scene& scene, Path path, const SetupOptions& setup = {}) {
     const Setup s = setup.passthroughGs && path == Path::kCpu ? Setup::kAttributePassthroughGs : setupOf(path);
-    return {s, scene.features, false, setup.fault, setup.formulation == Formulation::kNaive && (path == Path::kGs || path == Path::kCpu)};
+    return {s, scene.features, false, setup.fault, setup.formulation == Formulation::kNaive &&
+                                                      (path == Path::kGs || path == Path::kGsKilgard || path == Path::kCpu)};
   }
 
  private:
