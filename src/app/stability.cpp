@@ -38,20 +38,50 @@ double frameAngle(glm::dvec3 t, glm::dvec3 b, glm::dvec3 n, const ReferenceCorne
 }
 
 // Robust frame in double from the intended (unrounded) geometry, against the one from
-// the float inputs: what input rounding alone costs.
-double inputError(const StabilityCase& c, const std::vector<ReferenceCorner>& ref) {
+// the float inputs: what input rounding alone costs (the tangent row, in `convention`).
+double inputError(const StabilityCase& c, const std::vector<ReferenceCorner>& ref, FrameConvention convention) {
   double worst = 0;
   for (std::size_t tri = 0; tri < c.mesh.triangleCount(); ++tri) {
     const auto P = [&](int k) { return c.intendedPositions[c.mesh.indices[3 * tri + std::size_t(k)]]; };
     const auto W = [&](int k) { return c.intendedTexcoords[c.mesh.indices[3 * tri + std::size_t(k)]]; };
     const RobustTriangle<double> rt = robustTriangle<double>(P(0), P(1), P(2), W(0), W(1), W(2));
     for (int k = 0; k < 3; ++k) {
-      const RobustCorner<double> rc = robustTangent<double>(glm::dvec3(c.mesh.normals[c.mesh.indices[3 * tri + std::size_t(k)]]), rt);
+      const glm::dvec3 n(c.mesh.normals[c.mesh.indices[3 * tri + std::size_t(k)]]);
+      const glm::dvec3 t = convention == FrameConvention::kKilgard ? robustKilgardFrame<double>(n, rt).rows.t
+                                                                   : glm::dvec3(robustTangent<double>(n, rt).tangent);
       const ReferenceCorner& r = ref[3 * tri + std::size_t(k)];
-      worst = std::max(worst, angleDegrees(glm::dvec3(rc.tangent), r.t));
+      worst = std::max(worst, angleDegrees(t, r.t));
     }
   }
   return worst;
+}
+
+// Kilgard's C++ twin in float (the geometry stage's arithmetic) from the float inputs:
+// rows and flags per corner, robust or as published.
+struct FloatKilgardCorner {
+  glm::vec3 t, b, n;
+  int flags = 0;
+};
+std::vector<FloatKilgardCorner> floatKilgardTwin(const Mesh& m, Formulation f) {
+  std::vector<FloatKilgardCorner> out(m.indices.size());
+  for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
+    const auto v = [&](int k) { return m.indices[3 * tri + std::size_t(k)]; };
+    const glm::vec3 p0 = m.positions[v(0)], p1 = m.positions[v(1)], p2 = m.positions[v(2)];
+    const glm::vec2 w0 = m.texcoords[v(0)], w1 = m.texcoords[v(1)], w2 = m.texcoords[v(2)];
+    const RobustTriangle<float> rt = robustTriangle<float>(p0, p1, p2, w0, w1, w2);
+    const KilgardGradients<float> g = kilgardGradients<float>(p0, p1, p2, w0, w1, w2);
+    for (int k = 0; k < 3; ++k) {
+      FloatKilgardCorner& o = out[3 * tri + std::size_t(k)];
+      if (f == Formulation::kRobust) {
+        const RobustKilgardCorner<float> kc = robustKilgardFrame<float>(m.normals[v(k)], rt);
+        o = {kc.rows.t, kc.rows.b, kc.rows.n, kc.flags};
+      } else {
+        const FrameRows<float> r = kilgardFrame<float>(normalizeMirror<float>(m.normals[v(k)]), g.cn, g.dn);
+        o = {r.t, r.b, r.n, 0};
+      }
+    }
+  }
+  return out;
 }
 
 std::size_t changedPixels(const ImageF& a, const ImageF& b) {
@@ -109,6 +139,73 @@ std::size_t zeroTexelCpuNaNs(bool naive) {
 // expectedFlags of the --mesh case: decided by the CPU twin, compared corner by corner.
 constexpr int kUserMeshFlags = -2;
 
+// The gs-kilgard rows of one case, robust then naive: the geometry stage's frames against
+// Kilgard's C++ twin in double from the same float inputs (error, frame check), its
+// decisions against the twin in float (the "cpu" columns) and the expectation, and its
+// 64x64 render (NaN pixels; for naive, pixels visibly different from robust).
+Status kilgardRows(Renderer& renderer, const StabilityCase& c, const Scene& scene, double condition, bool userMesh,
+                   std::vector<StabilityRow>& rows) {
+  const std::vector<ReferenceCorner> robustRef =
+      referenceCorners(scene, scene.draws[0], FrameConvention::kKilgard, Formulation::kRobust);
+  const double inputErr = inputError(c, robustRef, FrameConvention::kKilgard);
+  ImageF robustImage;
+  for (Formulation f : {Formulation::kRobust, Formulation::kNaive}) {
+    const std::vector<ReferenceCorner> ref =
+        f == Formulation::kRobust ? robustRef : referenceCorners(scene, scene.draws[0], FrameConvention::kKilgard, f);
+    StabilityRow r;
+    r.caseName = c.name, r.what = c.what, r.path = Path::kGsKilgard, r.formulation = f;
+    r.condition = condition, r.expectedFlags = c.expectedFlags, r.inputErrorDeg = inputErr;
+    const SetupOptions setup{Fault::kNone, f};
+    auto cap = renderer.captureFrames(scene, Path::kGsKilgard, setup);
+    if (!cap.isOk()) return cap.status();
+    const std::vector<CapturedCorner>& g = cap.value()[0];
+    const std::vector<FloatKilgardCorner> twin = floatKilgardTwin(c.mesh, f);
+    r.gsFlags = r.cpuFlags = 0;
+    std::size_t flagMismatches = 0;
+    for (std::size_t i = 0; i < g.size() && i < twin.size(); ++i) {
+      flagMismatches += g[i].flags != twin[i].flags ? 1 : 0;
+      const double eg = frameAngle(glm::dvec3(g[i].t), glm::dvec3(g[i].b), glm::dvec3(g[i].n), ref[i]);
+      const double ec = frameAngle(glm::dvec3(twin[i].t), glm::dvec3(twin[i].b), glm::dvec3(twin[i].n), ref[i]);
+      if (std::isnan(eg)) ++r.nanFramesGs;
+      else r.gsErrorDeg = std::max(r.gsErrorDeg, eg);
+      if (std::isnan(ec)) ++r.nanFramesCpu;
+      else r.cpuErrorDeg = std::max(r.cpuErrorDeg, ec);
+      r.gsFlags |= g[i].flags;
+      r.cpuFlags |= twin[i].flags;
+      r.flagsUniform = r.flagsUniform && g[i].flags == g[0].flags && twin[i].flags == twin[0].flags;
+    }
+    auto img = renderer.render(scene, Path::kGsKilgard, kSize, kSize, setup);
+    if (!img.isOk()) return img.status();
+    r.nanPixelsGs = nonFinitePixels(img.value());
+    if (f == Formulation::kRobust) robustImage = std::move(img.value());
+    else r.changedPixelsGs = changedPixels(img.value(), robustImage);
+    if (f == Formulation::kRobust) {
+      const FrameCheckReport check = checkFrames(scene, FrameConvention::kKilgard, cap.value(), Formulation::kRobust);
+      r.maxErrorOverBudget = check.maxErrorOverBudget;
+      std::string why;
+      if (userMesh) r.expectedFlags = r.cpuFlags;
+      if (g.size() != twin.size())
+        why = "captured " + std::to_string(g.size()) + " corners, expected " + std::to_string(twin.size());
+      else if (userMesh && flagMismatches > 0)
+        why = std::to_string(flagMismatches) + " corners where gs-kilgard and its twin took different fallbacks";
+      else if (!userMesh && (r.gsFlags != c.expectedFlags || r.cpuFlags != c.expectedFlags || !r.flagsUniform))
+        why = "fallback gs-kilgard " + frameFlagNames(r.gsFlags) + ", twin " + frameFlagNames(r.cpuFlags) + ", expected " +
+              frameFlagNames(c.expectedFlags);
+      else if (!check.pass())
+        why = check.firstFailure;
+      else if (r.nanFramesGs + r.nanFramesCpu + r.nanPixelsGs > 0)
+        why = "non-finite output";
+      r.pass = why.empty();
+      r.verdict = r.pass ? "pass" : "FAIL";
+      r.note = why;
+    } else {
+      r.verdict = naiveVerdict(r);
+    }
+    rows.push_back(r);
+  }
+  return Status::ok();
+}
+
 }  // namespace
 
 Result<std::vector<StabilityRow>> runStability(Renderer& renderer, const Mesh* extra, const std::string& extraName) {
@@ -145,7 +242,7 @@ Result<std::vector<StabilityRow>> runStability(Renderer& renderer, const Mesh* e
         referenceCorners(scene, scene.draws[0], FrameConvention::kLengyel, Formulation::kRobust);
     double condition = 0;
     for (std::size_t t = 0; t < c.mesh.triangleCount(); ++t) condition = std::max(condition, uvJacobianCondition(c.mesh, t));
-    const double inputErr = inputError(c, robustRef);
+    const double inputErr = inputError(c, robustRef, FrameConvention::kLengyel);
     ImageF robustImage[2];
     for (Formulation f : {Formulation::kRobust, Formulation::kNaive}) {
       // Each formulation against its own double twin from the same float inputs: what
@@ -209,6 +306,7 @@ Result<std::vector<StabilityRow>> runStability(Renderer& renderer, const Mesh* e
       }
       rows.push_back(r);
     }
+    if (Status st = kilgardRows(renderer, c, scene, condition, userMesh, rows); !st) return st;
   }
   return rows;
 }

@@ -1,5 +1,6 @@
 // gsbump app: running the stability battery (core/stability_battery.h) on a GL context,
-// through the gs and cpu paths, in the robust and the naive formulation.
+// through the gs and cpu paths and through gs-kilgard, in the robust and the naive
+// formulation.
 #pragma once
 
 #include <string>
@@ -12,6 +13,10 @@ namespace gsb {
 
 struct StabilityRow {
   std::string caseName, what;
+  // kGs: the gs frame capture and render against the cpu path (Lengyel). kGsKilgard: the
+  // gs-kilgard capture and render against its C++ twin evaluated in float (the cpu
+  // columns: its flags, its frame error and NaN frames; no image).
+  Path path = Path::kGs;
   Formulation formulation = Formulation::kRobust;
   double condition = 0;          // UV-Jacobian condition number (max over triangles)
   int expectedFlags = 0;
@@ -30,7 +35,8 @@ struct StabilityRow {
   bool pass = true;              // robust rows: the case's expected outcome holds
 };
 
-// All cases, robust then naive row for each. Rejected cases have one row.
+// All cases: for each, the gs rows (robust, naive), then the gs-kilgard rows (robust,
+// naive). Rejected cases have one row; the CPU-only 'tangent = up' case has gs rows only.
 // `extra` (--mesh FILE, merged into one mesh) is run as one more case after the battery,
 // named `extraName`: no fallback is known in advance, so its robust row passes when the
 // gs and cpu paths took the same fallback at every corner, the frame check passes and

@@ -1,6 +1,6 @@
-// The stability battery on the CPU: the robust twin takes each case's expected fallback,
-// in double (the cpu path) and in float (the geometry shader's arithmetic), and never
-// produces a non-finite frame; the naive twin fails where it must.
+// The stability battery on the CPU: the robust twins (Lengyel's and Kilgard's) take each
+// case's expected fallback, in double (the cpu path) and in float (the geometry shader's
+// arithmetic), and never produce a non-finite frame; the naive twins fail where they must.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,6 +50,64 @@ TEST(Stability, Float32TwinDecidesLikeTheDoubleOne) {
         EXPECT_TRUE(finite4(rc.tangent)) << c.name;
       }
     }
+  }
+}
+
+TEST(Stability, RobustKilgardTwinTakesTheExpectedFallbackEverywhere) {
+  // gs-kilgard's twin, in double and in float, on every case: the same flags as the
+  // robust Lengyel frame (the battery's expectation), finite rows, and where it falls
+  // back an orthonormal frame around a unit N.
+  int cases = 0;
+  for (const StabilityCase& c : stabilityBattery()) {
+    if (c.rejected || c.cpuOnly) continue;
+    ++cases;
+    const Mesh& m = c.mesh;
+    for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
+      const auto v = [&](int k) { return m.indices[3 * tri + std::size_t(k)]; };
+      const RobustTriangle<float> rf = robustTriangle<float>(m.positions[v(0)], m.positions[v(1)], m.positions[v(2)],
+                                                             m.texcoords[v(0)], m.texcoords[v(1)], m.texcoords[v(2)]);
+      const RobustTriangle<double> rd = robustTriangle<double>(
+          glm::dvec3(m.positions[v(0)]), glm::dvec3(m.positions[v(1)]), glm::dvec3(m.positions[v(2)]),
+          glm::dvec2(m.texcoords[v(0)]), glm::dvec2(m.texcoords[v(1)]), glm::dvec2(m.texcoords[v(2)]));
+      for (int k = 0; k < 3; ++k) {
+        const RobustKilgardCorner<float> kf = robustKilgardFrame<float>(m.normals[v(k)], rf);
+        const RobustKilgardCorner<double> kd = robustKilgardFrame<double>(glm::dvec3(m.normals[v(k)]), rd);
+        EXPECT_EQ(kf.flags, c.expectedFlags) << c.name << ": " << frameFlagNames(kf.flags);
+        EXPECT_EQ(kd.flags, c.expectedFlags) << c.name << ": " << frameFlagNames(kd.flags);
+        for (const glm::vec3& r : {kf.rows.t, kf.rows.b, kf.rows.n})
+          EXPECT_TRUE(std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z)) << c.name;
+        EXPECT_NEAR(glm::length(kd.rows.n), 1.0, 1e-12) << c.name;
+        EXPECT_GT(glm::length(kd.rows.t), 0.5) << c.name << ": no collapsed row";
+        EXPECT_GT(glm::length(kd.rows.b), 0.5) << c.name << ": no collapsed row";
+        if (kd.flags & (kFlagBasisFromNormal | kFlagUnperturbed)) {
+          EXPECT_NEAR(glm::dot(kd.rows.t, kd.rows.b), 0.0, 1e-12) << c.name;
+          EXPECT_GT(glm::dot(glm::cross(kd.rows.t, kd.rows.b), kd.rows.n), 0.999) << c.name;
+        }
+      }
+    }
+  }
+  EXPECT_GT(cases, 25);
+}
+
+TEST(Stability, NaiveKilgardTwinFailsWhereTheGradientsVanish) {
+  // As published: normalize(D) with D = s1 e2 - s2 e1 = 0 (a shared corner, texcoords
+  // tiled so far their deltas round to 0) and normalize(N) with N = 0 are NaN.
+  for (const char* name : {"uv-shared-corner", "tiled-uv-1e+06", "zero-normal"}) {
+    bool found = false;
+    for (const StabilityCase& c : stabilityBattery()) {
+      if (c.name != name) continue;
+      found = true;
+      const Mesh& m = c.mesh;
+      bool anyNaN = false;
+      const KilgardGradients<float> g = kilgardGradients<float>(m.positions[0], m.positions[1], m.positions[2], m.texcoords[0],
+                                                                m.texcoords[1], m.texcoords[2]);
+      for (int k = 0; k < 3; ++k) {
+        const FrameRows<float> f = kilgardFrame<float>(normalizeMirror<float>(m.normals[std::size_t(k)]), g.cn, g.dn);
+        anyNaN = anyNaN || !std::isfinite(f.t.x + f.t.y + f.t.z + f.b.x + f.b.y + f.b.z);
+      }
+      EXPECT_TRUE(anyNaN) << name << ": Kilgard as published was expected to produce NaN here";
+    }
+    EXPECT_TRUE(found) << name;
   }
 }
 
