@@ -10,6 +10,7 @@ add_executable(gsbump_unit_tests
   stability_test.cpp
   displacement_test.cpp
   fast_tangents_test.cpp
+  placement_test.cpp
 )
 target_link_libraries(gsbump_unit_tests PRIVATE gsbump_core GTest::gtest_main gsbump_warnings)
 gtest_discover_tests(gsbump_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
