@@ -2,7 +2,8 @@
 // bytes (8 int16: position xyz, normal xyz, texcoord st, each /256, so within +-128 and
 // with exact zeros and repeats common), then each triangle 3 bytes of indices modulo the
 // vertex count. Checks the robust formulation's promise: finite input -> finite
-// tangents with w = +-1, whatever the degeneracy (docs/stability.md).
+// tangents with w = +-1 (cpu, cpu-smooth) and finite frames (gs-kilgard's twin), whatever
+// the degeneracy (docs/stability.md).
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -34,7 +35,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (v.w != 1.0f && v.w != -1.0f) std::abort();
   }
   (void)gsb::cornerTangents(m, gsb::Formulation::kNaive);  // may be NaN by design; must not crash
-  (void)gsb::smoothVertexTangents(m);
+  // cpu-smooth and gs-kilgard's twin are robust too: finite, w = +-1 / finite rows.
+  for (const glm::vec4& v : gsb::smoothVertexTangents(m)) {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) std::abort();
+    if (v.w != 1.0f && v.w != -1.0f) std::abort();
+  }
+  for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
+    const auto P = [&](int c) { return m.positions[m.indices[3 * tri + std::size_t(c)]]; };
+    const auto W = [&](int c) { return m.texcoords[m.indices[3 * tri + std::size_t(c)]]; };
+    const gsb::RobustTriangle<float> rt = gsb::robustTriangle<float>(P(0), P(1), P(2), W(0), W(1), W(2));
+    for (int c = 0; c < 3; ++c) {
+      const gsb::FrameRows<float> f = gsb::robustKilgardFrame<float>(m.normals[m.indices[3 * tri + std::size_t(c)]], rt).rows;
+      for (const glm::vec3& r : {f.t, f.b, f.n})
+        if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z)) std::abort();
+    }
+  }
   (void)gsb::kilgardVersusLengyel(m);
   return 0;
 }

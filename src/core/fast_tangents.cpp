@@ -409,7 +409,9 @@ GSB_SCALAR_LOOP void recordsToAos(VertexStage& s, int from, int n) {
 // Per triangle: Lengyel's dP/ds, dP/dt (with 1/det, as smoothVertexTangents) and a
 // first-order bound on each one's float32 error (docs/cpu-tangents.md):
 //   |dc| <= u |r| (3 Ls + (3 kappa + 4) |num|_1),  kappa = (|s1 t2| + |s2 t1|) / |det|.
-// A triangle outside the fast range gets a NaN bound, which poisons its vertices' sums.
+// A triangle outside the fast range gets a NaN bound, which poisons its vertices' sums;
+// so does one that may be UV-degenerate (|det| <= 2 eps (|s1 t2| + |s2 t1|), twice the
+// robust test), which the reference leaves out of its sums.
 GSB_ALWAYS_INLINE void triangleKernel(VertexStage& __restrict s, int n) {
   for (int i = 0; i < n; ++i) {
     const float e1x = s.px[1][i] - s.px[0][i], e1y = s.py[1][i] - s.py[0][i], e1z = s.pz[1][i] - s.pz[0][i];
@@ -438,7 +440,7 @@ GSB_ALWAYS_INLINE void triangleKernel(VertexStage& __restrict s, int n) {
     const float kap = 3.0f * (terms * ar) + 4.0f;
     const int ok = inRange(ee1, kRangeLow, kRangeHigh) & inRange(ee2, kRangeLow, kRangeHigh) &
                    inRange(dd1, kRangeLow, kRangeHigh) & inRange(dd2, kRangeLow, kRangeHigh) & int(terms >= kTiny) &
-                   int(aa >= kTiny) & int(bb >= kTiny);
+                   int(aa >= kTiny) & int(bb >= kTiny) & int(std::fabs(det) > kUvTest * terms);
     s.rec[0][i] = ax * r;
     s.rec[1][i] = ay * r;
     s.rec[2][i] = az * r;
@@ -615,29 +617,12 @@ GSB_TARGET_AVX512 FastTangentStats vertexAvx512(const Mesh& mesh, glm::vec4* out
 }
 #endif
 
-// The reference's code (smoothVertexTangents) for the vertices in `redo`: the same
-// double sums in the same triangle order, so bit-identical to it.
+// The reference's code (smoothVertexTangentsOf) for the vertices in `redo`: the same
+// double sums in the same triangle order and the same fallback chain, so bit-identical to
+// smoothVertexTangents.
 void vertexFallback(const Mesh& mesh, const std::vector<std::uint32_t>& redo, glm::vec4* out, std::uint32_t* slotOf) {
-  // slotOf (the count array, no longer needed) maps a vertex to 1 + its slot, or 0.
-  std::memset(slotOf, 0, sizeof(std::uint32_t) * mesh.vertexCount());
-  for (std::size_t i = 0; i < redo.size(); ++i) slotOf[redo[i]] = std::uint32_t(i + 1);
-  std::vector<glm::dvec3> tan1(redo.size(), glm::dvec3(0)), tan2(redo.size(), glm::dvec3(0));
-  for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
-    const std::uint32_t* k = &mesh.indices[3 * tri];
-    if (!slotOf[k[0]] && !slotOf[k[1]] && !slotOf[k[2]]) continue;
-    const CornerD a = cornerOf(mesh, tri, 0), b = cornerOf(mesh, tri, 1), c = cornerOf(mesh, tri, 2);
-    const TriangleDerivatives<double> d = lengyelTriangle<double>(a.p, b.p, c.p, a.uv, b.uv, c.uv);
-    for (int j = 0; j < 3; ++j) {
-      const std::uint32_t slot = slotOf[k[j]];
-      if (!slot) continue;
-      tan1[slot - 1] += d.sdir;
-      tan2[slot - 1] += d.tdir;
-    }
-  }
-  for (std::size_t i = 0; i < redo.size(); ++i) {
-    const glm::dvec3 n = glm::normalize(glm::dvec3(mesh.normals[redo[i]]));
-    out[redo[i]] = glm::vec4(lengyelTangent<double>(n, tan1[i], tan2[i]));
-  }
+  // slotOf: the count array, no longer needed, as the reference's scratch.
+  smoothVertexTangentsOf(mesh, redo, slotOf, out);
 }
 
 // Which compilation runs: the one asked for where the CPU has it, else the best one

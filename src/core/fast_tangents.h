@@ -52,15 +52,19 @@
 //   per-vertex: the triangle sums are accumulated in float32 with a running error
 //   bound (sum of each term's float32 error, from its alpha and det condition, plus
 //   the summation error from the vertex's valence); a triangle whose squared edge or
-//   texcoord-delta lengths leave [2^-40, 2^40], or whose |s1 t2| + |s2 t1| or squared
-//   numerators fall below 2^-100, poisons its vertices (NaN bound); a vertex stays on
+//   texcoord-delta lengths leave [2^-40, 2^40], whose |s1 t2| + |s2 t1| or squared
+//   numerators fall below 2^-100, or whose |det| <= 2 kDegenerateEps (|s1 t2| + |s2 t1|)
+//   (the reference leaves UV-degenerate triangles out), poisons its vertices (NaN
+//   bound); a vertex stays on
 //   the fast path when that bound is below 2^-14 of |sum dP/ds| and of |sum dP/dt|,
 //   sin(N, sum dP/ds) >
 //   2^-6, the handedness triple product is above 2^-10 of its scale, |N|^2 is in
-//   [2^-16, 2^16] and everything is finite. Otherwise the vertex is recomputed by the
-//   reference's own double code (same summation order: bit-identical to
-//   smoothVertexTangents, NaN included where the reference gives NaN). Agreement
-//   bound: fastVertexTangentBounds.
+//   [2^-16, 2^16] and everything is finite. Such a vertex takes no fallback in the
+//   reference (its sum is at least 7 * 2^-10 of the sum of its terms' lengths, far above
+//   the 2^-18 cancellation test, and 2^-6 > 2^-10). Otherwise the vertex is recomputed by
+//   the reference's own double code (smoothVertexTangentsOf: same summation order and
+//   fallback chain, bit-identical to smoothVertexTangents). Agreement bound:
+//   fastVertexTangentBounds.
 //
 // Arithmetic: float32 only, no libm calls (sqrt is the IEEE instruction, the file is
 // built with -fno-math-errno, never -ffast-math), reciprocal square roots as 1/sqrt(x)
@@ -114,8 +118,8 @@ struct FastVertexWorkspace {
 };
 
 // Per-vertex (smooth) Lengyel tangents into `out` (vertexCount()). Same results as
-// smoothVertexTangents(mesh): identical w (and NaN where it gives NaN), xyz within
-// fastVertexTangentBounds.
+// smoothVertexTangents(mesh): identical w (and NaN where it gives NaN, which for finite
+// input it never does), xyz within fastVertexTangentBounds.
 FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, FastVertexWorkspace& work,
                                     FastIsa isa = FastIsa::kAuto);
 std::vector<glm::vec4> fastVertexTangents(const Mesh& mesh, FastIsa isa = FastIsa::kAuto);

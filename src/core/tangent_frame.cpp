@@ -1,6 +1,7 @@
 #include "core/tangent_frame.h"
 
 #include <algorithm>
+#include <cstring>
 #include <numbers>
 
 namespace gsb {
@@ -63,22 +64,143 @@ void robustTriangleCorners(const Mesh& mesh, std::size_t tri, glm::vec4* tangent
   }
 }
 
-std::vector<glm::vec4> smoothVertexTangents(const Mesh& mesh) {
-  std::vector<glm::dvec3> tan1(mesh.vertexCount(), glm::dvec3(0)), tan2(mesh.vertexCount(), glm::dvec3(0));
+namespace {
+
+// Which vertices a smooth-tangent pass computes: slot(v) is 1 + v's index among them, or
+// 0; vertex(i) is the i-th of them.
+struct AllVertices {
+  std::size_t slot(std::uint32_t v) const { return std::size_t(v) + 1; }
+  std::uint32_t vertex(std::size_t i) const { return std::uint32_t(i); }
+};
+struct ListedVertices {
+  const std::uint32_t* slotOf;
+  const std::vector<std::uint32_t>* list;
+  std::size_t slot(std::uint32_t v) const { return slotOf[v]; }
+  std::uint32_t vertex(std::size_t i) const { return (*list)[i]; }
+};
+
+// smoothVertexTangents for `count` selected vertices (header: the fallback chain).
+template <class Map>
+void smoothTangentsImpl(const Mesh& mesh, std::size_t count, const Map& map, glm::vec4* out, int* flags, glm::vec3* normals) {
+  std::vector<glm::dvec3> tan1(count, glm::dvec3(0)), tan2(count, glm::dvec3(0));
+  std::vector<double> len1(count, 0.0), len2(count, 0.0);
   for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
-    const TriangleDerivatives<double> d = derivativesOf(mesh, tri);
-    for (int c = 0; c < 3; ++c) {
-      const std::uint32_t v = mesh.indices[3 * tri + std::size_t(c)];
-      tan1[v] += d.sdir;
-      tan2[v] += d.tdir;
+    const std::uint32_t* k = &mesh.indices[3 * tri];
+    const std::size_t slots[3] = {map.slot(k[0]), map.slot(k[1]), map.slot(k[2])};
+    if (!slots[0] && !slots[1] && !slots[2]) continue;
+    const CornerD a = cornerOf(mesh, tri, 0), b = cornerOf(mesh, tri, 1), c = cornerOf(mesh, tri, 2);
+    if (uvDegenerate<double>(a.uv, b.uv, c.uv)) continue;
+    const TriangleDerivatives<double> d = lengyelTriangle<double>(a.p, b.p, c.p, a.uv, b.uv, c.uv);
+    const double ls = glm::length(d.sdir), lt = glm::length(d.tdir);
+    for (std::size_t slot : slots) {
+      if (!slot) continue;
+      tan1[slot - 1] += d.sdir;
+      tan2[slot - 1] += d.tdir;
+      len1[slot - 1] += ls;
+      len2[slot - 1] += lt;
     }
   }
-  std::vector<glm::vec4> out(mesh.vertexCount());
-  for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
-    const glm::dvec3 n = glm::normalize(glm::dvec3(mesh.normals[v]));
-    out[v] = glm::vec4(lengyelTangent<double>(n, tan1[v], tan2[v]));
+  const double eps = kDegenerateEps, collapse2 = kCollapseEps * kCollapseEps;
+  // A sum is usable when it did not cancel (to zero or nearly) relative to its terms.
+  const auto usable = [&](glm::dvec3 sum, double len) { return glm::length(sum) > eps * len; };
+  const auto store = [&](std::uint32_t v, glm::dvec4 t, glm::dvec3 n, int f) {
+    out[v] = glm::vec4(t);
+    if (flags) flags[v] = f;
+    if (normals) normals[v] = glm::vec3(n);
+  };
+  std::vector<std::size_t> redo;  // slots that need the fallback chain
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t v = map.vertex(i);
+    const glm::dvec3 nIn(mesh.normals[v]);
+    glm::dvec3 n;
+    if (safeNormalize<double>(nIn, n) && usable(tan1[i], len1[i])) {
+      n = glm::normalize(nIn);  // as the classic code: bit-identical results where it is well defined
+      const glm::dvec3 tp = tan1[i] - n * glm::dot(n, tan1[i]);
+      if (glm::dot(tp, tp) > collapse2 * glm::dot(tan1[i], tan1[i])) {
+        store(v, lengyelTangent<double>(n, tan1[i], tan2[i]), n, kFlagNone);
+        continue;
+      }
+    }
+    redo.push_back(i);
   }
+  if (redo.empty()) return;
+  // The fallback vertices only: the incident faces' normals and UV tests.
+  std::vector<std::size_t> redoOf(count, 0);
+  for (std::size_t r = 0; r < redo.size(); ++r) redoOf[redo[r]] = r + 1;
+  std::vector<glm::dvec3> face(redo.size(), glm::dvec3(0));
+  std::vector<std::size_t> incident(redo.size(), 0), degenerate(redo.size(), 0);
+  for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
+    const std::uint32_t* k = &mesh.indices[3 * tri];
+    std::size_t rs[3];
+    for (int j = 0; j < 3; ++j) {
+      const std::size_t slot = map.slot(k[j]);
+      rs[j] = slot ? redoOf[slot - 1] : 0;
+    }
+    if (!rs[0] && !rs[1] && !rs[2]) continue;
+    const CornerD a = cornerOf(mesh, tri, 0), b = cornerOf(mesh, tri, 1), c = cornerOf(mesh, tri, 2);
+    const glm::dvec3 f = glm::cross(b.p - a.p, c.p - a.p);
+    const bool deg = uvDegenerate<double>(a.uv, b.uv, c.uv);
+    for (std::size_t r : rs) {
+      if (!r) continue;
+      face[r - 1] += f;
+      ++incident[r - 1];
+      degenerate[r - 1] += deg ? 1 : 0;
+    }
+  }
+  for (std::size_t r = 0; r < redo.size(); ++r) {
+    const std::size_t i = redo[r];
+    const std::uint32_t v = map.vertex(i);
+    const glm::dvec3 nIn(mesh.normals[v]);
+    int f = kFlagNone;
+    glm::dvec3 n;
+    if (safeNormalize<double>(nIn, n)) {
+      n = glm::normalize(nIn);
+    } else if (safeNormalize<double>(face[r], n)) {
+      f |= kFlagFaceNormal;
+    } else {
+      store(v, glm::dvec4(1, 0, 0, 1), glm::dvec3(0, 0, 1), kFlagUnperturbed);
+      continue;
+    }
+    const glm::dvec3 s = tan1[i], t = tan2[i];
+    const bool sOk = usable(s, len1[i]);
+    if (sOk) {
+      const glm::dvec3 tp = s - n * glm::dot(n, s);
+      if (glm::dot(tp, tp) > collapse2 * glm::dot(s, s)) {
+        store(v, lengyelTangent<double>(n, s, t), n, f);
+        continue;
+      }
+    }
+    if (usable(t, len2[i])) {
+      const glm::dvec3 bp = t - n * glm::dot(n, t);
+      if (glm::dot(bp, bp) > collapse2 * glm::dot(t, t)) {
+        const double w = sOk && glm::dot(glm::cross(n, s), t) < 0 ? -1.0 : 1.0;
+        store(v, glm::dvec4(glm::cross(normalizeMirror<double>(bp), n) * w, w), n, f | kFlagFromBitangent);
+        continue;
+      }
+    }
+    glm::dvec3 b1, b2;
+    duffBasis<double>(n, b1, b2);
+    if (incident[r] > 0 && degenerate[r] == incident[r]) f |= kFlagUvDegenerate;
+    store(v, glm::dvec4(b1, 1.0), n, f | kFlagBasisFromNormal);
+  }
+}
+
+}  // namespace
+
+std::vector<glm::vec4> smoothVertexTangents(const Mesh& mesh, std::vector<int>* flags, std::vector<glm::vec3>* normals) {
+  std::vector<glm::vec4> out(mesh.vertexCount());
+  if (flags) flags->assign(mesh.vertexCount(), kFlagNone);
+  if (normals) normals->assign(mesh.vertexCount(), glm::vec3(0));
+  smoothTangentsImpl(mesh, mesh.vertexCount(), AllVertices{}, out.data(), flags ? flags->data() : nullptr,
+                     normals ? normals->data() : nullptr);
   return out;
+}
+
+void smoothVertexTangentsOf(const Mesh& mesh, const std::vector<std::uint32_t>& vertices, std::uint32_t* slotScratch,
+                            glm::vec4* out, int* flags, glm::vec3* normals) {
+  std::memset(slotScratch, 0, sizeof(std::uint32_t) * mesh.vertexCount());
+  for (std::size_t i = 0; i < vertices.size(); ++i) slotScratch[vertices[i]] = std::uint32_t(i + 1);
+  smoothTangentsImpl(mesh, vertices.size(), ListedVertices{slotScratch, &vertices}, out, flags, normals);
 }
 
 double uvJacobianCondition(const Mesh& mesh, std::size_t tri) {

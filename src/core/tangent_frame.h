@@ -428,9 +428,45 @@ std::vector<glm::vec4> cornerTangents(const Mesh& mesh, Formulation f = Formulat
 // construction.
 void robustTriangleCorners(const Mesh& mesh, std::size_t tri, glm::vec4* tangents, glm::vec3* normals, int* flags);
 
-// The `cpu-smooth` path: classic per-vertex Lengyel. dP/ds and dP/dt are summed over
-// the triangles sharing a vertex, then Gram-Schmidt and w = sign(dot(cross(N,tan1),tan2)).
-std::vector<glm::vec4> smoothVertexTangents(const Mesh& mesh);
+// The UV test of robustTriangle on its own (the same code, so the same decision):
+// texcoord deltas pre-scaled, degenerate when |det| <= kDegenerateEps (|s1 t2| + |s2 t1|)
+// or when their largest component is below FLT_MIN.
+template <class T>
+bool uvDegenerate(Vec2<T> w0, Vec2<T> w1, Vec2<T> w2) {
+  Vec2<T> d1 = w1 - w0, d2 = w2 - w0;
+  const bool uvOk = scaleToUnit<T, 2>(d1, d2);
+  const T det = d1.x * d2.y - d2.x * d1.y;
+  return !uvOk || std::abs(det) <= T(kDegenerateEps) * (std::abs(d1.x * d2.y) + std::abs(d2.x * d1.y));
+}
+
+// The `cpu-smooth` path: classic per-vertex Lengyel. dP/ds and dP/dt (with 1/det) are
+// summed over the triangles sharing a vertex, then Gram-Schmidt and
+// w = sign(dot(cross(N, tan1), tan2)), in double. Robust at the vertex level: where that
+// is well defined the result is exactly Lengyel's; elsewhere a fallback, flagged per vertex
+// (`flags`, FrameFlag bits), the same frames the per-corner robust path documents:
+//   - UV-degenerate triangles (uvDegenerate, the robust per-corner test) add nothing
+//     (their 1/det is infinite or meaningless); zero-area ones add their finite terms;
+//   - vertex normal unusable (below FLT_MIN): the sum of the incident faces' cross(e1, e2)
+//     stands in (face-normal); if that is zero too: T = (1, 0, 0), w = +1, normal
+//     (0, 0, 1) (unperturbed);
+//   - tan1 usable when |tan1| > kDegenerateEps * sum |dP/ds| (it did not cancel to zero
+//     or nearly, relative to its terms) and sin(N, tan1) > kCollapseEps: Lengyel;
+//   - else tan2 usable likewise (from-bitangent): B = normalize(tan2 - N (N.tan2)),
+//     w as above where tan1 did not cancel, else +1, T = w B x N;
+//   - else (every incident triangle UV-degenerate, no incident triangle, or both sums
+//     cancelled or along N): T = the Duff et al. basis vector b1 around N, w = +1
+//     (basis-from-normal, with uv-degenerate when every incident triangle was).
+// Never a zero or non-finite tangent for finite input. `normals` (if not null) receives
+// the unit normal each vertex's frame is built around (the face normal where the vertex
+// normal was unusable), as cornerTangents does.
+std::vector<glm::vec4> smoothVertexTangents(const Mesh& mesh, std::vector<int>* flags = nullptr,
+                                            std::vector<glm::vec3>* normals = nullptr);
+// The same for the listed vertices only (each at most once), written to out[v] and, if
+// not null, flags[v] and normals[v]: the same sums in the same triangle order, so the
+// results are bit-identical to smoothVertexTangents'. `slotScratch` has vertexCount()
+// entries of scratch memory. The fast generator's fallback (fast_tangents.h) calls it.
+void smoothVertexTangentsOf(const Mesh& mesh, const std::vector<std::uint32_t>& vertices, std::uint32_t* slotScratch,
+                            glm::vec4* out, int* flags = nullptr, glm::vec3* normals = nullptr);
 
 // 2-norm condition number of the UV Jacobian [[s1, s2], [t1, t2]] of a triangle
 // (1 for an isotropic mapping, infinite for det = 0).

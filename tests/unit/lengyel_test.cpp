@@ -1,7 +1,10 @@
 // Lengyel's per-triangle solve and the per-vertex tangent on hand-computed triangles.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/tangent_frame.h"
+#include "core/torus.h"
 
 namespace gsb {
 namespace {
@@ -81,6 +84,154 @@ TEST(Lengyel, SmoothTangentsCancelAcrossAMirrorSeamUnlessSplit) {
   const std::vector<glm::vec4> t = smoothVertexTangents(m);
   for (std::size_t v = 0; v < 4; ++v) EXPECT_EQ(t[v].w, 1.0f);
   for (std::size_t v = 4; v < 8; ++v) EXPECT_EQ(t[v].w, -1.0f);
+}
+
+// ------------------------------------------------------------ cpu-smooth, robust
+
+// The classic per-vertex Lengyel code the robust smoothVertexTangents must equal to the
+// bit where it is well defined.
+std::vector<glm::vec4> classicSmooth(const Mesh& mesh) {
+  std::vector<glm::dvec3> tan1(mesh.vertexCount(), glm::dvec3(0)), tan2(mesh.vertexCount(), glm::dvec3(0));
+  for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
+    const CornerD a = cornerOf(mesh, tri, 0), b = cornerOf(mesh, tri, 1), c = cornerOf(mesh, tri, 2);
+    const TriangleDerivatives<double> d = lengyelTriangle<double>(a.p, b.p, c.p, a.uv, b.uv, c.uv);
+    for (int k = 0; k < 3; ++k) {
+      tan1[mesh.indices[3 * tri + std::size_t(k)]] += d.sdir;
+      tan2[mesh.indices[3 * tri + std::size_t(k)]] += d.tdir;
+    }
+  }
+  std::vector<glm::vec4> out(mesh.vertexCount());
+  for (std::size_t v = 0; v < mesh.vertexCount(); ++v)
+    out[v] = glm::vec4(lengyelTangent<double>(glm::normalize(glm::dvec3(mesh.normals[v])), tan1[v], tan2[v]));
+  return out;
+}
+
+bool finite4(glm::vec4 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
+
+TEST(SmoothRobust, EqualsClassicLengyelOnGoodInput) {
+  TorusParams p;
+  p.tessS = 48, p.tessT = 24;
+  const Mesh m = makeTorus(p);
+  std::vector<int> flags;
+  const std::vector<glm::vec4> t = smoothVertexTangents(m, &flags);
+  const std::vector<glm::vec4> classic = classicSmooth(m);
+  for (std::size_t v = 0; v < t.size(); ++v) {
+    ASSERT_EQ(flags[v], kFlagNone) << "vertex " << v;
+    ASSERT_EQ(t[v], classic[v]) << "vertex " << v;
+  }
+}
+
+TEST(SmoothRobust, VertexWithOnlyUvDegenerateTrianglesTakesTheFlaggedBasis) {
+  // u clamped at 0.5: the vertices right of the clamp see only det = 0 triangles, where
+  // the classic code sums 1/0 into NaN. They get the Duff et al. basis vector around N,
+  // flagged uv-degenerate + basis-from-normal; the column on the clamp still has good
+  // triangles on its left and keeps Lengyel's tangent; nothing is NaN or zero.
+  const Mesh m = makeGrid(4, 4, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, [](float a, float b) { return glm::vec2(std::min(a, 0.5f), b); });
+  std::vector<int> flags;
+  std::vector<glm::vec3> normals;
+  const std::vector<glm::vec4> t = smoothVertexTangents(m, &flags, &normals);
+  const std::vector<glm::vec4> classic = classicSmooth(m);
+  int fallbacks = 0;
+  for (std::size_t v = 0; v < t.size(); ++v) {
+    const float a = m.positions[v].x;
+    ASSERT_TRUE(finite4(t[v])) << "vertex " << v;
+    EXPECT_NEAR(glm::length(glm::vec3(t[v])), 1.0f, 1e-6f) << "vertex " << v;
+    EXPECT_NEAR(glm::dot(glm::vec3(t[v]), normals[v]), 0.0f, 1e-6f) << "vertex " << v;
+    EXPECT_EQ(normals[v], glm::vec3(0, 0, 1));
+    EXPECT_TRUE(std::abs(t[v].w) == 1.0f);
+    if (a > 0.5f) {
+      ++fallbacks;
+      EXPECT_EQ(flags[v], kFlagUvDegenerate | kFlagBasisFromNormal) << "vertex " << v << ": " << frameFlagNames(flags[v]);
+      glm::dvec3 b1, b2;
+      duffBasis<double>({0, 0, 1}, b1, b2);
+      EXPECT_EQ(glm::vec3(t[v]), glm::vec3(b1));
+      EXPECT_EQ(t[v].w, 1.0f);
+      EXPECT_FALSE(finite4(classic[v])) << "the classic code is NaN here";
+    } else {
+      EXPECT_EQ(flags[v], kFlagNone) << "vertex " << v;
+      EXPECT_NEAR(t[v].x, 1.0f, 1e-6f) << "vertex " << v;
+    }
+  }
+  EXPECT_EQ(fallbacks, 10);
+}
+
+TEST(SmoothRobust, CancellingSumsFallBackInsteadOfAZeroTangent) {
+  // Two triangles on a shared edge, the second one's u mirrored: at the shared vertices
+  // dP/ds sums to the zero vector (classic: normalize(0), NaN). dP/dt still adds up, so
+  // the frame is built from it (from-bitangent, w = +1); the unshared vertices keep their
+  // own triangle's tangent.
+  Mesh m;
+  m.positions = {{0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {-1, 0, 0}};
+  m.texcoords = {{0, 0}, {0, 1}, {1, 0}, {1, 0}};
+  m.normals.assign(4, glm::vec3(0, 0, 1));
+  m.indices = {0, 2, 1, 0, 1, 3};
+  std::vector<int> flags;
+  const std::vector<glm::vec4> t = smoothVertexTangents(m, &flags);
+  const std::vector<glm::vec4> classic = classicSmooth(m);
+  for (std::size_t v : {0u, 1u}) {
+    EXPECT_EQ(flags[v], kFlagFromBitangent) << "vertex " << v << ": " << frameFlagNames(flags[v]);
+    EXPECT_NEAR(glm::length(glm::vec3(t[v]) - glm::vec3(1, 0, 0)), 0.0f, 1e-6f) << "T = w B x N with B = +y";
+    EXPECT_EQ(t[v].w, 1.0f);
+    EXPECT_FALSE(finite4(classic[v]));
+  }
+  EXPECT_EQ(flags[2], kFlagNone);
+  EXPECT_EQ(t[2], glm::vec4(1, 0, 0, 1));
+  EXPECT_EQ(flags[3], kFlagNone);
+  EXPECT_EQ(t[3], glm::vec4(-1, 0, 0, -1));
+  // Both sums cancelling (u and v mirrored): nothing usable, the basis around N.
+  Mesh both;
+  both.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
+  both.texcoords = {{0, 0}, {1, 0}, {0, 1}, {1, 0}, {0, 1}};
+  both.normals.assign(5, glm::vec3(0, 0, 1));
+  both.indices = {0, 1, 2, 0, 3, 4};  // the second is the first rotated by 180 degrees: dP/ds, dP/dt negated
+  const std::vector<glm::vec4> tb = smoothVertexTangents(both, &flags);
+  EXPECT_EQ(flags[0], kFlagBasisFromNormal) << frameFlagNames(flags[0]);
+  EXPECT_NEAR(glm::length(glm::vec3(tb[0])), 1.0f, 1e-6f);
+  EXPECT_NEAR(tb[0].z, 0.0f, 1e-6f);
+}
+
+TEST(SmoothRobust, ZeroVertexNormalUsesTheIncidentFaces) {
+  Mesh m = makeGrid(2, 2, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, [](float a, float b) { return glm::vec2(a, b); });
+  m.normals[4] = glm::vec3(0);  // the centre vertex
+  std::vector<int> flags;
+  std::vector<glm::vec3> normals;
+  const std::vector<glm::vec4> t = smoothVertexTangents(m, &flags, &normals);
+  EXPECT_EQ(flags[4], kFlagFaceNormal);
+  EXPECT_EQ(normals[4], glm::vec3(0, 0, 1));
+  EXPECT_NEAR(t[4].x, 1.0f, 1e-6f);
+  EXPECT_EQ(t[4].w, 1.0f);
+  // No normal and no face (every incident triangle of zero area): unperturbed.
+  Mesh line;
+  line.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  line.texcoords = {{0, 0}, {1, 0}, {0, 1}};
+  line.normals.assign(3, glm::vec3(0));
+  line.indices = {0, 1, 2};
+  const std::vector<glm::vec4> tl = smoothVertexTangents(line, &flags, &normals);
+  for (std::size_t v = 0; v < 3; ++v) {
+    EXPECT_EQ(flags[v], kFlagUnperturbed);
+    EXPECT_EQ(tl[v], glm::vec4(1, 0, 0, 1));
+    EXPECT_EQ(normals[v], glm::vec3(0, 0, 1));
+  }
+}
+
+TEST(SmoothRobust, ListedVerticesAreBitIdenticalToTheWholeMesh) {
+  // smoothVertexTangentsOf (the fast generator's fallback) on a subset: the same bits and
+  // flags as smoothVertexTangents, fallbacks included.
+  Mesh m = makeGrid(6, 6, {0, 0, 0}, {1, 0, 0}, {0, 0.7f, 0.7f}, [](float a, float b) { return glm::vec2(std::min(a, 0.5f), b * b); });
+  m.normals[9] = glm::vec3(0);
+  std::vector<int> flags;
+  const std::vector<glm::vec4> all = smoothVertexTangents(m, &flags);
+  std::vector<std::uint32_t> some;
+  for (std::uint32_t v = 0; v < m.vertexCount(); v += 3) some.push_back(v);
+  std::vector<std::uint32_t> scratch(m.vertexCount());
+  std::vector<glm::vec4> out(m.vertexCount(), glm::vec4(-7));
+  std::vector<int> f(m.vertexCount(), -1);
+  smoothVertexTangentsOf(m, some, scratch.data(), out.data(), f.data());
+  for (std::uint32_t v : some) {
+    EXPECT_EQ(out[v], all[v]) << "vertex " << v;
+    EXPECT_EQ(f[v], flags[v]) << "vertex " << v;
+  }
+  EXPECT_EQ(out[1], glm::vec4(-7)) << "unlisted vertices are left alone";
 }
 
 }  // namespace
