@@ -79,30 +79,41 @@ struct ListedVertices {
   std::uint32_t vertex(std::size_t i) const { return (*list)[i]; }
 };
 
+double norm1(glm::dvec3 v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z); }
+
 // smoothVertexTangents for `count` selected vertices (header: the fallback chain).
 template <class Map>
 void smoothTangentsImpl(const Mesh& mesh, std::size_t count, const Map& map, glm::vec4* out, int* flags, glm::vec3* normals) {
-  std::vector<glm::dvec3> tan1(count, glm::dvec3(0)), tan2(count, glm::dvec3(0));
-  std::vector<double> len1(count, 0.0), len2(count, 0.0);
+  // Per vertex: the sums of dP/ds and dP/dt and of their 1-norms, one cache line.
+  struct Sums {
+    glm::dvec3 s{0.0};
+    double ls = 0;
+    glm::dvec3 t{0.0};
+    double lt = 0;
+  };
+  std::vector<Sums> acc(count);
   for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
     const std::uint32_t* k = &mesh.indices[3 * tri];
     const std::size_t slots[3] = {map.slot(k[0]), map.slot(k[1]), map.slot(k[2])};
     if (!slots[0] && !slots[1] && !slots[2]) continue;
-    const CornerD a = cornerOf(mesh, tri, 0), b = cornerOf(mesh, tri, 1), c = cornerOf(mesh, tri, 2);
-    if (uvDegenerate<double>(a.uv, b.uv, c.uv)) continue;
-    const TriangleDerivatives<double> d = lengyelTriangle<double>(a.p, b.p, c.p, a.uv, b.uv, c.uv);
-    const double ls = glm::length(d.sdir), lt = glm::length(d.tdir);
+    const glm::dvec2 w0(mesh.texcoords[k[0]]), w1(mesh.texcoords[k[1]]), w2(mesh.texcoords[k[2]]);
+    if (uvDegenerate<double>(w0, w1, w2)) continue;
+    const TriangleDerivatives<double> d = lengyelTriangle<double>(
+        glm::dvec3(mesh.positions[k[0]]), glm::dvec3(mesh.positions[k[1]]), glm::dvec3(mesh.positions[k[2]]), w0, w1, w2);
+    const double ls = norm1(d.sdir), lt = norm1(d.tdir);
     for (std::size_t slot : slots) {
       if (!slot) continue;
-      tan1[slot - 1] += d.sdir;
-      tan2[slot - 1] += d.tdir;
-      len1[slot - 1] += ls;
-      len2[slot - 1] += lt;
+      Sums& a = acc[slot - 1];
+      a.s += d.sdir;
+      a.ls += ls;
+      a.t += d.tdir;
+      a.lt += lt;
     }
   }
   const double eps = kDegenerateEps, collapse2 = kCollapseEps * kCollapseEps;
-  // A sum is usable when it did not cancel (to zero or nearly) relative to its terms.
-  const auto usable = [&](glm::dvec3 sum, double len) { return glm::length(sum) > eps * len; };
+  // A sum is usable when it did not cancel (to zero or nearly) relative to its terms
+  // (1-norms: no square roots, and |sum|_1 <= sum of the terms' |.|_1).
+  const auto usable = [&](glm::dvec3 sum, double len) { return norm1(sum) > eps * len; };
   const auto store = [&](std::uint32_t v, glm::dvec4 t, glm::dvec3 n, int f) {
     out[v] = glm::vec4(t);
     if (flags) flags[v] = f;
@@ -111,13 +122,17 @@ void smoothTangentsImpl(const Mesh& mesh, std::size_t count, const Map& map, glm
   std::vector<std::size_t> redo;  // slots that need the fallback chain
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint32_t v = map.vertex(i);
-    const glm::dvec3 nIn(mesh.normals[v]);
-    glm::dvec3 n;
-    if (safeNormalize<double>(nIn, n) && usable(tan1[i], len1[i])) {
-      n = glm::normalize(nIn);  // as the classic code: bit-identical results where it is well defined
-      const glm::dvec3 tp = tan1[i] - n * glm::dot(n, tan1[i]);
-      if (glm::dot(tp, tp) > collapse2 * glm::dot(tan1[i], tan1[i])) {
-        store(v, lengyelTangent<double>(n, tan1[i], tan2[i]), n, kFlagNone);
+    const glm::vec3 nf = mesh.normals[v];
+    // safeNormalize's test (largest component at least FLT_MIN, finite), without its work.
+    const float m = std::max({std::abs(nf.x), std::abs(nf.y), std::abs(nf.z)});
+    const Sums& a = acc[i];
+    if (m >= kFloatMin && std::isfinite(m) && usable(a.s, a.ls)) {
+      const glm::dvec3 n = glm::normalize(glm::dvec3(nf));  // as the classic code: bit-identical where it is well defined
+      const glm::dvec3 tp = a.s - n * glm::dot(n, a.s);
+      if (glm::dot(tp, tp) > collapse2 * glm::dot(a.s, a.s)) {
+        // lengyelTangent(n, tan1, tan2), its projection computed once.
+        const double w = glm::dot(glm::cross(n, a.s), a.t) < 0.0 ? -1.0 : 1.0;
+        store(v, glm::dvec4(normalizeMirror<double>(tp), w), n, kFlagNone);
         continue;
       }
     }
@@ -161,8 +176,8 @@ void smoothTangentsImpl(const Mesh& mesh, std::size_t count, const Map& map, glm
       store(v, glm::dvec4(1, 0, 0, 1), glm::dvec3(0, 0, 1), kFlagUnperturbed);
       continue;
     }
-    const glm::dvec3 s = tan1[i], t = tan2[i];
-    const bool sOk = usable(s, len1[i]);
+    const glm::dvec3 s = acc[i].s, t = acc[i].t;
+    const bool sOk = usable(s, acc[i].ls);
     if (sOk) {
       const glm::dvec3 tp = s - n * glm::dot(n, s);
       if (glm::dot(tp, tp) > collapse2 * glm::dot(s, s)) {
@@ -170,7 +185,7 @@ void smoothTangentsImpl(const Mesh& mesh, std::size_t count, const Map& map, glm
         continue;
       }
     }
-    if (usable(t, len2[i])) {
+    if (usable(t, acc[i].lt)) {
       const glm::dvec3 bp = t - n * glm::dot(n, t);
       if (glm::dot(bp, bp) > collapse2 * glm::dot(t, t)) {
         const double w = sOk && glm::dot(glm::cross(n, s), t) < 0 ? -1.0 : 1.0;

@@ -449,8 +449,8 @@ bool uvDegenerate(Vec2<T> w0, Vec2<T> w1, Vec2<T> w2) {
 //   - vertex normal unusable (below FLT_MIN): the sum of the incident faces' cross(e1, e2)
 //     stands in (face-normal); if that is zero too: T = (1, 0, 0), w = +1, normal
 //     (0, 0, 1) (unperturbed);
-//   - tan1 usable when |tan1| > kDegenerateEps * sum |dP/ds| (it did not cancel to zero
-//     or nearly, relative to its terms) and sin(N, tan1) > kCollapseEps: Lengyel;
+//   - tan1 usable when |tan1|_1 > kDegenerateEps * sum |dP/ds|_1 (it did not cancel to
+//     zero or nearly, relative to its terms) and sin(N, tan1) > kCollapseEps: Lengyel;
 //   - else tan2 usable likewise (from-bitangent): B = normalize(tan2 - N (N.tan2)),
 //     w as above where tan1 did not cancel, else +1, T = w B x N;
 //   - else (every incident triangle UV-degenerate, no incident triangle, or both sums
