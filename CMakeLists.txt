@@ -87,6 +87,7 @@ add_library(gsbump_io STATIC
   src/io/gltf_loader.cpp
   src/io/gltf_writer.cpp
   src/io/tangent_export.cpp
+  src/io/flatten.cpp
   src/io/mesh_scene.cpp
 )
 target_include_directories(gsbump_io PUBLIC src)

@@ -30,17 +30,106 @@ struct Builder {
   std::string bin, views, accessors;
   int viewCount = 0, accessorCount = 0;
 
-  int add(const void* data, std::size_t bytes, int componentType, const char* type, std::size_t count, const std::string& extra = "") {
+  // A buffer view of `bytes` at a 4-byte aligned offset (every component type gsbump
+  // writes is at most 4 bytes). target: 34962 ARRAY_BUFFER, 34963 ELEMENT_ARRAY_BUFFER,
+  // 0 none (images). Tightly packed, one accessor per view, so no byteStride.
+  int view(const void* data, std::size_t bytes, int target) {
     while (bin.size() % 4) bin += '\0';
     const std::size_t offset = bin.size();
     bin.append(static_cast<const char*>(data), bytes);
-    views += std::string(viewCount ? "," : "") + "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" + std::to_string(bytes) + "}";
-    accessors += std::string(accessorCount ? "," : "") + "{\"bufferView\":" + std::to_string(viewCount) + ",\"componentType\":" +
+    views += std::string(viewCount ? "," : "") + "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" + std::to_string(bytes) +
+             (target ? ",\"target\":" + std::to_string(target) : std::string()) + "}";
+    return viewCount++;
+  }
+
+  int add(const void* data, std::size_t bytes, int componentType, const char* type, std::size_t count, int target, const std::string& extra = "") {
+    const int v = view(data, bytes, target);
+    accessors += std::string(accessorCount ? "," : "") + "{\"bufferView\":" + std::to_string(v) + ",\"componentType\":" +
                  std::to_string(componentType) + ",\"count\":" + std::to_string(count) + ",\"type\":\"" + type + "\"" + extra + "}";
-    ++viewCount;
     return accessorCount++;
   }
 };
+
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+// The JSON (without the buffer's uri) and the binary buffer; `embedImages` puts the
+// images into the buffer as buffer views (GLB) instead of data URIs (.gltf).
+struct Document {
+  std::string json;  // ends with "\"buffers\":[{\"byteLength\":N" still open: the caller closes it
+  std::string bin;
+};
+
+Document build(const LoadedAsset& a, const std::vector<std::optional<std::vector<glm::vec4>>>& tangents, bool embedImages) {
+  Builder b;
+  std::string meshes, nodes, sceneNodes;
+  // A part without texcoords has no TEXCOORD_0, so it cannot use a textured material (the
+  // textures would have no coordinates): it gets an untextured twin of its material.
+  const auto textured = [&](int m) { return m >= 0 && std::size_t(m) < a.materials.size() && (a.materials[std::size_t(m)].normalMap || a.materials[std::size_t(m)].baseColor); };
+  std::vector<int> untexturedOf(a.materials.size(), -1), untextured;
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    const LoadedPart& p = a.parts[i];
+    const Mesh& m = p.mesh;
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const glm::vec3& v : m.positions) lo = glm::min(lo, v), hi = glm::max(hi, v);
+    const std::string minmax = ",\"min\":[" + num(lo.x) + "," + num(lo.y) + "," + num(lo.z) + "],\"max\":[" + num(hi.x) + "," + num(hi.y) + "," + num(hi.z) + "]";
+    const int pos = b.add(m.positions.data(), m.positions.size() * 12, 5126, "VEC3", m.positions.size(), kArrayBuffer, minmax);
+    const int nor = b.add(m.normals.data(), m.normals.size() * 12, 5126, "VEC3", m.normals.size(), kArrayBuffer);
+    std::string attrs = "\"POSITION\":" + std::to_string(pos) + ",\"NORMAL\":" + std::to_string(nor);
+    if (p.hasTexcoords) {
+      std::vector<glm::vec2> uv(m.texcoords);
+      for (glm::vec2& t : uv) t.y = 1.0f - t.y;
+      attrs += ",\"TEXCOORD_0\":" + std::to_string(b.add(uv.data(), uv.size() * 8, 5126, "VEC2", uv.size(), kArrayBuffer));
+    }
+    if (i < tangents.size() && tangents[i]) {
+      const std::vector<glm::vec4>& t = *tangents[i];
+      attrs += ",\"TANGENT\":" + std::to_string(b.add(t.data(), t.size() * 16, 5126, "VEC4", t.size(), kArrayBuffer));
+    }
+    const int idx = b.add(m.indices.data(), m.indices.size() * 4, 5125, "SCALAR", m.indices.size(), kElementArrayBuffer);
+    std::string prim = "{\"attributes\":{" + attrs + "},\"indices\":" + std::to_string(idx) + ",\"mode\":4";
+    int material = p.material;
+    if (!p.hasTexcoords && textured(material)) {
+      int& twin = untexturedOf[std::size_t(material)];
+      if (twin < 0) twin = int(a.materials.size() + untextured.size()), untextured.push_back(material);
+      material = twin;
+    }
+    if (material >= 0) prim += ",\"material\":" + std::to_string(material);
+    prim += "}";
+    meshes += std::string(i ? "," : "") + "{\"name\":" + quoted(p.name) + ",\"primitives\":[" + prim + "]}";
+    nodes += std::string(i ? "," : "") + "{\"name\":" + quoted(p.name) + ",\"mesh\":" + std::to_string(i) + "}";
+    sceneNodes += std::string(i ? "," : "") + std::to_string(i);
+  }
+  std::string materials, textures, images;
+  int texCount = 0;
+  const auto addTexture = [&](const LoadedTexture& t) {
+    std::string image;
+    if (embedImages) image = "{\"bufferView\":" + std::to_string(b.view(t.encoded.data(), t.encoded.size(), 0)) + ",\"mimeType\":" + quoted(t.mime) + "}";
+    else image = "{\"uri\":\"data:" + t.mime + ";base64," + base64(t.encoded) + "\"}";
+    images += std::string(texCount ? "," : "") + image;
+    textures += std::string(texCount ? "," : "") + "{\"source\":" + std::to_string(texCount) + "}";
+    return texCount++;
+  };
+  const auto material = [&](const LoadedMaterial& m, bool withTextures) {
+    const glm::vec4& f = m.baseColorFactor;
+    std::string pbr = "\"baseColorFactor\":[" + num(f.r) + "," + num(f.g) + "," + num(f.b) + "," + num(f.a) + "],\"metallicFactor\":0";
+    if (withTextures && m.baseColor) pbr += ",\"baseColorTexture\":{\"index\":" + std::to_string(addTexture(*m.baseColor)) + "}";
+    std::string mat = "{\"name\":" + quoted(withTextures ? m.name : m.name + " (untextured)") + ",\"pbrMetallicRoughness\":{" + pbr + "}";
+    if (withTextures && m.normalMap) mat += ",\"normalTexture\":{\"index\":" + std::to_string(addTexture(*m.normalMap)) + ",\"scale\":" + num(m.normalScale) + "}";
+    return mat + "}";
+  };
+  for (std::size_t i = 0; i < a.materials.size(); ++i) materials += std::string(i ? "," : "") + material(a.materials[i], true);
+  for (int m : untextured) materials += "," + material(a.materials[std::size_t(m)], false);
+  std::string j = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"gsbump\"},\"scene\":0,\"scenes\":[{\"nodes\":[" + sceneNodes + "]}],";
+  j += "\"nodes\":[" + nodes + "],\"meshes\":[" + meshes + "],";
+  if (!materials.empty()) j += "\"materials\":[" + materials + "],";
+  if (texCount) j += "\"textures\":[" + textures + "],\"images\":[" + images + "],";
+  j += "\"bufferViews\":[" + b.views + "],\"accessors\":[" + b.accessors + "],";
+  j += "\"buffers\":[{\"byteLength\":" + std::to_string(b.bin.size());
+  return {std::move(j), std::move(b.bin)};
+}
+
+void appendU32(std::string& s, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) s += char((v >> (8 * k)) & 0xffu);
+}
 
 }  // namespace
 
@@ -64,55 +153,29 @@ std::string base64(const std::string& in) {
 }
 
 std::string gltfText(const LoadedAsset& a, const std::vector<std::optional<std::vector<glm::vec4>>>& tangents) {
-  Builder b;
-  std::string meshes, nodes, sceneNodes;
-  for (std::size_t i = 0; i < a.parts.size(); ++i) {
-    const LoadedPart& p = a.parts[i];
-    const Mesh& m = p.mesh;
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (const glm::vec3& v : m.positions) lo = glm::min(lo, v), hi = glm::max(hi, v);
-    const std::string minmax = ",\"min\":[" + num(lo.x) + "," + num(lo.y) + "," + num(lo.z) + "],\"max\":[" + num(hi.x) + "," + num(hi.y) + "," + num(hi.z) + "]";
-    const int pos = b.add(m.positions.data(), m.positions.size() * 12, 5126, "VEC3", m.positions.size(), minmax);
-    const int nor = b.add(m.normals.data(), m.normals.size() * 12, 5126, "VEC3", m.normals.size());
-    std::vector<glm::vec2> uv(m.texcoords);
-    for (glm::vec2& t : uv) t.y = 1.0f - t.y;
-    const int tex = b.add(uv.data(), uv.size() * 8, 5126, "VEC2", uv.size());
-    std::string attrs = "\"POSITION\":" + std::to_string(pos) + ",\"NORMAL\":" + std::to_string(nor) + ",\"TEXCOORD_0\":" + std::to_string(tex);
-    if (i < tangents.size() && tangents[i]) {
-      const std::vector<glm::vec4>& t = *tangents[i];
-      attrs += ",\"TANGENT\":" + std::to_string(b.add(t.data(), t.size() * 16, 5126, "VEC4", t.size()));
-    }
-    const int idx = b.add(m.indices.data(), m.indices.size() * 4, 5125, "SCALAR", m.indices.size());
-    std::string prim = "{\"attributes\":{" + attrs + "},\"indices\":" + std::to_string(idx) + ",\"mode\":4";
-    if (p.material >= 0) prim += ",\"material\":" + std::to_string(p.material);
-    prim += "}";
-    meshes += std::string(i ? "," : "") + "{\"name\":" + quoted(p.name) + ",\"primitives\":[" + prim + "]}";
-    nodes += std::string(i ? "," : "") + "{\"mesh\":" + std::to_string(i) + "}";
-    sceneNodes += std::string(i ? "," : "") + std::to_string(i);
-  }
-  std::string materials, textures, images;
-  int texCount = 0;
-  const auto addTexture = [&](const LoadedTexture& t) {
-    images += std::string(texCount ? "," : "") + "{\"uri\":\"data:" + t.mime + ";base64," + base64(t.encoded) + "\"}";
-    textures += std::string(texCount ? "," : "") + "{\"source\":" + std::to_string(texCount) + "}";
-    return texCount++;
-  };
-  for (std::size_t i = 0; i < a.materials.size(); ++i) {
-    const LoadedMaterial& m = a.materials[i];
-    const glm::vec4& f = m.baseColorFactor;
-    std::string pbr = "\"baseColorFactor\":[" + num(f.r) + "," + num(f.g) + "," + num(f.b) + "," + num(f.a) + "],\"metallicFactor\":0";
-    if (m.baseColor) pbr += ",\"baseColorTexture\":{\"index\":" + std::to_string(addTexture(*m.baseColor)) + "}";
-    std::string mat = "{\"name\":" + quoted(m.name) + ",\"pbrMetallicRoughness\":{" + pbr + "}";
-    if (m.normalMap) mat += ",\"normalTexture\":{\"index\":" + std::to_string(addTexture(*m.normalMap)) + ",\"scale\":" + num(m.normalScale) + "}";
-    materials += std::string(i ? "," : "") + mat + "}";
-  }
-  std::string j = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"gsbump\"},\"scene\":0,\"scenes\":[{\"nodes\":[" + sceneNodes + "]}],";
-  j += "\"nodes\":[" + nodes + "],\"meshes\":[" + meshes + "],";
-  if (!materials.empty()) j += "\"materials\":[" + materials + "],";
-  if (texCount) j += "\"textures\":[" + textures + "],\"images\":[" + images + "],";
-  j += "\"buffers\":[{\"byteLength\":" + std::to_string(b.bin.size()) + ",\"uri\":\"data:application/octet-stream;base64," + base64(b.bin) + "\"}],";
-  j += "\"bufferViews\":[" + b.views + "],\"accessors\":[" + b.accessors + "]}\n";
-  return j;
+  Document d = build(a, tangents, false);
+  return d.json + ",\"uri\":\"data:application/octet-stream;base64," + base64(d.bin) + "\"}]}\n";
+}
+
+Result<std::string> glbBytes(const LoadedAsset& a, const std::vector<std::optional<std::vector<glm::vec4>>>& tangents) {
+  Document d = build(a, tangents, true);
+  std::string json = d.json + "}]}";
+  while (json.size() % 4) json += ' ';      // the JSON chunk is padded with spaces
+  while (d.bin.size() % 4) d.bin += '\0';   // the BIN chunk with zeros (byteLength above stays unpadded)
+  if (12 + 8 + json.size() + 8 + d.bin.size() > std::numeric_limits<std::uint32_t>::max())
+    return makeError(ErrorCode::kUsage, "the GLB would be larger than 4 GiB, the container's limit; write a .gltf instead");
+  std::string out;
+  out.reserve(12 + 8 + json.size() + 8 + d.bin.size());
+  out += "glTF";
+  appendU32(out, 2);
+  appendU32(out, std::uint32_t(12 + 8 + json.size() + 8 + d.bin.size()));
+  appendU32(out, std::uint32_t(json.size()));
+  out += "JSON";
+  out += json;
+  appendU32(out, std::uint32_t(d.bin.size()));
+  out += std::string("BIN\0", 4);
+  out += d.bin;
+  return out;
 }
 
 }  // namespace gsb::io

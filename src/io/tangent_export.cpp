@@ -8,10 +8,70 @@
 namespace gsb::io {
 
 glm::vec4 tangentForExport(glm::vec4 t) {
-  glm::vec3 v(t);
-  const float len = glm::length(v);
-  v = len > 0 && std::isfinite(len) ? v / len : glm::vec3(0.0f);
-  return {v, t.w < 0 ? -1.0f : 1.0f};
+  const glm::dvec3 v(glm::vec3(t.x, t.y, t.z));
+  const double len = glm::length(v);  // double: no overflow or underflow from float components
+  const glm::vec3 xyz = len > 0 && std::isfinite(len) ? glm::vec3(v / len) : glm::vec3(1, 0, 0);
+  return {xyz, t.w < 0 ? -1.0f : 1.0f};
+}
+
+glm::vec4 fallbackTangent(glm::vec3 n) {
+  glm::vec3 b1, b2;
+  duffBasis<float>(n, b1, b2);
+  return tangentForExport(glm::vec4(b1, 1.0f));
+}
+
+TangentSet cpuTangents(const FlatAsset& flat, bool smooth, const std::string& method) {
+  TangentSet set;
+  set.method = method;
+  set.perCorner = !smooth;
+  for (std::size_t p = 0; p < flat.placed.size(); ++p) {
+    std::vector<glm::vec4> t;
+    std::vector<int> f;
+    if (flat.asset.parts[p].hasTexcoords) {
+      if (smooth) t = smoothVertexTangents(flat.placed[p], &f);
+      else t = cornerTangents(flat.placed[p], Formulation::kRobust, nullptr, &f);
+    }
+    set.tangents.push_back(std::move(t));
+    set.flags.push_back(std::move(f));
+  }
+  return set;
+}
+
+Status finalizeTangents(const FlatAsset& flat, TangentSet& set) {
+  const std::size_t parts = flat.asset.parts.size();
+  set.tangents.resize(parts);
+  set.flags.resize(parts);
+  for (std::size_t p = 0; p < parts; ++p) {
+    const LoadedPart& part = flat.asset.parts[p];
+    const Mesh& m = part.mesh;
+    const std::size_t rows = set.perCorner ? m.indices.size() : m.positions.size();
+    std::vector<glm::vec4>& t = set.tangents[p];
+    std::vector<int>& f = set.flags[p];
+    if (!part.hasTexcoords) {
+      t.assign(rows, glm::vec4(0.0f));
+      f.assign(rows, kNoTexcoordFlags);
+    } else if (t.size() != rows) {
+      return makeError(ErrorCode::kInternal, set.method + " gave " + std::to_string(t.size()) + " tangents for part " + std::to_string(p) +
+                                                 ", which needs " + std::to_string(rows));
+    }
+    f.resize(rows, 0);
+    for (std::size_t i = 0; i < rows; ++i) {
+      const std::uint32_t v = set.perCorner ? m.indices[i] : std::uint32_t(i);
+      const glm::vec3 n = m.normals[v];
+      const glm::vec3 xyz(t[i]);
+      const double len = glm::length(glm::dvec3(xyz));
+      if (!part.hasTexcoords) {
+        t[i] = fallbackTangent(n);
+      } else if (!(len > 0) || !std::isfinite(len)) {
+        t[i] = fallbackTangent(n);
+        f[i] |= kFlagBasisFromNormal;
+      } else {
+        t[i] = tangentForExport(t[i]);
+      }
+      if (v < flat.normalFlags[p].size()) f[i] |= flat.normalFlags[p][v];
+    }
+  }
+  return Status::ok();
 }
 
 std::string tangentCsv(const LoadedAsset& a, const TangentSet& set) {
@@ -64,6 +124,7 @@ LoadedAsset assetWithTangents(const LoadedAsset& a, const TangentSet& set, std::
     part.name = src.name;
     part.material = src.material;
     part.normals = src.normals;
+    part.hasTexcoords = src.hasTexcoords;
     std::vector<glm::vec4> t;
     if (set.perCorner) {
       const Mesh& m = src.mesh;

@@ -1,11 +1,14 @@
 // gsbump io: exported tangents (`gsbump tangents`), the CSV format and the glTF copy.
-// docs/formats.md describes both files.
+// docs/formats.md describes both files. The export works on the asset flattened to
+// world space (io/flatten.h): one exported part per instance.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "core/tangent_frame.h"
 #include "io/asset.h"
+#include "io/flatten.h"
 
 namespace gsb::io {
 
@@ -18,9 +21,32 @@ struct TangentSet {
   std::vector<std::vector<int>> flags;           // [part][...], FrameFlag bits (0 where a method has none)
 };
 
-// xyz normalised (zero stays zero) and w reduced to its sign (+1 for 0 and NaN), so
-// that every method's output is a valid glTF TANGENT. Applied before writing.
+// xyz normalised (in double, rounded once to float) and w reduced to its sign (+1 for 0
+// and NaN), so that every method's output is a valid glTF TANGENT. A zero-length or
+// non-finite xyz becomes (1, 0, 0): never zero (the export replaces such tangents by
+// the flagged fallback first, finalizeTangents). Applied before writing.
 glm::vec4 tangentForExport(glm::vec4 t);
+
+// The export's fallback frame around the unit normal n, wherever a part has no texcoords
+// or a method gave a zero or non-finite tangent: Duff et al.'s b1 (duffBasis, the
+// basis-from-normal frame of the robust setup, core/tangent_frame.h), which is unit and
+// perpendicular to n, with w = +1.
+glm::vec4 fallbackTangent(glm::vec3 n);
+// The flags of the rows of a part without texcoords: uv-degenerate + basis-from-normal.
+constexpr int kNoTexcoordFlags = kFlagUvDegenerate | kFlagBasisFromNormal;
+
+// cpu (cornerTangents, robust) or cpu-smooth (smoothVertexTangents with its flags) on
+// the flat asset's placed meshes, the very meshes the cpu paths shade. Parts without
+// texcoords are left empty (finalizeTangents fills them).
+TangentSet cpuTangents(const FlatAsset& flat, bool smooth, const std::string& method);
+
+// Makes `set` what the export writes, row by row against the flat asset's normals: a part
+// without texcoords gets fallbackTangent everywhere with kNoTexcoordFlags; a zero or
+// non-finite tangent becomes fallbackTangent with kFlagBasisFromNormal added; a vertex
+// whose normal was replaced (FlatAsset::normalFlags) adds kFlagFaceNormal; every tangent
+// then goes through tangentForExport. kInternal when a part with texcoords has the wrong
+// number of rows.
+Status finalizeTangents(const FlatAsset& flat, TangentSet& set);
 
 // The CSV: a header line, then one row per vertex or corner.
 std::string tangentCsv(const LoadedAsset& asset, const TangentSet& set);
