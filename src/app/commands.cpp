@@ -57,7 +57,7 @@ usage:
   gsbump study --scene S|--mesh FILE --out DIR [--size WxH]
                               what docs/study shows, for any scene: per-triangle frames (CSV),
                               height, normal, frame, handedness and difference images, index.html
-  gsbump tangents MESH --method cpu|cpu-smooth|gs|gs-kilgard --out FILE
+  gsbump tangents MESH --method cpu|cpu-smooth|gs|gs-kilgard --out FILE [--strict]
                               export tangents with handedness: FILE.csv and FILE.gltf
                               (docs/formats.md)
   gsbump help
@@ -70,6 +70,9 @@ common options:
   --bump-strength X           height-map relief in texels (>= 0)
   --mesh FILE                 (render, compare) a Wavefront OBJ or glTF 2.0 (.gltf, .glb) file
                               as the scene, instead of --scene
+  --strict                    with --mesh (and tangents): what the loader would skip or
+                              replace with a warning (a missing MTL or texture, lines and
+                              points, repaired normals) is an error instead (exit 2)
   --displace AMOUNT           displacement mapping (brick-wall, two-planes, torus): vertices move
                               along the normal by AMOUNT * height; normals from the displaced
                               triangles; default tessellation 128x128 (torus 384x128), at most
@@ -89,6 +92,11 @@ exit codes: 0 ok, 1 failed check or GL failure, 2 usage or input error, 3 no GL 
 int fail(const Status& st) {
   std::fprintf(stderr, "gsbump: error: %s\n", st.message.c_str());
   return st.exitCode();
+}
+
+// What the mesh loader skipped or replaced: always printed (--strict fails instead).
+void printWarnings(const io::MeshScene& ms) {
+  for (const std::string& w : ms.warnings) std::fprintf(stderr, "gsbump: warning: %s\n", w.c_str());
 }
 
 struct GlSession {
@@ -314,6 +322,7 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
   for (const std::string& name : scenes) {
     auto s = io::buildSceneOrMesh(name, options.value());
     if (!s.isOk()) return fail(s.status());
+    printWarnings(s.value());
     if (args.has("verbose"))
       for (const std::string& note : s->notes) std::fprintf(stderr, "gsbump: note: %s\n", note.c_str());
     built.push_back(std::move(s->scene));
@@ -385,7 +394,7 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
 }
 
 const std::set<std::string> kValued = {"scene", "path", "backend", "size", "out", "out-dir", "tess", "normal-map", "height-map", "bump-strength", "formulation", "runs", "mesh", "displace"};
-const std::set<std::string> kFlags = {"json", "verbose", "gl-debug", "help", "quick", "quiet", "detail-bump", "shadows"};
+const std::set<std::string> kFlags = {"json", "verbose", "gl-debug", "help", "quick", "quiet", "detail-bump", "shadows", "strict"};
 
 Status requireOnly(const Args& a, const std::set<std::string>& allowed) {
   for (const auto& [k, v] : a.values)
@@ -410,6 +419,7 @@ int cmdRender(const Args& a) {
   if (!options.isOk()) return fail(options.status());
   auto loaded = io::buildSceneOrMesh(scene.value_or(""), options.value());
   if (!loaded.isOk()) return fail(loaded.status());
+  printWarnings(loaded.value());
   if (a.has("verbose"))
     for (const std::string& note : loaded->notes) std::fprintf(stderr, "gsbump: note: %s\n", note.c_str());
   Result<Scene> s = std::move(loaded->scene);
@@ -466,8 +476,10 @@ int cmdStability(const Args& a) {
   if (auto m = a.get("mesh")) {
     SceneOptions so;
     so.meshFile = *m;
+    so.strict = a.has("strict");
     auto built = io::buildSceneOrMesh("mesh", so);
     if (!built.isOk()) return fail(built.status());
+    printWarnings(built.value());
     extra = Mesh{};
     for (const Mesh& part : built->scene.meshes) appendMesh(*extra, part);
     extraName = "mesh:" + fs::path(*m).filename().string();
@@ -540,8 +552,10 @@ int cmdBench(const Args& a) {
   if (auto m = a.get("mesh")) {
     SceneOptions so;
     so.meshFile = *m;
+    so.strict = a.has("strict");
     auto built = io::buildSceneOrMesh("mesh", so);
     if (!built.isOk()) return fail(built.status());
+    printWarnings(built.value());
     meshScene = std::move(built.value());
     o.scene = &meshScene->scene;
   }
@@ -596,7 +610,7 @@ int runCli(int argc, char** argv) {
   const Args& a = parsed.value();
   const std::string& cmd = a.command;
   const std::set<std::string> gl = {"backend", "tess", "normal-map", "height-map", "bump-strength", "gl-debug", "verbose", "size", "formulation", "mesh",
-                                    "displace", "detail-bump", "shadows"};
+                                    "displace", "detail-bump", "shadows", "strict"};
   const auto with = [&](std::set<std::string> extra) { extra.insert(gl.begin(), gl.end()); return extra; };
 
   if (cmd == "help" || a.has("help")) {
@@ -613,11 +627,11 @@ int runCli(int argc, char** argv) {
     return cmdRender(a);
   }
   if (cmd == "bench") {
-    if (Status st = requireOnly(a, {"backend", "quick", "quiet", "runs", "out-dir", "verbose", "gl-debug", "mesh"}); !st) return fail(st);
+    if (Status st = requireOnly(a, {"backend", "quick", "quiet", "runs", "out-dir", "verbose", "gl-debug", "mesh", "strict"}); !st) return fail(st);
     return cmdBench(a);
   }
   if (cmd == "stability") {
-    if (Status st = requireOnly(a, {"backend", "json", "verbose", "gl-debug", "mesh"}); !st) return fail(st);
+    if (Status st = requireOnly(a, {"backend", "json", "verbose", "gl-debug", "mesh", "strict"}); !st) return fail(st);
     return cmdStability(a);
   }
   if (cmd == "compare" || cmd.empty()) {
@@ -641,7 +655,7 @@ int runCli(int argc, char** argv) {
     return runDemo(a);
   }
   if (cmd == "study") {
-    if (Status st = requireOnly(a, {"scene", "mesh", "out", "size", "backend", "tess", "gl-debug", "verbose"}); !st) return fail(st);
+    if (Status st = requireOnly(a, {"scene", "mesh", "out", "size", "backend", "tess", "gl-debug", "verbose", "strict"}); !st) return fail(st);
     return runStudy(a);
   }
   return fail(makeError(ErrorCode::kUsage, "unknown command '" + cmd + "' (commands: scenes, render, compare, stability, bench, demo, study, help)"));

@@ -24,6 +24,7 @@ Result<SceneOptions> sceneOptionsOf(const Args& args) {
   }
   o.detailBump = args.has("detail-bump");
   o.shadows = args.has("shadows");
+  o.strict = args.has("strict");
   if (auto m = args.get("mesh")) {
     if (args.has("scene")) return makeError(ErrorCode::kUsage, "--mesh and --scene are exclusive (--mesh FILE is the scene)");
     o.meshFile = *m;

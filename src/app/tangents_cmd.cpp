@@ -8,6 +8,7 @@
 #include "app/args.h"
 #include "app/png_io.h"
 #include "core/tangent_frame.h"
+#include "io/errors.h"
 #include "io/gltf_writer.h"
 #include "io/mesh_scene.h"
 #include "io/tangent_export.h"
@@ -64,7 +65,7 @@ int runTangentsCommand(int argc, char** argv) {
     if (i == 2 && std::string(argv[i]).rfind("--", 0) != 0) mesh = argv[i];
     else rest.push_back(argv[i]);
   }
-  auto parsed = parseArgs(int(rest.size()), rest.data(), {"method", "out", "backend"}, {"gl-debug", "verbose"});
+  auto parsed = parseArgs(int(rest.size()), rest.data(), {"method", "out", "backend"}, {"gl-debug", "verbose", "strict"});
   if (!parsed.isOk()) return fail(parsed.status());
   const Args& a = parsed.value();
   const auto method = a.get("method"), out = a.get("out");
@@ -82,6 +83,9 @@ int runTangentsCommand(int argc, char** argv) {
 
   auto asset = io::loadMesh(mesh);
   if (!asset.isOk()) return fail(asset.status());
+  // What the loader skipped or replaced: printed, or with --strict the error.
+  if (a.has("strict") && !asset->warnings.empty()) return fail(io::warningAsError(asset->file, asset->warnings.front()));
+  for (const std::string& w : asset->warnings) std::fprintf(stderr, "gsbump: warning: %s\n", w.c_str());
   io::TangentSet set;
   set.method = *method;
   set.perCorner = *path != Path::kCpuSmooth;

@@ -1,6 +1,9 @@
 #include "io/asset.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <unordered_map>
 
 #include "io/errors.h"
 
@@ -13,6 +16,25 @@ bool finite(const glm::vec<N, float>& v) {
     if (!std::isfinite(v[i])) return false;
   return true;
 }
+
+// A position as a hash key: its bits, with -0 folded into +0 (NaN keys never match
+// anything but themselves, which is all repairNormals needs).
+struct PositionKey {
+  std::uint32_t bits[3];
+  explicit PositionKey(const glm::vec3& p) {
+    for (int i = 0; i < 3; ++i) {
+      const float f = p[i] == 0.0f ? 0.0f : p[i];
+      std::memcpy(&bits[i], &f, 4);
+    }
+  }
+  bool operator==(const PositionKey& o) const { return bits[0] == o.bits[0] && bits[1] == o.bits[1] && bits[2] == o.bits[2]; }
+};
+struct PositionKeyHash {
+  std::size_t operator()(const PositionKey& k) const {
+    return std::hash<std::uint64_t>()((std::uint64_t(k.bits[0]) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(k.bits[1]) << 21) ^
+                                      (std::uint64_t(k.bits[2]) * 0xC2B2AE3D27D4EB4Full));
+  }
+};
 
 }  // namespace
 
@@ -59,6 +81,54 @@ std::vector<glm::vec3> computeSmoothNormals(const Mesh& mesh) {
   return n;
 }
 
+void repairNormals(LoadedPart& part) {
+  Mesh& m = part.mesh;
+  if (m.normals.size() != m.positions.size()) return;  // validateAsset reports it
+  std::vector<std::uint32_t> bad;
+  for (std::size_t v = 0; v < m.normals.size(); ++v) {
+    const glm::dvec3 n(m.normals[v]);
+    const double len = glm::length(n);  // in double: no overflow or underflow from float components
+    if (finite(m.normals[v]) && len > 0) m.normals[v] = glm::vec3(n / len);
+    else bad.push_back(std::uint32_t(v));
+  }
+  if (bad.empty()) return;
+  // The triangles around each repaired vertex: those touching its position.
+  std::unordered_map<PositionKey, std::size_t, PositionKeyHash> groupOf;
+  for (std::uint32_t v : bad) groupOf.try_emplace(PositionKey(m.positions[v]), groupOf.size());
+  std::vector<glm::dvec3> sum(groupOf.size(), glm::dvec3(0.0)), first(groupOf.size(), glm::dvec3(0.0));
+  const std::size_t n = m.positions.size();
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const std::uint32_t i0 = m.indices[t], i1 = m.indices[t + 1], i2 = m.indices[t + 2];
+    if (i0 >= n || i1 >= n || i2 >= n) continue;  // validateAsset reports it
+    std::size_t g[3];
+    int k = 0;
+    for (std::uint32_t i : {i0, i1, i2}) {
+      auto it = groupOf.find(PositionKey(m.positions[i]));
+      if (it != groupOf.end() && std::find(g, g + k, it->second) == g + k) g[k++] = it->second;
+    }
+    if (k == 0) continue;
+    const glm::dvec3 p0(m.positions[i0]), p1(m.positions[i1]), p2(m.positions[i2]);
+    const glm::dvec3 f = glm::cross(p1 - p0, p2 - p0);  // |f| = twice the area: an area-weighted sum
+    const double len = glm::length(f);
+    if (!(len > 0) || !std::isfinite(len)) continue;
+    for (int j = 0; j < k; ++j) {
+      sum[g[j]] += f;
+      if (first[g[j]] == glm::dvec3(0.0)) first[g[j]] = f / len;
+    }
+  }
+  for (std::uint32_t v : bad) {
+    const std::size_t gi = groupOf.at(PositionKey(m.positions[v]));
+    const double len = glm::length(sum[gi]);
+    if (len > 0 && std::isfinite(len)) m.normals[v] = glm::vec3(sum[gi] / len);
+    else if (first[gi] != glm::dvec3(0.0)) m.normals[v] = glm::vec3(first[gi]);
+    else m.normals[v] = glm::vec3(0, 0, 1);
+  }
+  std::vector<std::uint32_t>& r = part.repairedNormals;
+  r.insert(r.end(), bad.begin(), bad.end());
+  std::sort(r.begin(), r.end());
+  r.erase(std::unique(r.begin(), r.end()), r.end());
+}
+
 Status validateAsset(const LoadedAsset& a) {
   if (a.parts.empty()) return badInput(a.file, BadInput::kEmpty, "no triangles");
   for (std::size_t pi = 0; pi < a.parts.size(); ++pi) {
@@ -83,6 +153,8 @@ Status validateAsset(const LoadedAsset& a) {
       const char* bad = !finite(m.positions[v]) ? "position" : !finite(m.normals[v]) ? "normal" : !finite(m.texcoords[v]) ? "texcoord" : nullptr;
       if (bad) return badInput(a.file, BadInput::kNonFinite, part + ": vertex " + std::to_string(v) + " " + bad + " is NaN or Inf");
     }
+    for (std::uint32_t v : p.repairedNormals)
+      if (v >= n) return makeError(ErrorCode::kInternal, a.file + ": " + part + ": repaired normal index out of range");
     if (p.tangents) {
       if (p.tangents->size() != n) return makeError(ErrorCode::kInternal, a.file + ": " + part + ": tangent count differs");
       for (std::size_t v = 0; v < n; ++v) {

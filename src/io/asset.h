@@ -95,7 +95,19 @@ std::vector<LoadedInstance> instancesOf(const LoadedAsset& asset);
 // normal, or +Z when every face it touches is degenerate.
 std::vector<glm::vec3> computeSmoothNormals(const Mesh& mesh);
 
-// The final check every loader ends with: finiteness, index ranges, counts, tangents
+// Normals as found in the wild, made usable; every loader calls it on every part whose
+// normals came from the file. A normal that is zero-length or has a NaN/Inf component is
+// replaced by the normalised sum of the unnormalised face normals of the triangles
+// around it (the triangles that use any vertex at the same position in the part, so the
+// vertices split at a UV seam or welded per (v, vt, vn) get the same normal), else by
+// the first non-degenerate face normal among them, else +Z, and its index is appended to
+// `part.repairedNormals` (ascending). Every other normal is normalised (finite but not
+// unit length: silently). The caller adds one warning per part with repairs:
+// "FILE: part N 'NAME': K zero-length or non-finite normals replaced by face normals".
+void repairNormals(LoadedPart& part);
+
+// The final check every loader ends with: finiteness of positions and texcoords (and of
+// normals, which repairNormals has made finite), index ranges, counts, tangents
 // w = +-1, texture sizes. `file` prefixes the message.
 Status validateAsset(const LoadedAsset& asset);
 

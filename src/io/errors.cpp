@@ -9,7 +9,7 @@ constexpr BadInput kAll[] = {
     BadInput::kAccessorRange, BadInput::kBufferViewRange, BadInput::kBadReference, BadInput::kIndexRange,
     BadInput::kNotTriangles, BadInput::kNonFinite,     BadInput::kAbsurdCount,  BadInput::kBadTangent,
     BadInput::kNoTexcoords, BadInput::kUnsupported,    BadInput::kImageDecode,  BadInput::kImageEmpty,
-    BadInput::kImageTooLarge, BadInput::kEmpty,
+    BadInput::kImageTooLarge, BadInput::kEmpty,       BadInput::kEncoding,
 };
 }  // namespace
 
@@ -37,6 +37,7 @@ const char* badInputName(BadInput kind) {
     case BadInput::kImageEmpty: return "image-empty";
     case BadInput::kImageTooLarge: return "image-too-large";
     case BadInput::kEmpty: return "empty";
+    case BadInput::kEncoding: return "encoding";
   }
   return "unknown";
 }
@@ -61,6 +62,25 @@ Status badInput(const std::string& file, BadInput kind, const std::string& detai
 const BadInput* allBadInputs(int* count) {
   *count = int(sizeof kAll / sizeof kAll[0]);
   return kAll;
+}
+
+bool isBadInput(const Status& st, const std::string& file, BadInput kind) {
+  return !st.isOk() && st.message.rfind(file + ": " + badInputName(kind) + ": ", 0) == 0;
+}
+
+Status warningAsError(const std::string& file, const std::string& warning) {
+  std::string detail = warning;
+  if (detail.rfind(file + ": ", 0) == 0) detail.erase(0, file.size() + 2);
+  const auto has = [&](const char* s) { return detail.find(s) != std::string::npos; };
+  BadInput kind = BadInput::kUnsupported;
+  for (BadInput k : kAll)  // a warning that quotes a load error: "... (KIND: detail) ..."
+    if (has((std::string("(") + badInputName(k) + ": ").c_str())) return badInput(file, k, detail);
+  if (has(" does not exist")) kind = BadInput::kMissingFile;
+  else if (has(" is a directory") || has(" is not a regular file")) kind = BadInput::kNotRegularFile;
+  else if (has(" point elements")) kind = BadInput::kNotTriangles;
+  else if (has(" replaced by face normals")) kind = BadInput::kNonFinite;
+  else if (has(" does not decode") || has(" cannot be decoded")) kind = BadInput::kImageDecode;
+  return badInput(file, kind, detail);
 }
 
 }  // namespace gsb::io

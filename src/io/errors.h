@@ -34,6 +34,7 @@ enum class BadInput {
   kImageEmpty,       // "image-empty": 0x0
   kImageTooLarge,    // "image-too-large": a side over 16384
   kEmpty,            // "empty": no triangles at all
+  kEncoding,         // "encoding": a text file (OBJ, MTL) that is UTF-16 or UTF-32, or holds NUL bytes
 };
 
 const char* badInputName(BadInput kind);
@@ -44,5 +45,15 @@ Status badInput(const std::string& file, BadInput kind, const std::string& detai
 
 // Every kind, in declaration order (tests and docs walk the catalogue).
 const BadInput* allBadInputs(int* count);
+
+// True when `st` is badInput(file, kind, ...): its message starts "FILE: NAME: ".
+bool isBadInput(const Status& st, const std::string& file, BadInput kind);
+
+// A loader's warning (LoadedAsset::warnings, "FILE: what was skipped or replaced") as
+// the error --strict makes of it: "FILE: KIND: what ...", exit 2. The kind follows the
+// warning's text: the kind it quotes as "(KIND: detail)" (a texture that does not
+// decode), missing-file or not-a-file for a file that cannot be read, not-triangles for
+// skipped lines and points, non-finite for replaced normals, unsupported otherwise.
+Status warningAsError(const std::string& file, const std::string& warning);
 
 }  // namespace gsb::io

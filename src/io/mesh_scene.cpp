@@ -161,7 +161,11 @@ Result<MeshScene> buildSceneOrMesh(const std::string& name, const SceneOptions& 
     return makeError(ErrorCode::kUsage, "--bump-strength: must be a finite number >= 0");
   Result<LoadedAsset> a = loadMesh(options.meshFile);
   if (!a.isOk()) return a.status();
-  return sceneFromAsset(std::make_shared<const LoadedAsset>(std::move(a.value())), options);
+  if (options.strict && !a->warnings.empty()) return warningAsError(a->file, a->warnings.front());
+  std::vector<std::string> warnings = a->warnings;
+  Result<MeshScene> ms = sceneFromAsset(std::make_shared<const LoadedAsset>(std::move(a.value())), options);
+  if (ms.isOk()) ms->warnings = std::move(warnings);
+  return ms;
 }
 
 }  // namespace gsb::io

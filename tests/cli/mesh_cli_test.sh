@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # --mesh and `gsbump tangents` on files this script writes (an OBJ with mirrored UV
 # islands and a seam, and the glTF that `gsbump tangents` exports from it); bad mesh
-# files: exit 2, one line naming the file and the error kind, no output file.
+# files: exit 2, one line naming the file and the error kind, no output file; files as
+# found in the wild (mesh_wild): exit 0 with one warning line each, or with --strict
+# exit 2 and the warning as the one error line.
 #   mesh_cli_test.sh GSBUMP GROUP
 set -u
 bin="$1"; group="$2"
@@ -162,10 +164,10 @@ PY
     printf 'glTX\2\0\0\0\24\0\0\0\0\0\0\0JSON' > magic.glb
     printf 'glTF\2\0\0\0\377\0\0\0' > trunc.glb
     printf '{"asset": {"version": "2.0"}, "meshes": [' > broken.gltf
-    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > nouv.obj
     printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 7/1\n' > range.obj
-    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nl 1 2\nf 1/1 2/1 3/1\n' > lines.obj
-    printf 'mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n' > nomtl.obj
+    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nl 1 2\nl 2 3\n' > lines.obj
+    /usr/bin/python3 -c "open('u16.obj', 'wb').write(b'\xff\xfe' + open('m.obj').read().encode('utf-16-le'))"
+    /usr/bin/python3 -c "open('u16be.obj', 'wb').write(open('m.obj').read().encode('utf-16-be'))"
     printf 'newmtl a\nnorm big.png\n' > big.mtl
     printf '\211PNG\r\n\032\n\0\0\0\rIHDR\0\0\x4e\x20\0\0\x4e\x20\010\006\0\0\0\0\0\0\0' > big.png
     printf 'mtllib big.mtl\nusemtl a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n' > bigtex.obj
@@ -176,19 +178,59 @@ PY
     expect 2 "magic.glb: bad-magic" $R --mesh magic.glb
     expect 2 "trunc.glb: truncated" $R --mesh trunc.glb
     expect 2 "broken.gltf: parse" $R --mesh broken.gltf
-    expect 2 "nouv.obj: no-texcoords" $R --mesh nouv.obj
     expect 2 "range.obj: index-range: face 1: vertex index 7" $R --mesh range.obj
-    expect 2 "lines.obj: not-triangles" $R --mesh lines.obj
-    expect 2 "nomtl.obj: missing-file: mtllib 'gone.mtl'" $R --mesh nomtl.obj
+    expect 2 "lines.obj: not-triangles: no faces, only 2 line and 0 point elements" $R --mesh lines.obj
+    expect 2 "u16.obj: encoding: the file is UTF-16 (little-endian BOM); save it as UTF-8 or ASCII" $R --mesh u16.obj
+    expect 2 "u16be.obj: encoding: the file is UTF-16 (big-endian, no BOM" $R --mesh u16be.obj
     expect 2 "bigtex.obj: image-too-large" $R --mesh bigtex.obj
     expect 2 "m.stl: unknown-format" $R --mesh m.stl
     expect 2 "--mesh and --scene are exclusive" $R --mesh m.obj --scene torus
     expect 2 "--tess does not apply to --mesh" $R --mesh m.obj --tess 4,4
-    expect 2 "nouv.obj: no-texcoords" compare --mesh nouv.obj --out-dir cmpbad
+    expect 2 "u16.obj: encoding" compare --mesh u16.obj --out-dir cmpbad
     expect 2 "trunc.glb: truncated" tangents trunc.glb --method cpu --out t
+    expect 2 "u16.obj: encoding" tangents u16.obj --method cpu --out t
     no_file a.png
     no_file t.
     ls cmpbad >/dev/null 2>&1 && fail "compare wrote cmpbad/"
+    ;;
+  mesh_wild)
+    warns() {  # warns N "substring of stderr" args...: exit 0, exactly N warning lines on stderr (and notes only)
+      local n="$1" needle="$2"; shift 2
+      local err; err=$("$bin" "$@" 2>&1 >/dev/null); local rc=$?
+      if [ "$rc" != 0 ]; then fail "gsbump $* -> exit $rc, expected 0; stderr: $err"; return; fi
+      if [ "$(grep -c '^gsbump: warning: ' <<<"$err")" != "$n" ] || grep -v -e '^gsbump: warning: ' -e '^gsbump: note: ' <<<"$err" | grep -q .; then
+        fail "gsbump $* -> expected $n warning lines on stderr: $err"; return
+      fi
+      if ! grep -qF -- "$needle" <<<"$err"; then fail "gsbump $* -> stderr lacks '$needle': $err"; return; fi
+      echo "ok: gsbump $* -> 0, $n warning(s)"
+    }
+    { printf 'mtllib gone.mtl\nusemtl a\n'; cat m.obj; } > nomtl.obj
+    { cat m.obj; printf 'l 1 2\np 3\n'; } > mixed.obj
+    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > nouv.obj
+    R="render --path gs --size 16x16"
+    # A missing MTL: the default material, one warning; --strict makes it the error.
+    warns 1 "gsbump: warning: nomtl.obj: mtllib 'gone.mtl' does not exist; default material" $R --mesh nomtl.obj --out w1.png
+    is_png w1.png
+    expect 2 "gsbump: error: nomtl.obj: missing-file: mtllib 'gone.mtl' does not exist" $R --mesh nomtl.obj --strict --out w2.png
+    no_file w2.png
+    expect 2 "nomtl.obj: missing-file: mtllib 'gone.mtl'" compare --mesh nomtl.obj --strict --out-dir cmpstrict
+    ls cmpstrict >/dev/null 2>&1 && fail "compare --strict wrote cmpstrict/"
+    expect 2 "nomtl.obj: missing-file: mtllib 'gone.mtl'" stability --mesh nomtl.obj --strict
+    # Lines and points among the faces: skipped, counted.
+    warns 1 "gsbump: warning: mixed.obj: skipped 1 line and 1 point elements; only faces are drawn" $R --mesh mixed.obj --out w3.png
+    is_png w3.png
+    expect 2 "mixed.obj: not-triangles: skipped 1 line and 1 point elements" $R --mesh mixed.obj --strict --out w4.png
+    no_file w4.png
+    # No texcoords at all: loads, no warning; a clean file under --strict renders.
+    warns 0 "" $R --mesh nouv.obj --out w5.png
+    is_png w5.png
+    warns 0 "" $R --mesh m.obj --strict --out w6.png
+    is_png w6.png
+    # The tangents command loads the mesh itself: the same warning, the same --strict.
+    warns 1 "gsbump: warning: nomtl.obj: mtllib 'gone.mtl' does not exist" tangents nomtl.obj --method cpu --out tw
+    [ -f tw.csv ] && [ -f tw.gltf ] || fail "tangents nomtl.obj wrote no tw.csv/tw.gltf"
+    expect 2 "gsbump: error: nomtl.obj: missing-file: mtllib 'gone.mtl'" tangents nomtl.obj --method cpu --out ts --strict
+    no_file ts.
     ;;
   *) echo "unknown group $group"; exit 2 ;;
 esac

@@ -1,5 +1,6 @@
-// The bad-input catalogue (io/errors.h): every kind has at least one file here that
-// provokes it, and the message is one line "FILE: KIND: ..." with an exit-2 code.
+// The bad-input catalogue (io/errors.h): every kind a loader raises has at least one
+// file here that provokes it, and the message is one line "FILE: KIND: ..." with an
+// exit-2 code.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,11 +46,6 @@ const std::vector<Case>& cases() {
       {"missing_mesh", BadInput::kMissingFile, "does not exist", [](const fs::path& d) { return (d / "nope.gltf").string(); }},
       {"missing_bin", BadInput::kMissingFile, "q.bin", [](const fs::path& d) { return put(d, "q.gltf", quadJson("q.bin")); }},
       {"missing_texture", BadInput::kMissingFile, "n.png", [](const fs::path& d) { return put(d, "q.gltf", quadJson("data", true)); }},
-      {"missing_mtllib", BadInput::kMissingFile, "gone.mtl", [](const fs::path& d) { return put(d, "m.obj", "mtllib gone.mtl\n" + mirroredObj()); }},
-      {"missing_obj_texture", BadInput::kMissingFile, "n.png", [](const fs::path& d) {
-         put(d, "m.mtl", "newmtl a\nnorm n.png\n");
-         return put(d, "m.obj", "mtllib m.mtl\nusemtl a\n" + mirroredObj());
-       }},
       {"mesh_is_directory", BadInput::kNotRegularFile, "is a directory", [](const fs::path& d) {
          fs::create_directories(d / "dir.obj");
          return (d / "dir.obj").string();
@@ -134,7 +130,9 @@ const std::vector<Case>& cases() {
       {"gltf_index_count_not_3n", BadInput::kNotTriangles, "not a multiple of 3", [](const fs::path& d) {
          return gltfWith(d, "\"componentType\":5123,\"count\":6", "\"componentType\":5123,\"count\":5");
        }},
-      {"obj_lines", BadInput::kNotTriangles, "line elements", [](const fs::path& d) { return put(d, "m.obj", mirroredObj() + "l 1 2\n"); }},
+      {"obj_lines_only", BadInput::kNotTriangles, "1 line and 1 point elements", [](const fs::path& d) {
+         return put(d, "m.obj", "v 0 0 0\nv 1 0 0\nvt 0 0\nl 1 2\np 1\n");
+       }},
       {"gltf_nan_position", BadInput::kNonFinite, "vertex 1 position", [](const fs::path& d) {
          std::string b = quadBuffer();
          b.replace(12, 4, floatBits(NAN));
@@ -160,7 +158,6 @@ const std::vector<Case>& cases() {
          return put(d, "q.gltf", replaceOnce(quadJson("data"), io::base64(quadBuffer()), io::base64(b)));
        }},
       {"gltf_no_texcoords", BadInput::kNoTexcoords, "TEXCOORD_0", [](const fs::path& d) { return gltfWith(d, "\"TEXCOORD_0\":2,", ""); }},
-      {"obj_no_texcoords", BadInput::kNoTexcoords, "texture coordinate", [](const fs::path& d) { return put(d, "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"); }},
       {"gltf_sparse", BadInput::kUnsupported, "sparse", [](const fs::path& d) {
          return gltfWith(d, "\"type\":\"VEC4\"}", "\"type\":\"VEC4\",\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":4,\"componentType\":5123},\"values\":{\"bufferView\":3}}}");
        }},
@@ -197,6 +194,23 @@ const std::vector<Case>& cases() {
          return put(d, "q.gltf", "{\"asset\":{\"version\":\"2.0\"},\"meshes\":[]}");
        }},
       {"obj_no_faces", BadInput::kEmpty, "no faces", [](const fs::path& d) { return put(d, "m.obj", "v 0 0 0\nvt 0 0\n"); }},
+      {"obj_utf16_le_bom", BadInput::kEncoding, "UTF-16 (little-endian BOM)", [](const fs::path& d) {
+         std::string s = "\xFF\xFE";
+         for (char c : mirroredObj()) s += c, s += '\0';
+         return put(d, "m.obj", s);
+       }},
+      {"obj_utf16_be_no_bom", BadInput::kEncoding, "UTF-16 (big-endian, no BOM", [](const fs::path& d) {
+         std::string s;
+         for (char c : mirroredObj()) s += '\0', s += c;
+         return put(d, "m.obj", s);
+       }},
+      {"mtl_utf16_be_bom", BadInput::kEncoding, "m.mtl' is UTF-16 (big-endian BOM)", [](const fs::path& d) {
+         std::string s = "\xFE\xFF";
+         for (char c : std::string("newmtl a\n")) s += '\0', s += c;
+         put(d, "m.mtl", s);
+         return put(d, "m.obj", "mtllib m.mtl\nusemtl a\n" + mirroredObj());
+       }},
+      {"obj_nul_bytes", BadInput::kEncoding, "NUL bytes", [](const fs::path& d) { return put(d, "m.obj", std::string("v 0 0 0\0\n", 9) + mirroredObj()); }},
   };
   return all;
 }
@@ -232,10 +246,14 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, BadInputFiles, ::testing::Range<std::size_t>
 TEST(BadInputCatalogue, EveryKindHasAFile) {
   std::set<BadInput> covered;
   for (const Case& c : cases()) covered.insert(c.kind);
+  // No file makes a loader fail with no-texcoords any more (faces without texcoords load
+  // as parts with hasTexcoords false); the kind is for the commands that need
+  // texcoords, which test it themselves.
+  covered.insert(BadInput::kNoTexcoords);
   int n = 0;
   const BadInput* all = allBadInputs(&n);
   for (int i = 0; i < n; ++i) EXPECT_TRUE(covered.count(all[i])) << badInputName(all[i]) << " has no test file";
-  EXPECT_EQ(n, 22);
+  EXPECT_EQ(n, 23);
 }
 
 TEST(BadInputCatalogue, NamesAreDistinctAndMapToExit2) {
