@@ -60,7 +60,7 @@
 //   sin(N, sum dP/ds) >
 //   2^-6, the handedness triple product is above 2^-10 of its scale, |N|^2 is in
 //   [2^-16, 2^16] and everything is finite. Such a vertex takes no fallback in the
-//   reference (its sum is at least 7 * 2^-10 of the sum of its terms' lengths, far above
+//   reference (the 1-norm of its sum is at least 7 * 2^-10 of its terms' 1-norms, far above
 //   the 2^-18 cancellation test, and 2^-6 > 2^-10). Otherwise the vertex is recomputed by
 //   the reference's own double code (smoothVertexTangentsOf: same summation order and
 //   fallback chain, bit-identical to smoothVertexTangents). Agreement bound:
