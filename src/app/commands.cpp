@@ -25,6 +25,7 @@
 #include "app/study.h"
 #include "platform/context.h"
 #include "render/renderer.h"
+#include "io/errors.h"
 #include "io/mesh_scene.h"
 
 namespace gsb {
@@ -81,7 +82,7 @@ common options:
   --shadows                   a shadow map for light 0, used by every path
   --orbit YAW,PITCH,DIST      (render, demo) camera around the scene's target, degrees and units
   --light X,Y,Z               (render, demo) world position of the first light
-  --formulation robust|naive  frame setup of gs and cpu (default robust; naive = Lengyel as written)
+  --formulation robust|naive  frame setup of gs, gs-kilgard and cpu (default robust; naive = as published)
   --gl-debug                  KHR_debug output; high-severity messages fail the run
   --verbose                   log the context and GL_VENDOR / RENDERER / VERSION
 
@@ -97,6 +98,9 @@ int fail(const Status& st) {
 // What the mesh loader skipped or replaced: always printed (--strict fails instead).
 void printWarnings(const io::MeshScene& ms) {
   for (const std::string& w : ms.warnings) std::fprintf(stderr, "gsbump: warning: %s\n", w.c_str());
+  // Not a warning (nothing was wrong with the file, --strict lets it pass): what the
+  // scene does not need is left out, and each such part says so.
+  for (const std::string& line : ms.bumpLeftOut) std::fprintf(stderr, "gsbump: note: %s\n", line.c_str());
 }
 
 struct GlSession {
@@ -358,6 +362,13 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
         jsons.push_back(jsonOf(report.value(), b));
         if (!authored.empty() && !jsons.back().empty() && jsons.back().back() == '}')
           jsons.back().insert(jsons.back().size() - 1, ", " + authoredJson(authored));
+        // The draws drawn without bump mapping (parts without texcoords): every path
+        // shades them with the same variant, and the pixel checks above cover them.
+        std::string left;
+        for (std::size_t d = 0; d < scene.draws.size(); ++d)
+          if (!scene.draws[d].bump) left += (left.empty() ? "" : ", ") + std::to_string(d);
+        if (!jsons.back().empty() && jsons.back().back() == '}')
+          jsons.back().insert(jsons.back().size() - 1, ", \"bump_left_out_draws\": [" + left + "]");
       } else {
         for (const PairResult& p : report->pairs) printPairLine(report.value(), b, p);
         if (b == backends.front()) printConvention(report.value());
@@ -450,11 +461,12 @@ std::string stabilityJson(const StabilityRow& r, Backend b) {
   char buf[1024];
   const auto num = [](double d) { return std::isfinite(d) ? [&] { char x[40]; std::snprintf(x, sizeof x, "%.9g", d); return std::string(x); }() : std::string("null"); };
   std::snprintf(buf, sizeof buf,
-                "{\"case\": \"%s\", \"backend\": \"%s\", \"formulation\": \"%s\", \"condition\": %s, \"expected_fallback\": \"%s\", "
+                "{\"case\": \"%s\", \"backend\": \"%s\", \"path\": \"%s\", \"formulation\": \"%s\", \"condition\": %s, \"expected_fallback\": \"%s\", "
                 "\"gs_fallback\": \"%s\", \"cpu_fallback\": \"%s\", \"gs_error_deg\": %s, \"cpu_error_deg\": %s, "
                 "\"input_error_deg\": %s, \"error_over_budget\": %s, \"nan_frames_gs\": %zu, \"nan_frames_cpu\": %zu, "
                 "\"nan_pixels_gs\": %zu, \"nan_pixels_cpu\": %zu, \"changed_pixels_gs\": %zu, \"changed_pixels_cpu\": %zu, \"verdict\": \"%s\"}",
-                r.caseName.c_str(), std::string(backendName(b)).c_str(), r.formulation == Formulation::kRobust ? "robust" : "naive",
+                r.caseName.c_str(), std::string(backendName(b)).c_str(), std::string(pathName(r.path)).c_str(),
+                r.formulation == Formulation::kRobust ? "robust" : "naive",
                 num(r.condition).c_str(), flagsText(r.expectedFlags).c_str(), flagsText(r.gsFlags).c_str(), flagsText(r.cpuFlags).c_str(),
                 num(r.gsErrorDeg).c_str(), num(r.cpuErrorDeg).c_str(), num(r.inputErrorDeg).c_str(), num(r.maxErrorOverBudget).c_str(),
                 r.nanFramesGs, r.nanFramesCpu, r.nanPixelsGs, r.nanPixelsCpu, r.changedPixelsGs, r.changedPixelsCpu, r.verdict.c_str());
@@ -481,14 +493,19 @@ int cmdStability(const Args& a) {
     if (!built.isOk()) return fail(built.status());
     printWarnings(built.value());
     extra = Mesh{};
-    for (const Mesh& part : built->scene.meshes) appendMesh(*extra, part);
+    // The file's triangles as every path sees them: placed, the parts with texcoords.
+    for (const Draw& d : built->scene.draws)
+      if (d.bump) appendMesh(*extra, surfaceMesh(built->scene, d));
+    if (extra->triangleCount() == 0)
+      return fail(io::badInput(*m, io::BadInput::kNoTexcoords, "no part has texture coordinates; the stability cases build frames from them"));
     extraName = "mesh:" + fs::path(*m).filename().string();
   }
   bool allPass = true;
   std::vector<std::string> jsons;
   if (!json)
-    std::printf("%-22s %-7s %-6s %9s %-31s %-31s %-31s %9s %9s %9s %8s %-15s %s\n", "case", "backend", "form", "cond", "expected fallback",
-                "gs fallback", "cpu fallback", "gs_err", "cpu_err", "input_err", "err/bud", "nan gs,cpu f/p", "verdict");
+    std::printf("%-22s %-7s %-10s %-6s %9s %-31s %-31s %-31s %9s %9s %9s %8s %-15s %s\n", "case", "backend", "path", "form", "cond",
+                "expected fallback", "gs fallback", "cpu fallback", "gs_err", "cpu_err", "input_err", "err/bud", "nan gs,cpu f/p",
+                "verdict");
   for (Backend b : backends) {
     auto session = openSession(b, a);
     if (!session.isOk()) return fail(session.status());
@@ -505,8 +522,9 @@ int cmdStability(const Args& a) {
       if (r.formulation == Formulation::kNaive && (r.changedPixelsGs || r.changedPixelsCpu) && r.note.empty())
         r.note = std::to_string(r.changedPixelsGs) + "/" + std::to_string(r.changedPixelsCpu) + " pixels (gs/cpu) visibly wrong";
       const bool rejected = r.verdict == "rejected" || (r.gsFlags < 0 && r.cpuFlags < 0);
-      std::printf("%-22s %-7s %-6s %9.3g %-31s %-31s %-31s %9s %9s %9s %8.3g %-15s %s%s%s\n", r.caseName.c_str(),
-                  std::string(backendName(b)).c_str(), rejected ? "-" : r.formulation == Formulation::kRobust ? "robust" : "naive",
+      std::printf("%-22s %-7s %-10s %-6s %9.3g %-31s %-31s %-31s %9s %9s %9s %8.3g %-15s %s%s%s\n", r.caseName.c_str(),
+                  std::string(backendName(b)).c_str(), rejected ? "-" : std::string(pathName(r.path)).c_str(),
+                  rejected ? "-" : r.formulation == Formulation::kRobust ? "robust" : "naive",
                   r.condition, rejected ? "-" : flagsText(r.expectedFlags).c_str(), flagsText(r.gsFlags).c_str(),
                   flagsText(r.cpuFlags).c_str(), fmtDeg(r.gsErrorDeg).c_str(), fmtDeg(r.cpuErrorDeg).c_str(),
                   fmtDeg(r.inputErrorDeg).c_str(), r.maxErrorOverBudget, nans, r.verdict.c_str(), r.note.empty() ? "" : ": ",
