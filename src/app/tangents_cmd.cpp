@@ -1,5 +1,7 @@
 #include "app/tangents_cmd.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -9,6 +11,7 @@
 #include "app/png_io.h"
 #include "core/tangent_frame.h"
 #include "io/errors.h"
+#include "io/flatten.h"
 #include "io/gltf_writer.h"
 #include "io/mesh_scene.h"
 #include "io/tangent_export.h"
@@ -24,7 +27,11 @@ int fail(const Status& st) {
   return st.exitCode();
 }
 
-Result<io::TangentSet> gpuTangents(const io::LoadedAsset& asset, Path path, const Args& a) {
+// gs and gs-kilgard: what the geometry stage emits for the file's scene (one draw per
+// instance, in instancesOf order, placed on the GPU as every path places it), one corner
+// list per draw; a draw without texcoords (no bump mapping) has an empty list and gets
+// the fallback frame in finalizeTangents.
+Result<io::TangentSet> gpuTangents(const io::LoadedAsset& asset, const io::FlatAsset& flat, Path path, const Args& a) {
   const std::string name = a.get("backend").value_or("egl");
   const auto backend = parseBackend(name);
   if (!backend) return makeError(ErrorCode::kUsage, "--backend: unknown backend '" + name + "' (known: egl, osmesa)");
@@ -37,11 +44,17 @@ Result<io::TangentSet> gpuTangents(const io::LoadedAsset& asset, Path path, cons
   if (!renderer.isOk()) return renderer.status();
   auto captured = renderer.value()->captureFrames(ms->scene, path);
   if (!captured.isOk()) return captured.status();
-  if (captured->size() != asset.parts.size()) return makeError(ErrorCode::kInternal, "frame capture returned one list per draw, not per part");
+  const std::size_t parts = flat.asset.parts.size();
+  if (captured->size() != parts || ms->drawPart.size() != parts)
+    return makeError(ErrorCode::kInternal, "frame capture returned " + std::to_string(captured->size()) + " corner lists for " + std::to_string(parts) + " instances");
   io::TangentSet set;
-  for (std::size_t p = 0; p < asset.parts.size(); ++p) {
-    const std::vector<CapturedCorner>& corners = captured.value()[p];
-    if (corners.size() != asset.parts[p].mesh.indices.size()) return makeError(ErrorCode::kInternal, "frame capture returned a short corner list");
+  for (std::size_t d = 0; d < parts; ++d) {
+    const std::vector<CapturedCorner>& corners = captured.value()[d];
+    const io::LoadedPart& part = flat.asset.parts[d];
+    const std::size_t want = part.hasTexcoords ? part.mesh.indices.size() : 0;
+    if (ms->drawPart[d] != flat.sourcePart[d] || corners.size() != want)
+      return makeError(ErrorCode::kInternal, "frame capture: draw " + std::to_string(d) + " returned " + std::to_string(corners.size()) +
+                                                 " corners, expected " + std::to_string(want));
     std::vector<glm::vec4> t;
     std::vector<int> f;
     for (const CapturedCorner& c : corners) {
@@ -53,6 +66,12 @@ Result<io::TangentSet> gpuTangents(const io::LoadedAsset& asset, Path path, cons
     set.flags.push_back(std::move(f));
   }
   return set;
+}
+
+std::size_t vertexCount(const io::LoadedAsset& a) {
+  std::size_t n = 0;
+  for (const io::LoadedPart& p : a.parts) n += p.mesh.vertexCount();
+  return n;
 }
 
 }  // namespace
@@ -74,10 +93,14 @@ int runTangentsCommand(int argc, char** argv) {
   const auto path = parsePath(*method);
   if (!path || (*path != Path::kCpu && *path != Path::kCpuSmooth && *path != Path::kGs && *path != Path::kGsKilgard))
     return fail(makeError(ErrorCode::kUsage, "--method: unknown method '" + *method + "' (known: cpu, cpu-smooth, gs, gs-kilgard)"));
+  // --out FILE.glb: FILE.glb and FILE.csv; --out FILE.gltf: FILE.gltf and FILE.csv;
+  // --out FILE or FILE.csv: FILE.csv and FILE.gltf.
   std::string base = *out;
-  const std::string ext = fs::path(base).extension().string();
-  if (ext == ".csv" || ext == ".gltf") base = base.substr(0, base.size() - ext.size());
-  const std::string csvPath = base + ".csv", gltfPath = base + ".gltf";
+  std::string ext = fs::path(base).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  const bool glb = ext == ".glb";
+  if (ext == ".csv" || ext == ".gltf" || ext == ".glb") base = base.substr(0, base.size() - ext.size());
+  const std::string csvPath = base + ".csv", gltfPath = base + (glb ? ".glb" : ".gltf");
   for (const std::string& p : {csvPath, gltfPath})
     if (Status st = checkWritable(p); !st) return fail(makeError(st.code, "--out: " + st.message));
 
@@ -86,39 +109,48 @@ int runTangentsCommand(int argc, char** argv) {
   // What the loader skipped or replaced: printed, or with --strict the error.
   if (a.has("strict") && !asset->warnings.empty()) return fail(io::warningAsError(asset->file, asset->warnings.front()));
   for (const std::string& w : asset->warnings) std::fprintf(stderr, "gsbump: warning: %s\n", w.c_str());
+  if (std::none_of(asset->parts.begin(), asset->parts.end(), [](const io::LoadedPart& p) { return p.hasTexcoords; }))
+    return fail(io::badInput(asset->file, io::BadInput::kNoTexcoords,
+                             "no part has texture coordinates; every tangent method builds its frames from them"));
+  // The scene flattened to world space: one exported mesh per instance (io/flatten.h).
+  auto flat = io::flattenAsset(asset.value());
+  if (!flat.isOk()) return fail(flat.status());
   io::TangentSet set;
-  set.method = *method;
-  set.perCorner = *path != Path::kCpuSmooth;
   if (*path == Path::kCpu || *path == Path::kCpuSmooth) {
-    for (const io::LoadedPart& part : asset->parts) {
-      std::vector<int> flags;
-      if (*path == Path::kCpu) {
-        set.tangents.push_back(cornerTangents(part.mesh, Formulation::kRobust, nullptr, &flags));
-        set.flags.push_back(std::move(flags));
-      } else {
-        set.tangents.push_back(smoothVertexTangents(part.mesh));
-        set.flags.emplace_back(part.mesh.positions.size(), 0);
-      }
-    }
+    set = io::cpuTangents(flat.value(), *path == Path::kCpuSmooth, *method);
   } else {
-    auto gpu = gpuTangents(asset.value(), *path, a);
+    auto gpu = gpuTangents(asset.value(), flat.value(), *path, a);
     if (!gpu.isOk()) return fail(gpu.status());
-    gpu->method = set.method;
     set = std::move(gpu.value());
+    set.method = *method;
+    set.perCorner = true;
   }
+  // Every tangent unit and finite, the fallback frame flagged where there was none.
+  if (Status st = io::finalizeTangents(flat.value(), set); !st) return fail(st);
   std::vector<std::optional<std::vector<glm::vec4>>> tangents;
-  const io::LoadedAsset copy = io::assetWithTangents(asset.value(), set, &tangents);
-  if (Status st = writeTextFile(gltfPath, io::gltfText(copy, tangents)); !st) return fail(st);
-  if (Status st = writeTextFile(csvPath, io::tangentCsv(asset.value(), set)); !st) {
+  const io::LoadedAsset copy = io::assetWithTangents(flat->asset, set, &tangents);
+  std::string model;
+  if (glb) {
+    auto bytes = io::glbBytes(copy, tangents);
+    if (!bytes.isOk()) return fail(bytes.status());
+    model = std::move(bytes.value());
+  } else {
+    model = io::gltfText(copy, tangents);
+  }
+  if (Status st = writeTextFile(gltfPath, model); !st) return fail(st);
+  if (Status st = writeTextFile(csvPath, io::tangentCsv(flat->asset, set)); !st) {
     std::error_code ec;
     fs::remove(gltfPath, ec);  // both files or neither
     return fail(st);
   }
   std::size_t rows = 0;
   for (const auto& t : set.tangents) rows += t.size();
-  std::printf("tangents (%s, per %s): %zu rows in %s; glTF copy with TANGENT%s in %s\n", set.method.c_str(),
-              set.perCorner ? "corner" : "vertex", rows, csvPath.c_str(), set.perCorner ? " (unwelded: one vertex per corner)" : "",
-              gltfPath.c_str());
+  std::printf("tangents (%s, per %s): %zu rows in %s; %s copy with TANGENT%s in %s\n", set.method.c_str(), set.perCorner ? "corner" : "vertex",
+              rows, csvPath.c_str(), glb ? "GLB" : "glTF", set.perCorner ? " (unwelded: one vertex per corner)" : "", gltfPath.c_str());
+  const auto plural = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
+  std::printf("wrote %s in %s, one per instance, in world space (input %s in %s)\n", plural(vertexCount(copy), "vertex", "vertices").c_str(),
+              plural(copy.parts.size(), "mesh", "meshes").c_str(), plural(vertexCount(asset.value()), "vertex", "vertices").c_str(),
+              plural(asset->parts.size(), "part", "parts").c_str());
   return 0;
 }
 
