@@ -46,6 +46,23 @@ fi
 
 [ "$mode" = deps ] && exit 0
 
+# The tests' Node tools (tests/package.json: the Khronos glTF-Validator that tests/export
+# runs on every exported file), pinned by tests/package-lock.json. Debian's nodejs and
+# npm only where no node/npm is on the PATH; `npm ci` again when the lock file changed.
+if [ "$mode" = test ]; then
+  if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+    SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+    echo "bootstrap: installing nodejs npm"
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends nodejs npm
+  fi
+  if [ ! -f tests/node_modules/.package-lock.json ] || [ tests/package-lock.json -nt tests/node_modules/.package-lock.json ]; then
+    echo "bootstrap: npm ci --prefix tests"
+    npm ci --prefix tests --no-audit --no-fund
+  fi
+fi
+
 BUILD_DIR="${GSBUMP_BUILD_DIR:-build}"
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$BUILD_DIR" -j"$(nproc)"

@@ -4,6 +4,8 @@
 #   cli/   the executable: exit codes, error messages, no partial output files
 #   io/    mesh and texture loaders on files gsbump makes, and the bad-input catalogue
 #   demo/  gsbump demo under xvfb-run (screenshot, every control) and gsbump study
+#   export/ gsbump tangents on third-party-shaped glTF/GLB/OBJ fixtures: every output
+#          checked by the Khronos glTF-Validator (npm, tests/package.json) and its accessors
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -12,3 +14,4 @@ add_subdirectory(gpu)
 add_subdirectory(cli)
 add_subdirectory(io)
 add_subdirectory(demo)
+add_subdirectory(export)
