@@ -482,7 +482,13 @@ def fx_uv_constant(d):
 def fx_obj_partial(d):
     nx, ny = 4, 2
     zero = {2, 7}  # vertex numbers (0-based) written with `vn 0 0 0`
-    lines = ["# faces in columns 0-1 have texcoords, columns 2-3 do not"]
+    # One material with textures for all faces: the faces without texcoords must not keep
+    # a textured material in the export (a texture needs coordinates).
+    with open(os.path.join(d, "obj_partial.png"), "wb") as f:
+        f.write(bumpy_png())
+    with open(os.path.join(d, "obj_partial.mtl"), "w") as f:
+        f.write("newmtl bumpy\nKd 0.8 0.7 0.6\nmap_Kd obj_partial.png\nnorm obj_partial.png\n")
+    lines = ["# faces in columns 0-1 have texcoords, columns 2-3 do not", "mtllib obj_partial.mtl", "usemtl bumpy"]
     for j in range(ny + 1):
         for i in range(nx + 1):
             lines.append("v %g %g 0" % (i * 0.5, j * 0.5))
@@ -674,7 +680,9 @@ def check_export(fx, method, fmt, backend, out, stdout):
         # A mesh without texcoords: the fallback frame everywhere, flagged.
         if "TEXCOORD_0" not in at:
             check(all(int(r["flags"]) & NO_TEXCOORD_FLAGS == NO_TEXCOORD_FLAGS for r in m["rows"]), "%s: mesh %d has no texcoords but rows without flags 17" % (label, mi))
-            check("material" not in prim or "normalTexture" not in g["materials"][prim["material"]], "%s: mesh %d without texcoords has a textured material" % (label, mi))
+            mat = g["materials"][prim["material"]] if "material" in prim else {}
+            check("normalTexture" not in mat and "baseColorTexture" not in mat.get("pbrMetallicRoughness", {}),
+                  "%s: mesh %d without texcoords has a textured material" % (label, mi))
         decoded.append(m)
     want_counts = sorted(((e["tris"], None if per_corner else e["verts"], e["tex"]) for e in fx["expect"]), key=repr)
     check(sorted(got, key=repr) == want_counts, "%s: meshes (triangles, vertices, texcoords) %s, expected %s" % (label, sorted(got), want_counts))
