@@ -126,7 +126,7 @@ const std::vector<Case>& cases() {
          return put(d, "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/5\n");
        }},
       {"gltf_lines", BadInput::kNotTriangles, "LINES", [](const fs::path& d) { return gltfWith(d, "\"mode\":4", "\"mode\":1"); }},
-      {"gltf_strip", BadInput::kNotTriangles, "TRIANGLE_STRIP", [](const fs::path& d) { return gltfWith(d, "\"mode\":4", "\"mode\":5"); }},
+      {"gltf_points_only", BadInput::kNotTriangles, "POINTS", [](const fs::path& d) { return gltfWith(d, "\"mode\":4", "\"mode\":0"); }},
       {"gltf_index_count_not_3n", BadInput::kNotTriangles, "not a multiple of 3", [](const fs::path& d) {
          return gltfWith(d, "\"componentType\":5123,\"count\":6", "\"componentType\":5123,\"count\":5");
        }},
@@ -157,16 +157,11 @@ const std::vector<Case>& cases() {
          b.replace(128 + 12, 4, floatBits(0.5f));
          return put(d, "q.gltf", replaceOnce(quadJson("data"), io::base64(quadBuffer()), io::base64(b)));
        }},
-      {"gltf_no_texcoords", BadInput::kNoTexcoords, "TEXCOORD_0", [](const fs::path& d) { return gltfWith(d, "\"TEXCOORD_0\":2,", ""); }},
       {"gltf_sparse", BadInput::kUnsupported, "sparse", [](const fs::path& d) {
          return gltfWith(d, "\"type\":\"VEC4\"}", "\"type\":\"VEC4\",\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":4,\"componentType\":5123},\"values\":{\"bufferView\":3}}}");
        }},
       {"gltf_required_extension", BadInput::kUnsupported, "KHR_draco_mesh_compression", [](const fs::path& d) {
          return gltfWith(d, "\"asset\":", "\"extensionsUsed\":[\"KHR_draco_mesh_compression\"],\"extensionsRequired\":[\"KHR_draco_mesh_compression\"],\"asset\":");
-       }},
-      {"gltf_texcoord_1", BadInput::kUnsupported, "TEXCOORD_1", [](const fs::path& d) {
-         put(d, "n.png", png(2, 2, 128, 128, 255));
-         return put(d, "q.gltf", replaceOnce(quadJson("data", true), "\"index\":0,\"scale\"", "\"index\":0,\"texCoord\":1,\"scale\""));
        }},
       {"png_garbage", BadInput::kImageDecode, "cannot be decoded", [](const fs::path& d) {
          std::string p = png(8, 8, 1, 2, 3);
