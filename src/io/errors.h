@@ -24,12 +24,12 @@ enum class BadInput {
   kBufferViewRange,  // "buffer-view-range": a buffer view reaches past its buffer
   kBadReference,     // "bad-reference": an index to an accessor, view, buffer, texture, image or material that does not exist
   kIndexRange,       // "index-range": a vertex index >= the vertex count
-  kNotTriangles,     // "not-triangles": points, lines, strips or fans
+  kNotTriangles,     // "not-triangles": a file with points or lines but no triangles
   kNonFinite,        // "non-finite": NaN or Inf in an attribute
   kAbsurdCount,      // "absurd-count": more elements than the file could hold, or over the limits
   kBadTangent,       // "bad-tangent": TANGENT w is not +-1
-  kNoTexcoords,      // "no-texcoords": the gs and Lengyel paths need texture coordinates
-  kUnsupported,      // "unsupported": valid glTF that gsbump does not handle (sparse, TEXCOORD_1, Draco...)
+  kNoTexcoords,      // "no-texcoords": `tangents` (or stability --mesh) on a mesh with no texture coordinates at all
+  kUnsupported,      // "unsupported": valid glTF that gsbump does not handle (sparse accessors, a required extension such as Draco)
   kImageDecode,      // "image-decode": the image data does not decode
   kImageEmpty,       // "image-empty": 0x0
   kImageTooLarge,    // "image-too-large": a side over 16384
