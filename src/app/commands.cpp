@@ -95,14 +95,6 @@ int fail(const Status& st) {
   return st.exitCode();
 }
 
-// What the mesh loader skipped or replaced: always printed (--strict fails instead).
-void printWarnings(const io::MeshScene& ms) {
-  for (const std::string& w : ms.warnings) std::fprintf(stderr, "gsbump: warning: %s\n", w.c_str());
-  // Not a warning (nothing was wrong with the file, --strict lets it pass): what the
-  // scene does not need is left out, and each such part says so.
-  for (const std::string& line : ms.bumpLeftOut) std::fprintf(stderr, "gsbump: note: %s\n", line.c_str());
-}
-
 struct GlSession {
   std::unique_ptr<GlContext> context;
   std::unique_ptr<Renderer> renderer;
@@ -326,7 +318,7 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
   for (const std::string& name : scenes) {
     auto s = io::buildSceneOrMesh(name, options.value());
     if (!s.isOk()) return fail(s.status());
-    printWarnings(s.value());
+    printLoadMessages(s.value());
     if (args.has("verbose"))
       for (const std::string& note : s->notes) std::fprintf(stderr, "gsbump: note: %s\n", note.c_str());
     built.push_back(std::move(s->scene));
@@ -430,7 +422,7 @@ int cmdRender(const Args& a) {
   if (!options.isOk()) return fail(options.status());
   auto loaded = io::buildSceneOrMesh(scene.value_or(""), options.value());
   if (!loaded.isOk()) return fail(loaded.status());
-  printWarnings(loaded.value());
+  printLoadMessages(loaded.value());
   if (a.has("verbose"))
     for (const std::string& note : loaded->notes) std::fprintf(stderr, "gsbump: note: %s\n", note.c_str());
   Result<Scene> s = std::move(loaded->scene);
@@ -491,7 +483,7 @@ int cmdStability(const Args& a) {
     so.strict = a.has("strict");
     auto built = io::buildSceneOrMesh("mesh", so);
     if (!built.isOk()) return fail(built.status());
-    printWarnings(built.value());
+    printLoadMessages(built.value());
     extra = Mesh{};
     // The file's triangles as every path sees them: placed, the parts with texcoords.
     for (const Draw& d : built->scene.draws)
@@ -573,7 +565,7 @@ int cmdBench(const Args& a) {
     so.strict = a.has("strict");
     auto built = io::buildSceneOrMesh("mesh", so);
     if (!built.isOk()) return fail(built.status());
-    printWarnings(built.value());
+    printLoadMessages(built.value());
     meshScene = std::move(built.value());
     o.scene = &meshScene->scene;
   }

@@ -130,7 +130,7 @@ Result<Scene> buildDemoScene(const DemoState& st, const SceneOptions& fileOption
   SceneOptions o;
   const bool mesh = st.scene == "mesh";
   if (!mesh) o.tess = fileOptions.tess;  // a file's mesh takes no tessellation
-  if (mesh) o.meshFile = fileOptions.meshFile;
+  if (mesh) o.meshFile = fileOptions.meshFile, o.strict = fileOptions.strict;
   o.bumpStrength = st.strength;
   switch (st.bump) {
     case BumpChoice::kScene: break;

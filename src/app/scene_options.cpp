@@ -1,5 +1,7 @@
 #include "app/scene_options.h"
 
+#include <cstdio>
+
 #include "app/png_io.h"
 
 namespace gsb {
@@ -40,6 +42,13 @@ Result<SceneOptions> sceneOptionsOf(const Args& args) {
     o.heightMap = std::make_shared<const ImageF>(std::move(img.value()));
   }
   return o;
+}
+
+void printLoadMessages(const io::MeshScene& ms) {
+  for (const std::string& w : ms.warnings) std::fprintf(stderr, "gsbump: warning: %s\n", w.c_str());
+  // Not a warning (nothing was wrong with the file, --strict lets it pass): what the
+  // scene does not need is left out, and each such part says so.
+  for (const std::string& line : ms.bumpLeftOut) std::fprintf(stderr, "gsbump: note: %s\n", line.c_str());
 }
 
 }  // namespace gsb

@@ -6,11 +6,17 @@
 
 #include "app/args.h"
 #include "core/scene.h"
+#include "io/mesh_scene.h"
 
 namespace gsb {
 
 // One kUsage (or the image's input error) naming the option at fault; --mesh with
 // --scene is a usage error.
 Result<SceneOptions> sceneOptionsOf(const Args& args);
+
+// What every command prints after loading a scene, on stderr: each of the loader's
+// warnings (what it skipped or replaced; --strict made the first an error instead) as
+// "gsbump: warning: ...", and each part drawn without bump mapping as "gsbump: note: ...".
+void printLoadMessages(const io::MeshScene& ms);
 
 }  // namespace gsb

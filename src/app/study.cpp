@@ -112,6 +112,7 @@ int runStudy(const Args& a) {
   if (!options.isOk()) return fail(options.status());
   auto built = io::buildSceneOrMesh(*sceneName, options.value());
   if (!built.isOk()) return fail(built.status());
+  printLoadMessages(built.value());
   const Scene& scene = built.value().scene;
   if (fs::exists(*out) && !fs::is_directory(*out)) return fail(makeError(ErrorCode::kIo, "--out: '" + *out + "' exists and is not a directory"));
   const fs::path dir(*out);
