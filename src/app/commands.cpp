@@ -307,6 +307,9 @@ Status writeComparisonImages(const ComparisonReport& r, const fs::path& dir) {
 
 // Compares `scenes` on `backends`; prints the table (or JSON) and writes images.
 int compareScenes(const Args& args, const std::vector<std::string>& scenes, const std::vector<Backend>& backends, bool json) {
+  // The output directory is checked before any work: a file there fails at once.
+  const fs::path outDir = args.get("out-dir").value_or("gsbump-out");
+  if (Status st = checkOutputDir(outDir.string()); !st) return fail(makeError(st.code, "--out-dir: " + st.message));
   auto size = sizeOf(args);
   if (!size.isOk()) return fail(size.status());
   auto options = sceneOptionsOf(args);
@@ -324,7 +327,10 @@ int compareScenes(const Args& args, const std::vector<std::string>& scenes, cons
     built.push_back(std::move(s->scene));
     assets.push_back(s->asset);
   }
-  const fs::path outDir = args.get("out-dir").value_or("gsbump-out");
+  for (Backend b : backends)
+    for (const Scene& scene : built)
+      if (Status st = checkOutputDir((outDir / (scene.name + "-" + std::string(backendName(b)))).string()); !st)
+        return fail(makeError(st.code, "--out-dir: " + st.message));
   bool allPass = true;
   std::vector<std::string> jsons;
   struct CheckLines {
@@ -545,6 +551,7 @@ int cmdBench(const Args& a) {
     o.runs = v->x;
   }
   const fs::path dir = a.get("out-dir").value_or("gsbump-out/bench");
+  if (Status st = checkOutputDir(dir.string()); !st) return fail(makeError(st.code, "--out-dir: " + st.message));
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return fail(makeError(ErrorCode::kIo, "--out-dir: cannot create '" + dir.string() + "': " + ec.message()));

@@ -108,13 +108,13 @@ int runStudy(const Args& a) {
   const std::string backendText = a.get("backend").value_or("egl");
   const auto backend = parseBackend(backendText);
   if (!backend) return fail(makeError(ErrorCode::kUsage, "--backend: unknown backend '" + backendText + "' (known: egl, osmesa)"));
+  if (Status st = checkOutputDir(*out); !st) return fail(makeError(st.code, "--out: " + st.message));  // before any work
   auto options = sceneOptionsOf(a);  // --tess, --mesh (requireOnly keeps the rest out)
   if (!options.isOk()) return fail(options.status());
   auto built = io::buildSceneOrMesh(*sceneName, options.value());
   if (!built.isOk()) return fail(built.status());
   printLoadMessages(built.value());
   const Scene& scene = built.value().scene;
-  if (fs::exists(*out) && !fs::is_directory(*out)) return fail(makeError(ErrorCode::kIo, "--out: '" + *out + "' exists and is not a directory"));
   const fs::path dir(*out);
 
 #ifndef NDEBUG

@@ -139,8 +139,7 @@ int runTangentsCommand(int argc, char** argv) {
   }
   if (Status st = writeTextFile(gltfPath, model); !st) return fail(st);
   if (Status st = writeTextFile(csvPath, io::tangentCsv(flat->asset, set)); !st) {
-    std::error_code ec;
-    fs::remove(gltfPath, ec);  // both files or neither
+    removeWrittenOutput(gltfPath);  // both files or neither (a FIFO or device is left alone)
     return fail(st);
   }
   std::size_t rows = 0;

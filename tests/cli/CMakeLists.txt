@@ -1,4 +1,4 @@
-foreach(group bad_arguments bad_files no_context outputs stability bench_quick)
+foreach(group bad_arguments bad_files no_context outputs output_safety stability bench_quick)
   add_test(NAME cli.${group} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:gsbump> ${group})
 endforeach()
 # --mesh and `gsbump tangents` (mesh_cli_test.sh writes its own OBJ and glTF files).

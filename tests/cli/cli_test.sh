@@ -141,6 +141,76 @@ print("ok: bench --quick wrote", len(rows), "rows")
 PY
     grep -q "<svg" bq/error-vs-time-128x128.svg || { echo "FAIL: no plot"; failures=$((failures+1)); }
     ;;
+  output_safety)
+    # An existing output that is not a regular file is never replaced (src/app/png_io.h).
+    sig() { head -c 8 "$1" | od -An -tx1 | tr -d ' \n'; }
+    png=89504e470d0a1a0a
+    bad() { echo "FAIL: $*"; failures=$((failures+1)); }
+    "$bin" $R --out ref.png || bad "reference render failed"
+    # A FIFO is written through: the reader gets the PNG, the FIFO stays a FIFO.
+    mkfifo f.png
+    cat f.png > from-fifo.bin & reader=$!
+    expect 0 "" $R --out f.png
+    wait $reader
+    [ -p f.png ] || bad "the FIFO was replaced"
+    cmp -s from-fifo.bin ref.png && echo "ok: FIFO got the PNG" || bad "the FIFO's reader got $(sig from-fifo.bin)"
+    # A symlink to a regular file: the target is written, the link stays a link.
+    echo old > target.png; ln -s target.png link.png
+    expect 0 "" $R --out link.png
+    [ -L link.png ] && [ "$(readlink link.png)" = target.png ] || bad "link.png is no longer the link"
+    cmp -s target.png ref.png && echo "ok: the link's target was written" || bad "target.png is $(sig target.png)"
+    ls target.png.tmp* >/dev/null 2>&1 && bad "temporary file left"
+    # A dangling symlink: its target is created, the link stays.
+    ln -s made.png dangling.png
+    expect 0 "" $R --out dangling.png
+    [ -L dangling.png ] && cmp -s made.png ref.png && echo "ok: dangling link's target created" || bad "dangling link not followed"
+    # A symlink to a FIFO: written through the link.
+    mkfifo ff; ln -s ff lf.png
+    cat ff > from-link.bin & reader=$!
+    expect 0 "" $R --out lf.png
+    wait $reader
+    [ -L lf.png ] && [ -p ff ] || bad "the link or the FIFO was replaced"
+    cmp -s from-link.bin ref.png && echo "ok: symlink to a FIFO" || bad "the FIFO behind the link got $(sig from-link.bin)"
+    # Refused at once, one line naming the path and its kind, exit 2.
+    mkdir adir; ln -s adir dirlink
+    expect 2 "output 'adir' is a directory" $R --mesh missing.obj --out adir
+    expect 2 "is a directory" $R --out dirlink
+    /usr/bin/python3 -c "import socket; socket.socket(socket.AF_UNIX).bind('sock')"
+    expect 2 "output 'sock' is a socket" $R --out sock
+    [ -S sock ] || bad "the socket was replaced"
+    # --out -: the PNG on stdout and nothing else.
+    "$bin" $R --out - > stdout.bin 2> stderr.txt; rc=$?
+    [ "$rc" = 0 ] || bad "--out - exit $rc: $(cat stderr.txt)"
+    cmp -s stdout.bin ref.png && echo "ok: --out - wrote exactly the PNG" || bad "--out - stdout starts $(sig stdout.bin)"
+    # A reader that closes early: EPIPE is reported (one line, exit 2), not a silent SIGPIPE.
+    mkfifo early
+    ( exec 3< early; exec 3<&- ) &
+    expect 2 "could not write 'early': Broken pipe" render --scene torus --path gs --size 512x512 --out early
+    wait
+    [ -p early ] || bad "the FIFO was replaced"
+    # A character device: a private node of the null and full devices, made only where
+    # mknod works (root, a filesystem that allows devices); the real ones are not touched.
+    if mknod nul c 1 3 2>/dev/null && mknod full c 1 7 2>/dev/null && printf x > nul 2>/dev/null; then
+      expect 0 "" $R --out nul
+      [ -c nul ] || bad "the device node was replaced"
+      expect 2 "could not write 'full': No space left on device" $R --out full
+      [ -c full ] || bad "the device node was replaced"
+    else
+      echo "skip: no device nodes here (mknod needs root and a filesystem that allows devices)"
+    fi
+    # Output directories are checked before any work: a file there fails at once, nothing on stdout.
+    echo x > plain
+    for cmd in "compare --scene sheared --backend osmesa --out-dir plain" "compare --mesh missing.obj --backend osmesa --out-dir plain" \
+               "study --mesh missing.obj --backend osmesa --out plain" "bench --quick --quiet --mesh missing.obj --out-dir plain"; do
+      "$bin" $cmd > cmd-out.txt 2> cmd-err.txt; rc=$?
+      if [ "$rc" = 2 ] && [ ! -s cmd-out.txt ] && [ "$(grep -c . cmd-err.txt)" = 1 ] && grep -qF "'plain' exists and is not a directory" cmd-err.txt; then
+        echo "ok: gsbump $cmd -> 2 at once"
+      else
+        bad "gsbump $cmd -> exit $rc, stdout $(wc -c < cmd-out.txt) bytes, stderr: $(cat cmd-err.txt)"
+      fi
+    done
+    [ "$(cat plain)" = x ] || bad "plain was changed"
+    ;;
   *) echo "unknown group $group"; exit 2 ;;
 esac
 [ "$failures" = 0 ] && echo "all $group checks passed"
