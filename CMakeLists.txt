@@ -1,10 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
 project(gsbump VERSION 0.1.0 LANGUAGES C CXX)
 
-# Tests and benchmarks are on by default (CI builds both); a requested part whose
-# dependency is missing is a configure error, never silently dropped.
-option(GSBUMP_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(GSBUMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Tests, benchmarks and the demo's window are on when gsbump is the top-level project
+# (CI builds all three) and off when it is added with add_subdirectory; a requested part
+# whose dependency is missing is a configure error, never silently dropped. With all
+# three off, GoogleTest, Google Benchmark, GLFW and xvfb are not looked for
+# (docs/dependencies.md).
+option(GSBUMP_BUILD_TESTS "Build the GoogleTest suites and the CTest tests" ${PROJECT_IS_TOP_LEVEL})
+option(GSBUMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(GSBUMP_BUILD_DEMO "Build the GLFW window of `gsbump demo` (off: the command says so, exit 2)" ${PROJECT_IS_TOP_LEVEL})
 # Off by default. SANITIZE: every target compiled and linked with ASan + UBSan (any
 # UB report aborts). FUZZ: libFuzzer targets under fuzz/ (needs clang; implies the
 # same sanitizers on the code they reach).
@@ -42,7 +46,10 @@ find_package(glm REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)  # gsbump demo's window (docs/dependencies.md)
+if(GSBUMP_BUILD_DEMO)
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)  # gsbump demo's window (docs/dependencies.md)
+endif()
+include(GNUInstallDirs)
 
 # ---------------------------------------------------------------- core (GL-free)
 add_library(gsbump_core STATIC
@@ -67,10 +74,16 @@ add_library(gsbump_core STATIC
   src/core/displacement.cpp
   src/core/placement.cpp
 )
-target_include_directories(gsbump_core PUBLIC src)
+# Installed, the core headers live in include/gsbump/core/ and keep their "core/..."
+# includes (include/gsbump is on the interface path); <gsbump/gsbump.h> includes them all.
+target_include_directories(gsbump_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gsbump>)
 set_source_files_properties(src/core/fast_tangents.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")  # sqrt inline (IEEE), no FMA contraction: every ISA rounds alike; never -ffast-math
 set_source_files_properties(src/core/displacement.cpp src/core/placement.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")  # bit-equal to the GPU's precise displacement, whatever -march
-target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE gsbump_warnings)
+target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:gsbump_warnings>)
+set_target_properties(gsbump_core PROPERTIES EXPORT_NAME core)
+add_library(gsbump::core ALIAS gsbump_core)
 
 # ---------------------------------------------------------------- io: users' meshes and textures (GL-free)
 # Debian's tinyobjloader and tinygltf are compiled shared libraries with CMake configs
@@ -90,11 +103,14 @@ add_library(gsbump_io STATIC
   src/io/flatten.cpp
   src/io/mesh_scene.cpp
 )
-target_include_directories(gsbump_io PUBLIC src)
-target_link_libraries(gsbump_io PUBLIC gsbump_core PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PkgConfig::STB gsbump_warnings)
+target_include_directories(gsbump_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)  # installed: include/gsbump/io/
+target_link_libraries(gsbump_io PUBLIC gsbump_core PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PkgConfig::STB
+                      $<BUILD_INTERFACE:gsbump_warnings>)
+set_target_properties(gsbump_io PROPERTIES EXPORT_NAME io)
+add_library(gsbump::io ALIAS gsbump_io)
 
 # ---------------------------------------------------------------- GL loader (glad2, generated offline)
-set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
+set(GLAD_DIR ${PROJECT_BINARY_DIR}/glad)
 find_program(GLAD_EXECUTABLE glad PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_custom_command(
   OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
@@ -106,14 +122,16 @@ add_library(gsbump_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(gsbump_glad PUBLIC ${GLAD_DIR}/include)
 
 # ---------------------------------------------------------------- shaders, embedded in the binary
-file(GLOB GSBUMP_SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
-     ${CMAKE_SOURCE_DIR}/shaders/*.geom ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/shaders/lib/*.glsl)
+# Recursive, like cmake/embed_shaders.cmake itself: a new file in shaders/ or any folder
+# under it (shaders/lib/) reconfigures and re-embeds.
+file(GLOB_RECURSE GSBUMP_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
+     ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 add_custom_command(
-  OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp
-  COMMAND ${CMAKE_COMMAND} -DSHADER_ROOT=${CMAKE_SOURCE_DIR}/shaders
-          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp
-          -P ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
-  DEPENDS ${GSBUMP_SHADER_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
+  OUTPUT ${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
+  COMMAND ${CMAKE_COMMAND} -DSHADER_ROOT=${PROJECT_SOURCE_DIR}/shaders
+          -DOUTPUT=${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${GSBUMP_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding shaders/")
 
 # ---------------------------------------------------------------- platform + renderer
@@ -122,7 +140,7 @@ add_library(gsbump_gl STATIC
   src/platform/egl_context.cpp
   src/platform/osmesa_context.cpp
   src/render/shader_library.cpp
-  ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp
+  ${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
   src/render/gl_program.cpp
   src/render/program_cache.cpp
   src/render/gl_debug.cpp
@@ -133,9 +151,11 @@ target_include_directories(gsbump_gl PUBLIC src)
 target_link_libraries(gsbump_gl PUBLIC gsbump_core gsbump_glad PRIVATE PkgConfig::EGL PkgConfig::OSMESA gsbump_warnings)
 
 # ---------------------------------------------------------------- the demo's window (the only GLFW user)
-add_library(gsbump_window STATIC src/platform/glfw_window.cpp)
-target_include_directories(gsbump_window PUBLIC src)
-target_link_libraries(gsbump_window PUBLIC gsbump_core PRIVATE PkgConfig::GLFW gsbump_warnings)
+if(GSBUMP_BUILD_DEMO)
+  add_library(gsbump_window STATIC src/platform/glfw_window.cpp)
+  target_include_directories(gsbump_window PUBLIC src)
+  target_link_libraries(gsbump_window PUBLIC gsbump_core PRIVATE PkgConfig::GLFW gsbump_warnings)
+endif()
 
 # ---------------------------------------------------------------- the executable
 add_library(gsbump_app STATIC
@@ -152,10 +172,33 @@ add_library(gsbump_app STATIC
   src/app/demo.cpp
   src/app/study.cpp
 )
-target_link_libraries(gsbump_app PRIVATE gsbump_window)
+if(GSBUMP_BUILD_DEMO)
+  target_link_libraries(gsbump_app PRIVATE gsbump_window)
+else()
+  # src/app/demo.cpp leaves out the window loop: `gsbump demo` says so and exits 2.
+  target_compile_definitions(gsbump_app PRIVATE GSBUMP_NO_DEMO)
+endif()
 target_link_libraries(gsbump_app PUBLIC gsbump_gl gsbump_io PRIVATE PkgConfig::STB gsbump_warnings)
 add_executable(gsbump src/app/main.cpp)
 target_link_libraries(gsbump PRIVATE gsbump_app gsbump_warnings)
+
+# ---------------------------------------------------------------- install and the exported package
+# find_package(gsbump CONFIG) gives gsbump::core (GL-free, needs glm) and gsbump::io
+# (needs tinyobjloader, TinyGLTF and pkg-config's stb); the GL libraries are not exported
+# (docs/architecture.md, "Using gsbump as a library").
+include(CMakePackageConfigHelpers)
+set(GSBUMP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gsbump)
+install(TARGETS gsbump_core gsbump_io EXPORT gsbumpTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/core src/io DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsbump FILES_MATCHING PATTERN "*.h")
+install(FILES include/gsbump/gsbump.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsbump)
+install(TARGETS gsbump RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT gsbumpTargets NAMESPACE gsbump:: FILE gsbumpTargets.cmake DESTINATION ${GSBUMP_CMAKE_DIR})
+configure_package_config_file(cmake/gsbumpConfig.cmake.in ${PROJECT_BINARY_DIR}/gsbumpConfig.cmake
+                              INSTALL_DESTINATION ${GSBUMP_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/gsbumpConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/gsbumpConfig.cmake ${PROJECT_BINARY_DIR}/gsbumpConfigVersion.cmake
+        DESTINATION ${GSBUMP_CMAKE_DIR})
 
 if(GSBUMP_BUILD_TESTS OR GSBUMP_BUILD_BENCHMARKS)
   enable_testing()

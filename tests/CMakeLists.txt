@@ -6,6 +6,9 @@
 #   demo/  gsbump demo under xvfb-run (screenshot, every control) and gsbump study
 #   export/ gsbump tangents on third-party-shaped glTF/GLB/OBJ fixtures: every output
 #          checked by the Khronos glTF-Validator (npm, tests/package.json) and its accessors
+#   package/ the installed CMake package (cmake --install, then a consumer project built
+#          against it with find_package(gsbump CONFIG)) and the headless configure
+#          (tests, benchmarks and demo off: no GoogleTest, Google Benchmark, GLFW, xvfb)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -15,3 +18,4 @@ add_subdirectory(cli)
 add_subdirectory(io)
 add_subdirectory(demo)
 add_subdirectory(export)
+add_subdirectory(package)

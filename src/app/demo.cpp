@@ -440,6 +440,13 @@ Result<DemoImage> renderDemoView(Renderer& renderer, DebugViews& debug, const Sc
 
 // ------------------------------------------------------------------ the window loop
 
+#ifdef GSBUMP_NO_DEMO
+// Built with -DGSBUMP_BUILD_DEMO=OFF: no GLFW window, so no demo (study still works).
+int runDemo(const Args&) {
+  std::fprintf(stderr, "gsbump: error: this build has no demo (configured with -DGSBUMP_BUILD_DEMO=OFF)\n");
+  return 2;
+}
+#else
 namespace {
 
 int fail(const Status& st) {
@@ -695,5 +702,6 @@ int runDemo(const Args& a) {
   if (verbose) std::printf("demo: %s | %s\n", describeState(st).c_str(), lastLive.c_str());
   return 0;
 }
+#endif  // GSBUMP_NO_DEMO
 
 }  // namespace gsb

@@ -3,4 +3,4 @@ target_link_libraries(gsbump_io_tests PRIVATE gsbump_io PkgConfig::STB GTest::gt
 gtest_discover_tests(gsbump_io_tests TEST_PREFIX "io." DISCOVERY_TIMEOUT 60)
 # src/io is GL-free like src/core: the loaders run without a context (and in the fuzzers).
 add_test(NAME io.io_is_gl_free
-         COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_SOURCE_DIR}/src/io -P ${CMAKE_SOURCE_DIR}/tests/unit/check_gl_free.cmake)
+         COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/src/io -P ${PROJECT_SOURCE_DIR}/tests/unit/check_gl_free.cmake)

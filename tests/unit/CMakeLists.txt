@@ -17,4 +17,4 @@ gtest_discover_tests(gsbump_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
 
 # src/core must build without any GL, EGL, OSMesa, GLFW or loader header.
 add_test(NAME unit.core_is_gl_free
-         COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_SOURCE_DIR}/src/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gl_free.cmake)
+         COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/src/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gl_free.cmake)

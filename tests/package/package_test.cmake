@@ -1,0 +1,56 @@
+# cmake -DMODE=install_consumer|headless -DMODE_BUILD=<this build> -DSOURCE=<gsbump source>
+#       -DCONSUMER=<consumer dir> -DWORK=<scratch dir> -DCXX=.. -DC=.. -DBUILD_TYPE=.. -DSANITIZE=ON|OFF
+#       -P package_test.cmake
+# Every step runs a fresh cmake in its own directory under WORK; any failure is fatal.
+cmake_minimum_required(VERSION 3.25)
+
+function(step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}")
+  endif()
+  message(STATUS "ok: ${what}")
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+
+set(compilers -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_C_COMPILER=${C} -DCMAKE_BUILD_TYPE=${BUILD_TYPE})
+
+if(MODE STREQUAL "install_consumer")
+  set(prefix ${WORK}/install)
+  set(cbuild ${WORK}/consumer-build)
+  file(REMOVE_RECURSE ${prefix} ${cbuild})
+  step("cmake --install ${MODE_BUILD}" ${CMAKE_COMMAND} --install ${MODE_BUILD} --prefix ${prefix})
+  foreach(f include/gsbump/gsbump.h include/gsbump/core/mesh.h include/gsbump/io/asset.h bin/gsbump)
+    if(NOT EXISTS ${prefix}/${f})
+      message(FATAL_ERROR "not installed: ${prefix}/${f}")
+    endif()
+  endforeach()
+  set(extra)
+  if(SANITIZE)  # the installed static libraries carry ASan/UBSan: the consumer links the runtimes
+    list(APPEND extra -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
+  endif()
+  step("configure the consumer" ${CMAKE_COMMAND} -S ${CONSUMER} -B ${cbuild} ${compilers} -DCMAKE_PREFIX_PATH=${prefix} ${extra})
+  step("build the consumer" ${CMAKE_COMMAND} --build ${cbuild})
+  step("run the consumer" ${cbuild}/gsbump_consumer)
+  message(STATUS "${step_output}")
+  if(NOT step_output MATCHES "tangent 1 0 0 1")
+    message(FATAL_ERROR "the consumer printed no tangent (1, 0, 0, +1):\n${step_output}")
+  endif()
+elseif(MODE STREQUAL "headless")
+  set(hbuild ${WORK}/headless-build)
+  file(REMOVE_RECURSE ${hbuild})
+  # Disabling the packages makes a REQUIRED find_package of any of them a configure error.
+  step("configure with tests, benchmarks and demo off" ${CMAKE_COMMAND} -S ${SOURCE} -B ${hbuild} ${compilers}
+       -DGSBUMP_BUILD_TESTS=OFF -DGSBUMP_BUILD_BENCHMARKS=OFF -DGSBUMP_BUILD_DEMO=OFF
+       -DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON)
+  file(READ ${hbuild}/CMakeCache.txt cache)
+  foreach(looked GTest_DIR benchmark_DIR GLFW_ XVFB_RUN)
+    string(FIND "${cache}" "${looked}" at)
+    if(NOT at EQUAL -1)
+      message(FATAL_ERROR "the headless configure looked for ${looked} (${hbuild}/CMakeCache.txt)")
+    endif()
+  endforeach()
+  step("build gsbump_core headless" ${CMAKE_COMMAND} --build ${hbuild} --target gsbump_core)
+else()
+  message(FATAL_ERROR "MODE must be install_consumer or headless, not '${MODE}'")
+endif()
