@@ -516,6 +516,9 @@ int runDemo(const Args& a) {
     frames = v->x;
   }
   const auto shot = a.get("screenshot"), windowShot = a.get("window-shot");
+  // The demo prints its status lines on stdout, so a PNG there would be mixed with them.
+  for (const auto& o : {shot, windowShot})
+    if (o && *o == "-") return fail(makeError(ErrorCode::kUsage, "--screenshot/--window-shot: '-' (stdout) is for render --out only"));
   if (shot)
     if (Status s = checkWritable(*shot); !s) return fail(makeError(s.code, "--screenshot: " + s.message));
   if (windowShot)
