@@ -112,7 +112,11 @@ PY
     [ -f study/index.html ] || fail "study --mesh wrote no index.html"
     expect 2 "--mesh and --scene are exclusive" study --mesh m.obj --scene torus --out study2
     no_file study2
-    expect 2 "--mesh and --scene are exclusive" demo --mesh m.obj --scene torus
+    if "$bin" demo --frames 0 2>&1 | grep -q "this build has no demo"; then
+      expect 2 "this build has no demo" demo --mesh m.obj --scene torus  # -DGSBUMP_BUILD_DEMO=OFF
+    else
+      expect 2 "--mesh and --scene are exclusive" demo --mesh m.obj --scene torus
+    fi
     # bench and stability on the file's mesh: every method one row; one more stability case.
     expect 0 "" bench --mesh m.obj --runs 1 --quiet --out-dir bench
     [ "$(grep -c '^[a-z+-]*,m,' bench/bench.csv)" -ge 8 ] || fail "bench --mesh: bench.csv lacks the methods' rows: $(cat bench/bench.csv)"
