@@ -15,29 +15,13 @@
 #include "io/gltf_writer.h"
 #include "io/mesh_scene.h"
 #include "io/obj_loader.h"
+#include "temp_dir.h"
 #include "io/tangent_export.h"
 
 namespace gsb::io {
 namespace {
 namespace fs = std::filesystem;
 using namespace gsb::fixtures;
-
-struct TempDir {
-  fs::path dir;
-  TempDir() {
-    dir = fs::temp_directory_path() / ("gsbump-io-" + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string file(const std::string& name, const std::string& bytes) const {
-    writeFile(dir / name, bytes);
-    return (dir / name).string();
-  }
-};
 
 void expectQuad(const LoadedAsset& a) {
   ASSERT_EQ(a.parts.size(), 1u);

@@ -13,30 +13,12 @@
 #include "io/errors.h"
 #include "io/mesh_scene.h"
 #include "io/obj_loader.h"
+#include "temp_dir.h"
 
 namespace gsb::io {
 namespace {
 namespace fs = std::filesystem;
 using namespace gsb::fixtures;
-
-struct TempDir {
-  fs::path dir;
-  TempDir() {
-    dir = fs::temp_directory_path() /
-          ("gsbump-wild-" + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string file(const std::string& name, const std::string& bytes) const {
-    fs::create_directories((dir / name).parent_path());
-    writeFile(dir / name, bytes);
-    return (dir / name).string();
-  }
-};
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
@@ -68,7 +50,7 @@ std::string twoMaterialObj(const std::string& header, const std::string& a, cons
 }
 
 TEST(ObjWild, BackslashQuotedAndBlankTexturePathsRelativeToTheMtl) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   // The MTL lives in a subdirectory; its textures are relative to it, not to the OBJ.
   t.file("mtl/textures/a b.png", png(3, 2, 200, 10, 10));
   t.file("mtl/n.png", png(4, 4, 128, 128, 255));
@@ -130,7 +112,7 @@ TEST(ObjWild, BackslashQuotedAndBlankTexturePathsRelativeToTheMtl) {
 }
 
 TEST(ObjWild, TextureThatDoesNotDecodeIsAWarning) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   t.file("bad.png", "BM not a png at all");
   t.file("cut.png", png(8, 8, 1, 2, 3).substr(0, 20));
   t.file("m.mtl", "newmtl a\nnorm bad.png\nmap_Kd cut.png\n");
@@ -150,7 +132,7 @@ TEST(ObjWild, TextureThatDoesNotDecodeIsAWarning) {
 }
 
 TEST(ObjWild, TextureOverTheSizeLimitStaysAnError) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   t.file("big.png", pngHeaderOnly(20000, 20000));
   t.file("m.mtl", "newmtl a\nnorm big.png\n");
   const std::string obj = t.file("m.obj", "mtllib m.mtl\nusemtl a\n" + mirroredObj());
@@ -160,7 +142,7 @@ TEST(ObjWild, TextureOverTheSizeLimitStaysAnError) {
 }
 
 TEST(ObjWild, MissingMtllibIsAWarningAndTheDefaultMaterial) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   const std::string obj = t.file("m.obj", "mtllib gone.mtl\nusemtl a\n" + mirroredObj());
   auto a = loadObj(obj);
   ASSERT_TRUE(a.isOk()) << a.status().message;
@@ -180,7 +162,7 @@ TEST(ObjWild, MissingMtllibIsAWarningAndTheDefaultMaterial) {
 }
 
 TEST(ObjWild, MtllibWithBlanksQuotesAndBackslashes) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   t.file("my lib.mtl", "newmtl a\nKd 0.5 0.5 0.5\n");
   t.file("sub/b.mtl", "newmtl b\nKd 0.25 0.25 0.25\n");
   t.file("q r.mtl", "newmtl c\nKd 1 0 0\n");
@@ -196,7 +178,7 @@ TEST(ObjWild, MtllibWithBlanksQuotesAndBackslashes) {
 }
 
 TEST(ObjWild, LinesAndPointsAreSkippedWithOneWarning) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   const std::string obj = t.file("m.obj", mirroredObj() + "l 1 2\nl 2 3 4\np 1\n  l\t5 6\np 2 3\n");
   auto a = loadObj(obj);
   ASSERT_TRUE(a.isOk()) << a.status().message;
@@ -214,7 +196,7 @@ TEST(ObjWild, LinesAndPointsAreSkippedWithOneWarning) {
 }
 
 TEST(ObjWild, FacesWithoutTexcoordsGoToTheirOwnPart) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   const std::string obj = t.file("m.obj",
                                  "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
                                  "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
@@ -242,7 +224,7 @@ TEST(ObjWild, FacesWithoutTexcoordsGoToTheirOwnPart) {
 }
 
 TEST(ObjWild, NoTexcoordsAtAllLoads) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   auto a = loadObj(t.file("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n"));
   ASSERT_TRUE(a.isOk()) << a.status().message;
   ASSERT_EQ(a->parts.size(), 1u);
@@ -262,7 +244,7 @@ void expectUnitAndFinite(const Mesh& m) {
 }
 
 TEST(ObjWild, ZeroAndNonFiniteNormalsAreRepaired) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   // A flat quad: vn 1 zero, vn 2 "nan" (not a number tinyobjloader reads: zero), vn 3
   // not unit length (normalised, not flagged), vn 4 infinite.
   const std::string obj = t.file("m.obj",
@@ -331,7 +313,7 @@ TEST(ObjWild, RepairNormalsFallbacks) {
 }
 
 TEST(ObjWild, CrOnlyAndCrLfLineEndings) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   t.file("m.mtl", "newmtl a\r\nKd 0.5 0.5 0.5\r\n");
   std::string obj = "mtllib m.mtl\nusemtl a\n" + mirroredObj() + "l 1 2\n";
   std::replace(obj.begin(), obj.end(), '\n', '\r');  // classic Mac OS line endings
@@ -360,7 +342,7 @@ std::string wide(const std::string& ascii, bool littleEndian, bool bom, int widt
 }
 
 TEST(ObjWild, Utf16And32AreEncodingErrors) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   struct Case {
     const char* name;
     bool le, bom;
@@ -394,7 +376,7 @@ TEST(ObjWild, Utf16And32AreEncodingErrors) {
 }
 
 TEST(ObjWild, Utf8BomAndStrayBytesAreAccepted) {
-  TempDir t;
+  TempDir t("gsbump-wild-");
   t.file("n.png", png(2, 2, 128, 128, 255));
   t.file("m.mtl", "\xEF\xBB\xBFnewmtl a\nnorm n.png\n");
   // The BOM before `mtllib` would hide the statement if it were not skipped; Latin-1
