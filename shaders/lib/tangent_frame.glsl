@@ -140,18 +140,41 @@ struct RobustCorner {
   int flags;
 };
 
+// C++: robustNormal(). The normal a corner's frame is built around, the first step of
+// robustTangent and robustKilgardFrame: the vertex normal, else the face normal
+// (face-normal), else none (unperturbed: the caller takes the identity frame); w is the
+// triangle's handedness about it, uvOk whether its UV directions may be used.
+struct RobustNormal {
+  vec3 n;
+  int flags;  // the triangle's flags plus face-normal or unperturbed
+  bool haveNormal;
+  float w;
+  bool uvOk;
+};
+
+RobustNormal robustNormal(vec3 nIn, RobustTriangle tri) {
+  RobustNormal r;
+  vec3 nv, nf;
+  bool vertexOk = safeNormalize(nIn, nv);
+  bool faceOk = (tri.flags & kFlagAreaDegenerate) == 0 && safeNormalize(tri.faceNormal, nf);
+  r.haveNormal = vertexOk || faceOk;
+  r.n = vertexOk ? nv : nf;
+  r.flags = tri.flags | (vertexOk ? 0 : (r.haveNormal ? kFlagFaceNormal : kFlagUnperturbed));
+  r.w = dot(r.n, cross(tri.sdir, tri.tdir)) < 0.0 ? -1.0 : 1.0;
+  r.uvOk = (tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate)) == 0;
+  return r;
+}
+
 // C++: robustTangent(). nIn is the vertex normal as stored (any length).
 // Same decisions and results as the C++ twin, written as selects instead of early
 // returns: a SIMD geometry stage runs every branch under a mask anyway.
 RobustCorner robustTangent(vec3 nIn, RobustTriangle tri) {
   RobustCorner c;
-  vec3 nv, nf;
-  bool vertexOk = safeNormalize(nIn, nv);
-  bool faceOk = (tri.flags & kFlagAreaDegenerate) == 0 && safeNormalize(tri.faceNormal, nf);
-  bool haveNormal = vertexOk || faceOk;
-  vec3 n = vertexOk ? nv : nf;
-  float w = dot(n, cross(tri.sdir, tri.tdir)) < 0.0 ? -1.0 : 1.0;
-  bool uvOk = (tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate)) == 0;
+  RobustNormal cnorm = robustNormal(nIn, tri);
+  bool haveNormal = cnorm.haveNormal;
+  vec3 n = cnorm.n;
+  float w = cnorm.w;
+  bool uvOk = cnorm.uvOk;
   float eps2 = kCollapseEps * kCollapseEps;
   vec3 tp = tri.sHat - n * dot(n, tri.sHat);
   vec3 bp = tri.tHat - n * dot(n, tri.tHat);
@@ -160,8 +183,7 @@ RobustCorner robustTangent(vec3 nIn, RobustTriangle tri) {
   bool fromT = !fromS && uvOk && tri.tOk && dot(bp, bp) > eps2 && safeNormalize(bp, bpn);
   vec3 b1, b2;
   duffBasis(n, b1, b2);
-  c.flags = tri.flags | (vertexOk ? 0 : (haveNormal ? kFlagFaceNormal : kFlagUnperturbed)) |
-            (!haveNormal ? 0 : (fromS ? 0 : (fromT ? kFlagFromBitangent : kFlagBasisFromNormal)));
+  c.flags = cnorm.flags | (!haveNormal ? 0 : (fromS ? 0 : (fromT ? kFlagFromBitangent : kFlagBasisFromNormal)));
   c.tangent = fromS ? vec4(tpn, w) : (fromT ? vec4(cross(bpn, n) * w, w) : vec4(b1, 1.0));
   c.normal = n;
   if (!haveNormal) {
@@ -181,13 +203,11 @@ struct RobustKilgardCorner {
 // UV direction gives gs's basis-from-normal frame. Selects, as robustTangent.
 RobustKilgardCorner robustKilgardFrame(vec3 nIn, RobustTriangle tri) {
   RobustKilgardCorner c;
-  vec3 nv, nf;
-  bool vertexOk = safeNormalize(nIn, nv);
-  bool faceOk = (tri.flags & kFlagAreaDegenerate) == 0 && safeNormalize(tri.faceNormal, nf);
-  bool haveNormal = vertexOk || faceOk;
-  vec3 n = vertexOk ? nv : nf;
-  float w = dot(n, cross(tri.sdir, tri.tdir)) < 0.0 ? -1.0 : 1.0;
-  bool uvOk = (tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate)) == 0;
+  RobustNormal cnorm = robustNormal(nIn, tri);
+  bool haveNormal = cnorm.haveNormal;
+  vec3 n = cnorm.n;
+  float w = cnorm.w;
+  bool uvOk = cnorm.uvOk;
   float eps2 = kCollapseEps * kCollapseEps;
   vec3 cn = -tri.detSign * tri.sHat;
   vec3 dn = tri.detSign * tri.tHat;
@@ -197,7 +217,7 @@ RobustKilgardCorner robustKilgardFrame(vec3 nIn, RobustTriangle tri) {
   bool bOk = uvOk && tri.sOk && dot(b, b) > eps2;
   vec3 b1, b2;
   duffBasis(n, b1, b2);
-  c.flags = tri.flags | (vertexOk ? 0 : (haveNormal ? kFlagFaceNormal : kFlagUnperturbed)) |
+  c.flags = cnorm.flags |
             (!haveNormal ? 0 : (tOk ? (bOk ? 0 : kFlagFromBitangent) : (bOk ? kFlagFromTangent : kFlagBasisFromNormal)));
   c.rows.t = tOk ? t : (bOk ? w * cross(b, n) : b1);
   c.rows.b = bOk ? b : (tOk ? w * cross(n, t) : cross(n, b1));

@@ -293,24 +293,52 @@ struct RobustCorner {
   int flags = kFlagNone;
 };
 
+// The normal a corner's frame is built around, the first step of robustTangent and
+// robustKilgardFrame: the vertex normal; else the face normal (face-normal); else none
+// (unperturbed: the caller returns the identity frame). `w` is the triangle's handedness
+// about it, `uvOk` whether its UV directions may be used. GLSL: robustNormal().
+template <class T>
+struct RobustNormal {
+  Vec3<T> n{0};
+  int flags = kFlagNone;  // the triangle's flags plus face-normal or unperturbed
+  bool haveNormal = false;
+  T w = T(1);
+  bool uvOk = false;
+};
+
+template <class T>
+RobustNormal<T> robustNormal(Vec3<T> nIn, const RobustTriangle<T>& tri) {
+  RobustNormal<T> r;
+  r.flags = tri.flags;
+  if (safeNormalize<T>(nIn, r.n)) {
+    r.haveNormal = true;
+  } else if (!(tri.flags & kFlagAreaDegenerate) && safeNormalize<T>(tri.faceNormal, r.n)) {
+    r.haveNormal = true;
+    r.flags |= kFlagFaceNormal;
+  } else {
+    r.flags |= kFlagUnperturbed;
+    return r;
+  }
+  r.w = glm::dot(r.n, glm::cross(tri.sdir, tri.tdir)) < T(0) ? T(-1) : T(1);
+  r.uvOk = !(tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate));
+  return r;
+}
+
 // GLSL: robustTangent(). `nIn` is the vertex normal as stored (any length).
 template <class T>
 RobustCorner<T> robustTangent(Vec3<T> nIn, const RobustTriangle<T>& tri) {
   RobustCorner<T> c;
-  c.flags = tri.flags;
-  Vec3<T> n;
-  if (!safeNormalize<T>(nIn, n)) {
-    if ((tri.flags & kFlagAreaDegenerate) || !safeNormalize<T>(tri.faceNormal, n)) {
-      c.flags |= kFlagUnperturbed;
-      c.tangent = Vec4<T>(1, 0, 0, 1);
-      c.normal = Vec3<T>(0, 0, 1);
-      return c;
-    }
-    c.flags |= kFlagFaceNormal;
+  const RobustNormal<T> cnorm = robustNormal<T>(nIn, tri);
+  c.flags = cnorm.flags;
+  if (!cnorm.haveNormal) {
+    c.tangent = Vec4<T>(1, 0, 0, 1);
+    c.normal = Vec3<T>(0, 0, 1);
+    return c;
   }
+  const Vec3<T> n = cnorm.n;
+  const T w = cnorm.w;
   c.normal = n;
-  const T w = glm::dot(n, glm::cross(tri.sdir, tri.tdir)) < T(0) ? T(-1) : T(1);
-  if (!(tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate))) {
+  if (cnorm.uvOk) {
     Vec3<T> tp(0), bp(0);
     const T eps2 = T(kCollapseEps * kCollapseEps);
     if (tri.sOk) {
@@ -367,18 +395,15 @@ struct RobustKilgardCorner {
 template <class T>
 RobustKilgardCorner<T> robustKilgardFrame(Vec3<T> nIn, const RobustTriangle<T>& tri) {
   RobustKilgardCorner<T> c;
-  c.flags = tri.flags;
-  Vec3<T> n;
-  if (!safeNormalize<T>(nIn, n)) {
-    if ((tri.flags & kFlagAreaDegenerate) || !safeNormalize<T>(tri.faceNormal, n)) {
-      c.flags |= kFlagUnperturbed;
-      c.rows = {Vec3<T>(1, 0, 0), Vec3<T>(0, 1, 0), Vec3<T>(0, 0, 1)};
-      return c;
-    }
-    c.flags |= kFlagFaceNormal;
+  const RobustNormal<T> cnorm = robustNormal<T>(nIn, tri);
+  c.flags = cnorm.flags;
+  if (!cnorm.haveNormal) {
+    c.rows = {Vec3<T>(1, 0, 0), Vec3<T>(0, 1, 0), Vec3<T>(0, 0, 1)};
+    return c;
   }
-  const T w = glm::dot(n, glm::cross(tri.sdir, tri.tdir)) < T(0) ? T(-1) : T(1);
-  if (!(tri.flags & (kFlagUvDegenerate | kFlagAreaDegenerate))) {
+  const Vec3<T> n = cnorm.n;
+  const T w = cnorm.w;
+  if (cnorm.uvOk) {
     const Vec3<T> cn = -tri.detSign * tri.sHat, dn = tri.detSign * tri.tHat;
     const Vec3<T> t = glm::cross(dn, n), b = glm::cross(cn, n);
     const T eps2 = T(kCollapseEps * kCollapseEps);
