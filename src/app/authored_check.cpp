@@ -64,7 +64,8 @@ Result<std::vector<AuthoredComparison>> compareWithAuthored(Renderer& renderer, 
     if (!part.tangents || !draw.bump) continue;
     // The file's tangents placed as the frames are: xyz by the placement's 3x3 (a
     // tangent is a vector along the surface), w mirrored with it.
-    const Mesh m = surfaceMesh(scene, draw);
+    Mesh scratch;
+    const Mesh& m = surfaceMesh(scene, draw, scratch);
     const glm::dmat3 linear(glm::dmat4(draw.placement));
     const float mirror = glm::determinant(linear) < 0 ? -1.0f : 1.0f;
     std::vector<int> flags;

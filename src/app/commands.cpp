@@ -493,7 +493,7 @@ int cmdStability(const Args& a) {
     extra = Mesh{};
     // The file's triangles as every path sees them: placed, the parts with texcoords.
     for (const Draw& d : built->scene.draws)
-      if (d.bump) appendMesh(*extra, surfaceMesh(built->scene, d));
+      if (Mesh scratch; d.bump) appendMesh(*extra, surfaceMesh(built->scene, d, scratch));
     if (extra->triangleCount() == 0)
       return fail(io::badInput(*m, io::BadInput::kNoTexcoords, "no part has texture coordinates; the stability cases build frames from them"));
     extraName = "mesh:" + fs::path(*m).filename().string();

@@ -327,15 +327,16 @@ std::uint32_t drawFeatures(const Scene& scene, const Draw& draw) {
   return draw.bump ? scene.features : scene.features & ~std::uint32_t(kFeatureNormalMap | kFeatureBaseTexture);
 }
 
-Mesh surfaceMesh(const Scene& scene, const Draw& draw) {
+const Mesh& surfaceMesh(const Scene& scene, const Draw& draw, Mesh& scratch) {
   const Mesh& base = scene.meshes[std::size_t(draw.mesh)];
-  if (isIdentity(draw.placement)) return scene.displacement ? displaceMesh(base, *scene.displacement) : base;
-  Mesh m = placeMesh(scene.displacement ? displaceMesh(base, *scene.displacement) : base, draw.placement);
-  if (scene.displacement)
-    for (std::size_t c = 0; c + 2 < m.indices.size(); c += 3) {
-      const glm::vec3 n = faceNormal(m.positions[m.indices[c]], m.positions[m.indices[c + 1]], m.positions[m.indices[c + 2]]);
-      for (std::size_t k = 0; k < 3; ++k) m.normals[m.indices[c + k]] = n;
-    }
+  if (isIdentity(draw.placement)) return scene.displacement ? (scratch = displaceMesh(base, *scene.displacement)) : base;
+  Mesh& m = scratch;
+  if (!scene.displacement) return m = placeMesh(base, draw.placement);
+  m = placeMesh(displaceMesh(base, *scene.displacement), draw.placement);
+  for (std::size_t c = 0; c + 2 < m.indices.size(); c += 3) {
+    const glm::vec3 n = faceNormal(m.positions[m.indices[c]], m.positions[m.indices[c + 1]], m.positions[m.indices[c + 2]]);
+    for (std::size_t k = 0; k < 3; ++k) m.normals[m.indices[c + k]] = n;
+  }
   return m;
 }
 
@@ -347,7 +348,8 @@ Scene surfaceScene(const Scene& scene) {
     s.meshes.clear();
     s.meshes.reserve(scene.draws.size());
     for (Draw& d : s.draws) {
-      s.meshes.push_back(surfaceMesh(scene, d));
+      Mesh scratch;
+      s.meshes.push_back(surfaceMesh(scene, d, scratch));
       d.mesh = int(s.meshes.size()) - 1;
       d.placement = glm::mat4(1.0f);
     }

@@ -130,8 +130,9 @@ std::uint32_t drawFeatures(const Scene& scene, const Draw& draw);
 // The triangles of one draw as the attribute paths and every CPU reference see them:
 // the draw's mesh, displaced (displaceMesh) when the scene displaces, then placed
 // (placeMesh; a displaced mesh's face normals are then taken from the placed corners,
-// as the geometry stage takes them).
-Mesh surfaceMesh(const Scene& scene, const Draw& draw);
+// as the geometry stage takes them). Returns the scene's own mesh where neither applies
+// (no copy), else `scratch`, which it fills.
+const Mesh& surfaceMesh(const Scene& scene, const Draw& draw, Mesh& scratch);
 
 // Sizes, indices, finiteness, rigid model matrices, valid placements (and
 // kFeaturePlacement set exactly when one is not the identity), feature/texture consistency.

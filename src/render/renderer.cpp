@@ -75,8 +75,7 @@ MeshUpload meshFor(const Scene& scene, const Draw& draw, Path path, Formulation 
     return up;
   }
   Mesh scratch;
-  const bool same = !scene.displacement && isIdentity(draw.placement);
-  const Mesh& m = same ? scene.meshes[std::size_t(draw.mesh)] : (scratch = surfaceMesh(scene, draw));
+  const Mesh& m = surfaceMesh(scene, draw, scratch);
   if (!draw.bump) return flatMesh(m);
   MeshUpload up;
   if (path == Path::kCpu) {
@@ -520,7 +519,8 @@ Result<VisibilityBuffer> Renderer::renderVisibility(const Scene& scene, int widt
     const Draw& d = scene.draws[di];
     glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(viewProj * d.model));
     glUniform1f(p.uniform("u_drawPlusOne"), float(di + 1));
-    const GpuMesh mesh(visibilityMesh(surfaceMesh(scene, d)), true);
+    Mesh scratch;
+    const GpuMesh mesh(visibilityMesh(surfaceMesh(scene, d, scratch)), true);
     mesh.draw();
   }
   VisibilityBuffer vis;

@@ -41,7 +41,8 @@ TEST_F(GpuTest, GpuPlacementIsBitEqualToTheCpu) {
     ASSERT_TRUE(cap.isOk()) << cap.status().message;
     std::size_t bad = 0, total = 0;
     for (std::size_t d = 0; d < s.draws.size(); ++d) {
-      const Mesh m = surfaceMesh(s, s.draws[d]);
+      Mesh scratch;
+      const Mesh& m = surfaceMesh(s, s.draws[d], scratch);
       ASSERT_EQ(cap.value()[d].size(), m.indices.size());
       for (std::size_t c = 0; c < m.indices.size(); ++c, ++total) bad += cap.value()[d][c].position == m.positions[m.indices[c]] ? 0 : 1;
     }
