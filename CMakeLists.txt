@@ -157,16 +157,24 @@ if(GSBUMP_BUILD_DEMO)
   target_link_libraries(gsbump_window PUBLIC gsbump_core PRIVATE PkgConfig::GLFW gsbump_warnings)
 endif()
 
+# ---------------------------------------------------------------- the check engines (no window)
+# The comparison, the stability battery, the authored-tangent check and the benches: what
+# `gsbump compare`, `stability` and `bench` run, and what the GPU tests link instead of
+# the app (tests/gpu checks that they carry no GLFW).
+add_library(gsbump_check STATIC
+  src/check/comparison.cpp
+  src/check/stability.cpp
+  src/check/authored_check.cpp
+  src/check/bench.cpp
+  src/check/bench_displacement.cpp
+)
+target_link_libraries(gsbump_check PUBLIC gsbump_gl gsbump_io PRIVATE gsbump_warnings)
+
 # ---------------------------------------------------------------- the executable
 add_library(gsbump_app STATIC
   src/app/args.cpp
-  src/app/comparison.cpp
-  src/app/stability.cpp
-  src/app/bench.cpp
-  src/app/bench_displacement.cpp
   src/app/png_io.cpp
   src/app/tangents_cmd.cpp
-  src/app/authored_check.cpp
   src/app/scene_options.cpp
   src/app/commands.cpp
   src/app/demo.cpp
@@ -178,7 +186,7 @@ else()
   # src/app/demo.cpp leaves out the window loop: `gsbump demo` says so and exits 2.
   target_compile_definitions(gsbump_app PRIVATE GSBUMP_NO_DEMO)
 endif()
-target_link_libraries(gsbump_app PUBLIC gsbump_gl gsbump_io PRIVATE PkgConfig::STB gsbump_warnings)
+target_link_libraries(gsbump_app PUBLIC gsbump_check gsbump_gl gsbump_io PRIVATE PkgConfig::STB gsbump_warnings)
 add_executable(gsbump src/app/main.cpp)
 target_link_libraries(gsbump PRIVATE gsbump_app gsbump_warnings)
 

@@ -1,4 +1,4 @@
-#include "app/authored_check.h"
+#include "check/authored_check.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// gsbump app: how far the gs and cpu frames are from the tangents a mesh file supplies
+// gsbump check: how far the gs and cpu frames are from the tangents a mesh file supplies
 // (glTF TANGENT). Report only, never a pass/fail: authored tangents come from another
 // algorithm, usually MikkTSpace, which averages each vertex's tangent over the
 // triangles around it (split at UV seams and mirrors), while gs and cpu build one frame

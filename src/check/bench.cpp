@@ -1,4 +1,4 @@
-#include "app/bench.h"
+#include "check/bench.h"
 
 #include <algorithm>
 #include <chrono>

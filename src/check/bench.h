@@ -1,4 +1,4 @@
-// gsbump app: error against run time. Sweeps methods x tessellation x resolution on the
+// gsbump check: error against run time. Sweeps methods x tessellation x resolution on the
 // torus (its analytic frame is the ground truth) and the other scenes, timing every
 // method interleaved in one process and measuring its tangent and shaded error.
 #pragma once

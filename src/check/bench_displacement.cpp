@@ -1,4 +1,4 @@
-#include "app/bench_displacement.h"
+#include "check/bench_displacement.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// gsbump app: displacement mapping against bump mapping, measured (docs/results.md).
+// gsbump check: displacement mapping against bump mapping, measured (docs/results.md).
 //
 // The brick wall displaced by its height map (amount 1/64, per-face normals, no normal
 // map) at increasing tessellation, against the same wall bump mapped with the normal
@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "app/bench.h"
+#include "check/bench.h"
 
 namespace gsb {
 

@@ -1,4 +1,4 @@
-#include "app/comparison.h"
+#include "check/comparison.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-// gsbump app: renders one scene through every path and compares path pairs.
+// gsbump check: renders one scene through every path and compares path pairs.
 //
 // Pairs and what they are expected to show:
 //   gs:cpu          equal within the float32 budget (the equivalence gsbump exists for)

@@ -1,4 +1,4 @@
-#include "app/stability.h"
+#include "check/stability.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// gsbump app: running the stability battery (core/stability_battery.h) on a GL context,
+// gsbump check: running the stability battery (core/stability_battery.h) on a GL context,
 // through the gs and cpu paths and through gs-kilgard, in the robust and the naive
 // formulation.
 #pragma once

@@ -4,7 +4,7 @@
 // them, and no scene pays for a feature it did not ask for.
 #include <gtest/gtest.h>
 
-#include "app/comparison.h"
+#include "check/comparison.h"
 #include "core/displacement.h"
 #include "gpu_fixture.h"
 

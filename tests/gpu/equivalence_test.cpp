@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/comparison.h"
+#include "check/comparison.h"
 #include "gpu_fixture.h"
 
 namespace gsb {

@@ -2,7 +2,7 @@
 // them, with a message that says what went wrong. A check that cannot fail proves nothing.
 #include <gtest/gtest.h>
 
-#include "app/comparison.h"
+#include "check/comparison.h"
 #include "gpu_fixture.h"
 
 namespace gsb {

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "../io/gltf_fixtures.h"
-#include "app/comparison.h"
+#include "check/comparison.h"
 #include "core/placement.h"
 #include "gpu_fixture.h"
 #include "io/gltf_loader.h"

@@ -9,7 +9,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/comparison.h"
+#include "check/comparison.h"
 #include "core/placement.h"
 #include "gpu_fixture.h"
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/stability.h"
+#include "check/stability.h"
 #include "core/frame_check.h"
 #include "core/tangent_frame.h"
 #include "gpu_fixture.h"
