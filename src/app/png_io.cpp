@@ -1,6 +1,5 @@
 #include "app/png_io.h"
 
-#include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
@@ -16,43 +15,24 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "io/image_decode.h"
+
 namespace gsb {
 namespace fs = std::filesystem;
 
-namespace {
-
-Status checkReadable(const std::string& path, const char* what) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return makeError(ErrorCode::kIo, std::string(what) + " '" + path + "' does not exist");
-  if (fs::is_directory(path, ec)) return makeError(ErrorCode::kIo, std::string(what) + " '" + path + "' is a directory");
-  return Status::ok();
+Result<std::shared_ptr<const ImageRGBA8>> readImage(const std::string& option, const std::string& path) {
+  Result<io::LoadedTexture> tex = io::loadImageFile(option, "image", path);
+  if (!tex.isOk()) return tex.status();
+  return std::move(tex->image);
 }
 
-}  // namespace
-
-Result<ImageRGBA8> readPngRGBA8(const std::string& path) {
-  if (Status st = checkReadable(path, "image"); !st) return st;
-  int w = 0, h = 0, n = 0;
-  if (!stbi_info(path.c_str(), &w, &h, &n))
-    return makeError(ErrorCode::kInvalidInput, "image '" + path + "' cannot be decoded (" + stbi_failure_reason() + ")");
-  if (w < 1 || h < 1) return makeError(ErrorCode::kInvalidInput, "image '" + path + "' is empty (0x0)");
-  if (w > kMaxImageSide || h > kMaxImageSide)
-    return makeError(ErrorCode::kInvalidInput, "image '" + path + "' is " + std::to_string(w) + "x" + std::to_string(h) +
-                                                   "; the limit is " + std::to_string(kMaxImageSide) + " per side");
-  std::unique_ptr<unsigned char, void (*)(void*)> px(stbi_load(path.c_str(), &w, &h, &n, 4), stbi_image_free);
-  if (!px) return makeError(ErrorCode::kInvalidInput, "image '" + path + "' cannot be decoded (" + stbi_failure_reason() + ")");
-  ImageRGBA8 img(w, h);
-  for (int y = 0; y < h; ++y)
-    std::copy_n(px.get() + std::size_t(h - 1 - y) * w * 4, std::size_t(w) * 4, img.data.begin() + std::ptrdiff_t(std::size_t(y) * w * 4));
-  return img;
-}
-
-Result<ImageF> readPngHeight(const std::string& path) {
-  Result<ImageRGBA8> rgba = readPngRGBA8(path);
+Result<ImageF> readHeightImage(const std::string& option, const std::string& path) {
+  Result<std::shared_ptr<const ImageRGBA8>> rgba = readImage(option, path);
   if (!rgba.isOk()) return rgba.status();
-  ImageF h(rgba->width, rgba->height, 1);
+  const ImageRGBA8& img = *rgba.value();
+  ImageF h(img.width, img.height, 1);
   for (int y = 0; y < h.height; ++y)
-    for (int x = 0; x < h.width; ++x) h.at(x, y, 0) = float(rgba->at(x, y).r) / 255.0f;
+    for (int x = 0; x < h.width; ++x) h.at(x, y, 0) = float(img.at(x, y).r) / 255.0f;
   return h;
 }
 

@@ -1,19 +1,16 @@
-// gsbump app: PNG files (stb_image / stb_image_write from Debian's libstb) and the one
-// function every output file goes through.
+// gsbump app: image inputs, PNG outputs and the one function every output file goes
+// through.
 //
-// Files are top row first; images in gsbump are bottom row first (see core/image.h),
-// so both directions flip.
+// Every image input (--normal-map, --height-map) is read by the io loader
+// (io/image_decode.h: hardened and fuzzed; PNG or JPEG, the size checked from the header
+// before anything is allocated, sides up to io::kMaxTextureSide), so a file is judged the
+// same whether it comes on the command line or inside a mesh. PNG outputs are encoded
+// with stb_image_write (Debian's libstb). Files are top row first; images in gsbump are
+// bottom row first (see core/image.h), so both directions flip.
 //
-// Output rules (writeOutput, checkWritable): a symbolic link is followed to its final
-// target, and the target is judged by the same rules. A new path or an existing regular
-// file is written to a temporary file in the same directory and renamed into place only
-// when complete, so an error never leaves a partial file (a symlink stays a link; its
-// target is replaced). An existing FIFO or character device is opened and written
-// directly (no temporary file, never replaced). Anything else (a directory, a socket, a
-// block device) is refused. "-" is standard output (writePng only). Every failure is
-// kIo (exit 2), one line naming the path.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "core/image.h"
@@ -21,13 +18,13 @@
 
 namespace gsb {
 
-constexpr int kMaxImageSide = 16384;
-
-// 8-bit RGBA (grey and RGB files are expanded). Rejects missing files, directories,
-// undecodable data, 0x0 and sides over kMaxImageSide with kInvalidInput / kIo.
-Result<ImageRGBA8> readPngRGBA8(const std::string& path);
-// One channel in [0,1] (the red channel, or grey).
-Result<ImageF> readPngHeight(const std::string& path);
+// The image at `path`, for the command-line option `option` ("--normal-map"). Fails with
+// the io catalogue's error (io/errors.h), one line "OPTION: KIND: image 'PATH' ...":
+// missing-file, not-a-file, bad-magic, truncated, image-decode, image-empty or
+// image-too-large, all exit 2.
+Result<std::shared_ptr<const ImageRGBA8>> readImage(const std::string& option, const std::string& path);
+// One channel in [0,1] (the red channel, or grey), by readImage.
+Result<ImageF> readHeightImage(const std::string& option, const std::string& path);
 
 // Writes an RGBA float image (clamped to [0,1], rounded to 8 bits); "-" is stdout.
 Status writePng(const std::string& path, const ImageF& rgba);

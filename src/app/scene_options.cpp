@@ -32,13 +32,13 @@ Result<SceneOptions> sceneOptionsOf(const Args& args) {
     o.meshFile = *m;
   }
   if (auto f = args.get("normal-map")) {
-    auto img = readPngRGBA8(*f);
-    if (!img.isOk()) return makeError(img.status().code, "--normal-map: " + img.status().message);
-    o.normalMap = std::make_shared<const ImageRGBA8>(std::move(img.value()));
+    auto img = readImage("--normal-map", *f);
+    if (!img.isOk()) return img.status();
+    o.normalMap = std::move(img.value());
   }
   if (auto f = args.get("height-map")) {
-    auto img = readPngHeight(*f);
-    if (!img.isOk()) return makeError(img.status().code, "--height-map: " + img.status().message);
+    auto img = readHeightImage("--height-map", *f);
+    if (!img.isOk()) return img.status();
     o.heightMap = std::make_shared<const ImageF>(std::move(img.value()));
   }
   return o;

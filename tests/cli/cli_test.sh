@@ -61,10 +61,26 @@ case "$group" in
     printf 'not a png at all' > corrupt.png
     printf '\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\x10\0\0\0\x10\x08\x06\0\0\0' > truncated.png
     mkdir adir
-    expect 2 "--normal-map: image 'missing.png' does not exist" $R --normal-map missing.png --out a.png
-    expect 2 "cannot be decoded" $R --normal-map corrupt.png --out a.png
-    expect 2 "cannot be decoded" $R --height-map truncated.png --out a.png
-    expect 2 "is a directory" $R --normal-map adir --out a.png
+    # Image inputs go through the io loader (io/image_decode.h): its catalogue's kinds.
+    expect 2 "--normal-map: missing-file: image 'missing.png' does not exist" $R --normal-map missing.png --out a.png
+    expect 2 "--normal-map: bad-magic: image 'corrupt.png' is neither PNG nor JPEG" $R --normal-map corrupt.png --out a.png
+    expect 2 "--height-map: truncated: image 'truncated.png': PNG ends inside its IHDR header" $R --height-map truncated.png --out a.png
+    expect 2 "--normal-map: not-a-file: image 'adir' is a directory" $R --normal-map adir --out a.png
+    # A header claiming 20000x20000 (IHDR complete, no pixel data): refused from the header,
+    # before anything is allocated, on every option and command that takes an image.
+    printf '\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\x4e\x20\0\0\x4e\x20\x08\x06\0\0\0\0\0\0\0' > huge.png
+    too_large="image 'huge.png' is 20000x20000; the limit is 16384 per side"
+    for opt in normal-map height-map; do
+      expect 2 "--$opt: image-too-large: $too_large" $R --$opt huge.png --out a.png
+      expect 2 "--$opt: image-too-large: $too_large" compare --scene brick-wall --size 32x32 --$opt huge.png --out-dir cmp
+      expect 2 "--$opt: image-too-large: $too_large" --size 32x32 --$opt huge.png --out-dir cmp
+      if "$bin" demo --frames 0 2>&1 | grep -q "this build has no demo"; then
+        expect 2 "this build has no demo" demo --$opt huge.png  # -DGSBUMP_BUILD_DEMO=OFF
+      else
+        expect 2 "--$opt: image-too-large: $too_large" demo --$opt huge.png --frames 1
+      fi
+    done
+    ls cmp >/dev/null 2>&1 && { echo "FAIL: cmp was created before the image was read"; failures=$((failures+1)); }
     expect 2 "output directory 'nodir' does not exist" $R --out nodir/a.png
     expect 2 "output 'adir' is a directory" $R --out adir
     no_file a.png

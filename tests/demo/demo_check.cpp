@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "app/png_io.h"
 #include "core/error_budget.h"
 #include "core/reference_shading.h"
 #include "core/scene.h"
+#include "io/image_decode.h"
 
 using namespace gsb;
 
@@ -34,12 +34,12 @@ int usage() {
 }
 
 bool load(const char* path, ImageRGBA8& out) {
-  auto img = readPngRGBA8(path);
+  auto img = io::loadImageFile(path, "image", path);  // the loader every image input goes through
   if (!img.isOk()) {
     std::fprintf(stderr, "demo_check: %s\n", img.status().message.c_str());
     return false;
   }
-  out = std::move(img.value());
+  out = *img->image;
   return true;
 }
 
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
       std::printf("FAIL: sizes differ: %dx%d vs %dx%d\n", a.width, a.height, b.width, b.height);
       return 1;
     }
-    // Rows of ImageRGBA8 from readPngRGBA8 are bottom first: the top-left box is at high y.
+    // Rows of ImageRGBA8 from the io loader are bottom first: the top-left box is at high y.
     int maxX = -1, minY = a.height, worstOutside = 0;
     for (int y = 0; y < a.height; ++y)
       for (int x = 0; x < a.width; ++x) {
