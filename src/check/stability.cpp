@@ -139,71 +139,204 @@ std::size_t zeroTexelCpuNaNs(bool naive) {
 // expectedFlags of the --mesh case: decided by the CPU twin, compared corner by corner.
 constexpr int kUserMeshFlags = -2;
 
+// A corner's frame from the CPU side of a row (the cpu path, or gs-kilgard's float twin).
+struct CornerFrame {
+  glm::dvec3 t, b, n;
+  int flags = 0;
+};
+
+// The gs and cpu columns of `r` over the corners (errors against `ref`, NaN frames, OR of
+// the flags, whether every corner took the same flags); returns how many corners took
+// different fallbacks on the two sides. Corners past the shorter list are left out (the
+// verdict reports a count mismatch).
+std::size_t compareCorners(StabilityRow& r, const std::vector<CapturedCorner>& g, const std::vector<CornerFrame>& cpu,
+                           const std::vector<ReferenceCorner>& ref) {
+  r.gsFlags = r.cpuFlags = 0;
+  std::size_t flagMismatches = 0;
+  for (std::size_t i = 0; i < g.size() && i < cpu.size(); ++i) {
+    flagMismatches += g[i].flags != cpu[i].flags ? 1 : 0;
+    const double eg = frameAngle(glm::dvec3(g[i].t), glm::dvec3(g[i].b), glm::dvec3(g[i].n), ref[i]);
+    const double ec = frameAngle(cpu[i].t, cpu[i].b, cpu[i].n, ref[i]);
+    if (std::isnan(eg)) ++r.nanFramesGs;
+    else r.gsErrorDeg = std::max(r.gsErrorDeg, eg);
+    if (std::isnan(ec)) ++r.nanFramesCpu;
+    else r.cpuErrorDeg = std::max(r.cpuErrorDeg, ec);
+    r.gsFlags |= g[i].flags;
+    r.cpuFlags |= cpu[i].flags;
+    r.flagsUniform = r.flagsUniform && g[i].flags == g[0].flags && cpu[i].flags == cpu[0].flags;
+  }
+  return flagMismatches;
+}
+
+// What a row's verdict is decided from, beyond the row itself.
+struct RowEvidence {
+  const char* gsName;      // "gs", "gs-kilgard"
+  const char* cpuName;     // "cpu", "twin": in "fallback gs ..., cpu ..."
+  const char* cpuPhrase;   // "cpu", "its twin": in "where gs and cpu took"
+  std::size_t captured = 0, expected = 0;  // corners from the geometry stage and on the CPU side
+  std::size_t flagMismatches = 0;
+  bool userMesh = false;
+  int caseFlags = 0;       // the case's expected flags
+  const FrameCheckReport* check = nullptr;  // robust rows only
+};
+
+// Robust rows pass when the corner counts match, the fallbacks are the expected ones
+// (the --mesh case: the same on both sides, corner by corner), the frame check passes
+// and nothing is NaN or Inf; the first failure is the note. Naive rows: naiveVerdict.
+void decideVerdict(StabilityRow& r, const RowEvidence& e) {
+  if (r.formulation != Formulation::kRobust) {
+    r.verdict = naiveVerdict(r);
+    return;
+  }
+  r.maxErrorOverBudget = e.check->maxErrorOverBudget;
+  if (e.userMesh) r.expectedFlags = r.cpuFlags;  // reported as what the CPU twin decided
+  std::string why;
+  if (e.captured != e.expected)
+    why = "captured " + std::to_string(e.captured) + " corners, expected " + std::to_string(e.expected);
+  else if (e.userMesh && e.flagMismatches > 0)
+    why = std::to_string(e.flagMismatches) + " corners where " + e.gsName + " and " + e.cpuPhrase + " took different fallbacks";
+  else if (!e.userMesh && (r.gsFlags != e.caseFlags || r.cpuFlags != e.caseFlags || !r.flagsUniform))
+    why = std::string("fallback ") + e.gsName + " " + frameFlagNames(r.gsFlags) + ", " + e.cpuName + " " + frameFlagNames(r.cpuFlags) +
+          ", expected " + frameFlagNames(e.caseFlags);
+  else if (!e.check->pass())
+    why = e.check->firstFailure;
+  else if (r.nanFramesGs + r.nanFramesCpu + r.nanPixelsGs + r.nanPixelsCpu > 0)
+    why = "non-finite output";
+  r.pass = why.empty();
+  r.verdict = r.pass ? "pass" : "FAIL";
+  r.note = why;
+}
+
+// What the rows of one rendered case share.
+struct CaseContext {
+  const StabilityCase& c;
+  const Scene& scene;
+  double condition = 0;  // UV-Jacobian condition number, max over triangles
+  bool userMesh = false;
+};
+
+StabilityRow newRow(const CaseContext& k, Path path, Formulation f, double inputErr) {
+  StabilityRow r;
+  r.caseName = k.c.name, r.what = k.c.what, r.path = path, r.formulation = f;
+  r.condition = k.condition, r.expectedFlags = k.c.expectedFlags, r.inputErrorDeg = inputErr;
+  return r;
+}
+
+std::vector<ReferenceCorner> referenceFor(const CaseContext& k, FrameConvention convention, Formulation f,
+                                          const std::vector<ReferenceCorner>& robustRef) {
+  return f == Formulation::kRobust ? robustRef : referenceCorners(k.scene, k.scene.draws[0], convention, f);
+}
+
+// The cpu path's frames as the row compares them: T, w * cross(N, T), N per corner.
+std::vector<CornerFrame> cpuFrames(const Mesh& mesh, Formulation f) {
+  std::vector<glm::vec3> normals;
+  std::vector<int> flags;
+  const std::vector<glm::vec4> t = cornerTangents(mesh, f, &normals, &flags);
+  std::vector<CornerFrame> out(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const glm::dvec3 n(normals[i]), ti(t[i]);
+    out[i] = {ti, double(t[i].w) * glm::cross(n, ti), n, flags[i]};
+  }
+  return out;
+}
+
+std::vector<CornerFrame> kilgardTwinFrames(const Mesh& mesh, Formulation f) {
+  std::vector<CornerFrame> out;
+  for (const FloatKilgardCorner& k : floatKilgardTwin(mesh, f)) out.push_back({glm::dvec3(k.t), glm::dvec3(k.b), glm::dvec3(k.n), k.flags});
+  return out;
+}
+
+// The gs rows of one case, robust then naive: the geometry stage's frames and the cpu
+// path's against the Lengyel twin in double from the same float inputs (what float32
+// evaluation adds; a naive twin that is itself NaN counts as NaN), their decisions
+// against the expectation, and both 64x64 renders (NaN pixels; for naive, pixels visibly
+// different from robust).
+Status lengyelRows(Renderer& renderer, const CaseContext& k, std::vector<StabilityRow>& rows) {
+  const std::vector<ReferenceCorner> robustRef =
+      referenceCorners(k.scene, k.scene.draws[0], FrameConvention::kLengyel, Formulation::kRobust);
+  const double inputErr = inputError(k.c, robustRef, FrameConvention::kLengyel);
+  ImageF robustImage[2];
+  for (Formulation f : {Formulation::kRobust, Formulation::kNaive}) {
+    StabilityRow r = newRow(k, Path::kGs, f, inputErr);
+    const SetupOptions setup{Fault::kNone, f};
+    auto cap = renderer.captureFrames(k.scene, Path::kGs, setup);
+    if (!cap.isOk()) return cap.status();
+    const std::vector<CapturedCorner>& g = cap.value()[0];
+    const std::vector<CornerFrame> cpu = cpuFrames(k.c.mesh, f);
+    const std::size_t mismatches = compareCorners(r, g, cpu, referenceFor(k, FrameConvention::kLengyel, f, robustRef));
+    for (Path p : {Path::kGs, Path::kCpu}) {
+      auto img = renderer.render(k.scene, p, kSize, kSize, setup);
+      if (!img.isOk()) return img.status();
+      const int i = p == Path::kGs ? 0 : 1;
+      (i == 0 ? r.nanPixelsGs : r.nanPixelsCpu) = nonFinitePixels(img.value());
+      if (f == Formulation::kRobust) robustImage[i] = std::move(img.value());
+      else (i == 0 ? r.changedPixelsGs : r.changedPixelsCpu) = changedPixels(img.value(), robustImage[i]);
+    }
+    if (k.c.zeroTexelMap) r.nanPixelsCpu += zeroTexelCpuNaNs(f == Formulation::kNaive);
+    const FrameCheckReport check =
+        f == Formulation::kRobust ? checkFrames(k.scene, FrameConvention::kLengyel, cap.value(), Formulation::kRobust) : FrameCheckReport{};
+    decideVerdict(r, {"gs", "cpu", "cpu", g.size(), cpu.size(), mismatches, k.userMesh, k.c.expectedFlags, &check});
+    rows.push_back(r);
+  }
+  return Status::ok();
+}
+
 // The gs-kilgard rows of one case, robust then naive: the geometry stage's frames against
 // Kilgard's C++ twin in double from the same float inputs (error, frame check), its
 // decisions against the twin in float (the "cpu" columns) and the expectation, and its
 // 64x64 render (NaN pixels; for naive, pixels visibly different from robust).
-Status kilgardRows(Renderer& renderer, const StabilityCase& c, const Scene& scene, double condition, bool userMesh,
-                   std::vector<StabilityRow>& rows) {
+Status kilgardRows(Renderer& renderer, const CaseContext& k, std::vector<StabilityRow>& rows) {
   const std::vector<ReferenceCorner> robustRef =
-      referenceCorners(scene, scene.draws[0], FrameConvention::kKilgard, Formulation::kRobust);
-  const double inputErr = inputError(c, robustRef, FrameConvention::kKilgard);
+      referenceCorners(k.scene, k.scene.draws[0], FrameConvention::kKilgard, Formulation::kRobust);
+  const double inputErr = inputError(k.c, robustRef, FrameConvention::kKilgard);
   ImageF robustImage;
   for (Formulation f : {Formulation::kRobust, Formulation::kNaive}) {
-    const std::vector<ReferenceCorner> ref =
-        f == Formulation::kRobust ? robustRef : referenceCorners(scene, scene.draws[0], FrameConvention::kKilgard, f);
-    StabilityRow r;
-    r.caseName = c.name, r.what = c.what, r.path = Path::kGsKilgard, r.formulation = f;
-    r.condition = condition, r.expectedFlags = c.expectedFlags, r.inputErrorDeg = inputErr;
+    StabilityRow r = newRow(k, Path::kGsKilgard, f, inputErr);
     const SetupOptions setup{Fault::kNone, f};
-    auto cap = renderer.captureFrames(scene, Path::kGsKilgard, setup);
+    auto cap = renderer.captureFrames(k.scene, Path::kGsKilgard, setup);
     if (!cap.isOk()) return cap.status();
     const std::vector<CapturedCorner>& g = cap.value()[0];
-    const std::vector<FloatKilgardCorner> twin = floatKilgardTwin(c.mesh, f);
-    r.gsFlags = r.cpuFlags = 0;
-    std::size_t flagMismatches = 0;
-    for (std::size_t i = 0; i < g.size() && i < twin.size(); ++i) {
-      flagMismatches += g[i].flags != twin[i].flags ? 1 : 0;
-      const double eg = frameAngle(glm::dvec3(g[i].t), glm::dvec3(g[i].b), glm::dvec3(g[i].n), ref[i]);
-      const double ec = frameAngle(glm::dvec3(twin[i].t), glm::dvec3(twin[i].b), glm::dvec3(twin[i].n), ref[i]);
-      if (std::isnan(eg)) ++r.nanFramesGs;
-      else r.gsErrorDeg = std::max(r.gsErrorDeg, eg);
-      if (std::isnan(ec)) ++r.nanFramesCpu;
-      else r.cpuErrorDeg = std::max(r.cpuErrorDeg, ec);
-      r.gsFlags |= g[i].flags;
-      r.cpuFlags |= twin[i].flags;
-      r.flagsUniform = r.flagsUniform && g[i].flags == g[0].flags && twin[i].flags == twin[0].flags;
-    }
-    auto img = renderer.render(scene, Path::kGsKilgard, kSize, kSize, setup);
+    const std::vector<CornerFrame> twin = kilgardTwinFrames(k.c.mesh, f);
+    const std::size_t mismatches = compareCorners(r, g, twin, referenceFor(k, FrameConvention::kKilgard, f, robustRef));
+    auto img = renderer.render(k.scene, Path::kGsKilgard, kSize, kSize, setup);
     if (!img.isOk()) return img.status();
     r.nanPixelsGs = nonFinitePixels(img.value());
     if (f == Formulation::kRobust) robustImage = std::move(img.value());
     else r.changedPixelsGs = changedPixels(img.value(), robustImage);
-    if (f == Formulation::kRobust) {
-      const FrameCheckReport check = checkFrames(scene, FrameConvention::kKilgard, cap.value(), Formulation::kRobust);
-      r.maxErrorOverBudget = check.maxErrorOverBudget;
-      std::string why;
-      if (userMesh) r.expectedFlags = r.cpuFlags;
-      if (g.size() != twin.size())
-        why = "captured " + std::to_string(g.size()) + " corners, expected " + std::to_string(twin.size());
-      else if (userMesh && flagMismatches > 0)
-        why = std::to_string(flagMismatches) + " corners where gs-kilgard and its twin took different fallbacks";
-      else if (!userMesh && (r.gsFlags != c.expectedFlags || r.cpuFlags != c.expectedFlags || !r.flagsUniform))
-        why = "fallback gs-kilgard " + frameFlagNames(r.gsFlags) + ", twin " + frameFlagNames(r.cpuFlags) + ", expected " +
-              frameFlagNames(c.expectedFlags);
-      else if (!check.pass())
-        why = check.firstFailure;
-      else if (r.nanFramesGs + r.nanFramesCpu + r.nanPixelsGs > 0)
-        why = "non-finite output";
-      r.pass = why.empty();
-      r.verdict = r.pass ? "pass" : "FAIL";
-      r.note = why;
-    } else {
-      r.verdict = naiveVerdict(r);
-    }
+    const FrameCheckReport check =
+        f == Formulation::kRobust ? checkFrames(k.scene, FrameConvention::kKilgard, cap.value(), Formulation::kRobust) : FrameCheckReport{};
+    decideVerdict(r, {"gs-kilgard", "twin", "its twin", g.size(), twin.size(), mismatches, k.userMesh, k.c.expectedFlags, &check});
     rows.push_back(r);
   }
   return Status::ok();
+}
+
+// --mesh FILE as one more case: no fallback known in advance.
+StabilityCase userMeshCase(const Mesh& mesh, const std::string& name) {
+  StabilityCase u;
+  u.name = name, u.what = "a mesh file (--mesh): the fallbacks it needs are not known in advance";
+  u.mesh = mesh;
+  for (const glm::vec3& p : mesh.positions) u.intendedPositions.push_back(glm::dvec3(p));
+  for (const glm::vec2& t : mesh.texcoords) u.intendedTexcoords.push_back(glm::dvec2(t));
+  u.expectedFlags = kUserMeshFlags;
+  return u;
+}
+
+// A case the validator must reject: passes when it does, with the expected error code.
+StabilityRow rejectedRow(const StabilityCase& c) {
+  StabilityRow r;
+  r.caseName = c.name, r.what = c.what;
+  const Status st = validateMesh(c.mesh, c.name);
+  r.pass = !st.isOk() && st.code == c.expectedError;
+  r.verdict = r.pass ? "rejected" : "FAIL";
+  r.note = st.isOk() ? "accepted a non-finite mesh" : st.message + " (exit " + std::to_string(st.exitCode()) + ")";
+  return r;
+}
+
+double maxCondition(const Mesh& mesh) {
+  double condition = 0;
+  for (std::size_t t = 0; t < mesh.triangleCount(); ++t) condition = std::max(condition, uvJacobianCondition(mesh, t));
+  return condition;
 }
 
 }  // namespace
@@ -211,25 +344,10 @@ Status kilgardRows(Renderer& renderer, const StabilityCase& c, const Scene& scen
 Result<std::vector<StabilityRow>> runStability(Renderer& renderer, const Mesh* extra, const std::string& extraName) {
   std::vector<StabilityRow> rows;
   std::vector<StabilityCase> cases = stabilityBattery();
-  if (extra) {
-    StabilityCase u;
-    u.name = extraName, u.what = "a mesh file (--mesh): the fallbacks it needs are not known in advance";
-    u.mesh = *extra;
-    for (const glm::vec3& p : extra->positions) u.intendedPositions.push_back(glm::dvec3(p));
-    for (const glm::vec2& t : extra->texcoords) u.intendedTexcoords.push_back(glm::dvec2(t));
-    u.expectedFlags = kUserMeshFlags;
-    cases.push_back(std::move(u));
-  }
+  if (extra) cases.push_back(userMeshCase(*extra, extraName));
   for (const StabilityCase& c : cases) {
-    const bool userMesh = c.expectedFlags == kUserMeshFlags;
     if (c.rejected) {
-      StabilityRow r;
-      r.caseName = c.name, r.what = c.what;
-      const Status st = validateMesh(c.mesh, c.name);
-      r.pass = !st.isOk() && st.code == c.expectedError;
-      r.verdict = r.pass ? "rejected" : "FAIL";
-      r.note = st.isOk() ? "accepted a non-finite mesh" : st.message + " (exit " + std::to_string(st.exitCode()) + ")";
-      rows.push_back(r);
+      rows.push_back(rejectedRow(c));
       continue;
     }
     if (c.cpuOnly) {
@@ -238,75 +356,9 @@ Result<std::vector<StabilityRow>> runStability(Renderer& renderer, const Mesh* e
       continue;
     }
     const Scene scene = makeCaseScene(c.name, c.mesh, c.zeroTexelMap);
-    const std::vector<ReferenceCorner> robustRef =
-        referenceCorners(scene, scene.draws[0], FrameConvention::kLengyel, Formulation::kRobust);
-    double condition = 0;
-    for (std::size_t t = 0; t < c.mesh.triangleCount(); ++t) condition = std::max(condition, uvJacobianCondition(c.mesh, t));
-    const double inputErr = inputError(c, robustRef, FrameConvention::kLengyel);
-    ImageF robustImage[2];
-    for (Formulation f : {Formulation::kRobust, Formulation::kNaive}) {
-      // Each formulation against its own double twin from the same float inputs: what
-      // float32 evaluation adds. A naive twin that is itself NaN counts as NaN.
-      const std::vector<ReferenceCorner> ref = f == Formulation::kRobust
-                                                   ? robustRef
-                                                   : referenceCorners(scene, scene.draws[0], FrameConvention::kLengyel, f);
-      StabilityRow r;
-      r.caseName = c.name, r.what = c.what, r.formulation = f;
-      r.condition = condition, r.expectedFlags = c.expectedFlags, r.inputErrorDeg = inputErr;
-      const SetupOptions setup{Fault::kNone, f};
-      auto cap = renderer.captureFrames(scene, Path::kGs, setup);
-      if (!cap.isOk()) return cap.status();
-      const std::vector<CapturedCorner>& g = cap.value()[0];
-      std::vector<glm::vec3> normals;
-      std::vector<int> cpuFlags;
-      const std::vector<glm::vec4> cpuT = cornerTangents(c.mesh, f, &normals, &cpuFlags);
-      r.gsFlags = r.cpuFlags = 0;
-      std::size_t flagMismatches = 0;
-      for (std::size_t i = 0; i < g.size(); ++i) {
-        flagMismatches += g[i].flags != cpuFlags[i] ? 1 : 0;
-        const double eg = frameAngle(glm::dvec3(g[i].t), glm::dvec3(g[i].b), glm::dvec3(g[i].n), ref[i]);
-        const glm::dvec3 n = glm::dvec3(normals[i]), t = glm::dvec3(cpuT[i]);
-        const double ec = frameAngle(t, double(cpuT[i].w) * glm::cross(n, t), n, ref[i]);
-        if (std::isnan(eg)) ++r.nanFramesGs;
-        else r.gsErrorDeg = std::max(r.gsErrorDeg, eg);
-        if (std::isnan(ec)) ++r.nanFramesCpu;
-        else r.cpuErrorDeg = std::max(r.cpuErrorDeg, ec);
-        r.gsFlags |= g[i].flags;
-        r.cpuFlags |= cpuFlags[i];
-        r.flagsUniform = r.flagsUniform && g[i].flags == g[0].flags && cpuFlags[i] == cpuFlags[0];
-      }
-      for (Path p : {Path::kGs, Path::kCpu}) {
-        auto img = renderer.render(scene, p, kSize, kSize, setup);
-        if (!img.isOk()) return img.status();
-        const int i = p == Path::kGs ? 0 : 1;
-        (i == 0 ? r.nanPixelsGs : r.nanPixelsCpu) = nonFinitePixels(img.value());
-        if (f == Formulation::kRobust) robustImage[i] = std::move(img.value());
-        else (i == 0 ? r.changedPixelsGs : r.changedPixelsCpu) = changedPixels(img.value(), robustImage[i]);
-      }
-      if (c.zeroTexelMap) r.nanPixelsCpu += zeroTexelCpuNaNs(f == Formulation::kNaive);
-      if (f == Formulation::kRobust) {
-        const FrameCheckReport check = checkFrames(scene, FrameConvention::kLengyel, cap.value(), Formulation::kRobust);
-        r.maxErrorOverBudget = check.maxErrorOverBudget;
-        std::string why;
-        if (userMesh) r.expectedFlags = r.cpuFlags;  // reported as what the CPU twin decided
-        if (userMesh && flagMismatches > 0)
-          why = std::to_string(flagMismatches) + " corners where gs and cpu took different fallbacks";
-        else if (!userMesh && (r.gsFlags != c.expectedFlags || r.cpuFlags != c.expectedFlags || !r.flagsUniform))
-          why = "fallback gs " + frameFlagNames(r.gsFlags) + ", cpu " + frameFlagNames(r.cpuFlags) + ", expected " +
-                frameFlagNames(c.expectedFlags);
-        else if (!check.pass())
-          why = check.firstFailure;
-        else if (r.nanFramesGs + r.nanFramesCpu + r.nanPixelsGs + r.nanPixelsCpu > 0)
-          why = "non-finite output";
-        r.pass = why.empty();
-        r.verdict = r.pass ? "pass" : "FAIL";
-        r.note = why;
-      } else {
-        r.verdict = naiveVerdict(r);
-      }
-      rows.push_back(r);
-    }
-    if (Status st = kilgardRows(renderer, c, scene, condition, userMesh, rows); !st) return st;
+    const CaseContext k{c, scene, maxCondition(c.mesh), c.expectedFlags == kUserMeshFlags};
+    if (Status st = lengyelRows(renderer, k, rows); !st) return st;
+    if (Status st = kilgardRows(renderer, k, rows); !st) return st;
   }
   return rows;
 }
