@@ -487,222 +487,286 @@ std::string describeState(const DemoState& s) {
   return b;
 }
 
-}  // namespace
-
-int runDemo(const Args& a) {
-  // Every option is checked before a window opens: bad input is exit 2 with or without a display.
+// What `gsbump demo` was asked for. Every option is checked, and the first scene built,
+// before a window opens: bad input is exit 2 with or without a display.
+struct DemoRun {
   DemoState st;
+  glm::ivec2 size{512, 512};
+  int frames = 0;  // --frames N; 0: until the window closes or the script ends
+  std::optional<std::string> shot, windowShot;
+  std::vector<ScriptStep> script;
+  SceneOptions fileOpts;
+  bool verbose = false, debug = false;
+};
+
+Result<DemoRun> demoRunOf(const Args& a) {
+  DemoRun d;
+  DemoState& st = d.st;
   st.scene = a.get("scene").value_or("torus");
   if (auto p = a.get("path")) {
     const auto parsed = parsePath(*p);
-    if (!parsed) return fail(makeError(ErrorCode::kUsage, "--path: unknown path '" + *p + "' (known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative)"));
+    if (!parsed) return makeError(ErrorCode::kUsage, "--path: unknown path '" + *p + "' (known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative)");
     st.path = *parsed;
   }
   if (auto v = a.get("view")) {
     const auto parsed = parseDemoView(*v);
-    if (!parsed) return fail(makeError(ErrorCode::kUsage, "--view: unknown view '" + *v + "' (known: shaded, normal-map, frames, handedness, difference, fallback)"));
+    if (!parsed) return makeError(ErrorCode::kUsage, "--view: unknown view '" + *v + "' (known: shaded, normal-map, frames, handedness, difference, fallback)");
     st.view = *parsed;
   }
-  glm::ivec2 size(512, 512);
   if (auto s = a.get("size")) {
     auto v = parseSize("size", *s, 4096);
-    if (!v.isOk()) return fail(v.status());
-    size = v.value();
+    if (!v.isOk()) return v.status();
+    d.size = v.value();
   }
-  int frames = 0;
   if (auto f = a.get("frames")) {
     auto v = parseIntPair("frames", *f + ",1", 1000000);
-    if (!v.isOk()) return fail(makeError(ErrorCode::kUsage, "--frames: '" + *f + "' must be an integer in 1..1000000"));
-    frames = v->x;
+    if (!v.isOk()) return makeError(ErrorCode::kUsage, "--frames: '" + *f + "' must be an integer in 1..1000000");
+    d.frames = v->x;
   }
-  const auto shot = a.get("screenshot"), windowShot = a.get("window-shot");
+  d.shot = a.get("screenshot"), d.windowShot = a.get("window-shot");
   // The demo prints its status lines on stdout, so a PNG there would be mixed with them.
-  for (const auto& o : {shot, windowShot})
-    if (o && *o == "-") return fail(makeError(ErrorCode::kUsage, "--screenshot/--window-shot: '-' (stdout) is for render --out only"));
-  if (shot)
-    if (Status s = checkWritable(*shot); !s) return fail(makeError(s.code, "--screenshot: " + s.message));
-  if (windowShot)
-    if (Status s = checkWritable(*windowShot); !s) return fail(makeError(s.code, "--window-shot: " + s.message));
-  std::vector<ScriptStep> script;
+  for (const auto& o : {d.shot, d.windowShot})
+    if (o && *o == "-") return makeError(ErrorCode::kUsage, "--screenshot/--window-shot: '-' (stdout) is for render --out only");
+  if (d.shot)
+    if (Status s = checkWritable(*d.shot); !s) return makeError(s.code, "--screenshot: " + s.message);
+  if (d.windowShot)
+    if (Status s = checkWritable(*d.windowShot); !s) return makeError(s.code, "--window-shot: " + s.message);
   if (auto sc = a.get("script")) {
     auto steps = parseScript(*sc);
-    if (!steps.isOk()) return fail(steps.status());
-    script = std::move(steps.value());
+    if (!steps.isOk()) return steps.status();
+    d.script = std::move(steps.value());
   }
   if (auto b = a.get("bump-strength")) {
     auto v = parseFloat("bump-strength", *b);
-    if (!v.isOk()) return fail(v.status());
-    if (v.value() < 0) return fail(makeError(ErrorCode::kUsage, "--bump-strength: must be >= 0"));
+    if (!v.isOk()) return v.status();
+    if (v.value() < 0) return makeError(ErrorCode::kUsage, "--bump-strength: must be >= 0");
     st.strength = v.value();
   }
   auto view3d = viewOptionsOf(a);
-  if (!view3d.isOk()) return fail(view3d.status());
+  if (!view3d.isOk()) return view3d.status();
   st.view3d = view3d.value();
   auto fileOpts = sceneOptionsOf(a);  // --tess, --mesh, --normal-map, --height-map (requireOnly keeps the rest out)
-  if (!fileOpts.isOk()) return fail(fileOpts.status());
-  st.fileBump = fileOpts->normalMap || fileOpts->heightMap;
-  st.hasMesh = !fileOpts->meshFile.empty();
+  if (!fileOpts.isOk()) return fileOpts.status();
+  d.fileOpts = std::move(fileOpts.value());
+  st.fileBump = d.fileOpts.normalMap || d.fileOpts.heightMap;
+  st.hasMesh = !d.fileOpts.meshFile.empty();
   if (st.hasMesh) st.scene = "mesh";
   if (st.fileBump) st.bump = BumpChoice::kFile;
   DemoState plain = st;
   plain.view3d = {};
-  auto first = buildDemoScene(plain, fileOpts.value());
-  if (!first.isOk()) return fail(first.status());
-  if (Status s = pathAvailable(first.value(), st.path); !s) return fail(s);
+  auto first = buildDemoScene(plain, d.fileOpts);
+  if (!first.isOk()) return first.status();
+  if (Status s = pathAvailable(first.value(), st.path); !s) return s;
   syncWithScene(st, first.value());
-  const bool verbose = a.has("verbose");
-
+  d.verbose = a.has("verbose");
 #ifndef NDEBUG
-  const bool debug = true;
+  d.debug = true;
 #else
-  const bool debug = a.has("gl-debug");
+  d.debug = a.has("gl-debug");
 #endif
-  auto window = GlfwWindow::open({size.x, size.y, "gsbump demo", debug});
-  if (!window.isOk()) return fail(window.status());
-  GlfwWindow& win = *window.value();
-  auto renderer = Renderer::create(win.getProcAddress(), debug);
-  if (!renderer.isOk()) return fail(makeError(renderer.status().code, "demo: " + renderer.status().message));
-  Renderer& r = *renderer.value();
-  if (verbose)
-    std::printf("demo: %s; %s, %s, %s\n", win.describe().c_str(), r.info().vendor.c_str(), r.info().renderer.c_str(), r.info().version.c_str());
+  return d;
+}
+
+// The frame loop's state: the window and renderer, the scene as last built, the live
+// gs vs cpu difference, the last image shown and what the status lines last said.
+struct DemoLoop {
+  DemoLoop(DemoRun& d, GlfwWindow& w, Renderer& renderer) : run(d), win(w), r(renderer) {}
+  DemoRun& run;
+  GlfwWindow& win;
+  Renderer& r;
   DebugViews debugViews;
   ScreenPresenter presenter;
-  if (Status s = presenter.init(); !s) return fail(s);
-
-  win.setHandlers({[&](int key, int mods) { demoKey(st, key, mods); },
-                   [&](double dx, double dy, int button, int mods) { demoDrag(st, dx, dy, button, mods); },
-                   [&](double dy) { demoScroll(st, dy); }});
-
   Scene scene, baseScene;
   std::string baseKey, builtKey, liveKey;
   double liveMax = 0, liveTol = 0;
   PixelCheck livePixels;
   ImageF viewImage, previous;
   std::size_t previousOverlayLines = 0;
-  double frameMs = 0;
-  auto lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(2);  // the first frame prints at once
+  std::chrono::steady_clock::time_point lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(2);  // the first frame prints at once
   std::string lastStatus, lastLive;
   std::size_t scriptAt = 0;
+  std::string shownKey;
   // Interactive use renders only when something changed (or the window was exposed) and
   // otherwise waits for input, waking once a second for --verbose; scripted runs and
   // --frames render every frame.
-  const bool interactive = frames == 0 && script.empty();
-  std::string shownKey;
-  for (int frame = 0;; ++frame) {
-    win.pollEvents();
-    if (interactive && frame > 0) {
-      const glm::ivec2 fbNow = win.framebufferSize();
-      const std::string key = viewKey(st) + describeState(st) + std::to_string(fbNow.x) + "x" + std::to_string(fbNow.y);
-      if (key == shownKey && !win.takeDamage()) {
-        win.waitEvents(1.0);
-        const auto now = std::chrono::steady_clock::now();
-        if (verbose && std::chrono::duration<double>(now - lastPrint).count() >= 1.0) {
-          std::printf("demo: %s | %s (idle)\n", lastStatus.c_str(), lastLive.c_str());
-          std::fflush(stdout);
-          lastPrint = now;
-        }
-        if (!(win.shouldClose() || st.quit)) continue;
-      }
-      shownKey = key;
-    } else if (interactive) {
-      const glm::ivec2 fbNow = win.framebufferSize();
-      shownKey = viewKey(st) + describeState(st) + std::to_string(fbNow.x) + "x" + std::to_string(fbNow.y);
-    }
-    if (win.shouldClose() || st.quit) break;
-    const ScriptStep* step = nullptr;
-    if (frame > 0 && scriptAt < script.size()) {
-      step = &script[scriptAt++];
-      applyStep(st, *step);
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    if (sceneKey(st) != baseKey) {
-      // A new scene, bump map or strength: built once, without the camera and light overrides.
-      DemoState noView = st;
-      noView.view3d = {};
-      auto s = buildDemoScene(noView, fileOpts.value());
-      if (!s.isOk()) return fail(s.status());
-      baseScene = std::move(s.value());
-      syncWithScene(st, baseScene);
-      baseKey = sceneKey(st);
-    }
-    if (viewKey(st) != builtKey) {
-      scene = baseScene;
-      applyView(scene, st.view3d);
-      builtKey = viewKey(st);
-    }
-    const glm::ivec2 fb = win.framebufferSize();
-    if (fb.x < 1 || fb.y < 1) continue;  // minimised
-    auto img = renderDemoView(r, debugViews, scene, st.view, st.path, st.diffPath, fb.x, fb.y);
-    if (!img.isOk()) return fail(img.status());
-    frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    // The live gs vs cpu difference, whenever the scene, camera or light changed.
-    const std::string lk = builtKey + std::to_string(fb.x) + "x" + std::to_string(fb.y);
-    if (lk != liveKey) {
-      auto g = r.render(scene, Path::kGs, fb.x, fb.y);
-      auto c = r.render(scene, Path::kCpu, fb.x, fb.y);
-      if (!g.isOk()) return fail(g.status());
-      if (!c.isOk()) return fail(c.status());
-      liveTol = sceneBudget(scene).channelTolerance;
-      const DiffStats d = compareImages(g.value(), c.value(), liveTol);
-      liveMax = std::max({d.maxAbs[0], d.maxAbs[1], d.maxAbs[2]});
-      // The per-pixel pair budget of `gsbump compare` (docs/equivalence.md), which also
-      // allows for the two paths' texcoords landing on either side of a filter weight's
-      // rounding boundary; the whole-image tolerance does not.
-      auto vis = r.renderVisibility(scene, fb.x, fb.y);
-      if (!vis.isOk()) return fail(vis.status());
-      const ReferenceImage ref = shadeReference(scene, FrameConvention::kLengyel, vis.value());
-      livePixels = checkPixels(g.value(), toDouble(c.value()), ref.pairTolerance);
-      liveKey = lk;
-    }
-    previous = std::move(viewImage);
-    viewImage = std::move(img->image);
-    presenter.drawImage(viewImage, fb.x, fb.y);
-    const bool last = frames > 0 && frame + 1 >= frames;
-    const bool scriptDone = !script.empty() && scriptAt >= script.size();
-    char status[256];
-    std::snprintf(status, sizeof status, "%s | %s | %s | bump %s%s | %.1f ms", st.scene.c_str(), std::string(pathName(st.path)).c_str(),
-                  std::string(demoViewName(st.view)).c_str(), std::string(bumpName(st.bump)).c_str(),
-                  st.strength ? (" x" + sci(*st.strength)).c_str() : "", frameMs);
-    char ratio[32];
-    std::snprintf(ratio, sizeof ratio, "%.3f", livePixels.maxErrorOverBudget);
-    const std::string live = "gs vs cpu max " + sci(liveMax) + ": " + std::to_string(livePixels.pixelsOverBudget) +
-                             " px over the pair budget (max " + ratio + " of it)";
-    lastStatus = status, lastLive = live;
-    std::vector<std::string> lines = {status, live};
-    if (!img->note.empty()) lines.push_back(img->note);
-    if (st.help)
-      for (const std::string& h : demoHelpLines()) lines.push_back(h);
-    else
-      lines.push_back("H: keys");
-    if (st.overlay) presenter.drawText(lines, fb.x, fb.y, std::max(1, std::min(fb.x, fb.y) / 256));
-    if (windowShot && (last || (frames == 0 && scriptDone))) {
-      // What the window shows, overlay included (the tests check that it is the
-      // screenshot outside the overlay's box).
-      if (Status s = writePng(*windowShot, presenter.readBackBuffer(fb.x, fb.y)); !s) return fail(s);
-    }
-    win.setTitle("gsbump demo - " + std::string(status) + " - " + live);
-    win.swapBuffers();
-    if (Status s = r.debugLog().take("demo frame"); !s) return fail(s);
-    const std::size_t overlayLines = st.overlay ? lines.size() : 0;
-    if (step) {
-      const std::size_t changed = changedPixels(previous, viewImage);
-      std::printf("script: %-14s view_changed_pixels=%zu overlay_lines=%zu->%zu %s\n", step->text.c_str(), changed,
-                  previousOverlayLines, overlayLines, describeState(st).c_str());
-      std::fflush(stdout);
-    }
-    previousOverlayLines = overlayLines;
-    const auto now = std::chrono::steady_clock::now();
-    if (verbose && std::chrono::duration<double>(now - lastPrint).count() >= 1.0) {
-      std::printf("demo: %s | %s\n", status, live.c_str());
-      std::fflush(stdout);
-      lastPrint = now;
-    }
-    if (last) break;
-    if (frames == 0 && scriptDone) break;
+  bool interactive() const { return run.frames == 0 && run.script.empty(); }
+};
+
+// Prints "demo: LINE" at most once a second with --verbose.
+void printEverySecond(DemoLoop& l, const std::string& line) {
+  const auto now = std::chrono::steady_clock::now();
+  if (l.run.verbose && std::chrono::duration<double>(now - l.lastPrint).count() >= 1.0) {
+    std::printf("demo: %s\n", line.c_str());
+    std::fflush(stdout);
+    l.lastPrint = now;
   }
-  if (shot && !viewImage.data.empty())
-    if (Status s = writePng(*shot, viewImage); !s) return fail(s);
-  if (verbose) std::printf("demo: %s | %s\n", describeState(st).c_str(), lastLive.c_str());
+}
+
+// Interactive only: true when nothing changed since the frame shown (after waiting up to
+// a second for input) and the window stays open, so there is nothing to draw.
+bool nothingChanged(DemoLoop& l, int frame) {
+  if (!l.interactive()) return false;
+  const glm::ivec2 fb = l.win.framebufferSize();
+  const std::string key = viewKey(l.run.st) + describeState(l.run.st) + std::to_string(fb.x) + "x" + std::to_string(fb.y);
+  if (frame > 0 && key == l.shownKey && !l.win.takeDamage()) {
+    l.win.waitEvents(1.0);
+    printEverySecond(l, l.lastStatus + " | " + l.lastLive + " (idle)");
+    if (!(l.win.shouldClose() || l.run.st.quit)) return true;
+  }
+  l.shownKey = key;
+  return false;
+}
+
+// Rebuilds what the state changed: a new scene, bump map or strength is built once,
+// without the camera and light overrides; a new camera or light only re-applies them.
+Status updateScene(DemoLoop& l) {
+  DemoState& st = l.run.st;
+  if (sceneKey(st) != l.baseKey) {
+    DemoState noView = st;
+    noView.view3d = {};
+    auto s = buildDemoScene(noView, l.run.fileOpts);
+    if (!s.isOk()) return s.status();
+    l.baseScene = std::move(s.value());
+    syncWithScene(st, l.baseScene);
+    l.baseKey = sceneKey(st);
+  }
+  if (viewKey(st) != l.builtKey) {
+    l.scene = l.baseScene;
+    applyView(l.scene, st.view3d);
+    l.builtKey = viewKey(st);
+  }
+  return Status::ok();
+}
+
+// The live gs vs cpu difference, whenever the scene, camera, light or window size changed.
+Status updateLiveDifference(DemoLoop& l, glm::ivec2 fb) {
+  const std::string lk = l.builtKey + std::to_string(fb.x) + "x" + std::to_string(fb.y);
+  if (lk == l.liveKey) return Status::ok();
+  auto g = l.r.render(l.scene, Path::kGs, fb.x, fb.y);
+  auto c = l.r.render(l.scene, Path::kCpu, fb.x, fb.y);
+  if (!g.isOk()) return g.status();
+  if (!c.isOk()) return c.status();
+  l.liveTol = sceneBudget(l.scene).channelTolerance;
+  const DiffStats d = compareImages(g.value(), c.value(), l.liveTol);
+  l.liveMax = std::max({d.maxAbs[0], d.maxAbs[1], d.maxAbs[2]});
+  // The per-pixel pair budget of `gsbump compare` (docs/equivalence.md), which also
+  // allows for the two paths' texcoords landing on either side of a filter weight's
+  // rounding boundary; the whole-image tolerance does not.
+  auto vis = l.r.renderVisibility(l.scene, fb.x, fb.y);
+  if (!vis.isOk()) return vis.status();
+  const ReferenceImage ref = shadeReference(l.scene, FrameConvention::kLengyel, vis.value());
+  l.livePixels = checkPixels(g.value(), toDouble(c.value()), ref.pairTolerance);
+  l.liveKey = lk;
+  return Status::ok();
+}
+
+// The status line, the live difference line, the view's note and the help (or its hint).
+std::vector<std::string> statusLines(DemoLoop& l, const std::string& note, double frameMs) {
+  const DemoState& st = l.run.st;
+  char status[256];
+  std::snprintf(status, sizeof status, "%s | %s | %s | bump %s%s | %.1f ms", st.scene.c_str(), std::string(pathName(st.path)).c_str(),
+                std::string(demoViewName(st.view)).c_str(), std::string(bumpName(st.bump)).c_str(),
+                st.strength ? (" x" + sci(*st.strength)).c_str() : "", frameMs);
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.3f", l.livePixels.maxErrorOverBudget);
+  const std::string live = "gs vs cpu max " + sci(l.liveMax) + ": " + std::to_string(l.livePixels.pixelsOverBudget) +
+                           " px over the pair budget (max " + ratio + " of it)";
+  l.lastStatus = status, l.lastLive = live;
+  std::vector<std::string> lines = {status, live};
+  if (!note.empty()) lines.push_back(note);
+  if (st.help)
+    for (const std::string& h : demoHelpLines()) lines.push_back(h);
+  else
+    lines.push_back("H: keys");
+  return lines;
+}
+
+// After a scripted step: how many pixels of the view it changed and the overlay's lines.
+void reportStep(DemoLoop& l, const ScriptStep* step, std::size_t overlayLines) {
+  if (step) {
+    const std::size_t changed = changedPixels(l.previous, l.viewImage);
+    std::printf("script: %-14s view_changed_pixels=%zu overlay_lines=%zu->%zu %s\n", step->text.c_str(), changed,
+                l.previousOverlayLines, overlayLines, describeState(l.run.st).c_str());
+    std::fflush(stdout);
+  }
+  l.previousOverlayLines = overlayLines;
+}
+
+// One drawn frame: rebuild what changed, render the view, show it with the overlay,
+// write --window-shot on the last frame. Sets `done` when the run ends with this frame.
+Status drawFrame(DemoLoop& l, int frame, const ScriptStep* step, bool& done) {
+  DemoRun& d = l.run;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (Status s = updateScene(l); !s) return s;
+  const glm::ivec2 fb = l.win.framebufferSize();
+  if (fb.x < 1 || fb.y < 1) return Status::ok();  // minimised
+  auto img = renderDemoView(l.r, l.debugViews, l.scene, d.st.view, d.st.path, d.st.diffPath, fb.x, fb.y);
+  if (!img.isOk()) return img.status();
+  const double frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (Status s = updateLiveDifference(l, fb); !s) return s;
+  l.previous = std::move(l.viewImage);
+  l.viewImage = std::move(img->image);
+  l.presenter.drawImage(l.viewImage, fb.x, fb.y);
+  const bool last = d.frames > 0 && frame + 1 >= d.frames;
+  const bool scriptDone = !d.script.empty() && l.scriptAt >= d.script.size();
+  const std::vector<std::string> lines = statusLines(l, img->note, frameMs);
+  if (d.st.overlay) l.presenter.drawText(lines, fb.x, fb.y, std::max(1, std::min(fb.x, fb.y) / 256));
+  if (d.windowShot && (last || (d.frames == 0 && scriptDone))) {
+    // What the window shows, overlay included (the tests check that it is the
+    // screenshot outside the overlay's box).
+    if (Status s = writePng(*d.windowShot, l.presenter.readBackBuffer(fb.x, fb.y)); !s) return s;
+  }
+  l.win.setTitle("gsbump demo - " + l.lastStatus + " - " + l.lastLive);
+  l.win.swapBuffers();
+  if (Status s = l.r.debugLog().take("demo frame"); !s) return s;
+  reportStep(l, step, d.st.overlay ? lines.size() : 0);
+  printEverySecond(l, l.lastStatus + " | " + l.lastLive);
+  done = last || (d.frames == 0 && scriptDone);
+  return Status::ok();
+}
+
+Status runFrames(DemoLoop& l) {
+  DemoRun& d = l.run;
+  for (int frame = 0;; ++frame) {
+    l.win.pollEvents();
+    if (nothingChanged(l, frame)) continue;
+    if (l.win.shouldClose() || d.st.quit) break;
+    const ScriptStep* step = nullptr;
+    if (frame > 0 && l.scriptAt < d.script.size()) {
+      step = &d.script[l.scriptAt++];
+      applyStep(d.st, *step);
+    }
+    bool done = false;
+    if (Status s = drawFrame(l, frame, step, done); !s) return s;
+    if (done) break;
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+int runDemo(const Args& a) {
+  auto run = demoRunOf(a);
+  if (!run.isOk()) return fail(run.status());
+  DemoRun& d = run.value();
+  auto window = GlfwWindow::open({d.size.x, d.size.y, "gsbump demo", d.debug});
+  if (!window.isOk()) return fail(window.status());
+  GlfwWindow& win = *window.value();
+  auto renderer = Renderer::create(win.getProcAddress(), d.debug);
+  if (!renderer.isOk()) return fail(makeError(renderer.status().code, "demo: " + renderer.status().message));
+  Renderer& r = *renderer.value();
+  if (d.verbose)
+    std::printf("demo: %s; %s, %s, %s\n", win.describe().c_str(), r.info().vendor.c_str(), r.info().renderer.c_str(), r.info().version.c_str());
+  DemoLoop loop(d, win, r);
+  if (Status s = loop.presenter.init(); !s) return fail(s);
+  DemoState& st = d.st;
+  win.setHandlers({[&](int key, int mods) { demoKey(st, key, mods); },
+                   [&](double dx, double dy, int button, int mods) { demoDrag(st, dx, dy, button, mods); },
+                   [&](double dy) { demoScroll(st, dy); }});
+  if (Status s = runFrames(loop); !s) return fail(s);
+  if (d.shot && !loop.viewImage.data.empty())
+    if (Status s = writePng(*d.shot, loop.viewImage); !s) return fail(s);
+  if (d.verbose) std::printf("demo: %s | %s\n", describeState(st).c_str(), loop.lastLive.c_str());
   return 0;
 }
 #endif  // GSBUMP_NO_DEMO

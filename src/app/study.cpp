@@ -93,6 +93,135 @@ std::string htmlEscape(const std::string& s) {
   return o;
 }
 
+// The images of the study and the differences measured while making them.
+struct StudyImages {
+  std::map<std::string, ImageF> images;  // file name -> image
+  double tolerance = 0;                  // the scene's channel tolerance
+  double gsCpu = 0, kilgardGs = 0, cubeErr = 0;  // largest rgb difference of each heat map's pair
+};
+
+// The inputs (the height map of the first material and the normal map made from it), the
+// shaded paths and the debug views (the same code as the demo's views), the heat maps and
+// the normalization cube map's error.
+Status renderStudyImages(Renderer& r, const Scene& scene, int w, int h, StudyImages& out) {
+  std::map<std::string, ImageF>& images = out.images;
+  const bool stucco = !scene.materials.empty() && scene.materials[0].name == "stucco";
+  images["height.png"] = greyImage(stucco ? makeStuccoHeight(256) : makeBrickHeight(256));
+  if (!scene.materials.empty() && scene.materials[0].normalMap) images["normal-map.png"] = toImageF(*scene.materials[0].normalMap);
+  struct Job {
+    const char* file;
+    DemoView view;
+    Path path;
+  };
+  const Job jobs[] = {{"shaded-gs.png", DemoView::kShaded, Path::kGs},
+                      {"shaded-cpu.png", DemoView::kShaded, Path::kCpu},
+                      {"shaded-gs-kilgard.png", DemoView::kShaded, Path::kGsKilgard},
+                      {"view-normal-map.png", DemoView::kNormalMap, Path::kGs},
+                      {"view-frames.png", DemoView::kFrames, Path::kGs},
+                      {"view-frames-gs-kilgard.png", DemoView::kFrames, Path::kGsKilgard},
+                      {"view-handedness.png", DemoView::kHandedness, Path::kGs},
+                      {"view-fallback.png", DemoView::kFallback, Path::kGs}};
+  DebugViews views;
+  for (const Job& j : jobs) {
+    auto img = renderDemoView(r, views, scene, j.view, j.path, Path::kCpu, w, h);
+    if (!img.isOk()) return img.status();
+    images[j.file] = std::move(img->image);
+  }
+  const double tol = out.tolerance = sceneBudget(scene).channelTolerance;
+  images["heat-gs-vs-cpu.png"] = heat(images["shaded-gs.png"], images["shaded-cpu.png"], tol, &out.gsCpu);
+  images["heat-gs-kilgard-vs-gs.png"] = heat(images["shaded-gs-kilgard.png"], images["shaded-gs.png"], tol, &out.kilgardGs);
+  // The normalization cube map (kFeatureCubeNormalize), 32x32 per face as in bench.
+  Scene cube = scene;
+  cube.features |= kFeatureCubeNormalize;
+  cube.normalizeCube = makeNormalizationCubeMap(32);
+  auto cubeImg = r.render(cube, Path::kGs, w, h);
+  if (!cubeImg.isOk()) return cubeImg.status();
+  images["shaded-gs-cube.png"] = std::move(cubeImg.value());
+  images["heat-cube-vs-normalize.png"] = heat(images["shaded-gs-cube.png"], images["shaded-gs.png"], tol, &out.cubeErr);
+  return Status::ok();
+}
+
+// frames.csv and what the summary says about it.
+struct FrameTable {
+  std::string csv;
+  std::size_t triangles = 0, mirrored = 0, flagged = 0;
+  double kilgardMaxDeg = 0, kilgardSumDeg = 0;
+};
+
+// Per-triangle frames from the frame capture (transform feedback), corner 0 of each
+// triangle, with Kilgard's frame at the same corner for comparison.
+Result<FrameTable> frameTable(Renderer& r, const Scene& scene) {
+  auto gsFrames = r.captureFrames(scene, Path::kGs);
+  if (!gsFrames.isOk()) return gsFrames.status();
+  auto kgFrames = r.captureFrames(scene, Path::kGsKilgard);
+  if (!kgFrames.isOk()) return kgFrames.status();
+  FrameTable f;
+  f.csv = "draw,triangle,t_x,t_y,t_z,b_x,b_y,b_z,n_x,n_y,n_z,handedness,flags,kilgard_t_deg,kilgard_b_deg\n";
+  for (std::size_t d = 0; d < gsFrames->size(); ++d) {
+    const std::vector<CapturedCorner>& g = gsFrames.value()[d];
+    const std::vector<CapturedCorner>& k = kgFrames.value()[d];
+    for (std::size_t t = 0; t + 2 < g.size(); t += 3) {
+      const CapturedCorner& c = g[t];
+      const int flags = g[t].flags | g[t + 1].flags | g[t + 2].flags;
+      const int hand = glm::dot(glm::cross(c.t, c.b), c.n) < 0 ? -1 : 1;
+      const double kt = angleDeg(c.t, k[t].t), kb = angleDeg(c.b, k[t].b);
+      char row[400];
+      std::snprintf(row, sizeof row, "%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%.6g,%.6g\n", d, t / 3, c.t.x, c.t.y,
+                    c.t.z, c.b.x, c.b.y, c.b.z, c.n.x, c.n.y, c.n.z, hand, flags, kt, kb);
+      f.csv += row;
+      ++f.triangles;
+      f.mirrored += hand < 0;
+      f.flagged += flags != 0;
+      f.kilgardMaxDeg = std::max(f.kilgardMaxDeg, kt);
+      f.kilgardSumDeg += kt;
+    }
+  }
+  return f;
+}
+
+std::string studySummary(const Scene& scene, int w, int h, const StudyImages& im, const FrameTable& f) {
+  return "scene " + scene.name + ", " + std::to_string(w) + "x" + std::to_string(h) + ", " + std::to_string(f.triangles) +
+         " triangles (" + std::to_string(f.mirrored) + " mirrored, " + std::to_string(f.flagged) + " with a fallback); gs vs cpu max " +
+         sci(im.gsCpu) + " (tolerance " + sci(im.tolerance) + "); gs-kilgard vs gs max " + sci(im.kilgardGs) +
+         ", Kilgard's T off Lengyel's by up to " + sci(f.kilgardMaxDeg) + " deg (mean " +
+         sci(f.triangles ? f.kilgardSumDeg / double(f.triangles) : 0.0) + "); cube map vs normalize() max " + sci(im.cubeErr);
+}
+
+std::string studyHtml(const Scene& scene, int w, int h, const std::string& summary, const std::map<std::string, ImageF>& images) {
+  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>gsbump study: " + htmlEscape(scene.name) +
+                     "</title>\n<style>body{font-family:sans-serif;background:#222;color:#ddd}figure{display:inline-block;margin:8px;"
+                     "width:" + std::to_string(std::max(w, 256)) + "px;vertical-align:top}img{image-rendering:pixelated;width:100%}"
+                     "figcaption{font-size:13px}a{color:#8cf}</style></head><body>\n<h1>gsbump study: " + htmlEscape(scene.name) +
+                     "</h1>\n<p>" + htmlEscape(scene.description) + "</p>\n<p>" + htmlEscape(summary) +
+                     "</p>\n<p>Per-triangle frames from the geometry shader's frame capture: <a href=\"frames.csv\">frames.csv</a> "
+                     "(corner 0 of each triangle; handedness = sign(dot(cross(T, B), N)); flags = FrameFlag bits of the three "
+                     "corners; kilgard_*_deg = angle to Kilgard's frame at the same corner).</p>\n";
+  for (const StudyImage& i : studyImageList()) {
+    if (!images.count(i.file)) continue;
+    html += "<figure><img src=\"" + i.file + "\" alt=\"" + htmlEscape(i.caption) + "\"><figcaption><b>" + i.file + "</b>: " +
+            htmlEscape(i.caption) + "</figcaption></figure>\n";
+  }
+  html += "<p>Made by <code>gsbump study --scene " + htmlEscape(scene.name) + " --out DIR --size " + std::to_string(w) + "x" +
+          std::to_string(h) + "</code>.</p>\n</body></html>\n";
+  return html;
+}
+
+// Renders, captures and writes everything into `dir` (which exists); prints the summary.
+Status writeStudy(Renderer& r, const Scene& scene, int w, int h, const fs::path& dir) {
+  StudyImages im;
+  if (Status st = renderStudyImages(r, scene, w, h, im); !st) return st;
+  auto frames = frameTable(r, scene);
+  if (!frames.isOk()) return frames.status();
+  for (const auto& [file, img] : im.images)
+    if (Status st = writePng((dir / file).string(), img); !st) return st;
+  if (Status st = writeTextFile((dir / "frames.csv").string(), frames->csv); !st) return st;
+  const std::string summary = studySummary(scene, w, h, im, frames.value());
+  if (Status st = writeTextFile((dir / "index.html").string(), studyHtml(scene, w, h, summary, im.images)); !st) return st;
+  if (Status st = r.debugLog().take("study"); !st) return st;
+  std::printf("study: %s\nstudy: wrote %zu images, frames.csv and index.html to %s\n", summary.c_str(), im.images.size(), dir.string().c_str());
+  return Status::ok();
+}
+
 }  // namespace
 
 int runStudy(const Args& a) {
@@ -132,108 +261,7 @@ int runStudy(const Args& a) {
   fs::create_directories(dir, ec);
   if (ec) return fail(makeError(ErrorCode::kIo, "--out: cannot create '" + *out + "': " + ec.message()));
   if (Status st = checkWritable((dir / "index.html").string()); !st) return fail(makeError(st.code, "--out: " + st.message));
-  DebugViews views;
-  std::map<std::string, ImageF> images;
-  const int w = size.x, h = size.y;
-
-  // Inputs: the height map of the first material and the normal map made from it.
-  const bool stucco = !scene.materials.empty() && scene.materials[0].name == "stucco";
-  images["height.png"] = greyImage(stucco ? makeStuccoHeight(256) : makeBrickHeight(256));
-  if (!scene.materials.empty() && scene.materials[0].normalMap) images["normal-map.png"] = toImageF(*scene.materials[0].normalMap);
-
-  // The shaded paths and the debug views (the same code as the demo's views).
-  const auto view = [&](DemoView v, Path p, Path q) -> Result<ImageF> {
-    auto img = renderDemoView(r, views, scene, v, p, q, w, h);
-    if (!img.isOk()) return img.status();
-    return std::move(img->image);
-  };
-  struct Job {
-    const char* file;
-    DemoView view;
-    Path path;
-  };
-  const Job jobs[] = {{"shaded-gs.png", DemoView::kShaded, Path::kGs},
-                      {"shaded-cpu.png", DemoView::kShaded, Path::kCpu},
-                      {"shaded-gs-kilgard.png", DemoView::kShaded, Path::kGsKilgard},
-                      {"view-normal-map.png", DemoView::kNormalMap, Path::kGs},
-                      {"view-frames.png", DemoView::kFrames, Path::kGs},
-                      {"view-frames-gs-kilgard.png", DemoView::kFrames, Path::kGsKilgard},
-                      {"view-handedness.png", DemoView::kHandedness, Path::kGs},
-                      {"view-fallback.png", DemoView::kFallback, Path::kGs}};
-  for (const Job& j : jobs) {
-    auto img = view(j.view, j.path, Path::kCpu);
-    if (!img.isOk()) return fail(img.status());
-    images[j.file] = std::move(img.value());
-  }
-  const double tol = sceneBudget(scene).channelTolerance;
-  double gsCpu = 0, kilgardGs = 0, cubeErr = 0;
-  images["heat-gs-vs-cpu.png"] = heat(images["shaded-gs.png"], images["shaded-cpu.png"], tol, &gsCpu);
-  images["heat-gs-kilgard-vs-gs.png"] = heat(images["shaded-gs-kilgard.png"], images["shaded-gs.png"], tol, &kilgardGs);
-  // The normalization cube map (kFeatureCubeNormalize), 32x32 per face as in bench.
-  Scene cube = scene;
-  cube.features |= kFeatureCubeNormalize;
-  cube.normalizeCube = makeNormalizationCubeMap(32);
-  auto cubeImg = r.render(cube, Path::kGs, w, h);
-  if (!cubeImg.isOk()) return fail(cubeImg.status());
-  images["shaded-gs-cube.png"] = std::move(cubeImg.value());
-  images["heat-cube-vs-normalize.png"] = heat(images["shaded-gs-cube.png"], images["shaded-gs.png"], tol, &cubeErr);
-
-  // Per-triangle frames from the frame capture (transform feedback), corner 0 of each
-  // triangle, with Kilgard's frame at the same corner for comparison.
-  auto gsFrames = r.captureFrames(scene, Path::kGs);
-  if (!gsFrames.isOk()) return fail(gsFrames.status());
-  auto kgFrames = r.captureFrames(scene, Path::kGsKilgard);
-  if (!kgFrames.isOk()) return fail(kgFrames.status());
-  std::string csv = "draw,triangle,t_x,t_y,t_z,b_x,b_y,b_z,n_x,n_y,n_z,handedness,flags,kilgard_t_deg,kilgard_b_deg\n";
-  std::size_t triangles = 0, mirrored = 0, flagged = 0;
-  double kilgardMaxDeg = 0, kilgardSumDeg = 0;
-  for (std::size_t d = 0; d < gsFrames->size(); ++d) {
-    const std::vector<CapturedCorner>& g = gsFrames.value()[d];
-    const std::vector<CapturedCorner>& k = kgFrames.value()[d];
-    for (std::size_t t = 0; t + 2 < g.size(); t += 3) {
-      const CapturedCorner& c = g[t];
-      const int flags = g[t].flags | g[t + 1].flags | g[t + 2].flags;
-      const int hand = glm::dot(glm::cross(c.t, c.b), c.n) < 0 ? -1 : 1;
-      const double kt = angleDeg(c.t, k[t].t), kb = angleDeg(c.b, k[t].b);
-      char row[400];
-      std::snprintf(row, sizeof row, "%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%.6g,%.6g\n", d, t / 3, c.t.x, c.t.y,
-                    c.t.z, c.b.x, c.b.y, c.b.z, c.n.x, c.n.y, c.n.z, hand, flags, kt, kb);
-      csv += row;
-      ++triangles;
-      mirrored += hand < 0;
-      flagged += flags != 0;
-      kilgardMaxDeg = std::max(kilgardMaxDeg, kt);
-      kilgardSumDeg += kt;
-    }
-  }
-
-  for (const auto& [file, img] : images)
-    if (Status st = writePng((dir / file).string(), img); !st) return fail(st);
-  if (Status st = writeTextFile((dir / "frames.csv").string(), csv); !st) return fail(st);
-
-  const std::string summary = "scene " + scene.name + ", " + std::to_string(w) + "x" + std::to_string(h) + ", " + std::to_string(triangles) +
-                              " triangles (" + std::to_string(mirrored) + " mirrored, " + std::to_string(flagged) +
-                              " with a fallback); gs vs cpu max " + sci(gsCpu) + " (tolerance " + sci(tol) + "); gs-kilgard vs gs max " +
-                              sci(kilgardGs) + ", Kilgard's T off Lengyel's by up to " + sci(kilgardMaxDeg) + " deg (mean " +
-                              sci(triangles ? kilgardSumDeg / double(triangles) : 0.0) + "); cube map vs normalize() max " + sci(cubeErr);
-  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>gsbump study: " + htmlEscape(scene.name) +
-                     "</title>\n<style>body{font-family:sans-serif;background:#222;color:#ddd}figure{display:inline-block;margin:8px;"
-                     "width:" + std::to_string(std::max(w, 256)) + "px;vertical-align:top}img{image-rendering:pixelated;width:100%}"
-                     "figcaption{font-size:13px}a{color:#8cf}</style></head><body>\n<h1>gsbump study: " + htmlEscape(scene.name) +
-                     "</h1>\n<p>" + htmlEscape(scene.description) + "</p>\n<p>" + htmlEscape(summary) +
-                     "</p>\n<p>Per-triangle frames from the geometry shader's frame capture: <a href=\"frames.csv\">frames.csv</a> "
-                     "(corner 0 of each triangle; handedness = sign(dot(cross(T, B), N)); flags = FrameFlag bits of the three "
-                     "corners; kilgard_*_deg = angle to Kilgard's frame at the same corner).</p>\n";
-  for (const StudyImage& i : studyImageList()) {
-    if (!images.count(i.file)) continue;
-    html += "<figure><img src=\"" + i.file + "\" alt=\"" + htmlEscape(i.caption) + "\"><figcaption><b>" + i.file + "</b>: " +
-            htmlEscape(i.caption) + "</figcaption></figure>\n";
-  }
-  html += "<p>Made by <code>gsbump study --scene " + htmlEscape(scene.name) + " --out DIR --size " + std::to_string(w) + "x" +
-          std::to_string(h) + "</code>.</p>\n</body></html>\n";
-  if (Status st = writeTextFile((dir / "index.html").string(), html); !st) return fail(st);
-  if (Status st = r.debugLog().take("study"); !st) return fail(st);
-  std::printf("study: %s\nstudy: wrote %zu images, frames.csv and index.html to %s\n", summary.c_str(), images.size(), dir.string().c_str());
+  if (Status st = writeStudy(r, scene, size.x, size.y, dir); !st) return fail(st);
   return 0;
 }
 

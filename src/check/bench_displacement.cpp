@@ -74,105 +74,162 @@ Scene headOn(Scene s) {
   return s;
 }
 
+// The bump-mapped wall every displaced row is measured against: its scene (plain and
+// shadowed), visibility, prepared pass and image, and the same seen head-on. Filled in
+// place and never moved: the prepared pass points at `scene` (renderer.h).
+struct BumpReference {
+  BumpReference() = default;
+  BumpReference(const BumpReference&) = delete;
+  BumpReference& operator=(const BumpReference&) = delete;
+  Scene scene, shadowed, farScene;
+  VisibilityBuffer vis, farVis;
+  std::unique_ptr<PreparedPass> pass;
+  ImageF image, farImage;
+  std::vector<double> times;  // the pass's frame times, one per timing round of every level
+};
+
+Status prepareBumpReference(Renderer& renderer, int side, BumpReference& ref) {
+  SceneOptions so;
+  so.bumpStrength = matchingBumpStrength(kBenchDisplaceAmount);
+  auto bump = buildScene("brick-wall", so);
+  so.shadows = true;
+  auto shadowed = buildScene("brick-wall", so);
+  if (!bump.isOk()) return bump.status();
+  if (!shadowed.isOk()) return shadowed.status();
+  ref.scene = std::move(bump.value()), ref.shadowed = std::move(shadowed.value());
+  auto vis = renderer.renderVisibility(ref.scene, side, side);
+  if (!vis.isOk()) return vis.status();
+  ref.vis = std::move(vis.value());
+  auto pass = renderer.prepare(ref.scene, Path::kGs, side, side);
+  if (!pass.isOk()) return pass.status();
+  ref.pass = std::move(pass.value());
+  ref.pass->draw();
+  ref.image = ref.pass->read();
+  ref.farScene = headOn(ref.scene);
+  auto farVis = renderer.renderVisibility(ref.farScene, side, side);
+  if (!farVis.isOk()) return farVis.status();
+  ref.farVis = std::move(farVis.value());
+  auto farImage = renderer.render(ref.farScene, Path::kGs, side, side);
+  if (!farImage.isOk()) return farImage.status();
+  ref.farImage = std::move(farImage.value());
+  return Status::ok();
+}
+
+// The displaced wall at one tessellation, plain and shadowed, and its visibility near and
+// head-on with the interior masks against the bump-mapped wall. Passes prepared from it
+// (displacedPasses) point at its scenes: they must not outlive it or see it moved.
+struct DisplacedWall {
+  Scene scene, shadowed, farScene;
+  VisibilityBuffer vis;
+  std::vector<bool> mask, maskFar;
+};
+
+Result<DisplacedWall> displacedWall(Renderer& renderer, const BumpReference& ref, int level, int side) {
+  SceneOptions so;
+  so.displace = kBenchDisplaceAmount;
+  so.tess = glm::ivec2(level, level);
+  auto disp = buildScene("brick-wall", so);
+  so.shadows = true;
+  auto shadowed = buildScene("brick-wall", so);
+  if (!disp.isOk()) return disp.status();
+  if (!shadowed.isOk()) return shadowed.status();
+  DisplacedWall w;
+  w.scene = std::move(disp.value()), w.shadowed = std::move(shadowed.value());
+  auto vis = renderer.renderVisibility(surfaceScene(w.scene), side, side);
+  if (!vis.isOk()) return vis.status();
+  w.vis = std::move(vis.value());
+  w.mask = interiorMask(ref.vis, w.vis, kEdgeMargin);
+  w.farScene = headOn(w.scene);
+  auto visFar = renderer.renderVisibility(surfaceScene(w.farScene), side, side);
+  if (!visFar.isOk()) return visFar.status();
+  w.maskFar = interiorMask(ref.farVis, visFar.value(), kEdgeMargin);
+  return w;
+}
+
+// Passes 0, 1: gs, cpu; 2, 3: the same with shadows; 4: gs head-on.
+Result<std::vector<std::unique_ptr<PreparedPass>>> displacedPasses(Renderer& renderer, const DisplacedWall& w, int side) {
+  std::vector<std::unique_ptr<PreparedPass>> passes;
+  for (const Scene* s : {&w.scene, &w.shadowed})
+    for (Path p : {Path::kGs, Path::kCpu}) {
+      auto pass = renderer.prepare(*s, p, side, side);
+      if (!pass.isOk()) return pass.status();
+      passes.push_back(std::move(pass.value()));
+    }
+  auto far = renderer.prepare(w.farScene, Path::kGs, side, side);
+  if (!far.isOk()) return far.status();
+  passes.push_back(std::move(far.value()));
+  return passes;
+}
+
+// The three rows of one tessellation (displaced-gs, displaced-cpu, displaced-gs-head-on),
+// timed interleaved with the bump-mapped pass: one frame of each per round.
+Status levelRows(Renderer& renderer, BumpReference& ref, int level, int side, int runs, std::vector<DisplacementRow>& rows) {
+  auto wall = displacedWall(renderer, ref, level, side);
+  if (!wall.isOk()) return wall.status();
+  auto prepared = displacedPasses(renderer, wall.value(), side);
+  if (!prepared.isOk()) return prepared.status();
+  const std::vector<std::unique_ptr<PreparedPass>>& passes = prepared.value();
+  for (const auto& p : passes) p->timedDraw();
+  std::vector<std::vector<double>> times(passes.size());
+  for (int r = 0; r < runs; ++r) {
+    ref.times.push_back(ref.pass->timedDraw());
+    for (std::size_t i = 0; i < passes.size(); ++i) times[i].push_back(passes[i]->timedDraw());
+  }
+  DisplacementRow row;
+  row.tess = level, row.triangles = wall->scene.meshes[0].triangleCount(), row.pixels = std::size_t(side) * std::size_t(side);
+  row.runs = runs;
+  for (std::size_t i = 0; i < 2; ++i) {
+    row.method = i == 0 ? "displaced-gs" : "displaced-cpu";
+    row.setupMs = passes[i]->setupMs;
+    row.frameMsMedian = median(times[i]);
+    row.shadowFrameMsMedian = median(times[i + 2]);
+    const ImageF img = passes[i]->read();
+    const Diff d = difference(img, ref.image, wall->mask);
+    row.diffRmse = d.rmse, row.diffMax = d.max, row.comparedPixels = d.pixels;
+    row.shadowedFraction = shadowedFraction(img, passes[i + 2]->read(), wall->vis);
+    rows.push_back(row);
+  }
+  row.method = "displaced-gs-head-on";
+  row.setupMs = passes[4]->setupMs, row.frameMsMedian = median(times[4]), row.shadowFrameMsMedian = 0;
+  const Diff d = difference(passes[4]->read(), ref.farImage, wall->maskFar);
+  row.diffRmse = d.rmse, row.diffMax = d.max, row.comparedPixels = d.pixels;
+  row.shadowedFraction = NAN;
+  rows.push_back(row);
+  return Status::ok();
+}
+
+// The bump-gs row: the reference's own times over every level, and its shadowed pass.
+Result<DisplacementRow> bumpRow(Renderer& renderer, const BumpReference& ref, int side, int runs) {
+  DisplacementRow b;
+  b.method = "bump-gs", b.tess = 1, b.triangles = ref.scene.meshes[0].triangleCount();
+  b.pixels = std::size_t(side) * std::size_t(side);
+  b.setupMs = ref.pass->setupMs, b.frameMsMedian = median(ref.times), b.runs = int(ref.times.size());
+  auto shadowPass = renderer.prepare(ref.shadowed, Path::kGs, side, side);
+  if (!shadowPass.isOk()) return shadowPass.status();
+  std::vector<double> st;
+  for (int r = 0; r < runs; ++r) st.push_back(shadowPass.value()->timedDraw());
+  b.shadowFrameMsMedian = median(st);
+  b.shadowedFraction = shadowedFraction(ref.image, shadowPass.value()->read(), ref.vis);
+  return b;
+}
+
 }  // namespace
 
 Result<std::vector<DisplacementRow>> runDisplacementBench(Renderer& renderer, const BenchOptions& o) {
   const int side = o.quick ? 128 : 512;
   const int runs = o.runs > 0 ? o.runs : (o.quick ? 3 : 7);
   const std::vector<int> levels = o.quick ? std::vector<int>{8, 32} : std::vector<int>{16, 32, 64, 128, 256, 512, 1024};
-  const auto build = [](SceneOptions so) { return buildScene("brick-wall", so); };
-  SceneOptions bumpOptions;
-  bumpOptions.bumpStrength = matchingBumpStrength(kBenchDisplaceAmount);
-  auto bump = build(bumpOptions);
-  bumpOptions.shadows = true;
-  auto bumpShadowed = build(bumpOptions);
-  if (!bump.isOk()) return bump.status();
-  if (!bumpShadowed.isOk()) return bumpShadowed.status();
-  auto bumpVis = renderer.renderVisibility(bump.value(), side, side);
-  if (!bumpVis.isOk()) return bumpVis.status();
-  auto bumpPass = renderer.prepare(bump.value(), Path::kGs, side, side);
-  if (!bumpPass.isOk()) return bumpPass.status();
-  bumpPass.value()->draw();
-  const ImageF bumpImage = bumpPass.value()->read();
-  const Scene bumpFar = headOn(bump.value());
-  auto farVis = renderer.renderVisibility(bumpFar, side, side);
-  if (!farVis.isOk()) return farVis.status();
-  auto farImage = renderer.render(bumpFar, Path::kGs, side, side);
-  if (!farImage.isOk()) return farImage.status();
-
+  BumpReference ref;
+  if (Status st = prepareBumpReference(renderer, side, ref); !st) return st;
   std::vector<DisplacementRow> rows;
-  std::vector<double> bumpTimes;
-  for (int level : levels) {
-    SceneOptions so;
-    so.displace = kBenchDisplaceAmount;
-    so.tess = glm::ivec2(level, level);
-    auto disp = build(so);
-    so.shadows = true;
-    auto dispShadowed = build(so);
-    if (!disp.isOk()) return disp.status();
-    if (!dispShadowed.isOk()) return dispShadowed.status();
-    auto vis = renderer.renderVisibility(surfaceScene(disp.value()), side, side);
-    if (!vis.isOk()) return vis.status();
-    const std::vector<bool> mask = interiorMask(bumpVis.value(), vis.value(), kEdgeMargin);
-    const Scene dispFar = headOn(disp.value());
-    auto visFar = renderer.renderVisibility(surfaceScene(dispFar), side, side);
-    if (!visFar.isOk()) return visFar.status();
-    const std::vector<bool> maskFar = interiorMask(farVis.value(), visFar.value(), kEdgeMargin);
-    // Prepare, then time interleaved: one frame of each per round.
-    std::vector<std::unique_ptr<PreparedPass>> passes;
-    for (const Scene* s : {&disp.value(), &dispShadowed.value()})
-      for (Path p : {Path::kGs, Path::kCpu}) {
-        auto pass = renderer.prepare(*s, p, side, side);
-        if (!pass.isOk()) return pass.status();
-        passes.push_back(std::move(pass.value()));
-      }
-    auto far = renderer.prepare(dispFar, Path::kGs, side, side);
-    if (!far.isOk()) return far.status();
-    passes.push_back(std::move(far.value()));
-    for (const auto& p : passes) p->timedDraw();
-    std::vector<std::vector<double>> times(passes.size());
-    for (int r = 0; r < runs; ++r) {
-      bumpTimes.push_back(bumpPass.value()->timedDraw());
-      for (std::size_t i = 0; i < passes.size(); ++i) times[i].push_back(passes[i]->timedDraw());
-    }
-    for (std::size_t i = 0; i < 2; ++i) {
-      DisplacementRow row;
-      row.method = i == 0 ? "displaced-gs" : "displaced-cpu";
-      row.tess = level;
-      row.triangles = disp->meshes[0].triangleCount();
-      row.pixels = std::size_t(side) * std::size_t(side);
-      row.setupMs = passes[i]->setupMs;
-      row.frameMsMedian = median(times[i]);
-      row.shadowFrameMsMedian = median(times[i + 2]);
-      row.runs = runs;
-      const ImageF img = passes[i]->read();
-      const Diff d = difference(img, bumpImage, mask);
-      row.diffRmse = d.rmse, row.diffMax = d.max, row.comparedPixels = d.pixels;
-      row.shadowedFraction = shadowedFraction(img, passes[i + 2]->read(), vis.value());
-      rows.push_back(row);
-    }
-    DisplacementRow row;
-    row.method = "displaced-gs-head-on";
-    row.tess = level, row.triangles = disp->meshes[0].triangleCount(), row.pixels = std::size_t(side) * std::size_t(side);
-    row.setupMs = passes[4]->setupMs, row.frameMsMedian = median(times[4]), row.runs = runs;
-    const Diff d = difference(passes[4]->read(), farImage.value(), maskFar);
-    row.diffRmse = d.rmse, row.diffMax = d.max, row.comparedPixels = d.pixels;
-    row.shadowedFraction = NAN;
-    rows.push_back(row);
-    if (o.progress) o.progress(std::size_t(&level - &levels[0] + 1), levels.size());
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    if (Status st = levelRows(renderer, ref, levels[i], side, runs, rows); !st) return st;
+    if (o.progress) o.progress(i + 1, levels.size());
     if (Status st = renderer.debugLog().take("displacement bench"); !st) return st;
   }
-  DisplacementRow b;
-  b.method = "bump-gs", b.tess = 1, b.triangles = bump->meshes[0].triangleCount();
-  b.pixels = std::size_t(side) * std::size_t(side);
-  b.setupMs = bumpPass.value()->setupMs, b.frameMsMedian = median(bumpTimes), b.runs = int(bumpTimes.size());
-  auto shadowPass = renderer.prepare(bumpShadowed.value(), Path::kGs, side, side);
-  if (!shadowPass.isOk()) return shadowPass.status();
-  std::vector<double> st;
-  for (int r = 0; r < runs; ++r) st.push_back(shadowPass.value()->timedDraw());
-  b.shadowFrameMsMedian = median(st);
-  b.shadowedFraction = shadowedFraction(bumpImage, shadowPass.value()->read(), bumpVis.value());
-  rows.insert(rows.begin(), b);
+  auto bump = bumpRow(renderer, ref, side, runs);
+  if (!bump.isOk()) return bump.status();
+  rows.insert(rows.begin(), bump.value());
   return rows;
 }
 
