@@ -74,6 +74,17 @@ Scene headOn(Scene s) {
   return s;
 }
 
+// The brick wall with `so`, and the same with --shadows.
+Status buildWall(SceneOptions so, Scene& plain, Scene& shadowed) {
+  auto a = buildScene("brick-wall", so);
+  so.shadows = true;
+  auto b = buildScene("brick-wall", so);
+  if (!a.isOk()) return a.status();
+  if (!b.isOk()) return b.status();
+  plain = std::move(a.value()), shadowed = std::move(b.value());
+  return Status::ok();
+}
+
 // The bump-mapped wall every displaced row is measured against: its scene (plain and
 // shadowed), visibility, prepared pass and image, and the same seen head-on. Filled in
 // place and never moved: the prepared pass points at `scene` (renderer.h).
@@ -91,12 +102,7 @@ struct BumpReference {
 Status prepareBumpReference(Renderer& renderer, int side, BumpReference& ref) {
   SceneOptions so;
   so.bumpStrength = matchingBumpStrength(kBenchDisplaceAmount);
-  auto bump = buildScene("brick-wall", so);
-  so.shadows = true;
-  auto shadowed = buildScene("brick-wall", so);
-  if (!bump.isOk()) return bump.status();
-  if (!shadowed.isOk()) return shadowed.status();
-  ref.scene = std::move(bump.value()), ref.shadowed = std::move(shadowed.value());
+  if (Status st = buildWall(so, ref.scene, ref.shadowed); !st) return st;
   auto vis = renderer.renderVisibility(ref.scene, side, side);
   if (!vis.isOk()) return vis.status();
   ref.vis = std::move(vis.value());
@@ -128,13 +134,8 @@ Result<DisplacedWall> displacedWall(Renderer& renderer, const BumpReference& ref
   SceneOptions so;
   so.displace = kBenchDisplaceAmount;
   so.tess = glm::ivec2(level, level);
-  auto disp = buildScene("brick-wall", so);
-  so.shadows = true;
-  auto shadowed = buildScene("brick-wall", so);
-  if (!disp.isOk()) return disp.status();
-  if (!shadowed.isOk()) return shadowed.status();
   DisplacedWall w;
-  w.scene = std::move(disp.value()), w.shadowed = std::move(shadowed.value());
+  if (Status st = buildWall(so, w.scene, w.shadowed); !st) return st;
   auto vis = renderer.renderVisibility(surfaceScene(w.scene), side, side);
   if (!vis.isOk()) return vis.status();
   w.vis = std::move(vis.value());

@@ -246,66 +246,48 @@ std::vector<CornerFrame> kilgardTwinFrames(const Mesh& mesh, Formulation f) {
   return out;
 }
 
-// The gs rows of one case, robust then naive: the geometry stage's frames and the cpu
-// path's against the Lengyel twin in double from the same float inputs (what float32
+// How the rows of one geometry-stage path are made: gs against the cpu path (Lengyel),
+// gs-kilgard against Kilgard's C++ twin in float (the "cpu" columns; no image of its own).
+struct PathCheck {
+  Path path;
+  FrameConvention convention;
+  std::vector<CornerFrame> (*cpuSide)(const Mesh&, Formulation);
+  bool cpuImage;  // the cpu path is rendered too (its NaN and changed pixels)
+  const char *gsName, *cpuName, *cpuPhrase;  // RowEvidence's
+};
+const PathCheck kLengyelCheck{Path::kGs, FrameConvention::kLengyel, cpuFrames, true, "gs", "cpu", "cpu"};
+const PathCheck kKilgardCheck{Path::kGsKilgard, FrameConvention::kKilgard, kilgardTwinFrames, false, "gs-kilgard", "twin", "its twin"};
+
+// The rows of one case for one path, robust then naive: the geometry stage's frames and
+// the CPU side's against the twin in double from the same float inputs (what float32
 // evaluation adds; a naive twin that is itself NaN counts as NaN), their decisions
-// against the expectation, and both 64x64 renders (NaN pixels; for naive, pixels visibly
-// different from robust).
-Status lengyelRows(Renderer& renderer, const CaseContext& k, std::vector<StabilityRow>& rows) {
-  const std::vector<ReferenceCorner> robustRef =
-      referenceCorners(k.scene, k.scene.draws[0], FrameConvention::kLengyel, Formulation::kRobust);
-  const double inputErr = inputError(k.c, robustRef, FrameConvention::kLengyel);
+// against the expectation, the frame check, and the 64x64 renders (NaN pixels; for
+// naive, pixels visibly different from robust).
+Status pathRows(Renderer& renderer, const CaseContext& k, const PathCheck& pc, std::vector<StabilityRow>& rows) {
+  const std::vector<ReferenceCorner> robustRef = referenceCorners(k.scene, k.scene.draws[0], pc.convention, Formulation::kRobust);
+  const double inputErr = inputError(k.c, robustRef, pc.convention);
+  std::vector<Path> rendered = {pc.path};
+  if (pc.cpuImage) rendered.push_back(Path::kCpu);
   ImageF robustImage[2];
   for (Formulation f : {Formulation::kRobust, Formulation::kNaive}) {
-    StabilityRow r = newRow(k, Path::kGs, f, inputErr);
+    StabilityRow r = newRow(k, pc.path, f, inputErr);
     const SetupOptions setup{Fault::kNone, f};
-    auto cap = renderer.captureFrames(k.scene, Path::kGs, setup);
+    auto cap = renderer.captureFrames(k.scene, pc.path, setup);
     if (!cap.isOk()) return cap.status();
     const std::vector<CapturedCorner>& g = cap.value()[0];
-    const std::vector<CornerFrame> cpu = cpuFrames(k.c.mesh, f);
-    const std::size_t mismatches = compareCorners(r, g, cpu, referenceFor(k, FrameConvention::kLengyel, f, robustRef));
-    for (Path p : {Path::kGs, Path::kCpu}) {
-      auto img = renderer.render(k.scene, p, kSize, kSize, setup);
+    const std::vector<CornerFrame> cpu = pc.cpuSide(k.c.mesh, f);
+    const std::size_t mismatches = compareCorners(r, g, cpu, referenceFor(k, pc.convention, f, robustRef));
+    for (std::size_t i = 0; i < rendered.size(); ++i) {
+      auto img = renderer.render(k.scene, rendered[i], kSize, kSize, setup);
       if (!img.isOk()) return img.status();
-      const int i = p == Path::kGs ? 0 : 1;
       (i == 0 ? r.nanPixelsGs : r.nanPixelsCpu) = nonFinitePixels(img.value());
       if (f == Formulation::kRobust) robustImage[i] = std::move(img.value());
       else (i == 0 ? r.changedPixelsGs : r.changedPixelsCpu) = changedPixels(img.value(), robustImage[i]);
     }
-    if (k.c.zeroTexelMap) r.nanPixelsCpu += zeroTexelCpuNaNs(f == Formulation::kNaive);
+    if (pc.cpuImage && k.c.zeroTexelMap) r.nanPixelsCpu += zeroTexelCpuNaNs(f == Formulation::kNaive);
     const FrameCheckReport check =
-        f == Formulation::kRobust ? checkFrames(k.scene, FrameConvention::kLengyel, cap.value(), Formulation::kRobust) : FrameCheckReport{};
-    decideVerdict(r, {"gs", "cpu", "cpu", g.size(), cpu.size(), mismatches, k.userMesh, k.c.expectedFlags, &check});
-    rows.push_back(r);
-  }
-  return Status::ok();
-}
-
-// The gs-kilgard rows of one case, robust then naive: the geometry stage's frames against
-// Kilgard's C++ twin in double from the same float inputs (error, frame check), its
-// decisions against the twin in float (the "cpu" columns) and the expectation, and its
-// 64x64 render (NaN pixels; for naive, pixels visibly different from robust).
-Status kilgardRows(Renderer& renderer, const CaseContext& k, std::vector<StabilityRow>& rows) {
-  const std::vector<ReferenceCorner> robustRef =
-      referenceCorners(k.scene, k.scene.draws[0], FrameConvention::kKilgard, Formulation::kRobust);
-  const double inputErr = inputError(k.c, robustRef, FrameConvention::kKilgard);
-  ImageF robustImage;
-  for (Formulation f : {Formulation::kRobust, Formulation::kNaive}) {
-    StabilityRow r = newRow(k, Path::kGsKilgard, f, inputErr);
-    const SetupOptions setup{Fault::kNone, f};
-    auto cap = renderer.captureFrames(k.scene, Path::kGsKilgard, setup);
-    if (!cap.isOk()) return cap.status();
-    const std::vector<CapturedCorner>& g = cap.value()[0];
-    const std::vector<CornerFrame> twin = kilgardTwinFrames(k.c.mesh, f);
-    const std::size_t mismatches = compareCorners(r, g, twin, referenceFor(k, FrameConvention::kKilgard, f, robustRef));
-    auto img = renderer.render(k.scene, Path::kGsKilgard, kSize, kSize, setup);
-    if (!img.isOk()) return img.status();
-    r.nanPixelsGs = nonFinitePixels(img.value());
-    if (f == Formulation::kRobust) robustImage = std::move(img.value());
-    else r.changedPixelsGs = changedPixels(img.value(), robustImage);
-    const FrameCheckReport check =
-        f == Formulation::kRobust ? checkFrames(k.scene, FrameConvention::kKilgard, cap.value(), Formulation::kRobust) : FrameCheckReport{};
-    decideVerdict(r, {"gs-kilgard", "twin", "its twin", g.size(), twin.size(), mismatches, k.userMesh, k.c.expectedFlags, &check});
+        f == Formulation::kRobust ? checkFrames(k.scene, pc.convention, cap.value(), Formulation::kRobust) : FrameCheckReport{};
+    decideVerdict(r, {pc.gsName, pc.cpuName, pc.cpuPhrase, g.size(), cpu.size(), mismatches, k.userMesh, k.c.expectedFlags, &check});
     rows.push_back(r);
   }
   return Status::ok();
@@ -357,8 +339,8 @@ Result<std::vector<StabilityRow>> runStability(Renderer& renderer, const Mesh* e
     }
     const Scene scene = makeCaseScene(c.name, c.mesh, c.zeroTexelMap);
     const CaseContext k{c, scene, maxCondition(c.mesh), c.expectedFlags == kUserMeshFlags};
-    if (Status st = lengyelRows(renderer, k, rows); !st) return st;
-    if (Status st = kilgardRows(renderer, k, rows); !st) return st;
+    for (const PathCheck* pc : {&kLengyelCheck, &kKilgardCheck})
+      if (Status st = pathRows(renderer, k, *pc, rows); !st) return st;
   }
   return rows;
 }
