@@ -107,7 +107,10 @@ TEST(FastTangents, CornerAgreesWithCornerTangentsOnTorusAndScenes) {
   }
   std::printf("fast per-corner: largest |dT| / bound on the torus and scene meshes = %.3g, largest |dT| = %.3g u\n", worst,
               maxDiff / std::ldexp(1.0, -24));
-  EXPECT_GT(worst, 0.0);  // the budget is not vacuous: the outputs differ somewhere
+  // The bound is not vacuous: the worst entry uses the share of it that
+  // docs/cpu-tangents.md ("Measured", per corner) reports, 0.151 (three digits, so at
+  // least 0.151 less half the last digit); a bound that grew looser would lower it.
+  EXPECT_GE(worst, 0.151 - 5e-4) << "the per-corner bound is looser than documented";
 }
 
 TEST(FastTangents, VertexAgreesWithSmoothVertexTangentsOnTorusAndScenes) {
@@ -125,7 +128,8 @@ TEST(FastTangents, VertexAgreesWithSmoothVertexTangentsOnTorusAndScenes) {
   }
   std::printf("fast per-vertex: largest |dT| / bound on the torus and scene meshes = %.3g, largest |dT| = %.3g u\n", worst,
               maxDiff / std::ldexp(1.0, -24));
-  EXPECT_GT(worst, 0.0);
+  // Likewise per vertex: docs/cpu-tangents.md ("Measured", per vertex) reports 0.094.
+  EXPECT_GE(worst, 0.094 - 5e-4) << "the per-vertex bound is looser than documented";
 }
 
 TEST(FastTangents, TorusTakesTheFastPathAtEveryVertex) {
@@ -243,28 +247,43 @@ TEST(FastTangents, DecisionsAreIdenticalNearEveryBoundary) {
   EXPECT_EQ(va.failures, 0u) << "seed " << seed << " (per-vertex): " << va.first;
 }
 
-TEST(FastTangents, EveryCompilationIsBitIdenticalToThePortableOne) {
-  std::printf("kernel selected on this CPU: %s\n", fastTangentIsa());
+// The compilation `isa` against the portable one on a torus and a boundary mesh: the same
+// bits in every tangent and the same flags, per corner and per vertex.
+void expectBitIdenticalToPortable(FastIsa isa) {
   std::vector<Mesh> meshes;
   TorusParams p;
   p.tessT = 50;
   p.tessS = 100;
   meshes.push_back(makeTorus(p));
   meshes.push_back(boundaryMesh(7, 20000));
-  for (FastIsa isa : {FastIsa::kAvx2, FastIsa::kAvx512}) {
-    if (std::string(fastTangentIsa(isa)) == "portable") continue;  // not on this CPU
-    for (const Mesh& m : meshes) {
-      std::vector<int> fa, fb;
-      const std::vector<glm::vec4> a = fastCornerTangents(m, &fa, isa);
-      const std::vector<glm::vec4> b = fastCornerTangents(m, &fb, FastIsa::kPortable);
-      ASSERT_EQ(a.size(), b.size());
-      EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec4)), 0) << fastTangentIsa(isa);
-      EXPECT_EQ(fa, fb) << fastTangentIsa(isa);
-      const std::vector<glm::vec4> va = fastVertexTangents(m, isa);
-      const std::vector<glm::vec4> vb = fastVertexTangents(m, FastIsa::kPortable);
-      EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(glm::vec4)), 0) << fastTangentIsa(isa);
-    }
+  for (const Mesh& m : meshes) {
+    std::vector<int> fa, fb;
+    const std::vector<glm::vec4> a = fastCornerTangents(m, &fa, isa);
+    const std::vector<glm::vec4> b = fastCornerTangents(m, &fb, FastIsa::kPortable);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec4)), 0) << fastTangentIsa(isa);
+    EXPECT_EQ(fa, fb) << fastTangentIsa(isa);
+    const std::vector<glm::vec4> va = fastVertexTangents(m, isa);
+    const std::vector<glm::vec4> vb = fastVertexTangents(m, FastIsa::kPortable);
+    EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(glm::vec4)), 0) << fastTangentIsa(isa);
   }
+}
+
+// Each compilation is tested where the CPU runs it and skipped, saying why, where it does
+// not: fastTangentIsa(kAvx512) resolves to "avx2" on an AVX2-only CPU, which the AVX2
+// test already covers.
+TEST(FastTangents, Avx2CompilationIsBitIdenticalToThePortableOne) {
+  std::printf("kernel selected on this CPU: %s\n", fastTangentIsa());
+  if (std::string(fastTangentIsa(FastIsa::kAvx2)) != "avx2")
+    GTEST_SKIP() << "this CPU (or this build) has no AVX2: FastIsa::kAvx2 resolves to " << fastTangentIsa(FastIsa::kAvx2);
+  expectBitIdenticalToPortable(FastIsa::kAvx2);
+}
+
+TEST(FastTangents, Avx512CompilationIsBitIdenticalToThePortableOne) {
+  if (std::string(fastTangentIsa(FastIsa::kAvx512)) != "avx512")
+    GTEST_SKIP() << "this CPU (or this build) lacks AVX-512 F/VL/DQ/BW: FastIsa::kAvx512 resolves to "
+                 << fastTangentIsa(FastIsa::kAvx512);
+  expectBitIdenticalToPortable(FastIsa::kAvx512);
 }
 
 TEST(FastTangents, AgreementCheckCatchesInjectedFaults) {
