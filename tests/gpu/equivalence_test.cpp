@@ -59,13 +59,24 @@ TEST_P(Equivalence, FramesAndPixelsStayWithinTheirBudgets) {
 }
 
 TEST_F(GpuTest, BudgetsAreNotVacuous) {
-  // On the torus every float operation rounds: the measured error must use a visible
-  // share of each budget, or the budget is too loose to catch anything small.
+  // On the torus every float operation rounds: the measured error must use the share of
+  // each budget that docs/equivalence.md (sec. 7, "What was measured", the torus row at
+  // 256x256) reports, or the budget has grown looser than the one documented. Each figure
+  // is printed to three significant digits, so the measured ratio must be at least the
+  // figure less half its last digit.
+  struct Documented {
+    const char* check;
+    double ratio, halfLastDigit;
+  };
   auto r = runComparison(*renderer_, scene("torus"), kSize, kSize);
   ASSERT_TRUE(r.isOk()) << r.status().message;
-  EXPECT_GT(findCheck(r.value(), "frames:gs")->maxErrorOverBudget(), 0.01);
-  EXPECT_GT(findCheck(r.value(), "pixels:gs:cpu")->maxErrorOverBudget(), 0.01);
-  EXPECT_GT(findCheck(r.value(), "pixels:gs:reference")->maxErrorOverBudget(), 0.05);
+  for (const Documented& d : {Documented{"frames:gs", 0.176, 5e-4}, Documented{"pixels:gs:cpu", 0.0483, 5e-5},
+                              Documented{"pixels:gs:reference", 0.136, 5e-4}}) {
+    const BudgetCheck* c = findCheck(r.value(), d.check);
+    ASSERT_NE(c, nullptr) << d.check;
+    std::printf("torus %s: max error / budget %.6g (docs/equivalence.md: %.3g)\n", d.check, c->maxErrorOverBudget(), d.ratio);
+    EXPECT_GE(c->maxErrorOverBudget(), d.ratio - d.halfLastDigit) << d.check << ": the budget is looser than documented";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllScenes, Equivalence,

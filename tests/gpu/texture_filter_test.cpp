@@ -1,8 +1,9 @@
 // The texture-filtering error model of src/core/texture_sampling.h, measured on the
 // driver: an RGBA8 texture of random texels sampled with GL_LINEAR at random texcoords
 // in a fragment shader, written to RGBA32F, against sampleLinearRepeat in double. Every
-// sample must lie within the model's bound; and the bound must not be loose by more
-// than a factor the test states (so a model that grew to hide a bug would fail too).
+// sample must lie within the model's bound; and the worst sample must use the share of
+// the bound documented in docs/equivalence.md (so a model that grew to hide a bug would
+// fail too).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -94,8 +95,12 @@ TEST_F(GpuTest, Rgba8FilteringStaysWithinTheModelledError) {
   RecordProperty("worst_abs", std::to_string(worstAbs));
   RecordProperty("worst_ratio", std::to_string(worstRatio));
   EXPECT_LE(worstRatio, 1.0) << "largest |GL - model| " << worstAbs;
-  // Not vacuous: random texels use most of the bound somewhere.
-  EXPECT_GE(worstRatio, 0.25) << "largest |GL - model| " << worstAbs;
+  // Not vacuous: the worst sample uses the share of its bound that docs/equivalence.md
+  // (sec. 6, the filtered value) reports for these texels and texcoords, 0.905 (three
+  // digits, so at least 0.905 less half the last digit); a model that grew looser would
+  // lower it.
+  std::printf("largest |GL - model| %.3g, largest error / bound %.6g (docs/equivalence.md: 0.905)\n", worstAbs, worstRatio);
+  EXPECT_GE(worstRatio, 0.905 - 5e-4) << "largest |GL - model| " << worstAbs << ": the model is looser than documented";
 }
 
 }  // namespace

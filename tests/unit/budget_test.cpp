@@ -78,8 +78,10 @@ TEST(Budget, Float32FrameStaysWithinTheDerivedBound) {
     ++tested;
   }
   EXPECT_GT(tested, 10000);
-  // The bound must not be vacuous: the worst case uses a visible share of it.
-  EXPECT_GT(worstRatio, 0.02) << "budget looks far too loose";
+  // The bound must not be vacuous: the worst triangle uses the share of it that
+  // docs/equivalence.md (sec. 1) reports for this seed, 0.334 (three digits, so at least
+  // 0.334 less half the last digit); a bound that grew looser would lower it.
+  EXPECT_GE(worstRatio, 0.334 - 5e-4) << "the bound is looser than documented";
   std::printf("float32 frame error / budget, worst of %d triangles: %.3f\n", tested, worstRatio);
 }
 
