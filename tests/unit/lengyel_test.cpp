@@ -75,15 +75,89 @@ TEST(Lengyel, CornerTangentsFollowIndexOrder) {
   }
 }
 
+// A mirror seam: a strip of two unit quads sharing the edge x = 0, y in [0, 1], with
+// u = 1 - |x|, v = y. The right half's UV island is the left one's reflected across the
+// seam edge (u = 1 on both sides of it), as a mirrored model is laid out: one texture
+// region serves both halves. dP/du = +x on the left and -x on the right, dP/dv = +y on
+// both, N = +z; so w = +1 left of the seam and -1 right of it. Both quads are cut along
+// mirrored diagonals, so each seam vertex has as many triangles on either side.
+//   vertices 0 (-1,0) 1 (-1,1) 2 (0,0) 3 (0,1) 4 (1,0) 5 (1,1); with `split`, the right
+//   half uses its own copies 6 (0,0) and 7 (0,1) of the seam vertices.
+Mesh mirrorSeam(bool split) {
+  Mesh m;
+  m.positions = {{-1, 0, 0}, {-1, 1, 0}, {0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}};
+  m.texcoords = {{0, 0}, {0, 1}, {1, 0}, {1, 1}, {0, 0}, {0, 1}};
+  const std::uint32_t s0 = split ? 6 : 2, s1 = split ? 7 : 3;
+  if (split) {
+    m.positions.insert(m.positions.end(), {{0, 0, 0}, {0, 1, 0}});
+    m.texcoords.insert(m.texcoords.end(), {{1, 0}, {1, 1}});
+  }
+  m.normals.assign(m.positions.size(), glm::vec3(0, 0, 1));
+  m.indices = {0, 2, 1, 2, 3, 1,              // left: diagonal 2-1 (counter-clockwise from +z)
+               s0, 4, 5, s0, 5, s1};          // right: diagonal s0-5, the mirror image of 2-1
+  return m;
+}
+
+bool rightOfSeam(std::size_t tri) { return tri >= 2; }
+
 TEST(Lengyel, SmoothTangentsCancelAcrossAMirrorSeamUnlessSplit) {
-  // The classic pitfall: two triangles sharing vertices with opposite handedness. The
-  // accumulated dP/ds sum cancels at the shared vertices; here they are split (distinct
-  // vertices), so each keeps its own frame. This pins that the accumulation is per vertex.
-  Mesh m = makeGrid(1, 1, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, [](float a, float b) { return glm::vec2(a, b); });
-  appendMesh(m, makeGrid(1, 1, {1, 0, 0}, {1, 0, 0}, {0, 1, 0}, [](float a, float b) { return glm::vec2(-a, b); }));
-  const std::vector<glm::vec4> t = smoothVertexTangents(m);
-  for (std::size_t v = 0; v < 4; ++v) EXPECT_EQ(t[v].w, 1.0f);
-  for (std::size_t v = 4; v < 8; ++v) EXPECT_EQ(t[v].w, -1.0f);
+  // Per corner (no sums): each side keeps its own frame, T along that side's dP/du,
+  // B = w cross(N, T) = +y on both, and the handedness flips across the seam, also
+  // between corners at the same seam vertex.
+  const Mesh welded = mirrorSeam(false);
+  const std::vector<glm::vec4> corners = cornerTangents(welded);
+  ASSERT_EQ(corners.size(), 12u);
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const bool right = rightOfSeam(k / 3);
+    const glm::vec4 expected = right ? glm::vec4(-1, 0, 0, -1) : glm::vec4(1, 0, 0, 1);
+    EXPECT_EQ(corners[k], expected) << "corner " << k;
+    const FrameRows<double> f = lengyelFrame<double>({0, 0, 1}, glm::dvec4(corners[k]));
+    expectNear(f.t, {right ? -1.0 : 1.0, 0, 0}, 0);
+    expectNear(f.b, {0, 1, 0}, 0);
+    // The frame is right when the surface's own dP/du and dP/dv land on tangent-space
+    // +x and +y on both halves: a bump in the texture then tilts the same way (mirrored)
+    // on either side.
+    expectNear(toTangentSpace(f, D3(right ? -1 : 1, 0, 0)), {1, 0, 0}, 0);
+    expectNear(toTangentSpace(f, D3(0, 1, 0)), {0, 1, 0}, 0);
+  }
+  // Seam vertex 2 is a corner of triangles 0, 1 (left) and 2, 3 (right).
+  EXPECT_EQ(corners[3 * 0 + 1].w, 1.0f);
+  EXPECT_EQ(corners[3 * 2 + 0].w, -1.0f);
+  EXPECT_EQ(welded.indices[3 * 0 + 1], welded.indices[3 * 2 + 0]);
+
+  // Welded: at the seam vertices dP/du sums to exactly zero (two triangles of +x and two
+  // of -x at vertex 2, one of each at vertex 3): the classic code's normalize(0) is NaN,
+  // the robust one falls back to the frame from dP/dv (flagged). Off the seam each vertex
+  // keeps its side's tangent.
+  for (std::uint32_t v : {2u, 3u}) {
+    D3 sum(0);
+    for (std::size_t t = 0; t < welded.triangleCount(); ++t)
+      for (int c = 0; c < 3; ++c)
+        if (welded.indices[3 * t + std::size_t(c)] == v) {
+          const CornerD a = cornerOf(welded, t, 0), b = cornerOf(welded, t, 1), cc = cornerOf(welded, t, 2);
+          sum += lengyelTriangle<double>(a.p, b.p, cc.p, a.uv, b.uv, cc.uv).sdir;
+        }
+    EXPECT_EQ(sum, D3(0)) << "vertex " << v << ": the sum of dP/du cancels";
+  }
+  std::vector<int> flags;
+  const std::vector<glm::vec4> weldedSmooth = smoothVertexTangents(welded, &flags);
+  for (std::size_t v : {2u, 3u}) EXPECT_EQ(flags[v], kFlagFromBitangent) << "vertex " << v << ": " << frameFlagNames(flags[v]);
+  for (std::size_t v : {0u, 1u}) EXPECT_EQ(weldedSmooth[v], glm::vec4(1, 0, 0, 1)) << "vertex " << v;
+  for (std::size_t v : {4u, 5u}) EXPECT_EQ(weldedSmooth[v], glm::vec4(-1, 0, 0, -1)) << "vertex " << v;
+
+  // Split (the seam vertices duplicated, one copy per island): nothing cancels, every
+  // vertex gets its side's frame, unflagged.
+  const std::vector<glm::vec4> t = smoothVertexTangents(mirrorSeam(true), &flags);
+  ASSERT_EQ(t.size(), 8u);
+  for (std::size_t v : {0u, 1u, 2u, 3u}) {
+    EXPECT_EQ(t[v].w, 1.0f) << "vertex " << v;
+    EXPECT_EQ(glm::vec3(t[v]), glm::vec3(1, 0, 0)) << "vertex " << v;
+  }
+  for (std::size_t v : {4u, 5u, 6u, 7u}) {
+    EXPECT_EQ(t[v].w, -1.0f) << "vertex " << v;
+    EXPECT_EQ(glm::vec3(t[v]), glm::vec3(-1, 0, 0)) << "vertex " << v;
+  }
+  for (std::size_t v = 0; v < 8; ++v) EXPECT_EQ(flags[v], kFlagNone) << "vertex " << v;
 }
 
 // ------------------------------------------------------------ cpu-smooth, robust
