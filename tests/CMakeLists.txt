@@ -4,6 +4,8 @@
 #   cli/   the executable: exit codes, error messages, no partial output files
 #   io/    mesh and texture loaders on files gsbump makes, and the bad-input catalogue
 #   demo/  gsbump demo under xvfb-run (screenshot, every control) and gsbump study
+#   browser/ the page gsbump study writes, in headless chromium: every image loads, and a
+#          screenshot of it
 #   export/ gsbump tangents on third-party-shaped glTF/GLB/OBJ fixtures: every output
 #          checked by the Khronos glTF-Validator (npm, tests/package.json) and its accessors
 #   package/ the installed CMake package (cmake --install, then a consumer project built
@@ -17,5 +19,6 @@ add_subdirectory(gpu)
 add_subdirectory(cli)
 add_subdirectory(io)
 add_subdirectory(demo)
+add_subdirectory(browser)
 add_subdirectory(export)
 add_subdirectory(package)
