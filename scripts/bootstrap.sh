@@ -22,6 +22,7 @@ PACKAGES=(
   libtinyobjloader-dev        # Wavefront OBJ parser (--mesh)
   libtinygltf-dev             # glTF 2.0 parser (--mesh), a compiled library with its JSON and stb_image inside
   clang libclang-rt-dev       # libFuzzer and the sanitizer runtimes for fuzz/ (CI runs the fuzzers)
+  clang-format                # scripts/format-check.sh: the C++ sources against .clang-format
   libglfw3-dev                # GLFW: the window and GL 4.5 core context of gsbump demo
   xvfb xauth                  # virtual X server (xvfb-run) so the demo's tests run without a display
 )
@@ -45,6 +46,16 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 [ "$mode" = deps ] && exit 0
+
+# The study page's browser test (tests/browser/): Debian's chromium, headless. Test mode
+# only: nothing else runs a browser.
+if [ "$mode" = test ] && ! dpkg-query -W -f='${Status}' chromium 2>/dev/null | grep -q "install ok installed"; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "bootstrap: installing chromium"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium
+fi
 
 # The tests' Node tools (tests/package.json: the Khronos glTF-Validator that tests/export
 # runs on every exported file), pinned by tests/package-lock.json. Debian's nodejs and
