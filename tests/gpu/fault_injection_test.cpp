@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "check/comparison.h"
+#include "core/tangent_frame.h"
 #include "gpu_fixture.h"
 
 namespace gsb {
@@ -83,10 +84,17 @@ TEST_F(GpuTest, NoNormalizeIsInvisibleWhereTheTangentIsAlreadyUnit) {
   // normalisation changes nothing: the checks rightly pass. A check can only see a fault
   // that changes its input. (The robust formulation carries dP/du at an arbitrary scale,
   // so there the same bug shows everywhere.)
+  const Scene s = scene("brick-wall");
+  for (const Mesh& m : s.meshes)
+    for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
+      const CornerD a = cornerOf(m, tri, 0), b = cornerOf(m, tri, 1), c = cornerOf(m, tri, 2);
+      EXPECT_EQ(glm::length(lengyelTriangle<double>(a.p, b.p, c.p, a.uv, b.uv, c.uv).sdir), 1.0)
+          << "triangle " << tri << ": the case this test is about (|dP/du| = 1) did not occur";
+    }
   ComparisonOptions o;
   o.fault = Fault::kNoNormalize;
   o.formulation = Formulation::kNaive;
-  auto r = runComparison(*renderer_, scene("brick-wall"), 64, 64, o);
+  auto r = runComparison(*renderer_, s, 64, 64, o);
   ASSERT_TRUE(r.isOk()) << r.status().message;
   EXPECT_TRUE(findCheck(r.value(), "frames:gs")->pass());
 }

@@ -121,8 +121,13 @@ TEST(Displacement, TriangleLimitIsInclusive) {
   o.displace = 0.01f;
   o.tess = glm::ivec2(2048, 1024);  // exactly 2^22 triangles: allowed
   EXPECT_EQ(2u * 2048u * 1024u, kMaxDisplacedTriangles);
+  const Result<Scene> atLimit = buildScene("brick-wall", o);
+  ASSERT_TRUE(atLimit.isOk()) << atLimit.status().message;
+  EXPECT_EQ(atLimit->meshes[0].triangleCount(), kMaxDisplacedTriangles);
   o.tess = glm::ivec2(2048, 1025);
-  EXPECT_FALSE(buildScene("brick-wall", o).isOk());
+  const Result<Scene> over = buildScene("brick-wall", o);
+  EXPECT_FALSE(over.isOk());
+  EXPECT_NE(over.status().message.find("more than the limit of 4194304"), std::string::npos) << over.status().message;
 }
 
 // Every scene's light lies outside its geometry's bounds in the light's view, so the

@@ -56,6 +56,12 @@ TEST(Scenes, ShearedIsMirroredOnOneHalfAndShearedEverywhere) {
   int neg = 0, pos = 0;
   for (const glm::vec4& c : t) (c.w < 0 ? neg : pos)++;
   EXPECT_EQ(neg, pos);
+  // One half: exactly the triangles right of x = 0 are mirrored (w = -1).
+  for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
+    float cx = 0;
+    for (int k = 0; k < 3; ++k) cx += m.positions[m.indices[3 * tri + std::size_t(k)]].x;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(t[3 * tri + std::size_t(k)].w, cx > 0 ? -1.0f : 1.0f) << "triangle " << tri;
+  }
   const ConventionDifference d = kilgardVersusLengyel(m);
   EXPECT_GT(d.meanTangentDeg, 30.9);  // every corner: atan(0.6) = 30.96 degrees
   EXPECT_LT(d.maxTangentDeg, 31.0);

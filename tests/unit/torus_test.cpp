@@ -42,6 +42,7 @@ TEST(Torus, CgTutorialChartIsMirrored) {
 TEST(Torus, LengyelTrianglesApproachTheAnalyticFrame) {
   // Per-triangle frames are a first-order approximation: the corner tangent deviates
   // from the analytic one by at most about one facet angle (2*pi/tess).
+  double previous = INFINITY;
   for (int tess : {16, 64}) {
     TorusParams p;
     p.tessS = 2 * tess, p.tessT = tess;
@@ -56,6 +57,9 @@ TEST(Torus, LengyelTrianglesApproachTheAnalyticFrame) {
     }
     EXPECT_LT(worst, 360.0 / tess) << "tess " << tess;
     EXPECT_GT(worst, 0.0);
+    // Approach: a finer torus deviates less.
+    EXPECT_LT(worst, previous) << "tess " << tess;
+    previous = worst;
   }
 }
 
