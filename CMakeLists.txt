@@ -91,6 +91,7 @@ add_library(gsbump::core ALIAS gsbump_core)
 # inside libtinygltf.so, so nothing here defines TINYGLTF_IMPLEMENTATION.
 find_package(tinyobjloader REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # the JSON the CLI prints (src/app/report_json.h)
 add_library(gsbump_io STATIC
   src/io/errors.cpp
   src/io/asset.cpp
@@ -177,6 +178,12 @@ add_library(gsbump_app STATIC
   src/app/tangents_cmd.cpp
   src/app/scene_options.cpp
   src/app/commands.cpp
+  src/app/command_table.cpp
+  src/app/compare_cmd.cpp
+  src/app/compare_report.cpp
+  src/app/report_json.cpp
+  src/app/session.cpp
+  src/app/text.cpp
   src/app/demo.cpp
   src/app/study.cpp
 )
@@ -186,7 +193,7 @@ else()
   # src/app/demo.cpp leaves out the window loop: `gsbump demo` says so and exits 2.
   target_compile_definitions(gsbump_app PRIVATE GSBUMP_NO_DEMO)
 endif()
-target_link_libraries(gsbump_app PUBLIC gsbump_check gsbump_gl gsbump_io PRIVATE PkgConfig::STB gsbump_warnings)
+target_link_libraries(gsbump_app PUBLIC gsbump_check gsbump_gl gsbump_io PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json gsbump_warnings)
 add_executable(gsbump src/app/main.cpp)
 target_link_libraries(gsbump PRIVATE gsbump_app gsbump_warnings)
 

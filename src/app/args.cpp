@@ -5,32 +5,53 @@
 
 namespace gsb {
 
-Result<Args> parseArgs(int argc, char** argv, const std::set<std::string>& valued, const std::set<std::string>& flags) {
+namespace {
+
+std::string commandLabel(const CommandSpec& spec) { return *spec.name ? std::string(spec.name) : std::string("the main job"); }
+
+std::string helpHint(const CommandSpec& spec) { return *spec.name ? " (see gsbump help " + std::string(spec.name) + ")" : " (see gsbump help)"; }
+
+const OptionSpec* findOption(const CommandSpec& spec, const std::string& name) {
+  for (const OptionSpec& o : spec.options)
+    if (name == o.name) return &o;
+  return nullptr;
+}
+
+}  // namespace
+
+Result<Args> parseArgs(int argc, char** argv, int first, const CommandSpec& spec, const std::set<std::string>& known) {
   Args a;
-  for (int i = 1; i < argc; ++i) {
+  a.command = spec.name;
+  const auto usage = [&](const std::string& what) { return makeError(ErrorCode::kUsage, what + helpHint(spec)); };
+  for (int i = first; i < argc; ++i) {
     const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      a.help = true;
+      return a;
+    }
     if (arg.rfind("--", 0) != 0) {
-      if (!a.command.empty() || i != 1)
-        return makeError(ErrorCode::kUsage, "unexpected argument '" + arg + "' (options start with --)");
-      a.command = arg;
+      if (!spec.positional || a.positional)
+        return usage("unexpected argument '" + arg + "' for '" + commandLabel(spec) + "' (options start with --)");
+      a.positional = arg;
       continue;
     }
     std::string key = arg.substr(2), value;
     bool inlineValue = false;
     if (auto eq = key.find('='); eq != std::string::npos) value = key.substr(eq + 1), key = key.substr(0, eq), inlineValue = true;
-    if (flags.count(key)) {
-      if (inlineValue) return makeError(ErrorCode::kUsage, "--" + key + " takes no value");
+    const OptionSpec* o = findOption(spec, key);
+    if (!o && known.count(key)) return usage("--" + key + " does not apply to '" + commandLabel(spec) + "'");
+    if (!o) return usage("unknown option '--" + key + "' for '" + commandLabel(spec) + "'");
+    if (!o->arg) {
+      if (inlineValue) return usage("--" + key + " takes no value");
       a.flags.insert(key);
-    } else if (valued.count(key)) {
-      if (!inlineValue) {
-        if (i + 1 >= argc) return makeError(ErrorCode::kUsage, "--" + key + " needs a value");
-        value = argv[++i];
-      }
-      if (a.values.count(key)) return makeError(ErrorCode::kUsage, "--" + key + " given twice");
-      a.values[key] = value;
-    } else {
-      return makeError(ErrorCode::kUsage, "unknown option '--" + key + "' (see gsbump help)");
+      continue;
     }
+    if (!inlineValue) {
+      if (i + 1 >= argc) return usage("--" + key + " needs a value (" + o->arg + ")");
+      value = argv[++i];
+    }
+    if (a.values.count(key)) return usage("--" + key + " given twice");
+    a.values[key] = value;
   }
   return a;
 }
@@ -66,6 +87,13 @@ Result<glm::ivec2> parseSize(const std::string& option, const std::string& text,
 
 Result<glm::ivec2> parseIntPair(const std::string& option, const std::string& text, int limit) {
   return parsePair(option, text, ',', limit, "S,T, e.g. 64,32");
+}
+
+Result<int> parseCount(const std::string& option, const std::string& text, int limit) {
+  const auto v = parseLong(text);
+  if (!v || *v < 1 || *v > limit)
+    return makeError(ErrorCode::kUsage, "--" + option + ": '" + text + "' must be an integer in 1.." + std::to_string(limit));
+  return int(*v);
 }
 
 Result<float> parseFloat(const std::string& option, const std::string& text) {

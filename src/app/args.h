@@ -1,5 +1,5 @@
-// gsbump app: command-line parsing. Every problem is one kUsage Status whose message
-// names the option and what was wrong with its value.
+// gsbump app: command-line parsing against a command's declared options. Every problem
+// is one kUsage Status whose message names the option (or argument) and what was wrong.
 #pragma once
 
 #include <map>
@@ -14,10 +14,34 @@
 
 namespace gsb {
 
+// One option of one command: `--name ARG` when `arg` is set (it takes a value), else
+// the flag `--name`. `help` is its line in `gsbump help CMD`.
+struct OptionSpec {
+  const char* name;
+  const char* arg;  // the value's placeholder ("WxH", "FILE"), or nullptr for a flag
+  const char* help;
+};
+
+struct Args;
+
+// One command of the command table (src/app/command_table.cpp): what `gsbump help CMD`
+// prints and everything parseArgs accepts for it. `positional` names the one argument
+// that is not an option (tangents: "MESH"), or is nullptr where there is none.
+struct CommandSpec {
+  const char* name;      // "" for the main job
+  const char* synopsis;  // after "gsbump NAME "
+  const char* summary;   // what it does, one or more lines
+  std::vector<OptionSpec> options;
+  int (*run)(const Args&) = nullptr;
+  const char* positional = nullptr;
+};
+
 struct Args {
-  std::string command;                        // first non-option word, or "" for the main job
+  std::string command;                        // the command's name, "" for the main job
   std::map<std::string, std::string> values;  // --key value
   std::set<std::string> flags;                // --flag
+  std::optional<std::string> positional;      // CommandSpec::positional, where given
+  bool help = false;                          // -h or --help: print the command's usage
 
   bool has(const std::string& k) const { return values.count(k) || flags.count(k); }
   std::optional<std::string> get(const std::string& k) const {
@@ -26,14 +50,18 @@ struct Args {
   }
 };
 
-// `valued` lists the options that take a value, `flags` those that do not; anything
-// else is an error.
-Result<Args> parseArgs(int argc, char** argv, const std::set<std::string>& valued, const std::set<std::string>& flags);
+// Parses argv[first..argc) against `spec`. `--key value` and `--key=value` for options
+// with a value, `--flag` for flags; -h or --help anywhere stops parsing with `help` set.
+// An option another command declares (`known`) is "--X does not apply to 'CMD'"; one
+// that no command declares is "unknown option '--X' for 'CMD'"; both name `gsbump help CMD`.
+Result<Args> parseArgs(int argc, char** argv, int first, const CommandSpec& spec, const std::set<std::string>& known);
 
 // "WxH" with 1 <= W,H <= limit.
 Result<glm::ivec2> parseSize(const std::string& option, const std::string& text, int limit);
 // "S,T" with 1 <= S,T <= limit.
 Result<glm::ivec2> parseIntPair(const std::string& option, const std::string& text, int limit);
+// An integer in 1..limit.
+Result<int> parseCount(const std::string& option, const std::string& text, int limit);
 Result<float> parseFloat(const std::string& option, const std::string& text);
 // "X,Y,Z": three finite numbers (--orbit, --light).
 Result<glm::vec3> parseFloatTriple(const std::string& option, const std::string& text);

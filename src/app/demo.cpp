@@ -9,6 +9,7 @@
 
 #include "app/png_io.h"
 #include "app/scene_options.h"
+#include "app/session.h"
 #include "core/error_budget.h"
 #include "core/height_map.h"
 #include "core/image_compare.h"
@@ -443,16 +444,10 @@ Result<DemoImage> renderDemoView(Renderer& renderer, DebugViews& debug, const Sc
 #ifdef GSBUMP_NO_DEMO
 // Built with -DGSBUMP_BUILD_DEMO=OFF: no GLFW window, so no demo (study still works).
 int runDemo(const Args&) {
-  std::fprintf(stderr, "gsbump: error: this build has no demo (configured with -DGSBUMP_BUILD_DEMO=OFF)\n");
-  return 2;
+  return fail(makeError(ErrorCode::kUsage, "this build has no demo (configured with -DGSBUMP_BUILD_DEMO=OFF)"));
 }
 #else
 namespace {
-
-int fail(const Status& st) {
-  std::fprintf(stderr, "gsbump: error: %s\n", st.message.c_str());
-  return st.exitCode();
-}
 
 std::string sceneKey(const DemoState& s) {
   char b[64];
@@ -513,15 +508,13 @@ Result<DemoRun> demoRunOf(const Args& a) {
     if (!parsed) return makeError(ErrorCode::kUsage, "--view: unknown view '" + *v + "' (known: shaded, normal-map, frames, handedness, difference, fallback)");
     st.view = *parsed;
   }
-  if (auto s = a.get("size")) {
-    auto v = parseSize("size", *s, 4096);
-    if (!v.isOk()) return v.status();
-    d.size = v.value();
-  }
+  auto size = sizeOf(a, {512, 512}, 4096);
+  if (!size.isOk()) return size.status();
+  d.size = size.value();
   if (auto f = a.get("frames")) {
-    auto v = parseIntPair("frames", *f + ",1", 1000000);
-    if (!v.isOk()) return makeError(ErrorCode::kUsage, "--frames: '" + *f + "' must be an integer in 1..1000000");
-    d.frames = v->x;
+    auto v = parseCount("frames", *f, 1000000);
+    if (!v.isOk()) return v.status();
+    d.frames = v.value();
   }
   d.shot = a.get("screenshot"), d.windowShot = a.get("window-shot");
   // The demo prints its status lines on stdout, so a PNG there would be mixed with them.
@@ -545,7 +538,7 @@ Result<DemoRun> demoRunOf(const Args& a) {
   auto view3d = viewOptionsOf(a);
   if (!view3d.isOk()) return view3d.status();
   st.view3d = view3d.value();
-  auto fileOpts = sceneOptionsOf(a);  // --tess, --mesh, --normal-map, --height-map (requireOnly keeps the rest out)
+  auto fileOpts = sceneOptionsOf(a);  // --tess, --mesh, --normal-map, --height-map (the command table keeps the rest out)
   if (!fileOpts.isOk()) return fileOpts.status();
   d.fileOpts = std::move(fileOpts.value());
   st.fileBump = d.fileOpts.normalMap || d.fileOpts.heightMap;
@@ -559,11 +552,7 @@ Result<DemoRun> demoRunOf(const Args& a) {
   if (Status s = pathAvailable(first.value(), st.path); !s) return s;
   syncWithScene(st, first.value());
   d.verbose = a.has("verbose");
-#ifndef NDEBUG
-  d.debug = true;
-#else
-  d.debug = a.has("gl-debug");
-#endif
+  d.debug = glDebugOf(a);
   return d;
 }
 
@@ -752,8 +741,8 @@ int runDemo(const Args& a) {
   auto window = GlfwWindow::open({d.size.x, d.size.y, "gsbump demo", d.debug});
   if (!window.isOk()) return fail(window.status());
   GlfwWindow& win = *window.value();
-  auto renderer = Renderer::create(win.getProcAddress(), d.debug);
-  if (!renderer.isOk()) return fail(makeError(renderer.status().code, "demo: " + renderer.status().message));
+  auto renderer = createRenderer(win.getProcAddress(), d.debug, "demo");
+  if (!renderer.isOk()) return fail(renderer.status());
   Renderer& r = *renderer.value();
   if (d.verbose)
     std::printf("demo: %s; %s, %s, %s\n", win.describe().c_str(), r.info().vendor.c_str(), r.info().renderer.c_str(), r.info().version.c_str());

@@ -10,6 +10,7 @@
 #include "app/demo.h"
 #include "app/png_io.h"
 #include "app/scene_options.h"
+#include "app/session.h"
 #include "core/error_budget.h"
 #include "core/height_map.h"
 #include "core/image_compare.h"
@@ -42,11 +43,6 @@ std::vector<StudyImage> studyImageList() {
 }
 
 namespace {
-
-int fail(const Status& st) {
-  std::fprintf(stderr, "gsbump: error: %s\n", st.message.c_str());
-  return st.exitCode();
-}
 
 std::string sci(double v) {
   char b[32];
@@ -228,15 +224,11 @@ int runStudy(const Args& a) {
   const auto out = a.get("out");
   const auto sceneName = a.has("mesh") ? std::optional<std::string>("mesh") : a.get("scene");
   if (!sceneName || !out) return fail(makeError(ErrorCode::kUsage, "study needs --scene S (or --mesh FILE) and --out DIR"));
-  glm::ivec2 size(256, 256);
-  if (auto s = a.get("size")) {
-    auto v = parseSize("size", *s, 4096);
-    if (!v.isOk()) return fail(v.status());
-    size = v.value();
-  }
-  const std::string backendText = a.get("backend").value_or("egl");
-  const auto backend = parseBackend(backendText);
-  if (!backend) return fail(makeError(ErrorCode::kUsage, "--backend: unknown backend '" + backendText + "' (known: egl, osmesa)"));
+  auto sizeOrError = sizeOf(a, {256, 256}, 4096);
+  if (!sizeOrError.isOk()) return fail(sizeOrError.status());
+  const glm::ivec2 size = sizeOrError.value();
+  auto backend = backendOf(a);
+  if (!backend.isOk()) return fail(backend.status());
   if (Status st = checkOutputDir(*out); !st) return fail(makeError(st.code, "--out: " + st.message));  // before any work
   auto options = sceneOptionsOf(a);  // --tess, --mesh (requireOnly keeps the rest out)
   if (!options.isOk()) return fail(options.status());
@@ -246,16 +238,9 @@ int runStudy(const Args& a) {
   const Scene& scene = built.value().scene;
   const fs::path dir(*out);
 
-#ifndef NDEBUG
-  const bool debug = true;
-#else
-  const bool debug = a.has("gl-debug");
-#endif
-  auto ctx = createContext({*backend, debug});
-  if (!ctx.isOk()) return fail(ctx.status());
-  auto rr = Renderer::create(ctx.value()->getProcAddress(), debug);
-  if (!rr.isOk()) return fail(makeError(rr.status().code, "backend " + backendText + ": " + rr.status().message));
-  Renderer& r = *rr.value();
+  auto session = openSession(backend.value(), a);
+  if (!session.isOk()) return fail(session.status());
+  Renderer& r = *session->renderer;
   // The directory is made once the context exists, so a failed start leaves nothing behind.
   std::error_code ec;
   fs::create_directories(dir, ec);

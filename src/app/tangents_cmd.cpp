@@ -15,34 +15,24 @@
 #include "io/gltf_writer.h"
 #include "io/mesh_scene.h"
 #include "io/tangent_export.h"
-#include "platform/context.h"
-#include "render/renderer.h"
+#include "app/session.h"
 
 namespace gsb {
 namespace fs = std::filesystem;
 namespace {
-
-int fail(const Status& st) {
-  std::fprintf(stderr, "gsbump: error: %s\n", st.message.c_str());
-  return st.exitCode();
-}
 
 // gs and gs-kilgard: what the geometry stage emits for the file's scene (one draw per
 // instance, in instancesOf order, placed on the GPU as every path places it), one corner
 // list per draw; a draw without texcoords (no bump mapping) has an empty list and gets
 // the fallback frame in finalizeTangents.
 Result<io::TangentSet> gpuTangents(const io::LoadedAsset& asset, const io::FlatAsset& flat, Path path, const Args& a) {
-  const std::string name = a.get("backend").value_or("egl");
-  const auto backend = parseBackend(name);
-  if (!backend) return makeError(ErrorCode::kUsage, "--backend: unknown backend '" + name + "' (known: egl, osmesa)");
+  auto backend = backendOf(a);
+  if (!backend.isOk()) return backend.status();
   auto ms = io::sceneFromAsset(std::make_shared<const io::LoadedAsset>(asset), SceneOptions{});
   if (!ms.isOk()) return ms.status();
-  const bool debug = a.has("gl-debug");
-  auto ctx = createContext({*backend, debug});
-  if (!ctx.isOk()) return ctx.status();
-  auto renderer = Renderer::create(ctx.value()->getProcAddress(), debug);
-  if (!renderer.isOk()) return renderer.status();
-  auto captured = renderer.value()->captureFrames(ms->scene, path);
+  auto session = openSession(backend.value(), a);
+  if (!session.isOk()) return session.status();
+  auto captured = session->renderer->captureFrames(ms->scene, path);
   if (!captured.isOk()) return captured.status();
   const std::size_t parts = flat.asset.parts.size();
   if (captured->size() != parts || ms->drawPart.size() != parts)
@@ -76,17 +66,8 @@ std::size_t vertexCount(const io::LoadedAsset& a) {
 
 }  // namespace
 
-int runTangentsCommand(int argc, char** argv) {
-  // gsbump tangents MESH --method M --out FILE: MESH is the one positional argument.
-  std::vector<char*> rest = {argv[0], argv[1]};
-  std::string mesh;
-  for (int i = 2; i < argc; ++i) {
-    if (i == 2 && std::string(argv[i]).rfind("--", 0) != 0) mesh = argv[i];
-    else rest.push_back(argv[i]);
-  }
-  auto parsed = parseArgs(int(rest.size()), rest.data(), {"method", "out", "backend"}, {"gl-debug", "verbose", "strict"});
-  if (!parsed.isOk()) return fail(parsed.status());
-  const Args& a = parsed.value();
+int runTangents(const Args& a) {
+  const std::string mesh = a.positional.value_or("");
   const auto method = a.get("method"), out = a.get("out");
   if (mesh.empty() || !method || !out)
     return fail(makeError(ErrorCode::kUsage, "tangents needs a mesh file, --method and --out: gsbump tangents MESH --method cpu|cpu-smooth|gs|gs-kilgard --out FILE"));

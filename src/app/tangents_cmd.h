@@ -2,9 +2,11 @@
 // method gives a mesh file, as FILE.csv and FILE.gltf (docs/formats.md).
 #pragma once
 
+#include "app/args.h"
+
 namespace gsb {
 
-// Whole command line (argv[1] == "tangents"); returns the exit code.
-int runTangentsCommand(int argc, char** argv);
+// MESH is the command's positional argument; returns the exit code.
+int runTangents(const Args& args);
 
 }  // namespace gsb

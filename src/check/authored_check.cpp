@@ -94,17 +94,4 @@ std::string authoredLine(const AuthoredComparison& c) {
   return b;
 }
 
-std::string authoredJson(const std::vector<AuthoredComparison>& all) {
-  std::string out = "\"authored\": [";
-  char b[320];
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const AuthoredComparison& c = all[i];
-    std::snprintf(b, sizeof b, "%s{\"method\": \"%s\", \"corners\": %zu, \"max_deg\": %.9g, \"mean_deg\": %.9g, \"p95_deg\": %.9g, "
-                  "\"handedness_mismatches\": %zu, \"uv_fallback_corners\": %zu}",
-                  i ? ", " : "", c.method.c_str(), c.corners, c.maxDeg, c.meanDeg, c.p95Deg, c.handednessMismatches, c.flaggedCorners);
-    out += b;
-  }
-  return out + "]";
-}
-
 }  // namespace gsb

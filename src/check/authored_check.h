@@ -31,7 +31,5 @@ Result<std::vector<AuthoredComparison>> compareWithAuthored(Renderer& renderer, 
                                                             Formulation formulation);
 
 std::string authoredLine(const AuthoredComparison& c);
-// "\"authored\": [{\"method\": \"cpu\", \"corners\": N, \"max_deg\": ..., ...}, ...]" for compare --json.
-std::string authoredJson(const std::vector<AuthoredComparison>& all);
 
 }  // namespace gsb

@@ -13,3 +13,7 @@ if(NOT GSBUMP_SANITIZE)
     add_test(NAME cli.mesh_memory_nodes_${path} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mesh_memory_test.py $<TARGET_FILE:gsbump> osmesa ${path} nodes)
   endforeach()
 endif()
+# The report's verdict and widths, help for every command, JSON with an awkward file name.
+foreach(group report help json)
+  add_test(NAME cli.${group} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py $<TARGET_FILE:gsbump> ${group})
+endforeach()

@@ -73,7 +73,9 @@ PY
     done
     # The exported glTF carries TANGENT: compare reports gs and cpu against it. On these
     # flat, uniformly mapped islands the per-vertex and per-triangle frames coincide.
-    "$bin" compare --mesh exported.gltf --backend egl --size 48x48 --out-dir cmp > table.txt; rc=$?
+    # (--verbose: the full tables; a long line continues on lines indented by four spaces.)
+    "$bin" compare --mesh exported.gltf --backend egl --size 48x48 --out-dir cmp --verbose 2>/dev/null |
+      sed -e ':a' -e 'N' -e '$!ba' -e 's/\n    / /g' > table.txt; rc=${PIPESTATUS[0]}
     [ "$rc" = 0 ] || fail "compare --mesh exported.gltf exit $rc"
     for m in cpu gs; do
       line=$(grep "authored:$m " table.txt) || { fail "no authored:$m line: $(cat table.txt)"; continue; }

@@ -1,0 +1,231 @@
+#include "app/compare_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/text.h"
+#include "core/tangent_frame.h"
+
+namespace gsb {
+namespace {
+
+constexpr std::size_t kSceneColumns = 12;  // a longer scene name (a mesh file's) is cut
+
+std::string backendText(Backend b) { return std::string(backendName(b)); }
+
+std::string pairName(const PairResult& p, const char* sep = ":") {
+  return std::string(pathName(p.a)) + sep + std::string(pathName(p.b));
+}
+
+std::string fraction(double x) { return std::isinf(x) ? "inf" : std::isnan(x) ? "nan" : x >= 10 ? format("%.3g", x) : format("%.3f", x); }
+
+// The budget that decides a check: one per triangle for the frames, one per pixel for
+// the images, exact equality for the displaced positions.
+const char* budgetOf(const BudgetCheck& c) { return c.isFrames ? "per-triangle" : c.isPositions ? "bit-exact" : "per-pixel"; }
+
+const BudgetCheck* worstCheck(const ComparisonReport& r) {
+  const BudgetCheck* worst = nullptr;
+  for (const BudgetCheck& c : r.checks)
+    if (!worst || (!c.pass() && worst->pass()) ||
+        (c.pass() == worst->pass() && !(c.maxErrorOverBudget() <= worst->maxErrorOverBudget())))
+      worst = &c;
+  return worst;
+}
+
+const PairResult* findPair(const ComparisonReport& r, Path a, Path b) {
+  for (const PairResult& p : r.pairs)
+    if (p.a == a && p.b == b) return &p;
+  return nullptr;
+}
+
+// Which budget decided a pair: the whole image's channel tolerance, that raised to the
+// per-pixel pair budget where it is larger (gs:cpu), or the per-pixel budget alone where
+// the whole-image bound is unbounded.
+std::string pairBudget(const CompareRun& run, const PairResult& p) {
+  if (p.a != Path::kGs || p.b != Path::kCpu) return "image";
+  if (!std::isfinite(run.report.budget.channelTolerance)) return "per-pixel";
+  return run.pairBudgetRaised ? "image|pixel" : "image";
+}
+
+std::string runLine(const CompareRun& run, std::size_t sceneWidth) {
+  const ComparisonReport& r = run.report;
+  const BudgetCheck* w = worstCheck(r);
+  std::string scene = fit(printable(run.scene), kSceneColumns);
+  scene += std::string(sceneWidth > columns(scene) ? sceneWidth - columns(scene) : 0, ' ');
+  std::string line = format("%s %-6s %-4s ", scene.c_str(), backendText(run.backend).c_str(), r.pass() ? "pass" : "FAIL");
+  line += w ? format("%s of budget %-27s", fraction(w->maxErrorOverBudget()).c_str(), w->name.c_str()) : "no budgeted check";
+  std::vector<std::string> notes;
+  // What else failed, counted (--verbose lists it): the checks, then the pairs with the
+  // first one's pixels over its tolerance.
+  const auto othersFailed = std::count_if(r.checks.begin(), r.checks.end(), [&](const BudgetCheck& c) { return !c.pass() && &c != w; });
+  const auto pairsFailed = std::count_if(r.pairs.begin(), r.pairs.end(), [](const PairResult& p) { return !p.pass(); });
+  const auto firstPair = std::find_if(r.pairs.begin(), r.pairs.end(), [](const PairResult& p) { return !p.pass(); });
+  if (othersFailed || pairsFailed)
+    notes.push_back(format("%+d check%s, %d pair%s over", int(othersFailed), othersFailed == 1 ? "" : "s", int(pairsFailed),
+                           pairsFailed == 1 ? "" : "s") +
+                    (pairsFailed ? " (" + pairName(*firstPair) + ": " + std::to_string(firstPair->diff.pixelsOverTolerance) + " px)" : ""));
+  if (const PairResult* k = findPair(r, Path::kGsKilgard, Path::kGs); k && !k->expectEqual)
+    notes.push_back(format("gs-kilgard vs gs: %.1f°", std::max(r.convention.maxTangentDeg, r.convention.maxBitangentDeg)) +
+                    (run.conventionCause.empty() ? "" : " on " + run.conventionCause) + ", expected");
+  if (!r.skippedChecks.empty()) notes.push_back(std::to_string(r.skippedChecks.size()) + " checks skipped (see --verbose)");
+  std::string tail;
+  for (const std::string& n : notes) tail += (tail.empty() ? " " : "; ") + n;
+  while (line.size() > 1 && line.back() == ' ' && tail.empty()) line.pop_back();
+  return fit(line + tail);
+}
+
+// The pairs that differ by design wherever they differ: what the footer names.
+std::string byDesign(const std::vector<CompareRun>& runs) {
+  bool analytic = false, derivative = false, smooth = false;
+  for (const CompareRun& run : runs)
+    for (const PairResult& p : run.report.pairs) {
+      if (p.expectEqual || p.diff.pixelsOverTolerance == 0) continue;
+      analytic |= p.a == Path::kAnalytic, derivative |= p.a == Path::kDerivative, smooth |= p.a == Path::kCpuSmooth;
+    }
+  std::string s;
+  const auto add = [&](bool on, const char* what) { if (on) s += (s.empty() ? "" : ", ") + std::string(what); };
+  add(smooth, "cpu-smooth vs cpu (tangents averaged per vertex)");
+  add(analytic, "analytic vs cpu (the per-triangle discretisation)");
+  add(derivative, "derivative vs gs (screen-space derivatives)");
+  return s;
+}
+
+}  // namespace
+
+std::string conventionCause(const Scene& surface, double differenceDeg) {
+  double shearDeg = 0, normalDeg = 0;  // largest over the bump-mapped triangles
+  for (const Draw& d : surface.draws) {
+    if (!d.bump) continue;
+    const Mesh& m = surface.meshes[std::size_t(d.mesh)];
+    for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3) {
+      glm::dvec3 p[3], n[3];
+      glm::dvec2 w[3];
+      for (int c = 0; c < 3; ++c) {
+        const std::uint32_t v = m.indices[i + std::size_t(c)];
+        p[c] = m.positions[v], w[c] = m.texcoords[v], n[c] = m.normals.empty() ? glm::dvec3(0) : glm::dvec3(m.normals[v]);
+      }
+      const TriangleDerivatives<double> t = lengyelTriangle(p[0], p[1], p[2], w[0], w[1], w[2]);
+      if (const double a = angleDegrees(t.sdir, t.tdir); std::isfinite(a)) shearDeg = std::max(shearDeg, std::abs(90.0 - a));
+      const glm::dvec3 face = glm::cross(p[1] - p[0], p[2] - p[0]);
+      for (int c = 0; c < 3; ++c)
+        if (const double a = angleDegrees(n[c], face); std::isfinite(a)) normalDeg = std::max(normalDeg, a);
+    }
+  }
+  // Both conventions orthogonalise against the same corner normal, so the UV shear is
+  // what they differ by first (the torus: 2.80 degrees of shear, 2.87 of difference);
+  // the normals are named only where the shear cannot explain half of the difference.
+  if (shearDeg >= 0.5 * differenceDeg) return "sheared UVs";
+  return normalDeg >= 0.5 * differenceDeg ? "smooth normals" : "";
+}
+
+void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir) {
+  std::size_t failed = 0, sceneWidth = 5;
+  double worst = 0;
+  std::string worstWhere, failedNames;
+  for (const CompareRun& run : runs) {
+    sceneWidth = std::max(sceneWidth, std::min(kSceneColumns, columns(printable(run.scene))));
+    if (!run.report.pass()) failed++, failedNames += (failedNames.empty() ? "" : ", ") + printable(run.scene) + " " + backendText(run.backend);
+    if (const BudgetCheck* w = worstCheck(run.report); w && !(w->maxErrorOverBudget() <= worst))
+      worst = w->maxErrorOverBudget(), worstWhere = w->name + ", " + printable(run.scene) + " " + backendText(run.backend);
+  }
+  const std::string count = std::to_string(runs.size()) + (runs.size() == 1 ? " run" : " runs");
+  if (failed) {
+    const std::string named = format("FAIL: %zu of %s over budget: %s", failed, count.c_str(), failedNames.c_str());
+    std::printf("%s\n", columns(named) <= kMaxColumns ? named.c_str()
+                                                      : format("FAIL: %zu of %s over budget (the FAIL lines)", failed, count.c_str()).c_str());
+  } else {
+    std::printf("%s\n", fit("PASS: every equivalence check within its budget in " + count + "; worst " + fraction(worst) +
+                            " of budget (" + worstWhere + ")").c_str());
+  }
+  for (const CompareRun& run : runs) std::printf("%s\n", runLine(run, sceneWidth).c_str());
+  if (const std::string d = byDesign(runs); !d.empty())
+    for (const std::string& l : wrap(d, "differ by design, not checked: ", "  ")) std::printf("%s\n", l.c_str());
+  for (const std::string& l : wrap("images, difference maps and heat maps in " + printable(outDir) +
+                                       "/; --verbose prints every pair and check", "", "  "))
+    std::printf("%s\n", l.c_str());
+}
+
+namespace {
+
+void printPairTable(const std::vector<CompareRun>& runs) {
+  std::printf("\n%-12s %-7s %-15s %-7s %-26s %-8s %8s %s\n", "scene", "backend", "pair", "verdict", "max_abs(r,g,b)",
+              "mean_abs", "over_tol", "tolerance (budget)");
+  for (const CompareRun& run : runs)
+    for (const PairResult& p : run.report.pairs) {
+      const DiffStats& d = p.diff;
+      const double mean = std::max({d.meanAbs[0], d.meanAbs[1], d.meanAbs[2]});
+      const char* verdict = !p.expectEqual ? "differs" : p.pass() ? "equal" : "FAIL";
+      std::printf("%s\n", fit(format("%-12s %-7s %-15s %-7s %.2e,%.2e,%.2e %.2e %8lld %.2e (%s)",
+                                     fit(printable(run.scene), 12).c_str(), backendText(run.backend).c_str(),
+                                     pairName(p).c_str(), verdict, d.maxAbs[0], d.maxAbs[1], d.maxAbs[2], mean,
+                                     static_cast<long long>(d.pixelsOverTolerance), d.tolerance,
+                                     pairBudget(run, p).c_str())).c_str());
+    }
+}
+
+std::string checkDetail(const BudgetCheck& c) {
+  if (!c.isFrames)
+    return c.isPositions ? format("corners not bit-equal to the CPU displacement: %zu; worst corner %d (draw %d)",
+                                  c.pixels.pixelsOverBudget, c.pixels.worstX, c.pixels.worstY)
+                         : format("worst pixel (%d,%d)", c.pixels.worstX, c.pixels.worstY);
+  const FrameCheckReport& f = c.frames;
+  const WorstTriangle* w = f.worst.empty() ? nullptr : &f.worst[0];
+  std::string fallbacks;
+  for (const auto& [flags, n] : f.fallbackCorners) fallbacks += (fallbacks.empty() ? "" : ", ") + frameFlagNames(flags) + " x" + std::to_string(n);
+  std::string s = format("T p99 %.2e, L max %.2e deg; handedness mismatches %zu; worst tri %zu (draw %d, cond %.3g, alpha %.3g); ",
+                         f.tangent.p99Deg, f.light.maxDeg, f.handednessMismatches, w ? w->triangle : 0, w ? w->draw : 0,
+                         w ? w->condition : 0.0, w ? w->alpha : 0.0);
+  s += "fallbacks: " + (fallbacks.empty() ? std::string("none") : fallbacks);
+  if (!c.pass() && !f.firstFailure.empty()) s += "; first failure: " + f.firstFailure;
+  return s;
+}
+
+void printCheck(const CompareRun& run, const BudgetCheck& c) {
+  std::string max, mean;
+  std::size_t over = 0, total = 0;
+  if (c.isFrames) {
+    const FrameCheckReport& f = c.frames;
+    max = format("%.2e°", std::max({f.tangent.maxDeg, f.bitangent.maxDeg, f.normal.maxDeg}));
+    mean = format("%.2e°", f.tangent.meanDeg);
+    over = f.cornersOverBudget, total = f.corners;
+  } else {
+    max = format("%.2e", c.pixels.maxAbs), mean = format("%.2e", c.pixels.meanAbs);
+    over = c.pixels.pixelsOverBudget, total = c.pixels.covered;
+  }
+  std::printf("%s\n", fit(format("%-12s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s", fit(printable(run.scene), 12).c_str(),
+                                 backendText(run.backend).c_str(), c.name.c_str(), c.pass() ? "pass" : "FAIL", max.c_str(),
+                                 mean.c_str(), fraction(c.maxErrorOverBudget()).c_str(),
+                                 (std::to_string(over) + "/" + std::to_string(total)).c_str(), budgetOf(c))).c_str());
+  for (const std::string& l : wrap(checkDetail(c), "    ", "    ")) std::printf("%s\n", l.c_str());
+}
+
+// The CPU-side facts of a scene (once per scene) and what each run skipped or measured
+// against a file's own tangents.
+void printRunNotes(const CompareRun& run, bool firstBackend) {
+  const ComparisonReport& r = run.report;
+  const std::string head = fit(printable(run.scene), 12) + " " + backendText(run.backend) + ": ";
+  if (firstBackend)
+    std::printf("%s\n", fit(format("%-12s frame budget %.2e rad; kilgard vs lengyel (cpu, double): T max %.3f° mean %.3f°, "
+                                   "B max %.3f° mean %.3f°", fit(printable(run.scene), 12).c_str(), r.budget.maxFrameAngle,
+                                   r.convention.maxTangentDeg, r.convention.meanTangentDeg, r.convention.maxBitangentDeg,
+                                   r.convention.meanBitangentDeg)).c_str());
+  for (const std::string& why : r.skippedChecks)
+    for (const std::string& l : wrap("skipped: " + why, head, "    ")) std::printf("%s\n", l.c_str());
+  for (const AuthoredComparison& c : run.authored)
+    for (const std::string& l : wrap(authoredLine(c), head, "    ")) std::printf("%s\n", l.c_str());
+}
+
+}  // namespace
+
+void printTables(const std::vector<CompareRun>& runs) {
+  printPairTable(runs);
+  std::printf("\n%-12s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s\n", "scene", "backend", "check", "pass", "max", "mean",
+              "max/budget", "over_budget", "budget");
+  for (const CompareRun& run : runs)
+    for (const BudgetCheck& c : run.report.checks) printCheck(run, c);
+  std::printf("\n");
+  for (const CompareRun& run : runs) printRunNotes(run, run.backend == runs.front().backend);
+}
+
+}  // namespace gsb

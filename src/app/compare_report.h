@@ -1,0 +1,40 @@
+// gsbump app: the report of the main job and `gsbump compare`, as text.
+//
+// printSummary opens with the verdict, PASS or FAIL on the first line (the exit code says
+// the same: 0 or 1), then one line per scene and backend: its verdict, its worst budgeted
+// check as a fraction of that check's budget (<= 1 passes), and the convention
+// difference that is expected there, named as such ("gs-kilgard vs gs: 31.0° on sheared
+// UVs, expected"). printTables (--verbose) adds every pair and every check, with the
+// budget that decided each. No line is wider than kMaxColumns (src/app/text.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "check/authored_check.h"
+#include "check/comparison.h"
+#include "platform/context.h"
+
+namespace gsb {
+
+// One scene on one backend, as the report needs it (the images are not kept).
+struct CompareRun {
+  std::string scene;
+  Backend backend = Backend::kEgl;
+  ComparisonReport report;                // images, references and budgets cleared
+  std::vector<AuthoredComparison> authored;  // a mesh file's TANGENTs against gs and cpu
+  std::vector<std::size_t> bumpLeftOut;   // draws drawn without bump mapping
+  std::string conventionCause;            // "sheared UVs", "smooth normals", ... or ""
+  bool pairBudgetRaised = false;          // gs:cpu: the per-pixel budget exceeds the image's somewhere
+};
+
+// Why Kilgard's frame is not Lengyel's on `surface` (the scene as drawn), where they
+// differ by `differenceDeg`: "sheared UVs" where dP/ds and dP/dt of a bump-mapped
+// triangle are that far (half of it or more) from orthogonal, else "smooth normals"
+// where a corner normal is that far from its face normal, else "".
+std::string conventionCause(const Scene& surface, double differenceDeg);
+
+void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir);
+void printTables(const std::vector<CompareRun>& runs);
+
+}  // namespace gsb

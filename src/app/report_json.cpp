@@ -1,0 +1,110 @@
+#include "app/report_json.h"
+
+#include <algorithm>
+
+namespace gsb {
+namespace {
+
+using nlohmann::json;
+
+json angles(const AngleStats& a) { return {{"max_deg", a.maxDeg}, {"mean_deg", a.meanDeg}, {"p99_deg", a.p99Deg}}; }
+
+json pairJson(const PairResult& p) {
+  const auto rgba = [](const std::array<double, 4>& a) { return json::array({a[0], a[1], a[2], a[3]}); };
+  return {{"a", std::string(pathName(p.a))},
+          {"b", std::string(pathName(p.b))},
+          {"expect_equal", p.expectEqual},
+          {"max_abs", rgba(p.diff.maxAbs)},
+          {"mean_abs", rgba(p.diff.meanAbs)},
+          {"pixels_over_tolerance", p.diff.pixelsOverTolerance},
+          {"non_finite", p.diff.nonFinite},
+          {"tolerance", p.diff.tolerance}};
+}
+
+json frameCheckJson(const BudgetCheck& c) {
+  const FrameCheckReport& f = c.frames;
+  json worst = json::array(), fallbacks = json::array();
+  for (const WorstTriangle& w : f.worst)
+    worst.push_back({{"draw", w.draw}, {"triangle", w.triangle}, {"error_over_budget", w.errorOverBudget},
+                     {"tangent_deg", w.tangentDeg}, {"condition", w.condition}, {"alpha", w.alpha}});
+  for (const auto& t : f.fallbackTriangles)
+    fallbacks.push_back({{"draw", t.draw}, {"triangle", t.triangle}, {"fallback", frameFlagNames(t.flags)}});
+  return {{"name", c.name}, {"pass", c.pass()}, {"corners", f.corners}, {"corners_over_budget", f.cornersOverBudget},
+          {"max_error_over_budget", f.maxErrorOverBudget}, {"handedness_mismatches", f.handednessMismatches},
+          {"non_finite", f.nonFinite}, {"tangent", angles(f.tangent)}, {"bitangent", angles(f.bitangent)},
+          {"normal", angles(f.normal)}, {"light", angles(f.light)}, {"view", angles(f.view)},
+          {"worst_triangles", worst}, {"fallback_triangles", fallbacks}, {"flag_mismatches", f.flagMismatches}};
+}
+
+json pixelCheckJson(const BudgetCheck& c) {
+  const PixelCheck& p = c.pixels;
+  return {{"name", c.name}, {"pass", c.pass()}, {"covered_pixels", p.covered}, {"pixels_over_budget", p.pixelsOverBudget},
+          {"non_finite", p.nonFinite}, {"max_abs", p.maxAbs}, {"mean_abs", p.meanAbs},
+          {"max_error_over_budget", p.maxErrorOverBudget}, {"worst_pixel", json::array({p.worstX, p.worstY})}};
+}
+
+json authoredJson(const AuthoredComparison& c) {
+  return {{"method", c.method}, {"corners", c.corners}, {"max_deg", c.maxDeg}, {"mean_deg", c.meanDeg}, {"p95_deg", c.p95Deg},
+          {"handedness_mismatches", c.handednessMismatches}, {"uv_fallback_corners", c.flaggedCorners}};
+}
+
+}  // namespace
+
+json comparisonJson(const CompareRun& run) {
+  const ComparisonReport& r = run.report;
+  json j = {{"scene", run.scene},
+            {"backend", std::string(backendName(run.backend))},
+            {"width", r.width},
+            {"height", r.height},
+            {"frame_budget_rad", r.budget.maxFrameAngle},
+            {"convention",
+             {{"tangent_max_deg", r.convention.maxTangentDeg}, {"tangent_mean_deg", r.convention.meanTangentDeg},
+              {"bitangent_max_deg", r.convention.maxBitangentDeg}, {"bitangent_mean_deg", r.convention.meanBitangentDeg}}},
+            {"pass", r.pass()},
+            {"pairs", json::array()},
+            {"checks", json::array()},
+            {"skipped_checks", r.skippedChecks},
+            // The draws drawn without bump mapping (parts without texcoords): every path
+            // shades them with the same variant, and the pixel checks cover them.
+            {"bump_left_out_draws", run.bumpLeftOut}};
+  for (const PairResult& p : r.pairs) j["pairs"].push_back(pairJson(p));
+  for (const BudgetCheck& c : r.checks) j["checks"].push_back(c.isFrames ? frameCheckJson(c) : pixelCheckJson(c));
+  if (!run.authored.empty()) {
+    j["authored"] = json::array();
+    for (const AuthoredComparison& c : run.authored) j["authored"].push_back(authoredJson(c));
+  }
+  return j;
+}
+
+json comparisonJson(const std::vector<CompareRun>& runs) {
+  if (runs.size() == 1) return comparisonJson(runs.front());
+  json all = json::array();
+  for (const CompareRun& run : runs) all.push_back(comparisonJson(run));
+  const bool pass = std::all_of(runs.begin(), runs.end(), [](const CompareRun& r) { return r.report.pass(); });
+  return {{"runs", all}, {"pass", pass}};
+}
+
+json stabilityJson(const StabilityRow& r, Backend b) {
+  const auto flags = [](int f) { return f < 0 ? std::string("-") : frameFlagNames(f); };
+  return {{"case", r.caseName},
+          {"backend", std::string(backendName(b))},
+          {"path", std::string(pathName(r.path))},
+          {"formulation", r.formulation == Formulation::kRobust ? "robust" : "naive"},
+          {"condition", r.condition},
+          {"expected_fallback", flags(r.expectedFlags)},
+          {"gs_fallback", flags(r.gsFlags)},
+          {"cpu_fallback", flags(r.cpuFlags)},
+          {"gs_error_deg", r.gsErrorDeg},
+          {"cpu_error_deg", r.cpuErrorDeg},
+          {"input_error_deg", r.inputErrorDeg},
+          {"error_over_budget", r.maxErrorOverBudget},
+          {"nan_frames_gs", r.nanFramesGs},
+          {"nan_frames_cpu", r.nanFramesCpu},
+          {"nan_pixels_gs", r.nanPixelsGs},
+          {"nan_pixels_cpu", r.nanPixelsCpu},
+          {"changed_pixels_gs", r.changedPixelsGs},
+          {"changed_pixels_cpu", r.changedPixelsCpu},
+          {"verdict", r.verdict}};
+}
+
+}  // namespace gsb

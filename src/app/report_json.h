@@ -1,0 +1,25 @@
+// gsbump app: the JSON that `compare --json`, the main job's --json and `stability --json`
+// print, through nlohmann::json: strings escaped (a mesh file's name is the scene's),
+// non-finite numbers as null. Field names are in docs/formats.md.
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/compare_report.h"
+#include "check/stability.h"
+
+namespace gsb {
+
+// One scene on one backend: scene, backend, width, height, frame_budget_rad, convention,
+// pass, pairs, checks, bump_left_out_draws and, for a mesh file with TANGENTs, authored.
+nlohmann::json comparisonJson(const CompareRun& run);
+
+// The runs: one run is its own object, more are {"runs": [...], "pass": ...}.
+nlohmann::json comparisonJson(const std::vector<CompareRun>& runs);
+
+// One row of the stability battery.
+nlohmann::json stabilityJson(const StabilityRow& row, Backend backend);
+
+}  // namespace gsb
