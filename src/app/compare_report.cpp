@@ -10,7 +10,17 @@
 namespace gsb {
 namespace {
 
-constexpr std::size_t kSceneColumns = 12;  // a longer scene name (a mesh file's) is cut
+constexpr std::size_t kSceneColumns = 20;  // a longer scene name (a mesh file's) is cut
+
+// A run's scene name as printed: one line, at most kSceneColumns columns.
+std::string sceneText(const CompareRun& run) { return fit(printable(run.scene), kSceneColumns); }
+
+// The scene column: as wide as the longest name printed.
+int sceneWidth(const std::vector<CompareRun>& runs) {
+  std::size_t w = 5;
+  for (const CompareRun& run : runs) w = std::max(w, columns(sceneText(run)));
+  return int(w);
+}
 
 std::string backendText(Backend b) { return std::string(backendName(b)); }
 
@@ -48,13 +58,27 @@ std::string pairBudget(const CompareRun& run, const PairResult& p) {
   return run.pairBudgetRaised ? "image|pixel" : "image";
 }
 
-std::string runLine(const CompareRun& run, std::size_t sceneWidth) {
+// The worst-check column: as wide as the longest name it holds.
+int checkWidth(const std::vector<CompareRun>& runs) {
+  std::size_t w = 0;
+  for (const CompareRun& run : runs)
+    if (const BudgetCheck* c = worstCheck(run.report)) w = std::max(w, c->name.size());
+  return int(w);
+}
+
+// How a pair expected equal failed: its pixels over the tolerance, or no finite tolerance.
+std::string pairOver(const PairResult& p) {
+  if (!std::isfinite(p.diff.tolerance)) return "no finite tolerance";
+  return std::to_string(p.diff.pixelsOverTolerance + p.diff.nonFinite) + " px";
+}
+
+std::string runLine(const CompareRun& run, std::size_t sceneWidth, int checkWidth) {
   const ComparisonReport& r = run.report;
   const BudgetCheck* w = worstCheck(r);
-  std::string scene = fit(printable(run.scene), kSceneColumns);
+  std::string scene = sceneText(run);
   scene += std::string(sceneWidth > columns(scene) ? sceneWidth - columns(scene) : 0, ' ');
   std::string line = format("%s %-6s %-4s ", scene.c_str(), backendText(run.backend).c_str(), r.pass() ? "pass" : "FAIL");
-  line += w ? format("%s of budget %-27s", fraction(w->maxErrorOverBudget()).c_str(), w->name.c_str()) : "no budgeted check";
+  line += w ? format("%s of budget %-*s", fraction(w->maxErrorOverBudget()).c_str(), checkWidth, w->name.c_str()) : "no budgeted check";
   std::vector<std::string> notes;
   // What else failed, counted (--verbose lists it): the checks, then the pairs with the
   // first one's pixels over its tolerance.
@@ -64,11 +88,11 @@ std::string runLine(const CompareRun& run, std::size_t sceneWidth) {
   if (othersFailed || pairsFailed)
     notes.push_back(format("%+d check%s, %d pair%s over", int(othersFailed), othersFailed == 1 ? "" : "s", int(pairsFailed),
                            pairsFailed == 1 ? "" : "s") +
-                    (pairsFailed ? " (" + pairName(*firstPair) + ": " + std::to_string(firstPair->diff.pixelsOverTolerance) + " px)" : ""));
+                    (pairsFailed ? " (" + pairName(*firstPair) + ": " + pairOver(*firstPair) + ")" : ""));
   if (const PairResult* k = findPair(r, Path::kGsKilgard, Path::kGs); k && !k->expectEqual)
     notes.push_back(format("gs-kilgard vs gs: %.1f°", std::max(r.convention.maxTangentDeg, r.convention.maxBitangentDeg)) +
                     (run.conventionCause.empty() ? "" : " on " + run.conventionCause) + ", expected");
-  if (!r.skippedChecks.empty()) notes.push_back(std::to_string(r.skippedChecks.size()) + " checks skipped (see --verbose)");
+  if (!r.skippedChecks.empty()) notes.push_back(std::to_string(r.skippedChecks.size()) + " skipped");
   std::string tail;
   for (const std::string& n : notes) tail += (tail.empty() ? " " : "; ") + n;
   while (line.size() > 1 && line.back() == ' ' && tail.empty()) line.pop_back();
@@ -94,37 +118,26 @@ std::string byDesign(const std::vector<CompareRun>& runs) {
 }  // namespace
 
 std::string conventionCause(const Scene& surface, double differenceDeg) {
-  double shearDeg = 0, normalDeg = 0;  // largest over the bump-mapped triangles
+  double shearDeg = 0;  // largest over the bump-mapped triangles
   for (const Draw& d : surface.draws) {
     if (!d.bump) continue;
     const Mesh& m = surface.meshes[std::size_t(d.mesh)];
     for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3) {
-      glm::dvec3 p[3], n[3];
+      glm::dvec3 p[3];
       glm::dvec2 w[3];
-      for (int c = 0; c < 3; ++c) {
-        const std::uint32_t v = m.indices[i + std::size_t(c)];
-        p[c] = m.positions[v], w[c] = m.texcoords[v], n[c] = m.normals.empty() ? glm::dvec3(0) : glm::dvec3(m.normals[v]);
-      }
+      for (int c = 0; c < 3; ++c) p[c] = m.positions[m.indices[i + std::size_t(c)]], w[c] = m.texcoords[m.indices[i + std::size_t(c)]];
       const TriangleDerivatives<double> t = lengyelTriangle(p[0], p[1], p[2], w[0], w[1], w[2]);
       if (const double a = angleDegrees(t.sdir, t.tdir); std::isfinite(a)) shearDeg = std::max(shearDeg, std::abs(90.0 - a));
-      const glm::dvec3 face = glm::cross(p[1] - p[0], p[2] - p[0]);
-      for (int c = 0; c < 3; ++c)
-        if (const double a = angleDegrees(n[c], face); std::isfinite(a)) normalDeg = std::max(normalDeg, a);
     }
   }
-  // Both conventions orthogonalise against the same corner normal, so the UV shear is
-  // what they differ by first (the torus: 2.80 degrees of shear, 2.87 of difference);
-  // the normals are named only where the shear cannot explain half of the difference.
-  if (shearDeg >= 0.5 * differenceDeg) return "sheared UVs";
-  return normalDeg >= 0.5 * differenceDeg ? "smooth normals" : "";
+  return shearDeg >= 0.5 * differenceDeg ? "sheared UVs" : "";
 }
 
 void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir) {
-  std::size_t failed = 0, sceneWidth = 5;
+  std::size_t failed = 0;
   double worst = 0;
   std::string worstWhere, failedNames;
   for (const CompareRun& run : runs) {
-    sceneWidth = std::max(sceneWidth, std::min(kSceneColumns, columns(printable(run.scene))));
     if (!run.report.pass()) failed++, failedNames += (failedNames.empty() ? "" : ", ") + printable(run.scene) + " " + backendText(run.backend);
     if (const BudgetCheck* w = worstCheck(run.report); w && !(w->maxErrorOverBudget() <= worst))
       worst = w->maxErrorOverBudget(), worstWhere = w->name + ", " + printable(run.scene) + " " + backendText(run.backend);
@@ -138,7 +151,7 @@ void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir
     std::printf("%s\n", fit("PASS: every equivalence check within its budget in " + count + "; worst " + fraction(worst) +
                             " of budget (" + worstWhere + ")").c_str());
   }
-  for (const CompareRun& run : runs) std::printf("%s\n", runLine(run, sceneWidth).c_str());
+  for (const CompareRun& run : runs) std::printf("%s\n", runLine(run, std::size_t(sceneWidth(runs)), checkWidth(runs)).c_str());
   if (const std::string d = byDesign(runs); !d.empty())
     for (const std::string& l : wrap(d, "differ by design, not checked: ", "  ")) std::printf("%s\n", l.c_str());
   for (const std::string& l : wrap("images, difference maps and heat maps in " + printable(outDir) +
@@ -149,15 +162,16 @@ void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir
 namespace {
 
 void printPairTable(const std::vector<CompareRun>& runs) {
-  std::printf("\n%-12s %-7s %-15s %-7s %-26s %-8s %8s %s\n", "scene", "backend", "pair", "verdict", "max_abs(r,g,b)",
+  const int w = sceneWidth(runs);
+  std::printf("\n%-*s %-7s %-15s %-7s %-26s %-8s %8s %s\n", w, "scene", "backend", "pair", "verdict", "max_abs(r,g,b)",
               "mean_abs", "over_tol", "tolerance (budget)");
   for (const CompareRun& run : runs)
     for (const PairResult& p : run.report.pairs) {
       const DiffStats& d = p.diff;
       const double mean = std::max({d.meanAbs[0], d.meanAbs[1], d.meanAbs[2]});
       const char* verdict = !p.expectEqual ? "differs" : p.pass() ? "equal" : "FAIL";
-      std::printf("%s\n", fit(format("%-12s %-7s %-15s %-7s %.2e,%.2e,%.2e %.2e %8lld %.2e (%s)",
-                                     fit(printable(run.scene), 12).c_str(), backendText(run.backend).c_str(),
+      std::printf("%s\n", fit(format("%-*s %-7s %-15s %-7s %.2e,%.2e,%.2e %.2e %8lld %.2e (%s)", w,
+                                     sceneText(run).c_str(), backendText(run.backend).c_str(),
                                      pairName(p).c_str(), verdict, d.maxAbs[0], d.maxAbs[1], d.maxAbs[2], mean,
                                      static_cast<long long>(d.pixelsOverTolerance), d.tolerance,
                                      pairBudget(run, p).c_str())).c_str());
@@ -181,7 +195,7 @@ std::string checkDetail(const BudgetCheck& c) {
   return s;
 }
 
-void printCheck(const CompareRun& run, const BudgetCheck& c) {
+void printCheck(const CompareRun& run, const BudgetCheck& c, int w) {
   std::string max, mean;
   std::size_t over = 0, total = 0;
   if (c.isFrames) {
@@ -193,7 +207,7 @@ void printCheck(const CompareRun& run, const BudgetCheck& c) {
     max = format("%.2e", c.pixels.maxAbs), mean = format("%.2e", c.pixels.meanAbs);
     over = c.pixels.pixelsOverBudget, total = c.pixels.covered;
   }
-  std::printf("%s\n", fit(format("%-12s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s", fit(printable(run.scene), 12).c_str(),
+  std::printf("%s\n", fit(format("%-*s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s", w, sceneText(run).c_str(),
                                  backendText(run.backend).c_str(), c.name.c_str(), c.pass() ? "pass" : "FAIL", max.c_str(),
                                  mean.c_str(), fraction(c.maxErrorOverBudget()).c_str(),
                                  (std::to_string(over) + "/" + std::to_string(total)).c_str(), budgetOf(c))).c_str());
@@ -202,12 +216,12 @@ void printCheck(const CompareRun& run, const BudgetCheck& c) {
 
 // The CPU-side facts of a scene (once per scene) and what each run skipped or measured
 // against a file's own tangents.
-void printRunNotes(const CompareRun& run, bool firstBackend) {
+void printRunNotes(const CompareRun& run, bool firstBackend, int w) {
   const ComparisonReport& r = run.report;
-  const std::string head = fit(printable(run.scene), 12) + " " + backendText(run.backend) + ": ";
+  const std::string head = sceneText(run) + " " + backendText(run.backend) + ": ";
   if (firstBackend)
-    std::printf("%s\n", fit(format("%-12s frame budget %.2e rad; kilgard vs lengyel (cpu, double): T max %.3f° mean %.3f°, "
-                                   "B max %.3f° mean %.3f°", fit(printable(run.scene), 12).c_str(), r.budget.maxFrameAngle,
+    std::printf("%s\n", fit(format("%-*s frame budget %.2e rad; kilgard vs lengyel (cpu, double): T max %.3f° mean %.3f°, "
+                                   "B max %.3f° mean %.3f°", w, sceneText(run).c_str(), r.budget.maxFrameAngle,
                                    r.convention.maxTangentDeg, r.convention.meanTangentDeg, r.convention.maxBitangentDeg,
                                    r.convention.meanBitangentDeg)).c_str());
   for (const std::string& why : r.skippedChecks)
@@ -220,12 +234,13 @@ void printRunNotes(const CompareRun& run, bool firstBackend) {
 
 void printTables(const std::vector<CompareRun>& runs) {
   printPairTable(runs);
-  std::printf("\n%-12s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s\n", "scene", "backend", "check", "pass", "max", "mean",
+  const int w = sceneWidth(runs);
+  std::printf("\n%-*s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s\n", w, "scene", "backend", "check", "pass", "max", "mean",
               "max/budget", "over_budget", "budget");
   for (const CompareRun& run : runs)
-    for (const BudgetCheck& c : run.report.checks) printCheck(run, c);
+    for (const BudgetCheck& c : run.report.checks) printCheck(run, c, w);
   std::printf("\n");
-  for (const CompareRun& run : runs) printRunNotes(run, run.backend == runs.front().backend);
+  for (const CompareRun& run : runs) printRunNotes(run, run.backend == runs.front().backend, w);
 }
 
 }  // namespace gsb

@@ -24,14 +24,16 @@ struct CompareRun {
   ComparisonReport report;                // images, references and budgets cleared
   std::vector<AuthoredComparison> authored;  // a mesh file's TANGENTs against gs and cpu
   std::vector<std::size_t> bumpLeftOut;   // draws drawn without bump mapping
-  std::string conventionCause;            // "sheared UVs", "smooth normals", ... or ""
+  std::string conventionCause;            // "sheared UVs" or ""
   bool pairBudgetRaised = false;          // gs:cpu: the per-pixel budget exceeds the image's somewhere
 };
 
 // Why Kilgard's frame is not Lengyel's on `surface` (the scene as drawn), where they
 // differ by `differenceDeg`: "sheared UVs" where dP/ds and dP/dt of a bump-mapped
-// triangle are that far (half of it or more) from orthogonal, else "smooth normals"
-// where a corner normal is that far from its face normal, else "".
+// triangle are half of that or more from orthogonal, else "". (Both frames are
+// orthogonalised against the same corner normal, so smooth normals alone do not part
+// them: a cylinder with a rectangular chart gives 0°. The torus's flat triangles are
+// trapezoid halves, 2.80° from orthogonal; the frames differ there by 2.87°.)
 std::string conventionCause(const Scene& surface, double differenceDeg);
 
 void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir);
