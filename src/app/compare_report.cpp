@@ -148,7 +148,7 @@ void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir
     std::printf("%s\n", columns(named) <= kMaxColumns ? named.c_str()
                                                       : format("FAIL: %zu of %s over budget (the FAIL lines)", failed, count.c_str()).c_str());
   } else {
-    std::printf("%s\n", fit("PASS: every equivalence check within its budget in " + count + "; worst " + fraction(worst) +
+    std::printf("%s\n", fit("PASS: " + count + ", every check within budget; worst " + fraction(worst) +
                             " of budget (" + worstWhere + ")").c_str());
   }
   for (const CompareRun& run : runs) std::printf("%s\n", runLine(run, std::size_t(sceneWidth(runs)), checkWidth(runs)).c_str());
@@ -219,11 +219,13 @@ void printCheck(const CompareRun& run, const BudgetCheck& c, int w) {
 void printRunNotes(const CompareRun& run, bool firstBackend, int w) {
   const ComparisonReport& r = run.report;
   const std::string head = sceneText(run) + " " + backendText(run.backend) + ": ";
-  if (firstBackend)
-    std::printf("%s\n", fit(format("%-*s frame budget %.2e rad; kilgard vs lengyel (cpu, double): T max %.3f° mean %.3f°, "
-                                   "B max %.3f° mean %.3f°", w, sceneText(run).c_str(), r.budget.maxFrameAngle,
-                                   r.convention.maxTangentDeg, r.convention.meanTangentDeg, r.convention.maxBitangentDeg,
-                                   r.convention.meanBitangentDeg)).c_str());
+  if (firstBackend) {
+    const std::string text = format("frame budget %.3g rad; kilgard vs lengyel (double): T max %.3f° mean %.3f°, B max %.3f° mean %.3f°",
+                                    r.budget.maxFrameAngle, r.convention.maxTangentDeg, r.convention.meanTangentDeg,
+                                    r.convention.maxBitangentDeg, r.convention.meanBitangentDeg);
+    const std::string scene = sceneText(run) + std::string(std::size_t(w) > columns(sceneText(run)) ? std::size_t(w) - columns(sceneText(run)) : 0, ' ');
+    for (const std::string& l : wrap(text, scene + " ", "    ")) std::printf("%s\n", l.c_str());
+  }
   for (const std::string& why : r.skippedChecks)
     for (const std::string& l : wrap("skipped: " + why, head, "    ")) std::printf("%s\n", l.c_str());
   for (const AuthoredComparison& c : run.authored)
