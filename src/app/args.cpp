@@ -29,6 +29,7 @@ Result<Args> parseArgs(int argc, char** argv, int first, const CommandSpec& spec
       a.help = true;
       return a;
     }
+    if (arg.size() > 1 && arg[0] == '-' && arg[1] != '-') return usage("unknown option '" + arg + "' for '" + commandLabel(spec) + "'");
     if (arg.rfind("--", 0) != 0) {
       if (!spec.positional || a.positional)
         return usage("unexpected argument '" + arg + "' for '" + commandLabel(spec) + "' (options start with --)");

@@ -51,7 +51,8 @@ struct Args {
 };
 
 // Parses argv[first..argc) against `spec`. `--key value` and `--key=value` for options
-// with a value, `--flag` for flags; -h or --help anywhere stops parsing with `help` set.
+// with a value, `--flag` for flags; -h or --help anywhere stops parsing with `help` set;
+// any other word starting with one dash is an unknown option.
 // An option another command declares (`known`) is "--X does not apply to 'CMD'"; one
 // that no command declares is "unknown option '--X' for 'CMD'"; both name `gsbump help CMD`.
 Result<Args> parseArgs(int argc, char** argv, int first, const CommandSpec& spec, const std::set<std::string>& known);

@@ -186,7 +186,7 @@ Status writeBenchFiles(const fs::path& dir, const std::vector<BenchRow>& rows, c
   return Status::ok();
 }
 
-// Displacement against bump mapping (src/app/bench_displacement.h): table, CSV and plot.
+// Displacement against bump mapping (src/check/bench_displacement.h): table, CSV and plot.
 Status benchDisplacement(Renderer& renderer, const BenchOptions& o, const fs::path& dir, std::string& files) {
   auto disp = runDisplacementBench(renderer, o);
   if (!disp.isOk()) return disp.status();

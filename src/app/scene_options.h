@@ -1,7 +1,8 @@
 // gsbump app: the scene options every command that builds a scene shares (--tess,
 // --bump-strength, --displace, --detail-bump, --shadows, --mesh, --normal-map,
 // --height-map), parsed and loaded once, so render, compare, demo and study read them
-// the same way. Each command's requireOnly list says which of them it accepts.
+// the same way. Each command's row of the command table (app/command_table.cpp) says
+// which of them it accepts.
 #pragma once
 
 #include "app/args.h"

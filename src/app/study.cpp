@@ -230,7 +230,7 @@ int runStudy(const Args& a) {
   auto backend = backendOf(a);
   if (!backend.isOk()) return fail(backend.status());
   if (Status st = checkOutputDir(*out); !st) return fail(makeError(st.code, "--out: " + st.message));  // before any work
-  auto options = sceneOptionsOf(a);  // --tess, --mesh (requireOnly keeps the rest out)
+  auto options = sceneOptionsOf(a);  // --tess, --mesh (the command table keeps the rest out)
   if (!options.isOk()) return fail(options.status());
   auto built = io::buildSceneOrMesh(*sceneName, options.value());
   if (!built.isOk()) return fail(built.status());

@@ -53,7 +53,6 @@ def check_report(rc, out, what, runs):
 
 
 def report(tmp):
-    scenes = run("scenes")[1].split()[::1]
     names = [line.split()[0] for line in run("scenes")[1].splitlines()]
     rc, out, _ = run("--size", "64x64", "--out-dir", os.path.join(tmp, "main"))
     per_run = check_report(rc, out, "gsbump", 2 * len(names))
@@ -99,6 +98,8 @@ def help_(tmp):
         rc, out, err = run(cmd, "--no-such-option")
         check(rc == 2 and "'--no-such-option'" in err and err.count("\n") == 1 and not out,
               f"{cmd} --no-such-option: exit {rc}, one line naming it: {err.strip()!r}")
+        rc, out, err = run(cmd, "-q")
+        check(rc == 2 and "'-q'" in err and not out, f"{cmd} -q: exit {rc}, naming it: {err.strip()!r}")
         if cmd not in ("help", "scenes"):  # an option of another command is named as not applying
             rc, _, err = run(cmd, "--quick" if cmd != "bench" else "--json")
             check(rc == 2 and "does not apply to" in err, f"{cmd}: another command's option: {err.strip()!r}")
