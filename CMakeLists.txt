@@ -56,6 +56,8 @@ add_library(gsbump_core STATIC
   src/core/status.cpp
   src/core/mesh.cpp
   src/core/path.cpp
+  src/core/up_frame.cpp
+  src/core/method_tangents.cpp
   src/core/tangent_frame.cpp
   src/core/fast_tangents.cpp
   src/core/torus.cpp

@@ -3,7 +3,9 @@
 // tangent-space vectors. Same lib functions, so what is shown is the gs paths' frame.
 //   GSB_PATH_GS          robust Lengyel setup (robustTriangle, robustTangent, lengyelFrame)
 //   GSB_PATH_GS_KILGARD  robust Kilgard setup (robustTriangle, robustKilgardFrame)
+//   GSB_PATH_UP          'tangent = up' setup (robustTriangle, upFrame, lengyelFrame)
 #include "lib/tangent_frame.glsl"
+#include "lib/up_frame.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
@@ -43,8 +45,16 @@ void main() {
     f[i] = kc.rows;
     flags |= kc.flags;
   }
+#elif defined(GSB_PATH_UP)
+  RobustTriangle rt = robustTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
+                                     gs_in[0].uv, gs_in[1].uv, gs_in[2].uv);
+  for (int i = 0; i < 3; ++i) {
+    RobustCorner uc = upFrame(gs_in[i].normal, rt);
+    f[i] = lengyelFrame(uc.normal, uc.tangent);
+    flags |= uc.flags;
+  }
 #else
-#error "debug_frame.geom needs GSB_PATH_GS or GSB_PATH_GS_KILGARD"
+#error "debug_frame.geom needs GSB_PATH_GS, GSB_PATH_GS_KILGARD or GSB_PATH_UP"
 #endif
   float handedness = dot(cross(f[0].t, f[0].b), f[0].n) < 0.0 ? -1.0 : 1.0;
   for (int i = 0; i < 3; ++i) {

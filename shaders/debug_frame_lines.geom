@@ -2,7 +2,9 @@
 // frame the gs paths build there, T red, B green, N blue. The frame is built around
 // the mean of the corner normals, with the same lib functions as tangent_setup.geom.
 //   GSB_PATH_GS          robust Lengyel setup;  GSB_PATH_GS_KILGARD  Kilgard's gradients
+//   GSB_PATH_UP          'tangent = up' (upFrame)
 #include "lib/tangent_frame.glsl"
+#include "lib/up_frame.glsl"
 
 layout(triangles) in;
 layout(line_strip, max_vertices = 6) out;
@@ -41,8 +43,12 @@ void main() {
 #elif defined(GSB_PATH_GS_KILGARD)
   KilgardGradients g = kilgardGradients(p0, p1, p2, gs_in[0].uv, gs_in[1].uv, gs_in[2].uv);
   FrameRows f = kilgardFrame(normalize(nMean), g.cn, g.dn);
+#elif defined(GSB_PATH_UP)
+  RobustTriangle rt = robustTriangle(p0, p1, p2, gs_in[0].uv, gs_in[1].uv, gs_in[2].uv);
+  RobustCorner uc = upFrame(nMean, rt);
+  FrameRows f = lengyelFrame(uc.normal, uc.tangent);
 #else
-#error "debug_frame_lines.geom needs GSB_PATH_GS or GSB_PATH_GS_KILGARD"
+#error "debug_frame_lines.geom needs GSB_PATH_GS, GSB_PATH_GS_KILGARD or GSB_PATH_UP"
 #endif
   float len = u_lineScale * sqrt(0.5 * length(cross(p1 - p0, p2 - p0)));
   segment(mid, len * f.t, vec3(1.0, 0.0, 0.0));

@@ -5,6 +5,8 @@
 //                        robust formulation (GSB_NAIVE: Lengyel's text as written)
 //   GSB_PATH_GS_KILGARD  Kilgard 2007: normalised texcoord gradients crossed with the normal, in
 //                        the robust formulation (GSB_NAIVE: as published)
+//   GSB_PATH_UP          the lecture's 'tangent = up' rule (lib/up_frame.glsl), handedness from
+//                        the texcoords; robust only
 //   GSB_DISPLACE         the vertex stage displaced the corners: the normal is the displaced
 //                        triangle's own, cross(p1 - p0, p2 - p0) (src/core/displacement.h)
 //   GSB_SHADOW           also emit the light-0 shadow-map coordinate (lib/tangent_space_outputs.glsl)
@@ -12,6 +14,7 @@
 //   GSB_CAPTURE          also write the frame and the emitted vectors to transform feedback
 //   GSB_FAULT_*          a known bug, injected to show the equivalence checks catch it
 #include "lib/tangent_frame.glsl"
+#include "lib/up_frame.glsl"
 #include "lib/tangent_space_outputs.glsl"
 
 layout(triangles) in;
@@ -62,8 +65,11 @@ void main() {
 #elif defined(GSB_PATH_GS_KILGARD)
   RobustTriangle rt = robustTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
                                      gs_in[0].uv, w1, w2);
+#elif defined(GSB_PATH_UP) && !defined(GSB_NAIVE)
+  RobustTriangle rt = robustTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
+                                     gs_in[0].uv, w1, w2);
 #else
-#error "tangent_setup.geom needs GSB_PATH_GS or GSB_PATH_GS_KILGARD"
+#error "tangent_setup.geom needs GSB_PATH_GS, GSB_PATH_GS_KILGARD or GSB_PATH_UP (up has no naive formulation)"
 #endif
 #ifdef GSB_DISPLACE
   // C++: faceNormal(). Unnormalised; robustTangent and robustKilgardFrame normalise it (or fall back).
@@ -86,6 +92,9 @@ void main() {
     vec4 tangent = rc.tangent;
     vec3 sdir = rt.sdir;
     flags = rc.flags;
+#elif defined(GSB_PATH_UP)
+    RobustCorner uc = upFrame(cornerNormal[i], rt);
+    flags = uc.flags;
 #elif defined(GSB_NAIVE)
     vec3 n = normalize(cornerNormal[i]);
 #else
@@ -99,6 +108,8 @@ void main() {
     tangent.xyz = sdir - n * dot(n, sdir);  // fault: the projected tangent is not normalised
 #endif
     FrameRows f = lengyelFrame(n, tangent);
+#elif defined(GSB_PATH_UP)
+    FrameRows f = lengyelFrame(uc.normal, uc.tangent);
 #elif defined(GSB_NAIVE)
     FrameRows f = kilgardFrame(n, g.cn, g.dn);
 #else

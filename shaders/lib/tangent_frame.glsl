@@ -91,6 +91,8 @@ const int kFlagFromBitangent = 8;
 const int kFlagBasisFromNormal = 16;
 const int kFlagUnperturbed = 32;
 const int kFlagFromTangent = 64;
+// --- 'tangent = up' method (lib/up_frame.glsl); shared with src/core/tangent_frame.h
+const int kFlagUpParallel = 128;
 
 struct RobustTriangle {
   vec3 sdir;        // along dP/ds (any positive length)

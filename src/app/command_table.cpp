@@ -2,6 +2,7 @@
 // command's options from its row; `gsbump help CMD` prints the same row.
 #include <algorithm>
 #include <cstdio>
+#include <deque>
 #include <string>
 
 #include "app/commands.h"
@@ -10,9 +11,24 @@
 #include "app/study.h"
 #include "app/text.h"
 #include "app/tangents_cmd.h"
+#include "core/path.h"
 
 namespace gsb {
 namespace {
+
+// A string the table's const char* fields may point at for the program's lifetime.
+const char* keep(std::string s) {
+  static std::deque<std::string> kept;
+  return kept.emplace_back(std::move(s)).c_str();
+}
+
+// The methods with a naive formulation, from the method registry (core/path.h).
+std::string naiveMethods() {
+  std::string s;
+  for (const Method& m : kMethods)
+    if (m.naive) s += (s.empty() ? "" : ", ") + std::string(m.name);
+  return s;
+}
 
 // Options several commands share, with the same meaning in each.
 const OptionSpec kBackend{"backend", "egl|osmesa", "headless GL 4.5 core backend (default egl; never switched)"};
@@ -33,7 +49,7 @@ const OptionSpec kShadows{"shadows", nullptr, "a shadow map for light 0, used by
 const OptionSpec kOrbit{"orbit", "YAW,PITCH,DIST", "camera around the scene's target, degrees and units"};
 const OptionSpec kLight{"light", "X,Y,Z", "world position of the first light"};
 const OptionSpec kFormulation{"formulation", "robust|naive",
-                              "frame setup of gs, gs-kilgard and cpu (default robust; naive = as published)"};
+                              keep("frame setup of " + naiveMethods() + " (default robust; naive = as published)")};
 const OptionSpec kGlDebug{"gl-debug", nullptr, "KHR_debug output; high-severity messages fail the run"};
 const OptionSpec kVerbose{"verbose", nullptr, "log the context and GL_VENDOR / RENDERER / VERSION"};
 const OptionSpec kVerboseTables{"verbose", nullptr,
@@ -61,7 +77,7 @@ std::vector<CommandSpec> buildTable() {
   t.push_back({"scenes", "", "list the scenes", {kBackend}, cmdScenes});
   t.push_back({"render", "--scene S|--mesh FILE --path P --out FILE.png [--size WxH]",
                "render one scene through one path to a PNG (--out - writes it to stdout)",
-               {kScene, kMesh, {"path", "P", "gs, gs-kilgard, cpu, cpu-smooth, analytic (torus only), derivative"},
+               {kScene, kMesh, {"path", "P", keep(methodList(kInRender) + " (analytic: torus only)")},
                 {"out", "FILE.png", "the image; an existing FIFO or device is written through, a symlink followed"},
                 kSize, kBackend, kTess, kNormalMap, kHeightMap, kBumpStrength, kDisplace, kDetailBump, kShadows, kStrict,
                 kOrbit, kLight, kFormulation, kGlDebug, kVerbose},
@@ -99,9 +115,9 @@ std::vector<CommandSpec> buildTable() {
                 {"size", "WxH", "image size (default 256x256, at most 4096x4096)"}, kBackend, kTess, kStrict, kGlDebug,
                 kVerbose},
                runStudy});
-  t.push_back({"tangents", "MESH --method cpu|cpu-smooth|gs|gs-kilgard --out FILE [--strict]",
+  t.push_back({"tangents", "MESH --method M --out FILE [--strict]",
                "export tangents with handedness: FILE.csv and FILE.gltf (docs/formats.md)",
-               {{"method", "M", "cpu, cpu-smooth, gs or gs-kilgard"},
+               {{"method", "M", keep(methodList(kInTangents))},
                 {"out", "FILE", "FILE.csv and FILE.gltf (FILE.glb: a GLB instead of the glTF)"}, kStrict, kBackend,
                 kGlDebug, kVerbose},
                runTangents, "MESH"});
@@ -160,8 +176,9 @@ void printOverview() {
     std::printf("%*s%s\n", *c.synopsis ? 19 : 0, "", summary.c_str());
   }
   std::printf("\n`gsbump help CMD` or `gsbump CMD --help` lists a command's options.\n"
-              "paths: gs, gs-kilgard, cpu, cpu-smooth, analytic (torus only), derivative\n"
-              "exit codes: 0 ok, 1 failed check or GL failure, 2 usage or input error, 3 no GL context\n");
+              "paths (the method registry, core/path.h):\n%s"
+              "exit codes: 0 ok, 1 failed check or GL failure, 2 usage or input error, 3 no GL context\n",
+              methodHelp(kInRender).c_str());
 }
 
 int runHelp(const Args& a) {

@@ -32,8 +32,9 @@ int cmdRender(const Args& a) {
   const auto scene = a.get("scene"), path = a.get("path"), out = a.get("out");
   if ((!scene && !a.has("mesh")) || !path || !out)
     return fail(makeError(ErrorCode::kUsage, "render needs --scene, --path and --out (or --mesh FILE instead of --scene)"));
-  const auto p = parsePath(*path);
-  if (!p) return fail(makeError(ErrorCode::kUsage, "--path: unknown path '" + *path + "' (known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative)"));
+  const MethodLookup found = findMethod(*path, kInRender, "--path");
+  if (!found.path) return fail(makeError(ErrorCode::kUsage, found.error));
+  const std::optional<Path> p = found.path;
   auto size = sizeOf(a, {512, 512}, 8192);
   if (!size.isOk()) return fail(size.status());
   auto backend = backendOf(a);

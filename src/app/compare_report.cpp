@@ -112,6 +112,15 @@ std::string byDesign(const std::vector<CompareRun>& runs) {
   add(smooth, "cpu-smooth vs cpu (tangents averaged per vertex)");
   add(analytic, "analytic vs cpu (the per-triangle discretisation)");
   add(derivative, "derivative vs gs (screen-space derivatives)");
+  // Every other pair the method registry marks different by design (up vs gs), with its reason.
+  for (const Method& m : kMethods)
+    for (const Pairing& q : m.pairs) {
+      if (q.expect != PairExpectation::kDiffersByDesign || m.id == Path::kAnalytic || m.id == Path::kDerivative) continue;
+      bool differed = false;
+      for (const CompareRun& run : runs)
+        if (const PairResult* p = findPair(run.report, m.id, q.with)) differed |= p->diff.pixelsOverTolerance > 0;
+      add(differed, (std::string(m.name) + " vs " + std::string(pathName(q.with)) + " (" + std::string(q.condition) + ")").c_str());
+    }
   return s;
 }
 

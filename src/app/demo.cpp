@@ -172,7 +172,8 @@ Path nextPath(Path p, int step, bool analytic) {
   const int n = int(all.size());
   int i = int(std::find(all.begin(), all.end(), p) - all.begin());
   do i = ((i + step) % n + n) % n;
-  while (all[std::size_t(i)] == Path::kAnalytic && !analytic);
+  while (!(method(all[std::size_t(i)]).available & kInDemo) ||
+         ((method(all[std::size_t(i)]).needs & kNeedsAnalyticSurface) && !analytic));
   return all[std::size_t(i)];
 }
 
@@ -385,6 +386,15 @@ std::string sci(double v) {
 Result<DemoImage> renderDemoView(Renderer& renderer, DebugViews& debug, const Scene& scene, DemoView view, Path path,
                                  Path diffPath, int width, int height) {
   DemoImage out;
+  const bool debugView = view == DemoView::kNormalMap || view == DemoView::kHandedness || view == DemoView::kFrames ||
+                         view == DemoView::kFallback;
+  if (debugView && !method(path).frameShownAs) {  // said on the overlay, never another method's frame
+    auto img = renderer.render(scene, path, width, height);
+    if (!img.isOk()) return img.status();
+    out.image = std::move(img.value());
+    out.note = noFrameView(path) + "; the shaded image instead";
+    return out;
+  }
   switch (view) {
     case DemoView::kShaded: {
       auto img = renderer.render(scene, path, width, height);
@@ -400,7 +410,7 @@ Result<DemoImage> renderDemoView(Renderer& renderer, DebugViews& debug, const Sc
       auto img = debug.render(scene, dv, path, width, height);
       if (!img.isOk()) return img.status();
       out.image = std::move(img.value());
-      out.note = std::string(path == Path::kGsKilgard ? "kilgard" : "lengyel (robust)") + " frame from the geometry stage";
+      out.note = "the " + std::string(pathName(*method(path).frameShownAs)) + " frame from the geometry stage";
       if (view == DemoView::kFrames) out.note += "; T red, B green, N blue";
       if (view == DemoView::kHandedness) out.note += "; green w=+1, red w=-1";
       return out;
@@ -499,9 +509,9 @@ Result<DemoRun> demoRunOf(const Args& a) {
   DemoState& st = d.st;
   st.scene = a.get("scene").value_or("torus");
   if (auto p = a.get("path")) {
-    const auto parsed = parsePath(*p);
-    if (!parsed) return makeError(ErrorCode::kUsage, "--path: unknown path '" + *p + "' (known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative)");
-    st.path = *parsed;
+    const MethodLookup found = findMethod(*p, kInDemo, "--path");
+    if (!found.path) return makeError(ErrorCode::kUsage, found.error);
+    st.path = *found.path;
   }
   if (auto v = a.get("view")) {
     const auto parsed = parseDemoView(*v);

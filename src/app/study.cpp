@@ -24,15 +24,20 @@ namespace gsb {
 namespace fs = std::filesystem;
 
 std::vector<StudyImage> studyImageList() {
-  return {
+  std::vector<StudyImage> list = {
       {"height.png", "height map of the first material (grey, 1 = high)"},
       {"normal-map.png", "the normal map made from it: rgb = n * 0.5 + 0.5, tangent space"},
-      {"shaded-gs.png", "gs: frame built per triangle in the geometry shader (Lengyel, robust)"},
-      {"shaded-cpu.png", "cpu: the same frame in double on the CPU, uploaded per corner"},
-      {"shaded-gs-kilgard.png", "gs-kilgard: Kilgard's gradient frame in the geometry shader"},
-      {"view-normal-map.png", "perturbed normal in object space, n_obj * 0.5 + 0.5 (gs frame)"},
-      {"view-frames.png", "per-triangle frame at the centroid: T red, B green, N blue (geometry shader lines)"},
-      {"view-frames-gs-kilgard.png", "the same lines for Kilgard's frame (gs-kilgard)"},
+  };
+  // One shaded image per method the registry offers to the study, then the frame lines of
+  // those with a geometry-stage frame of their own.
+  for (const Method& m : kMethods)
+    if (m.available & kInStudy) list.push_back({studyShadedFile(m.id), std::string(m.name) + ": " + std::string(m.summary)});
+  list.push_back({"view-normal-map.png", "perturbed normal in object space, n_obj * 0.5 + 0.5 (gs frame)"});
+  for (const Method& m : kMethods)
+    if ((m.available & kInStudy) && m.frameShownAs == m.id)
+      list.push_back({studyFramesFile(m.id), "per-triangle frame at the centroid: T red, B green, N blue (" + std::string(m.name) +
+                                                 ", geometry shader lines)"});
+  const std::vector<StudyImage> rest = {
       {"view-handedness.png", "handedness per triangle: green w = +1, red w = -1 (mirrored UVs)"},
       {"view-fallback.png", "fallback overlay: flagged triangles coloured, NaN/Inf pixels magenta"},
       {"heat-gs-vs-cpu.png", "|gs - cpu| as a heat map, scaled to max(largest difference, tolerance)"},
@@ -40,7 +45,12 @@ std::vector<StudyImage> studyImageList() {
       {"shaded-gs-cube.png", "gs with l, v, h normalised by a 32x32-per-face normalization cube map"},
       {"heat-cube-vs-normalize.png", "|cube map - normalize()| as a heat map: the cube map's error"},
   };
+  list.insert(list.end(), rest.begin(), rest.end());
+  return list;
 }
+
+std::string studyShadedFile(Path p) { return "shaded-" + std::string(pathName(p)) + ".png"; }
+std::string studyFramesFile(Path p) { return p == Path::kGs ? "view-frames.png" : "view-frames-" + std::string(pathName(p)) + ".png"; }
 
 namespace {
 
@@ -105,18 +115,18 @@ Status renderStudyImages(Renderer& r, const Scene& scene, int w, int h, StudyIma
   images["height.png"] = greyImage(stucco ? makeStuccoHeight(256) : makeBrickHeight(256));
   if (!scene.materials.empty() && scene.materials[0].normalMap) images["normal-map.png"] = toImageF(*scene.materials[0].normalMap);
   struct Job {
-    const char* file;
+    std::string file;
     DemoView view;
     Path path;
   };
-  const Job jobs[] = {{"shaded-gs.png", DemoView::kShaded, Path::kGs},
-                      {"shaded-cpu.png", DemoView::kShaded, Path::kCpu},
-                      {"shaded-gs-kilgard.png", DemoView::kShaded, Path::kGsKilgard},
-                      {"view-normal-map.png", DemoView::kNormalMap, Path::kGs},
-                      {"view-frames.png", DemoView::kFrames, Path::kGs},
-                      {"view-frames-gs-kilgard.png", DemoView::kFrames, Path::kGsKilgard},
-                      {"view-handedness.png", DemoView::kHandedness, Path::kGs},
-                      {"view-fallback.png", DemoView::kFallback, Path::kGs}};
+  std::vector<Job> jobs;  // the registry's study methods (shaded, and frame lines where their own), then gs's views
+  for (const Method& m : kMethods)
+    if (m.available & kInStudy) jobs.push_back({studyShadedFile(m.id), DemoView::kShaded, m.id});
+  for (const Method& m : kMethods)
+    if ((m.available & kInStudy) && m.frameShownAs == m.id) jobs.push_back({studyFramesFile(m.id), DemoView::kFrames, m.id});
+  jobs.push_back({"view-normal-map.png", DemoView::kNormalMap, Path::kGs});
+  jobs.push_back({"view-handedness.png", DemoView::kHandedness, Path::kGs});
+  jobs.push_back({"view-fallback.png", DemoView::kFallback, Path::kGs});
   DebugViews views;
   for (const Job& j : jobs) {
     auto img = renderDemoView(r, views, scene, j.view, j.path, Path::kCpu, w, h);

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/path.h"
+
 #include "app/args.h"
 
 namespace gsb {
@@ -17,6 +19,10 @@ struct StudyImage {
   std::string file, caption;
 };
 std::vector<StudyImage> studyImageList();
+// The files of a method's shaded image and frame lines ("shaded-up.png", "view-frames-up.png";
+// gs's lines are "view-frames.png").
+std::string studyShadedFile(Path p);
+std::string studyFramesFile(Path p);
 
 // Exit 0; 2 on bad options (nothing is written); 3 without a GL context; 1 on GL failures.
 int runStudy(const Args& args);

@@ -21,7 +21,7 @@ namespace gsb {
 namespace fs = std::filesystem;
 namespace {
 
-// gs and gs-kilgard: what the geometry stage emits for the file's scene (one draw per
+// A geometry-stage method (gs, gs-kilgard, up): what the geometry stage emits for the file's scene (one draw per
 // instance, in instancesOf order, placed on the GPU as every path places it), one corner
 // list per draw; a draw without texcoords (no bump mapping) has an empty list and gets
 // the fallback frame in finalizeTangents.
@@ -70,10 +70,11 @@ int runTangents(const Args& a) {
   const std::string mesh = a.positional.value_or("");
   const auto method = a.get("method"), out = a.get("out");
   if (mesh.empty() || !method || !out)
-    return fail(makeError(ErrorCode::kUsage, "tangents needs a mesh file, --method and --out: gsbump tangents MESH --method cpu|cpu-smooth|gs|gs-kilgard --out FILE"));
-  const auto path = parsePath(*method);
-  if (!path || (*path != Path::kCpu && *path != Path::kCpuSmooth && *path != Path::kGs && *path != Path::kGsKilgard))
-    return fail(makeError(ErrorCode::kUsage, "--method: unknown method '" + *method + "' (known: cpu, cpu-smooth, gs, gs-kilgard)"));
+    return fail(makeError(ErrorCode::kUsage, "tangents needs a mesh file, --method and --out: gsbump tangents MESH --method M --out FILE (M: " +
+                                                 methodList(kInTangents) + ")"));
+  const MethodLookup found = findMethod(*method, kInTangents, "--method", "method");
+  if (!found.path) return fail(makeError(ErrorCode::kUsage, found.error));
+  const std::optional<Path> path = found.path;
   // --out FILE.glb: FILE.glb and FILE.csv; --out FILE.gltf: FILE.gltf and FILE.csv;
   // --out FILE or FILE.csv: FILE.csv and FILE.gltf.
   std::string base = *out;
@@ -97,8 +98,10 @@ int runTangents(const Args& a) {
   auto flat = io::flattenAsset(asset.value());
   if (!flat.isOk()) return fail(flat.status());
   io::TangentSet set;
-  if (*path == Path::kCpu || *path == Path::kCpuSmooth) {
-    set = io::cpuTangents(flat.value(), *path == Path::kCpuSmooth, *method);
+  if (usesTangentAttribute(*path)) {  // the attribute method's own CPU generator (core/method_tangents.h)
+    auto cpu = io::cpuTangents(flat.value(), gsb::method(*path));
+    if (!cpu.isOk()) return fail(cpu.status());
+    set = std::move(cpu.value());
   } else {
     auto gpu = gpuTangents(asset.value(), flat.value(), *path, a);
     if (!gpu.isOk()) return fail(gpu.status());

@@ -10,17 +10,20 @@
 #include "core/svg_plot.h"
 #include "core/tangent_frame.h"
 #include "core/torus.h"
+#include "core/method_tangents.h"
 
 namespace gsb {
 
 const std::vector<BenchMethod>& benchMethods() {
-  static const std::vector<BenchMethod> m = {
-      {"gs", Path::kGs, false},           {"gs-kilgard", Path::kGsKilgard, false}, {"cpu", Path::kCpu, false},
-      {"cpu-smooth", Path::kCpuSmooth, false}, {"analytic", Path::kAnalytic, false}, {"derivative", Path::kDerivative, false},
-      {"cpu-cubemap", Path::kCpu, true},
-      {"gs-naive", Path::kGs, false, Formulation::kNaive},  // what the robust formulation costs
-      {"cpu+gs-pass", Path::kCpu, false, Formulation::kRobust, true},  // what a geometry stage costs by itself
-  };
+  static const std::vector<BenchMethod> m = [] {
+    std::vector<BenchMethod> list;  // every method the registry offers to bench, then the diagnostics
+    for (const Method& row : kMethods)
+      if (row.available & kInBench) list.push_back({row.name.data(), row.id, false});
+    list.push_back({"cpu-cubemap", Path::kCpu, true});
+    list.push_back({"gs-naive", Path::kGs, false, Formulation::kNaive});  // what the robust formulation costs
+    list.push_back({"cpu+gs-pass", Path::kCpu, false, Formulation::kRobust, true});  // what a geometry stage costs by itself
+    return list;
+  }();
   return m;
 }
 
@@ -54,7 +57,8 @@ struct AngleAccum {
 // Angle between each corner's tangent and the ground truth at that corner.
 Result<AngleAccum> tangentError(Renderer& renderer, const Scene& scene, const BenchMethod& m) {
   AngleAccum acc;
-  if (m.path == Path::kDerivative) return acc;
+  const Method& row = method(m.path);
+  if (row.stage == SetupStage::kFragment) return acc;  // a per-pixel frame: no corner tangent to compare
   const Mesh& mesh = scene.meshes[0];
   std::vector<glm::dvec3> truth(mesh.indices.size());
   if (scene.torus) {
@@ -69,16 +73,14 @@ Result<AngleAccum> tangentError(Renderer& renderer, const Scene& scene, const Be
     for (std::size_t c = 0; c < ref.size(); ++c) truth[c] = ref[c].t;
   }
   std::vector<glm::dvec3> got(mesh.indices.size());
-  if (usesGeometryStage(m.path)) {
+  if (row.capture) {
     auto cap = renderer.captureFrames(scene, m.path, {Fault::kNone, m.formulation});
     if (!cap.isOk()) return cap.status();
     for (std::size_t c = 0; c < got.size(); ++c) got[c] = glm::dvec3(cap.value()[0][c].t);
-  } else if (m.path == Path::kCpu) {
-    const std::vector<glm::vec4> t = cornerTangents(mesh);
-    for (std::size_t c = 0; c < got.size(); ++c) got[c] = glm::dvec3(t[c]);
   } else {
-    const std::vector<glm::vec4> t = m.path == Path::kCpuSmooth ? smoothVertexTangents(mesh) : torusAnalyticTangents(*scene.torus);
-    for (std::size_t c = 0; c < got.size(); ++c) got[c] = glm::dvec3(t[mesh.indices[c]]);
+    Result<MethodTangents> t = attributeTangents(row, mesh, m.formulation, scene.torus ? &*scene.torus : nullptr);
+    if (!t.isOk()) return t.status();
+    for (std::size_t c = 0; c < got.size(); ++c) got[c] = glm::dvec3(t->tangents[t->perCorner ? c : mesh.indices[c]]);
   }
   for (std::size_t c = 0; c < got.size(); ++c) acc.add(angleDegrees(got[c], truth[c]));
   return acc;

@@ -59,47 +59,57 @@ BudgetCheck positionCheck(const std::vector<std::vector<CapturedCorner>>& captur
   return c;
 }
 
+// The setup a method renders with: the fault and the naive formulation where its row has them.
+SetupOptions setupFor(const Method& m, const ComparisonOptions& o) {
+  return {m.faults ? o.fault : Fault::kNone, m.naive ? o.formulation : Formulation::kRobust};
+}
+
 Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surface, int width, int height,
                        const ComparisonOptions& o, ComparisonReport& r) {
   // The CPU references see the surface the attribute paths draw; the gs paths displace
   // the scene's own meshes on the GPU.
   Result<VisibilityBuffer> vis = renderer.renderVisibility(surface, width, height);
   if (!vis.isOk()) return vis.status();
-  struct Side { Path path; FrameConvention convention; const char* name; };
-  for (const Side& side : {Side{Path::kGs, FrameConvention::kLengyel, "gs"}, Side{Path::kGsKilgard, FrameConvention::kKilgard, "gs-kilgard"}}) {
-    const SetupOptions setup{side.path == Path::kGs ? o.fault : Fault::kNone, o.formulation};
-    auto captured = renderer.captureFrames(scene, side.path, setup);
+  // Every method whose frames can be captured, against its own convention's twin.
+  for (const Method& m : kMethods) {
+    if (!m.capture || !r.images.count(m.id)) continue;
+    const SetupOptions setup = setupFor(m, o);
+    auto captured = renderer.captureFrames(scene, m.id, setup);
     if (!captured.isOk()) return captured.status();
+    const std::string name(m.name);
     BudgetCheck frames;
-    frames.name = std::string("frames:") + side.name;
+    frames.name = "frames:" + name;
     frames.isFrames = true;
-    frames.frames = checkFrames(surface, side.convention, captured.value(), o.formulation);
+    frames.frames = checkFrames(surface, m.convention, captured.value(), setup.formulation);
     r.checks.push_back(std::move(frames));
-    if (scene.displacement && side.path == Path::kGs) r.checks.push_back(positionCheck(captured.value(), surface));
+    // The vertex stage that displaces is the same for every geometry-stage method: checked once, on gs.
+    if (scene.displacement && m.id == Path::kGs) r.checks.push_back(positionCheck(captured.value(), surface));
 
-    const ImageF& img = r.images.at(side.path);
-    ReferenceImage ref = shadeReference(surface, side.convention, vis.value(), o.formulation);
-    if (side.path == Path::kGs) {
+    const ImageF& img = r.images.at(m.id);
+    ReferenceImage ref = shadeReference(surface, m.convention, vis.value(), setup.formulation);
+    // Its attribute twin (the pair expected equal): the per-pixel pair budget.
+    for (const Pairing& pairing : m.pairs) {
+      if (pairing.expect != PairExpectation::kEqual || !r.images.count(pairing.with)) continue;
       BudgetCheck pc;
-      pc.name = "pixels:gs:cpu";
-      pc.pixels = checkPixels(img, r.images.at(Path::kCpu), ref.pairTolerance);
-      r.checkReference[pc.name] = toDouble(r.images.at(Path::kCpu));
+      pc.name = "pixels:" + name + ":" + std::string(pathName(pairing.with));
+      pc.pixels = checkPixels(img, r.images.at(pairing.with), ref.pairTolerance);
+      r.checkReference[pc.name] = toDouble(r.images.at(pairing.with));
       r.checkBudget[pc.name] = ref.pairTolerance;
-      r.checkImage[pc.name] = side.path;
+      r.checkImage[pc.name] = m.id;
       r.checks.push_back(std::move(pc));
     }
     if (scene.features & kFeatureShadow) {
       // The CPU reference shades without the shadow map; gs against cpu still holds,
       // since both scale light 0 by the same shadow factor (same map, same coordinates).
-      r.skippedChecks.push_back(std::string("pixels:") + side.name + ":reference (the reference does not model shadows)");
+      r.skippedChecks.push_back("pixels:" + name + ":reference (the reference does not model shadows)");
       continue;
     }
     BudgetCheck rc;
-    rc.name = std::string("pixels:") + side.name + ":reference";
+    rc.name = "pixels:" + name + ":reference";
     rc.pixels = checkPixels(img, ref.color, ref.tolerance);
     r.checkReference[rc.name] = std::move(ref.color);
     r.checkBudget[rc.name] = std::move(ref.tolerance);
-    r.checkImage[rc.name] = side.path;
+    r.checkImage[rc.name] = m.id;
     r.checks.push_back(std::move(rc));
   }
   return Status::ok();
@@ -122,36 +132,45 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
     r.convention.meanTangentDeg = std::max(r.convention.meanTangentDeg, c.meanTangentDeg);
     r.convention.meanBitangentDeg = std::max(r.convention.meanBitangentDeg, c.meanBitangentDeg);
   }
-  for (Path p : allPaths()) {
-    if (!pathAvailable(scene, p)) continue;
-    Result<ImageF> img =
-        renderer.render(scene, p, width, height, {p == Path::kGs ? options.fault : Fault::kNone, options.formulation});
+  for (const Method& m : kMethods) {
+    if (!(m.available & kInCompare) || !pathAvailable(scene, m.id)) continue;
+    Result<ImageF> img = renderer.render(scene, m.id, width, height, setupFor(m, options));
     if (!img.isOk()) return img.status();
-    r.images.emplace(p, std::move(img.value()));
+    r.images.emplace(m.id, std::move(img.value()));
   }
   const double budgetDeg = r.budget.maxFrameAngle * 180.0 / 3.14159265358979;
   const bool kilgardIsLengyel = std::max(r.convention.maxTangentDeg, r.convention.maxBitangentDeg) <= budgetDeg;
   const bool smoothIsCorner = smoothVersusCorner(surface) <= r.budget.maxFrameAngle;
-  const auto add = [&](Path a, Path b, bool expectEqual) {
-    if (!r.images.count(a) || !r.images.count(b)) return;
-    PairResult pr{a, b, expectEqual, compareImages(r.images.at(a), r.images.at(b), r.budget.channelTolerance)};
-    r.pairs.push_back(pr);
+  // Whether a pair that is equal only under its row's condition meets it here, decided
+  // from the CPU frames; a condition with no test here is an error, never a guess.
+  const auto conditionHolds = [&](const Method& a, const Method& b) {
+    if (a.convention == FrameConvention::kKilgard && b.convention == FrameConvention::kLengyel) return kilgardIsLengyel;
+    if (a.upload == Upload::kVertexTangents && b.upload == Upload::kCornerTangents) return smoothIsCorner;
+    unsupportedCombination("compare: no test for the condition of pair " + std::string(a.name) + ":" + std::string(b.name));
   };
-  add(Path::kGs, Path::kCpu, true);
-  add(Path::kGsKilgard, Path::kGs, kilgardIsLengyel);
-  add(Path::kCpuSmooth, Path::kCpu, smoothIsCorner);
-  add(Path::kAnalytic, Path::kCpu, false);
-  add(Path::kDerivative, Path::kGs, false);
+  std::map<FrameConvention, SceneBudget> budgets;  // the pair budget of each convention (gs:cpu's derivation)
+  for (const Method& m : kMethods)
+    for (const Pairing& pairing : m.pairs) {
+      if (pairing.expect == PairExpectation::kNone || !r.images.count(m.id) || !r.images.count(pairing.with)) continue;
+      const Method& b = method(pairing.with);
+      const bool expectEqual = pairing.expect == PairExpectation::kEqual ||
+                               (pairing.expect == PairExpectation::kEqualUnderCondition && conditionHolds(m, b));
+      if (!budgets.count(m.convention)) budgets[m.convention] = sceneBudget(surface, m.convention);
+      PairResult pr{m.id, b.id, expectEqual,
+                    compareImages(r.images.at(m.id), r.images.at(b.id), budgets.at(m.convention).channelTolerance),
+                    pairing.condition};
+      r.pairs.push_back(pr);
+    }
   if (options.budgetChecks) {
     if (Status st = addBudgetChecks(renderer, scene, surface, width, height, options, r); !st) return st;
-    // The whole-image gs:cpu tolerance assumes both paths sample the textures at the same
+    // The whole-image gs:cpu (and up:cpu-up) tolerance assumes both paths sample the textures at the same
     // texcoords; llvmpipe interpolates the geometry stage's outputs and the vertex stage's
     // differently at some sizes (1e-6 apart at 384x384 on the sheared plane), which can
     // move a quantised filter weight by one step. Where the per-pixel pair budget allows
     // that (TexelSample::pairError), it is the pixel's tolerance.
-    const auto budget = r.checkBudget.find("pixels:gs:cpu");
     for (PairResult& p : r.pairs) {
-      if (p.a != Path::kGs || p.b != Path::kCpu || budget == r.checkBudget.end()) continue;
+      const auto budget = r.checkBudget.find("pixels:" + std::string(pathName(p.a)) + ":" + std::string(pathName(p.b)));
+      if (budget == r.checkBudget.end()) continue;
       const ImageF &a = r.images.at(p.a), &b = r.images.at(p.b);
       // Where the whole-image bound is unbounded (lengthRatio: a coarse mesh whose corner
       // normals spread so far that the light may vanish between them), the per-pixel

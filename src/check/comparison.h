@@ -1,11 +1,15 @@
 // gsbump check: renders one scene through every path and compares path pairs.
 //
-// Pairs and what they are expected to show:
+// Pairs and what they are expected to show come from the method registry (core/path.h,
+// Method::pairs), in its row order:
 //   gs:cpu          equal within the float32 budget (the equivalence gsbump exists for)
 //   gs-kilgard:gs   equal where Kilgard's frame is Lengyel's (orthogonal UVs, vertex
 //                   normal = face normal), otherwise a convention difference
 //   cpu-smooth:cpu  equal where per-vertex accumulation changes nothing
 //   analytic:cpu    (torus) the discretisation error of per-triangle frames
+//   derivative:gs   a per-pixel frame against per-corner ones
+//   up:cpu-up       equal within the same derived budget as gs:cpu, for the up frame
+//   up:gs           a convention difference by design (T follows +Y, not dP/ds)
 // "Expected equal" is decided from the CPU frames (kilgardVersusLengyel and the smooth
 // tangents against the corner ones, in double), never from the images.
 //
@@ -15,7 +19,8 @@
 //   gs vs cpu  the two GPU images, per pixel budget of the covering triangle
 //   gs vs ref  the gs image against the CPU reference shading (visibility buffer +
 //              double precision shading), per pixel budget
-// each for gs (Lengyel) and for gs-kilgard against its own convention. Displaced scenes
+// each for every method whose frames can be captured (gs, gs-kilgard, up) against its own
+// convention; the pixel pair check is "pixels:gs:cpu", "pixels:up:cpu-up". Displaced scenes
 // add "positions:gs", the GPU-displaced corners against displaceMesh() (bit-equal), and
 // compute every CPU reference on surfaceScene(); scenes with shadows skip the two
 // reference checks (the reference shades without the shadow map) and say so.
@@ -40,6 +45,7 @@ struct PairResult {
   Path a, b;
   bool expectEqual = true;
   DiffStats diff;
+  std::string_view condition;  // the registry row's: where equal, or why they differ by design
   bool pass() const {
     return !expectEqual || (std::isfinite(diff.tolerance) && diff.pixelsOverTolerance == 0 && diff.nonFinite == 0);
   }

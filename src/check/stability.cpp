@@ -7,6 +7,7 @@
 #include "core/height_map.h"
 #include "core/shading.h"
 #include "core/tangent_frame.h"
+#include "core/up_frame.h"
 
 namespace gsb {
 namespace {
@@ -110,14 +111,15 @@ std::string naiveVerdict(const StabilityRow& r) {
 
 StabilityRow tangentUpRow(const StabilityCase& c, Formulation f) {
   StabilityRow r;
-  r.caseName = c.name, r.what = c.what, r.formulation = f, r.expectedFlags = c.expectedFlags;
+  r.caseName = c.name, r.what = c.what, r.path = Path::kCpuUp, r.formulation = f, r.expectedFlags = c.expectedFlags;
   for (const glm::vec3& nv : c.mesh.normals) {
     int flags = 0;
-    const glm::dvec4 t = f == Formulation::kRobust ? tangentUpRobust(glm::dvec3(nv), &flags) : tangentUpNaive(glm::dvec3(nv));
-    if (!finite3(glm::dvec3(t))) ++r.nanFramesCpu;
+    const glm::dvec3 n = glm::normalize(glm::dvec3(nv));
+    const glm::dvec3 t = f == Formulation::kRobust ? upTangent<double>(n, flags) : upTangentNaive(n);
+    if (!finite3(t)) ++r.nanFramesCpu;
     r.cpuFlags = (r.cpuFlags < 0 ? 0 : r.cpuFlags) | flags;
   }
-  r.note = "CPU rule; no GPU path uses it";
+  r.note = f == Formulation::kRobust ? "cpu-up's rule (core/up_frame.h)" : "the slide as written";
   if (f == Formulation::kRobust) {
     r.pass = r.nanFramesCpu == 0 && r.cpuFlags == c.expectedFlags;
     r.verdict = r.pass ? "pass" : "FAIL";
@@ -332,7 +334,7 @@ Result<std::vector<StabilityRow>> runStability(Renderer& renderer, const Mesh* e
       rows.push_back(rejectedRow(c));
       continue;
     }
-    if (c.cpuOnly) {
+    if (c.upRule) {
       rows.push_back(tangentUpRow(c, Formulation::kRobust));
       rows.push_back(tangentUpRow(c, Formulation::kNaive));
       continue;

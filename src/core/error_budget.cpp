@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "core/tangent_frame.h"
+#include "core/up_frame.h"
 
 namespace gsb {
 namespace {
@@ -58,7 +59,7 @@ double lengthRatio(const CornerD c[3], glm::dvec3 point) {
 
 }  // namespace
 
-TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri) {
+TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri, FrameConvention convention) {
   const CornerD c[3] = {cornerOf(mesh, tri, 0), cornerOf(mesh, tri, 1), cornerOf(mesh, tri, 2)};
   const glm::dvec3 e1 = c[1].p - c[0].p, e2 = c[2].p - c[0].p;
   const double s1 = c[1].uv.x - c[0].uv.x, t1 = c[1].uv.y - c[0].uv.y;
@@ -80,17 +81,31 @@ TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri) {
   b.frameAngle = b.detRelError >= 1.0 ? 3.14159265358979323846
                                       : kUnitRoundoff * ((3 * b.alpha + kFrameOps) / b.sinGs + kCpuFrameUlps);
   b.condition = uvJacobianCondition(mesh, tri);
+  if (convention == FrameConvention::kUp) {
+    for (const CornerD& k : c) {
+      // The normal robustNormal builds around: the vertex normal, else the face normal
+      // (neither: the identity frame, whose budget is kFallbackUlps).
+      const glm::dvec3 nk = glm::dot(k.n, k.n) > 0 ? k.n : glm::cross(e1, e2);
+      const double n2 = glm::dot(nk, nk);
+      if (!(n2 > 0)) continue;
+      const glm::dvec3 n = nk / std::sqrt(n2);
+      const glm::dvec3 up(kUpAxis[0], kUpAxis[1], kUpAxis[2]), second(kUpSecondAxis[0], kUpSecondAxis[1], kUpSecondAxis[2]);
+      const double s = glm::length(glm::cross(up, n));
+      b.sinUp = std::min(b.sinUp, s > kCollapseEps ? s : glm::length(glm::cross(second, n)));
+    }
+    if (b.detRelError < 1.0) b.frameAngle = kUnitRoundoff * (kUpNormalUlps / b.sinUp + kUpFrameOps + kCpuFrameUlps);
+  }
   return b;
 }
 
-double cornerFrameBudget(const TriangleBudget& tb, int flags, bool kilgard) {
+double cornerFrameBudget(const TriangleBudget& tb, int flags, FrameConvention convention) {
   if (flags & (kFlagBasisFromNormal | kFlagUnperturbed)) return kFallbackUlps * kUnitRoundoff;
-  if (kilgard || tb.detRelError >= 1.0) return tb.frameAngle;
+  if (convention != FrameConvention::kLengyel || tb.detRelError >= 1.0) return tb.frameAngle;
   const double sine = (flags & kFlagFromBitangent) ? tb.sinT : tb.sinS;
   return kUnitRoundoff * ((3 * tb.alpha + kFrameOps) / sine + kCpuFrameUlps);
 }
 
-TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw, std::size_t tri) {
+TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw, std::size_t tri, FrameConvention convention) {
   const Mesh& mesh = scene.meshes[std::size_t(draw.mesh)];
   const Material& mat = scene.materials[std::size_t(draw.material)];
   const glm::dmat4 toObject = glm::inverse(glm::dmat4(draw.model));
@@ -98,7 +113,7 @@ TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw
   const double spec = specular ? std::max({mat.specular.r, mat.specular.g, mat.specular.b}) : 0.0;
   const double p = specular ? double(mat.shininess) : 0.0;
   TriangleShadingBudget b;
-  b.frame = triangleBudget(mesh, tri);
+  b.frame = triangleBudget(mesh, tri, convention);
   // Without bump mapping every path shades the normal alone, in a frame made from it by
   // the fixed rule of the fallback (no texcoords enter).
   if (!draw.bump) b.frame = TriangleBudget{.frameAngle = kFallbackUlps * kUnitRoundoff};
@@ -173,12 +188,12 @@ double pixelShadingBound(const PixelInputs& in, const PixelPerturbation& d) {
   return total;
 }
 
-SceneBudget sceneBudget(const Scene& scene) {
+SceneBudget sceneBudget(const Scene& scene, FrameConvention convention) {
   SceneBudget out;
   for (const Draw& draw : scene.draws) {
     const Mesh& mesh = scene.meshes[std::size_t(draw.mesh)];
     for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
-      const TriangleShadingBudget tb = triangleShadingBudget(scene, draw, tri);
+      const TriangleShadingBudget tb = triangleShadingBudget(scene, draw, tri, convention);
       out.maxFrameAngle = std::max(out.maxFrameAngle, tb.frame.frameAngle);
       out.channelTolerance = std::max(out.channelTolerance, tb.channelTolerance);
     }

@@ -45,6 +45,17 @@ constexpr double kInterpUlps = 8.0;     // varying interpolation (plane equation
 constexpr double kLog2AbsError = 1.0 / 2097152.0;  // 2^-21
 double powRelativeError(double x, double y);
 
+// The 'tangent = up' frame (core/up_frame.h) in place of dtheta_gs:
+//   dtheta_up = u * (kUpNormalUlps / sinUp + kUpFrameOps)
+// cross(up, N) is exact given N, so only N's own rounding (normalising the vertex normal:
+// a 3-term dot, inversesqrt's 2 ulp, the product) is amplified, by 1/sinUp with
+// sinUp = min over corners of |cross(axis, N)| (axis = up, or the second axis where the
+// corner takes kFlagUpParallel; >= kCollapseEps by construction); then normalise B' (2),
+// cross(N, B') (2), normalise T (2), B = w cross(N, T) (2), margin (2). The CPU side adds
+// kCpuFrameUlps as for gs. Where det's sign is unreliable w may flip: pi, as for gs.
+constexpr double kUpNormalUlps = 5.0;
+constexpr double kUpFrameOps = 10.0;
+
 struct TriangleBudget {
   double alpha = 1;          // cancellation ratio of Lengyel's numerator
   double sinGs = 1;          // min sine between dP/ds or dP/dt and the corner normals
@@ -52,17 +63,21 @@ struct TriangleBudget {
   double detRelError = 0;    // bound on the relative float32 error of det; >= 1: its sign is unreliable
   double frameAngle = 0;     // dtheta_gs + dtheta_cpu, radians (pi when det's sign is unreliable)
   double condition = 1;      // condition number of Lengyel's M_ST = [s1 t1; s2 t2] (reported)
+  double sinUp = 1;          // min over corners of |cross(axis, N)|, the up rule's axis (kUp only)
 };
 
-TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri);
+// `convention` picks the frame whose float32 error frameAngle bounds: Lengyel's and
+// Kilgard's share dtheta_gs; kUp takes dtheta_up (above).
+TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri, FrameConvention convention = FrameConvention::kLengyel);
 
 // The frame budget of one corner given the fallback it took (FrameFlag bits):
 //   none            u * ((3*alpha + kFrameOps) / sinS + kCpuFrameUlps)     (T from dP/ds)
 //   from-bitangent  u * ((3*alpha + kFrameOps) / sinT + kCpuFrameUlps)     (B from dP/dt)
 //   basis-from-normal, unperturbed: kFallbackUlps * u (a few products of N's components)
-// and for Kilgard's convention the triangle's frameAngle (both directions matter).
+// and for Kilgard's convention the triangle's frameAngle (both directions matter), for the
+// up convention its frameAngle (dtheta_up, up-parallel corners included).
 constexpr double kFallbackUlps = 32.0;
-double cornerFrameBudget(const TriangleBudget& tb, int flags, bool kilgard);
+double cornerFrameBudget(const TriangleBudget& tb, int flags, FrameConvention convention);
 
 // What one triangle of one draw may contribute to a pixel's error.
 struct TriangleShadingBudget {
@@ -74,7 +89,8 @@ struct TriangleShadingBudget {
   double gainView = 0;                         // max d(shade)/dv = s*p
   double channelTolerance = 0;                 // gs vs cpu, per channel, for this triangle's pixels
 };
-TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw, std::size_t tri);
+TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw, std::size_t tri,
+                                            FrameConvention convention = FrameConvention::kLengyel);
 
 // First-order-and-beyond bound on how much the shading of shaders/lib/shading.glsl
 // can change at one pixel when its unit inputs move by at most the given radii
@@ -111,7 +127,8 @@ struct SceneBudget {
 };
 
 // The per-channel image tolerance for comparing two paths whose frames agree up to
-// float32 rounding (gs vs cpu, and gs-kilgard vs gs on orthogonal planar UVs).
-SceneBudget sceneBudget(const Scene& scene);
+// float32 rounding (gs vs cpu, and gs-kilgard vs gs on orthogonal planar UVs; up vs cpu-up
+// with convention kUp).
+SceneBudget sceneBudget(const Scene& scene, FrameConvention convention = FrameConvention::kLengyel);
 
 }  // namespace gsb

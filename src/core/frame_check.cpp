@@ -7,11 +7,14 @@
 #include "core/error_budget.h"
 #include "core/shading.h"
 #include "core/tangent_frame.h"
+#include "core/up_frame.h"
 
 namespace gsb {
 
 std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention,
                                              Formulation formulation) {
+  if (convention != FrameConvention::kLengyel && convention != FrameConvention::kKilgard && convention != FrameConvention::kUp)
+    unsupportedCombination("referenceCorners: no geometry-stage frame for this convention");
   const Mesh& mesh = scene.meshes[std::size_t(draw.mesh)];
   const ObjectSpacePoints pts = objectSpacePoints(scene, draw);
   const int lights = int(scene.lights.size());
@@ -34,6 +37,11 @@ std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& dr
         f = kc.rows;
         n = f.n;
         r.flags = kc.flags;
+      } else if (convention == FrameConvention::kUp) {
+        const RobustCorner<double> uc = upFrame<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]), rt);
+        n = uc.normal;
+        f = lengyelFrame<double>(n, uc.tangent);
+        r.flags = uc.flags;
       } else if (formulation == Formulation::kNaive) {
         f = lengyelFrame<double>(n, lengyelTangent<double>(n, d.sdir, d.tdir));
       } else {
@@ -94,7 +102,7 @@ FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
       continue;
     }
     for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
-      const TriangleBudget tb = triangleBudget(mesh, tri);
+      const TriangleBudget tb = triangleBudget(mesh, tri, convention);
       WorstTriangle w{int(di), tri, 0, 0, tb.condition, tb.alpha};
       for (int c = 0; c < 3; ++c) {
         const std::size_t i = 3 * tri + std::size_t(c);
@@ -130,7 +138,7 @@ FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
         av.push_back(angleDegrees(glm::dvec3(g.viewTs), e.viewTs));
         for (int k = 0; k < lights; ++k) al.push_back(angleDegrees(glm::dvec3(g.lightTs[std::size_t(k)]), e.lightTs[std::size_t(k)]));
         // Error over budget for each vector; the worst names the failure.
-        const double fb = cornerFrameBudget(tb, e.flags, convention == FrameConvention::kKilgard);
+        const double fb = cornerFrameBudget(tb, e.flags, convention);
         const double vb = fb + (kDotUlps + 1) * kUnitRoundoff;
         struct Item { const char* what; double err, bound, deg; };
         std::vector<Item> items = {{"tangent", glm::length(t - e.t), fb, angT},

@@ -20,13 +20,16 @@
 
 namespace gsb {
 
-enum class FrameConvention { kLengyel, kKilgard };
+// The convention of a method is its registry row's (core/path.h, Method::convention); the
+// frames of the geometry stage exist for kLengyel, kKilgard and kUp. referenceCorners
+// and checkFrames of any other convention are a programming error: the caller checks
+// Method::capture first (they abort naming the convention).
 
 // What the geometry stage emitted for one triangle corner (captured as float).
 struct CapturedCorner {
   glm::vec3 t, b, n, viewTs;
   std::array<glm::vec3, kMaxLights> lightTs{};
-  int flags = 0;  // FrameFlag bits (robust formulation, gs and gs-kilgard)
+  int flags = 0;  // FrameFlag bits (robust formulation)
   glm::vec3 position{0.0f};  // the corner as the geometry stage received it (displaced when the scene is)
 };
 
@@ -39,8 +42,9 @@ struct ReferenceCorner {
   double viewLength = 0;                          // |eye - P|
   int flags = 0;
 };
-// 3 per triangle, in index order. Both conventions use `formulation`: robust
-// (robustTangent, robustKilgardFrame, with their FrameFlag bits) or naive (as published).
+// 3 per triangle, in index order. Lengyel and Kilgard use `formulation`: robust
+// (robustTangent, robustKilgardFrame, with their FrameFlag bits) or naive (as published);
+// up has the robust one only (upFrame, core/up_frame.h).
 std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention,
                                              Formulation formulation = Formulation::kRobust);
 

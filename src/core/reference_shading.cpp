@@ -66,7 +66,7 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
   for (const Draw& d : scene.draws) {
     corners.push_back(referenceCorners(scene, d, convention, formulation));
     std::vector<TriangleShadingBudget> b;
-    for (std::size_t t = 0; t < scene.meshes[std::size_t(d.mesh)].triangleCount(); ++t) b.push_back(triangleShadingBudget(scene, d, t));
+    for (std::size_t t = 0; t < scene.meshes[std::size_t(d.mesh)].triangleCount(); ++t) b.push_back(triangleShadingBudget(scene, d, t, convention));
     budgets.push_back(std::move(b));
   }
   const int lights = int(scene.lights.size());

@@ -404,12 +404,13 @@ glm::mat4 shadowViewProjection(const Scene& scene) {
 }
 
 Status pathAvailable(const Scene& scene, Path path) {
-  if (scene.displacement && (path == Path::kAnalytic || path == Path::kDerivative))
-    return makeError(ErrorCode::kUsage, "path '" + std::string(pathName(path)) + "' is not available on the displaced scene '" +
-                                            scene.name + "' (" + (path == Path::kAnalytic ? "the analytic frame is the undisplaced torus's"
-                                                                                          : "it needs normals of the displaced surface per vertex") + ")");
-  if (path == Path::kAnalytic && !scene.torus)
-    return makeError(ErrorCode::kUsage, "path 'analytic' needs an analytic frame; scene '" + scene.name + "' has none (only torus)");
+  const Method& m = method(path);
+  if (scene.displacement && (m.needs & kNeedsUndisplaced))
+    return makeError(ErrorCode::kUsage, "path '" + std::string(m.name) + "' is not available on the displaced scene '" + scene.name +
+                                            "' (" + std::string(m.notDisplacedWhy) + ")");
+  if ((m.needs & kNeedsAnalyticSurface) && !scene.torus)
+    return makeError(ErrorCode::kUsage, "path '" + std::string(m.name) + "' needs an analytic frame; scene '" + scene.name +
+                                            "' has none (only torus)");
   return Status::ok();
 }
 

@@ -113,9 +113,9 @@ std::vector<StabilityCase> stabilityBattery() {
   }
   // --- the lecture's 'tangent = up' with N parallel to up
   {
-    StabilityCase c = make("tangent-up-parallel", "'tangent = up' rule with N = up (CPU rule)", {kP0, {0, 0, 1}, {1, 0, 0}},
-                           {{0, 0}, {1, 0}, {0, 1}}, kBasis, {{0, 1, 0}, {0, 1, 0}, {0, 1, 0}});
-    c.cpuOnly = true;
+    StabilityCase c = make("tangent-up-parallel", "'tangent = up' rule (up, cpu-up) with N = up", {kP0, {0, 0, 1}, {1, 0, 0}},
+                           {{0, 0}, {1, 0}, {0, 1}}, kFlagUpParallel, {{0, 1, 0}, {0, 1, 0}, {0, 1, 0}});
+    c.upRule = true;
     b.push_back(std::move(c));
   }
   // --- normal map and normals
@@ -147,29 +147,6 @@ std::vector<StabilityCase> stabilityBattery() {
   rejected("inf-normal", "vertex 2 normal is Inf", 1);
   rejected("inf-texcoord", "vertex 0 texcoord is -Inf", 2);
   return b;
-}
-
-glm::dvec4 tangentUpNaive(glm::dvec3 n) {
-  glm::dvec3 t(0, 1, 0);
-  const glm::dvec3 b = normalizeMirror<double>(glm::cross(t, n));
-  t = normalizeMirror<double>(glm::cross(n, b));
-  return glm::dvec4(t, 1.0);
-}
-
-glm::dvec4 tangentUpRobust(glm::dvec3 n, int* flags) {
-  const glm::dvec3 up(0, 1, 0);
-  glm::dvec3 b = glm::cross(up, n);
-  if (glm::length(b) > kCollapseEps && safeNormalize<double>(b, b)) {
-    glm::dvec3 t;
-    if (safeNormalize<double>(glm::cross(n, b), t)) {
-      if (flags) *flags = kFlagNone;
-      return glm::dvec4(t, 1.0);
-    }
-  }
-  glm::dvec3 b1, b2;
-  duffBasis<double>(n, b1, b2);
-  if (flags) *flags = kFlagBasisFromNormal;
-  return glm::dvec4(b1, 1.0);
 }
 
 }  // namespace gsb

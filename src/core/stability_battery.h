@@ -26,17 +26,13 @@ struct StabilityCase {
   int expectedFlags = 0;  // FrameFlag bits expected at every corner (robust)
   bool rejected = false;  // expected to be refused on load (validateMesh)
   ErrorCode expectedError = ErrorCode::kOk;
-  bool cpuOnly = false;   // exercises a CPU-only rule ('tangent = up')
+  bool upRule = false;    // exercises the 'tangent = up' rule (methods up, cpu-up), not gs's frame
   bool zeroTexelMap = false;  // shaded with a normal map that filters to the zero vector
 };
 
 std::vector<StabilityCase> stabilityBattery();
 
-// The lecture's 'tangent = up' rule: T = up, B = normalize(cross(T, N)),
-// T = normalize(cross(N, B)). Naive: as on the slide (NaN when N is parallel to up).
-// Robust: the same where |cross(up, N)| > kCollapseEps, else the Duff et al. basis
-// (flags = kFlagBasisFromNormal). Returns (T, w = +1).
-glm::dvec4 tangentUpNaive(glm::dvec3 n);
-glm::dvec4 tangentUpRobust(glm::dvec3 n, int* flags);
+// The lecture's 'tangent = up' rule is the method `up` (core/up_frame.h: upTangent, and
+// upTangentNaive for the slide as written).
 
 }  // namespace gsb

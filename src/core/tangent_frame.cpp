@@ -22,9 +22,9 @@ TriangleDerivatives<double> derivativesOf(const Mesh& mesh, std::size_t tri) {
 
 std::string frameFlagNames(int flags) {
   static const char* names[] = {"uv-degenerate", "area-degenerate", "face-normal", "from-bitangent", "basis-from-normal", "unperturbed",
-                                "from-tangent"};
+                                "from-tangent", "up-parallel"};
   std::string s;
-  for (int i = 0; i < 7; ++i)
+  for (int i = 0; i < 8; ++i)
     if (flags & (1 << i)) {
       if (!s.empty()) s += '+';
       s += names[i];

@@ -166,6 +166,8 @@ enum FrameFlag : int {
   kFlagBasisFromNormal = 16,   // no UV direction: Duff et al. basis around N
   kFlagUnperturbed = 32,       // no normal either: identity frame, flat shading
   kFlagFromTangent = 64,       // Kilgard only: dP/dt parallel to N, T rebuilt from B (from dP/ds)
+  // --- 'tangent = up' method (core/up_frame.h); shared with shaders/lib/tangent_frame.glsl
+  kFlagUpParallel = 128,       // up only: N within kCollapseEps of +-up, T from the second axis (+X)
 };
 std::string frameFlagNames(int flags);  // "uv-degenerate+basis-from-normal", "none"
 

@@ -1,5 +1,7 @@
 #include "io/tangent_export.h"
 
+#include "core/method_tangents.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,20 +22,22 @@ glm::vec4 fallbackTangent(glm::vec3 n) {
   return tangentForExport(glm::vec4(b1, 1.0f));
 }
 
-TangentSet cpuTangents(const FlatAsset& flat, bool smooth, const std::string& method) {
+Result<TangentSet> cpuTangents(const FlatAsset& flat, const Method& method) {
   TangentSet set;
-  set.method = method;
-  set.perCorner = !smooth;
+  set.method = std::string(method.name);
   for (std::size_t p = 0; p < flat.placed.size(); ++p) {
     std::vector<glm::vec4> t;
     std::vector<int> f;
     if (flat.asset.parts[p].hasTexcoords) {
-      if (smooth) t = smoothVertexTangents(flat.placed[p], &f);
-      else t = cornerTangents(flat.placed[p], Formulation::kRobust, nullptr, &f);
+      Result<MethodTangents> mt = attributeTangents(method, flat.placed[p], Formulation::kRobust, nullptr);
+      if (!mt.isOk()) return makeError(ErrorCode::kUsage, "tangents: " + mt.status().message);
+      t = std::move(mt->tangents);
+      f = std::move(mt->flags);
     }
     set.tangents.push_back(std::move(t));
     set.flags.push_back(std::move(f));
   }
+  set.perCorner = method.upload != Upload::kVertexTangents;
   return set;
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/path.h"
+#include "core/status.h"
 #include "core/tangent_frame.h"
 #include "io/asset.h"
 #include "io/flatten.h"
@@ -35,10 +37,12 @@ glm::vec4 fallbackTangent(glm::vec3 n);
 // The flags of the rows of a part without texcoords: uv-degenerate + basis-from-normal.
 constexpr int kNoTexcoordFlags = kFlagUvDegenerate | kFlagBasisFromNormal;
 
-// cpu (cornerTangents, robust) or cpu-smooth (smoothVertexTangents with its flags) on
-// the flat asset's placed meshes, the very meshes the cpu paths shade. Parts without
-// texcoords are left empty (finalizeTangents fills them).
-TangentSet cpuTangents(const FlatAsset& flat, bool smooth, const std::string& method);
+// An attribute method's tangents (attributeTangents, core/method_tangents.h, robust): cpu
+// per corner, cpu-smooth per vertex with its flags, cpu-up per corner, on the flat asset's
+// placed meshes, the very meshes the attribute paths shade. Parts without texcoords are
+// left empty (finalizeTangents fills them). A method with no CPU generator for a file
+// (a GPU method, analytic) is kUsage.
+Result<TangentSet> cpuTangents(const FlatAsset& flat, const Method& method);
 
 // Makes `set` what the export writes, row by row against the flat asset's normals: a part
 // without texcoords gets fallbackTangent everywhere with kNoTexcoordFlags; a zero or

@@ -81,16 +81,21 @@ GLuint uploadTexture(const ImageRGBA8& img) {
 
 }  // namespace
 
+std::string noFrameView(Path p) {
+  return "debug views: '" + std::string(pathName(p)) + "' has no per-triangle frame to show (" +
+         std::string(method(p).summary) + ")";
+}
+
 DebugViews::~DebugViews() {
   for (auto& [k, p] : programs_) glDeleteProgram(p);
 }
 
-Result<GLuint> DebugViews::program(bool lines, bool kilgard, bool normalMap) {
-  const int key = int(lines) | int(kilgard) << 1 | int(normalMap) << 2;
+Result<GLuint> DebugViews::program(bool lines, Setup frame, bool normalMap) {
+  const int key = int(lines) | int(normalMap) << 1 | int(frame) << 2;
   if (auto it = programs_.find(key); it != programs_.end()) return it->second;
   const std::vector<std::string> common = {"GSB_LIGHT_COUNT 1"};
   std::vector<std::string> geom = common, frag = common;
-  geom.push_back(kilgard ? "GSB_PATH_GS_KILGARD" : "GSB_PATH_GS");
+  geom.push_back(geometryPathDefine(frame));
   if (normalMap) frag.push_back("GSB_NORMAL_MAP");
   Result<GLuint> p = link({{GL_VERTEX_SHADER, "passthrough.vert", common},
                            {GL_GEOMETRY_SHADER, lines ? "debug_frame_lines.geom" : "debug_frame.geom", geom},
@@ -105,11 +110,13 @@ Result<ImageF> DebugViews::render(const Scene& scene, DebugView view, Path frame
   // The views build their frames from the scene's meshes as they are: a placed scene is
   // shown through its CPU-placed surface (the same floats the gs vertex stage makes).
   if (scene.features & kFeaturePlacement) return render(surfaceScene(scene), view, framePath, width, height);
-  const bool kilgard = framePath == Path::kGsKilgard;
+  const std::optional<Path> shown = method(framePath).frameShownAs;
+  if (!shown) return makeError(ErrorCode::kUsage, noFrameView(framePath));
+  const Setup frame = setupOf(*shown);
   const bool normalMap = (scene.features & kFeatureNormalMap) != 0;
-  Result<GLuint> surface = program(false, kilgard, normalMap);
+  Result<GLuint> surface = program(false, frame, normalMap);
   if (!surface.isOk()) return surface.status();
-  Result<GLuint> lines = view == DebugView::kTangentFrames ? program(true, kilgard, normalMap) : Result<GLuint>(GLuint(0));
+  Result<GLuint> lines = view == DebugView::kTangentFrames ? program(true, frame, normalMap) : Result<GLuint>(GLuint(0));
   if (!lines.isOk()) return lines.status();
   FloatTarget target(width, height, GL_RGBA32F);
   if (!target.complete())

@@ -22,6 +22,7 @@
 #include "core/scene.h"
 #include "core/status.h"
 #include "render/gl.h"
+#include "render/program_cache.h"
 
 namespace gsb {
 
@@ -32,6 +33,9 @@ enum class DebugView {
   kTangentFrames,  // grey diffuse surface with T (red), B (green), N (blue) lines per triangle
 };
 
+// "debug views: 'cpu-smooth' has no per-triangle frame to show (...)".
+std::string noFrameView(Path p);
+
 class DebugViews {
  public:
   // Needs a current GL 4.5 context whose entry points are loaded (Renderer::create).
@@ -40,12 +44,14 @@ class DebugViews {
   DebugViews(const DebugViews&) = delete;
   DebugViews& operator=(const DebugViews&) = delete;
 
-  // `framePath` picks the convention: gs-kilgard shows Kilgard's frame, every other path
-  // the robust Lengyel frame of gs. Fails like Renderer::render (kShaderFailed, kGlError).
+  // `framePath`'s registry row picks the frame (Method::frameShownAs): its own geometry-stage
+  // frame (gs, gs-kilgard, up), or its GPU twin's, the same frame by design (cpu -> gs,
+  // cpu-up -> up). A method with none (cpu-smooth, analytic, derivative: no per-triangle
+  // frame) is kUsage, noFrameView's message. Fails like Renderer::render (kShaderFailed, kGlError).
   Result<ImageF> render(const Scene& scene, DebugView view, Path framePath, int width, int height);
 
  private:
-  Result<GLuint> program(bool lines, bool kilgard, bool normalMap);
+  Result<GLuint> program(bool lines, Setup frame, bool normalMap);
   std::map<int, GLuint> programs_;
 };
 

@@ -4,13 +4,18 @@
 
 namespace gsb {
 
-Setup setupOf(Path p) {
-  switch (p) {
-    case Path::kGs: return Setup::kGsLengyel;
-    case Path::kGsKilgard: return Setup::kGsKilgard;
-    case Path::kDerivative: return Setup::kDerivative;
-    default: return Setup::kAttribute;
+const char* setupName(Setup s) {
+  switch (s) {
+    case Setup::kGsLengyel: return "gs";
+    case Setup::kGsKilgard: return "gs-kilgard";
+    case Setup::kGsUp: return "up";
+    case Setup::kAttribute: return "attribute";
+    case Setup::kDerivative: return "derivative";
+    case Setup::kAttributePassthroughGs: return "attribute+passthrough-gs";
+    case Setup::kShadowDepth: return "shadow-depth";
+    case Setup::kVisibility: return "visibility";
   }
+  unsupportedCombination("setupName: a Setup value outside the enum");
 }
 
 const char* faultName(Fault f) {
@@ -26,13 +31,7 @@ const char* faultName(Fault f) {
 }
 
 std::string describeVariant(const VariantKey& key) {
-  std::string s = key.setup == Setup::kGsLengyel   ? "gs"
-                  : key.setup == Setup::kGsKilgard ? "gs-kilgard"
-                  : key.setup == Setup::kAttribute ? "attribute"
-                  : key.setup == Setup::kDerivative ? "derivative"
-                  : key.setup == Setup::kAttributePassthroughGs ? "attribute+passthrough-gs"
-                  : key.setup == Setup::kShadowDepth ? "shadow-depth"
-                                                   : "visibility";
+  std::string s = setupName(key.setup);
   std::string f;
   const auto add = [&](const std::string& n) {
     if (!f.empty()) f += ',';
@@ -55,9 +54,25 @@ std::string describeVariant(const VariantKey& key) {
 namespace {
 std::string lightDefine(const VariantKey& key) { return "GSB_LIGHT_COUNT " + std::to_string(lightCountOf(key.features)); }
 
-bool isGsSetup(Setup s) { return s == Setup::kGsLengyel || s == Setup::kGsKilgard; }
-bool isAttributeSetup(Setup s) { return s == Setup::kAttribute || s == Setup::kAttributePassthroughGs; }
+bool isGsSetup(Setup s) { return s == Setup::kGsLengyel || s == Setup::kGsKilgard || s == Setup::kGsUp; }
+
 }  // namespace
+
+// The define tangent_setup.geom dispatches on; no other setup has that stage.
+const char* geometryPathDefine(Setup s) {
+  switch (s) {
+    case Setup::kGsLengyel: return "GSB_PATH_GS";
+    case Setup::kGsKilgard: return "GSB_PATH_GS_KILGARD";
+    case Setup::kGsUp: return "GSB_PATH_UP";
+    case Setup::kAttribute:
+    case Setup::kVisibility:
+    case Setup::kDerivative:
+    case Setup::kAttributePassthroughGs:
+    case Setup::kShadowDepth: break;
+  }
+  unsupportedCombination(std::string("geometryDefines: setup '") + setupName(s) + "' has no tangent_setup.geom variant");
+}
+bool isAttributeSetup(Setup s) { return s == Setup::kAttribute || s == Setup::kAttributePassthroughGs; }
 
 // Displacement and placement run in the vertex stage of the gs paths and of their
 // shadow pass only: the other paths upload the surface the CPU displaced and placed. The shadow coordinate is made
@@ -72,7 +87,7 @@ std::vector<std::string> vertexDefines(const VariantKey& key) {
 }
 
 std::vector<std::string> geometryDefines(const VariantKey& key) {
-  std::vector<std::string> d{lightDefine(key), key.setup == Setup::kGsLengyel ? "GSB_PATH_GS" : "GSB_PATH_GS_KILGARD"};
+  std::vector<std::string> d{lightDefine(key), geometryPathDefine(key.setup)};
   if (key.features & kFeatureDisplace) d.push_back("GSB_DISPLACE");
   if (key.features & kFeatureShadow) d.push_back("GSB_SHADOW");
   if (key.capture) d.push_back("GSB_CAPTURE");
@@ -112,7 +127,7 @@ const char* vertexEntry(const VariantKey& key) {
 
 const char* geometryEntry(const VariantKey& key) {
   if (key.setup == Setup::kAttributePassthroughGs) return "passthrough.geom";
-  return key.setup == Setup::kGsLengyel || key.setup == Setup::kGsKilgard ? "tangent_setup.geom" : nullptr;
+  return isGsSetup(key.setup) ? "tangent_setup.geom" : nullptr;
 }
 
 const char* fragmentEntry(const VariantKey& key) {

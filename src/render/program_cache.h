@@ -19,18 +19,50 @@
 
 namespace gsb {
 
-// Where the frame is built: in the geometry stage (two conventions) or from attributes.
+// Where the frame is built: in the geometry stage (one setup per convention) or from attributes.
 // kVisibility is the visibility pass of the CPU reference (no shading at all).
 // kDerivative builds a per-pixel frame in the fragment stage from dFdx/dFdy.
 // kAttributePassthroughGs is a benchmark diagnostic: the attribute path plus a geometry
 // stage that only re-emits (passthrough.geom).
 // kShadowDepth is the light-0 shadow-map pass (depth only); its features carry only
 // kFeatureDisplace, set when the vertex stage displaces (the gs paths' geometry).
+// kGsUp is the 'tangent = up' geometry stage (lib/up_frame.glsl).
 enum class Setup : std::uint32_t {
   kGsLengyel = 1, kGsKilgard = 2, kAttribute = 3, kVisibility = 4, kDerivative = 5, kAttributePassthroughGs = 6,
-  kShadowDepth = 7
+  kShadowDepth = 7, kGsUp = 8
 };
-Setup setupOf(Path p);
+
+// The setup of a method, from its registry row (core/path.h): attribute stage -> kAttribute;
+// geometry stage -> the convention's geometry setup; fragment stage with the derivative
+// convention -> kDerivative. Any other (stage, convention) has no program: reaching it is a
+// compile-time error for every row (the static_assert below) and an abort naming it otherwise.
+constexpr Setup setupOf(Path p) {
+  const Method& m = method(p);
+  switch (m.stage) {
+    case SetupStage::kAttribute: return Setup::kAttribute;
+    case SetupStage::kGeometry:
+      switch (m.convention) {
+        case FrameConvention::kLengyel: return Setup::kGsLengyel;
+        case FrameConvention::kKilgard: return Setup::kGsKilgard;
+        case FrameConvention::kUp: return Setup::kGsUp;
+        case FrameConvention::kAnalytic:
+        case FrameConvention::kDerivative: break;
+      }
+      break;
+    case SetupStage::kFragment:
+      if (m.convention == FrameConvention::kDerivative) return Setup::kDerivative;
+      break;
+    case SetupStage::kCompute: break;
+  }
+  unsupportedCombination("setupOf: no program variant for this method's (stage, convention)");
+}
+namespace registry_checks {
+constexpr bool everyMethodHasASetup() {
+  for (const Method& m : kMethods) (void)setupOf(m.id);  // not a constant expression for a row without one
+  return true;
+}
+static_assert(everyMethodHasASetup(), "a registry row's (stage, convention) has no program variant");
+}  // namespace registry_checks
 
 // Known bugs that can be injected into the gs (Lengyel) geometry shader, so that tests
 // can show each one is caught by the frame check and the image check.
@@ -43,19 +75,34 @@ enum class Fault : std::uint32_t {
   kDisplaceNoHalfTexel,  // displaced scenes: the height map sampled without GL's half-texel offset
 };
 const char* faultName(Fault f);
+const char* setupName(Setup s);  // "gs", "gs-kilgard", "up", "attribute", ...
+// The define a geometry-stage setup's frame is built under (GSB_PATH_GS, GSB_PATH_GS_KILGARD,
+// GSB_PATH_UP: tangent_setup.geom and the debug views' geometry stages); any other setup aborts naming it.
+const char* geometryPathDefine(Setup s);
 
 struct VariantKey {
   Setup setup;
   std::uint32_t features;  // kFeature* | lightCountBits(n)
   bool capture = false;    // geometry stage also writes its frames to transform feedback
   Fault fault = Fault::kNone;
-  bool naive = false;      // gs, gs-kilgard: Lengyel's / Kilgard's text as written instead of the robust formulation
+  bool naive = false;      // gs, gs-kilgard, cpu: the published text as written instead of the robust formulation
+  // Bit fields of packed(), low to high; each value is checked to fit its field below.
+  static constexpr int kFeatureBits = 16, kSetupBits = 4, kCaptureBits = 1, kFaultBits = 3, kNaiveBits = 1;
+  static constexpr int kSetupShift = kFeatureBits, kCaptureShift = kSetupShift + kSetupBits,
+                       kFaultShift = kCaptureShift + kCaptureBits, kNaiveShift = kFaultShift + kFaultBits;
   std::uint32_t packed() const {
-    return features | (std::uint32_t(setup) << 16) | (std::uint32_t(capture) << 20) | (std::uint32_t(fault) << 21) |
-           (std::uint32_t(naive) << 24);
+    return features | (std::uint32_t(setup) << kSetupShift) | (std::uint32_t(capture) << kCaptureShift) |
+           (std::uint32_t(fault) << kFaultShift) | (std::uint32_t(naive) << kNaiveShift);
   }
   bool operator<(const VariantKey& o) const { return packed() < o.packed(); }
 };
+static_assert(VariantKey::kNaiveShift + VariantKey::kNaiveBits <= 32, "VariantKey::packed: fields exceed 32 bits");
+static_assert((kFeaturePlacement | lightCountBits(kMaxLights)) < (1u << VariantKey::kFeatureBits) &&
+                  kFeaturePlacement < (1u << kLightCountShift),
+              "VariantKey::packed: the feature bits and the light count do not fit their field");
+static_assert(std::uint32_t(Setup::kGsUp) < (1u << VariantKey::kSetupBits), "VariantKey::packed: a Setup does not fit its field");
+static_assert(std::uint32_t(Fault::kDisplaceNoHalfTexel) < (1u << VariantKey::kFaultBits),
+              "VariantKey::packed: a Fault does not fit its field");
 
 // "gs + normal-map,base-texture,specular,lights=1"
 std::string describeVariant(const VariantKey& key);

@@ -14,6 +14,7 @@
 #include "core/tangent_frame.h"
 #include "core/shading.h"
 #include "core/torus.h"
+#include "core/method_tangents.h"
 #include "render/gl_program.h"
 
 namespace gsb {
@@ -49,6 +50,16 @@ MeshUpload visibilityMesh(const Mesh& m) {
 // paths), or the path uploads the surface the CPU displaced and placed (surfaceMesh).
 bool gpuSurface(Path path, const Draw& draw) { return usesGeometryStage(path) && draw.bump; }
 
+// What the method's registry row allows of `setup`: a naive formulation, a fault.
+Status setupAllowed(Path path, const SetupOptions& setup) {
+  const Method& m = method(path);
+  if (setup.fault != Fault::kNone && !m.faults)
+    return makeError(ErrorCode::kUsage, "faults are injected into the gs path only, not '" + std::string(m.name) + "'");
+  if (setup.formulation == Formulation::kNaive && !m.naive)
+    return makeError(ErrorCode::kUsage, "method '" + std::string(m.name) + "' has no naive formulation (robust only)");
+  return Status::ok();
+}
+
 // The frame of a draw without bump mapping, the same on every path: any unit tangent
 // perpendicular to the normal serves (the shading uses the normal alone), and Duff's
 // basis is a fixed rule.
@@ -78,27 +89,26 @@ MeshUpload meshFor(const Scene& scene, const Draw& draw, Path path, Formulation 
   const Mesh& m = surfaceMesh(scene, draw, scratch);
   if (!draw.bump) return flatMesh(m);
   MeshUpload up;
-  if (path == Path::kCpu) {
-    // De-indexed: every triangle corner carries its own triangle's frame, and (robust)
-    // the normal that frame was built around.
-    std::vector<glm::vec3> normals;
-    const std::vector<glm::vec4> t = cornerTangents(m, formulation, &normals);
-    up.vertices.reserve(m.indices.size());
-    up.indices.reserve(m.indices.size());
-    for (std::size_t c = 0; c < m.indices.size(); ++c) {
-      const std::uint32_t v = m.indices[c];
-      const glm::vec3 n = formulation == Formulation::kRobust ? normals[c] : m.normals[v];
-      up.vertices.push_back({m.positions[v], n, m.texcoords[v], t[c]});
-      up.indices.push_back(std::uint32_t(c));
-    }
+  if (method(path).upload == Upload::kIndexedNoTangent) {  // the derivative path: the frame is built per pixel
+    for (std::size_t v = 0; v < m.vertexCount(); ++v) up.vertices.push_back({m.positions[v], m.normals[v], m.texcoords[v], glm::vec4(0)});
+    up.indices = m.indices;
     return up;
   }
-  std::vector<glm::vec4> t(m.vertexCount(), glm::vec4(0));
-  if (path == Path::kCpuSmooth) t = smoothVertexTangents(m);
-  if (path == Path::kAnalytic) t = torusAnalyticTangents(*scene.torus);
-  up.vertices.reserve(m.vertexCount());
-  for (std::size_t v = 0; v < m.vertexCount(); ++v) up.vertices.push_back({m.positions[v], m.normals[v], m.texcoords[v], t[v]});
-  up.indices = m.indices;
+  // The method's CPU generator (its row's upload). Per corner: de-indexed, every triangle
+  // corner carries its own triangle's frame and the normal that frame was built around.
+  Result<MethodTangents> t = attributeTangents(method(path), m, formulation, scene.torus ? &*scene.torus : nullptr);
+  if (!t.isOk()) unsupportedCombination("meshFor: " + t.status().message + " (pathAvailable admits no such scene)");
+  const MethodTangents& mt = t.value();
+  const std::size_t count = mt.perCorner ? m.indices.size() : m.vertexCount();
+  up.vertices.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t v = mt.perCorner ? m.indices[k] : std::uint32_t(k);
+    up.vertices.push_back({m.positions[v], mt.normals.empty() ? m.normals[v] : mt.normals[k], m.texcoords[v], mt.tangents[k]});
+  }
+  if (mt.perCorner)
+    for (std::size_t c = 0; c < count; ++c) up.indices.push_back(std::uint32_t(c));
+  else
+    up.indices = m.indices;
   return up;
 }
 
@@ -447,7 +457,7 @@ ImageF PreparedPass::read() const {
 Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path path, int width, int height,
                                                          const SetupOptions& setup) {
   if (Status st = pathAvailable(scene, path); !st) return st;
-  if (setup.fault != Fault::kNone && path != Path::kGs) return makeError(ErrorCode::kUsage, "faults are injected into the gs path only");
+  if (Status st = setupAllowed(path, setup); !st) return st;
   if (Status st = checkSize(width, height); !st) return st;
   Result<const Program*> prog = programs_.get(variantFor(scene, path, setup));
   if (!prog.isOk()) return prog.status();
@@ -535,7 +545,14 @@ Result<VisibilityBuffer> Renderer::renderVisibility(const Scene& scene, int widt
 }
 
 Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const Scene& scene, Path path, const SetupOptions& setup) {
-  if (!usesGeometryStage(path)) return makeError(ErrorCode::kUsage, "frame capture reads the geometry stage: gs or gs-kilgard only");
+  if (Status st = setupAllowed(path, setup); !st) return st;
+  if (!method(path).capture) {
+    std::string captured;
+    for (const Method& m : kMethods)
+      if (m.capture) captured += (captured.empty() ? "" : ", ") + std::string(m.name);
+    return makeError(ErrorCode::kUsage, "frame capture reads the geometry stage: " + captured + " only, not '" +
+                                            std::string(pathName(path)) + "'");
+  }
   VariantKey key = variantFor(scene, path, setup);
   key.capture = true;
   Result<const Program*> prog = programs_.get(key);

@@ -75,8 +75,9 @@ class Renderer {
   GlDebugLog& debugLog() { return debug_; }
 
   // Renders into a width x height RGBA32F target and reads it back (row 0 = bottom).
-  // Fails with kUsage if the path cannot run on the scene or the size exceeds the
-  // context's limits, kShaderFailed/kGlError on GL trouble.
+  // Fails with kUsage if the path cannot run on the scene, the size exceeds the
+  // context's limits, or `setup` asks for a naive formulation or a fault the method's
+  // registry row does not have; kShaderFailed/kGlError on GL trouble.
   Result<ImageF> render(const Scene& scene, Path path, int width, int height, const SetupOptions& setup = {});
   Result<std::unique_ptr<PreparedPass>> prepare(const Scene& scene, Path path, int width, int height,
                                                 const SetupOptions& setup = {});
@@ -84,7 +85,8 @@ class Renderer {
   // The visibility pass of the CPU reference: same camera and depth test as render().
   Result<VisibilityBuffer> renderVisibility(const Scene& scene, int width, int height);
 
-  // Frame capture: what the geometry stage of `path` (gs or gs-kilgard) emits for every
+  // Frame capture: what the geometry stage of `path` (a method whose row has capture: gs,
+  // gs-kilgard, up) emits for every
   // triangle corner, by transform feedback with rasterisation off; one vector per draw,
   // 3 corners per triangle in index order.
   Result<std::vector<std::vector<CapturedCorner>>> captureFrames(const Scene& scene, Path path, const SetupOptions& setup = {});
@@ -92,8 +94,7 @@ class Renderer {
   // The variant a (scene, path) pair uses.
   static VariantKey variantFor(const Scene& scene, Path path, const SetupOptions& setup = {}) {
     const Setup s = setup.passthroughGs && path == Path::kCpu ? Setup::kAttributePassthroughGs : setupOf(path);
-    return {s, scene.features, false, setup.fault, setup.formulation == Formulation::kNaive &&
-                                                      (path == Path::kGs || path == Path::kGsKilgard || path == Path::kCpu)};
+    return {s, scene.features, false, setup.fault, setup.formulation == Formulation::kNaive && method(path).naive};
   }
 
  private:

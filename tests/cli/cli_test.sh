@@ -26,6 +26,10 @@ case "$group" in
   bad_arguments)
     expect 2 "unknown scene 'nope'" render --scene nope --path gs --out a.png
     expect 2 "unknown path 'warp'" render --scene torus --path warp --out a.png
+    expect 2 "(known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative, up, cpu-up)" render --scene torus --path warp --out a.png
+    expect 2 "method 'up' has no naive formulation" render --scene torus --path up --formulation naive --out a.png
+    expect 0 "" render --scene torus --path up --size 32x32 --out up.png
+    expect 0 "" render --scene torus --path cpu-up --size 32x32 --out cpu-up.png
     expect 2 "--size: '0x0' must be positive" render --scene brick-wall --path gs --size 0x0 --out a.png
     expect 2 "exceeds the limit of 8192" render --scene brick-wall --path gs --size 100000x100000 --out a.png
     expect 2 "--size: 'big' is malformed" render --scene brick-wall --path gs --size big --out a.png
@@ -145,7 +149,7 @@ PY
 import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 methods = {r["method"] for r in rows}
-assert methods == {"gs", "gs-kilgard", "cpu", "cpu-smooth", "analytic", "derivative", "cpu-cubemap", "gs-naive", "cpu+gs-pass"}, methods
+assert methods == {"gs", "gs-kilgard", "cpu", "cpu-smooth", "analytic", "derivative", "up", "cpu-up", "cpu-cubemap", "gs-naive", "cpu+gs-pass"}, methods
 for r in rows:
     assert float(r["frame_ms_median"]) > 0 and float(r["setup_ms"]) >= 0, r
     assert math.isfinite(float(r["shade_rmse"])), r

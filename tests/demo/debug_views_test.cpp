@@ -117,7 +117,7 @@ TEST_F(DebugViewTest, FallbackMaskMarksTheTrianglesThatTookAFallback) {
   const std::vector<StabilityCase> battery = stabilityBattery();
   const StabilityCase* flagged = nullptr;
   for (const StabilityCase& c : battery)
-    if (!c.rejected && !c.cpuOnly && !c.zeroTexelMap && (c.expectedFlags & kFlagUvDegenerate)) {
+    if (!c.rejected && !c.upRule && !c.zeroTexelMap && (c.expectedFlags & kFlagUvDegenerate)) {
       flagged = &c;
       break;
     }

@@ -83,7 +83,9 @@ TEST_F(GpuTest, DisplacedScenesWithShadowsKeepGsEqualToCpu) {
   ASSERT_NE(c, nullptr);
   EXPECT_TRUE(c->pass()) << c->maxErrorOverBudget();
   EXPECT_EQ(findCheck(r.value(), "pixels:gs:reference"), nullptr);
-  EXPECT_EQ(r->skippedChecks.size(), 2u);  // said, not silently dropped
+  EXPECT_EQ(findCheck(r.value(), "pixels:up:reference"), nullptr);
+  // One reference check per captured method (gs, gs-kilgard, up), each said, not silently dropped.
+  EXPECT_EQ(r->skippedChecks.size(), 3u);
 }
 
 // Pixels darker with the shadow map than without it, among those the surface covers.

@@ -163,7 +163,7 @@ TEST_F(GpuTest, GsKilgardTakesItsTwinsDecisionsOnTheBattery) {
   // finite and within the frame budget of the fallback taken.
   int cases = 0;
   for (const StabilityCase& c : stabilityBattery()) {
-    if (c.rejected || c.cpuOnly) continue;
+    if (c.rejected || c.upRule) continue;
     ++cases;
     const Scene sc = makeCaseScene(c.name, c.mesh, c.zeroTexelMap);
     auto cap = renderer_->captureFrames(sc, Path::kGsKilgard);

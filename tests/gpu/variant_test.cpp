@@ -66,11 +66,11 @@ TEST_F(GpuTest, GsPathHasNoTangentAttribute) {
 }
 
 TEST_F(GpuTest, EveryVariantCompilesAndLinks) {
-  // All material-bit combinations x 1..kMaxLights lights x the four shading setups: a
+  // All material-bit combinations x 1..kMaxLights lights x the six shading setups: a
   // superset of what the scenes and the benchmark reach.
   int linked = 0;
   for (gsb::Setup setup : {gsb::Setup::kGsLengyel, gsb::Setup::kGsKilgard, gsb::Setup::kAttribute, gsb::Setup::kDerivative,
-                           gsb::Setup::kAttributePassthroughGs})
+                           gsb::Setup::kAttributePassthroughGs, gsb::Setup::kGsUp})
     for (std::uint32_t bits = 0; bits < 16; ++bits)
       for (int lights = 1; lights <= kMaxLights; ++lights) {
         const VariantKey key{setup, bits | lightCountBits(lights)};
@@ -78,7 +78,7 @@ TEST_F(GpuTest, EveryVariantCompilesAndLinks) {
         ASSERT_TRUE(p.isOk()) << describeVariant(key) << ": " << p.status().message;
         ++linked;
       }
-  EXPECT_EQ(linked, 5 * 16 * kMaxLights);
+  EXPECT_EQ(linked, 6 * 16 * kMaxLights);
   EXPECT_EQ(renderer_->programs().size(), std::size_t(linked));
 }
 
@@ -103,10 +103,11 @@ bool appearsOnce(const std::string& text, const std::string& needle) {
 TEST(ShaderLibrary, IncludesAreExpandedOnceAndNumbered) {
   auto s = assembleStage("tangent_setup.geom", {"GSB_LIGHT_COUNT 1", "GSB_PATH_GS"});
   ASSERT_TRUE(s.isOk());
-  ASSERT_EQ(s->files.size(), 4u);
+  ASSERT_EQ(s->files.size(), 5u);
   EXPECT_EQ(s->files[0], "tangent_setup.geom");
   EXPECT_EQ(s->files[1], "lib/tangent_frame.glsl");
   EXPECT_EQ(s->files[2], "lib/safe_math.glsl");  // included by tangent_frame.glsl
+  EXPECT_EQ(s->files[3], "lib/up_frame.glsl");   // its own include of tangent_frame.glsl is not expanded again
   EXPECT_TRUE(appearsOnce(s->joined(), "bool safeNormalize("));
   const std::string all = s->joined();
   EXPECT_EQ(all.rfind("#version 450 core\n", 0), 0u);

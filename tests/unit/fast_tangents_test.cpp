@@ -154,7 +154,7 @@ TEST(FastTangents, StabilityBatteryFlagsAreIdentical) {
     const std::vector<glm::vec4> fast = fastCornerTangents(c.mesh, &fastFlags);
     const Agreement a = agree(fast, ref, cornerBounds(c.mesh), &fastFlags, &refFlags);
     EXPECT_EQ(a.failures, 0u) << c.name << ": " << a.first;
-    if (!c.rejected && !c.cpuOnly) {  // cpuOnly: the expectation is the 'tangent = up' rule's
+    if (!c.rejected && !c.upRule) {  // upRule: the expectation is the 'tangent = up' rule's
       for (std::size_t i = 0; i < fastFlags.size(); ++i) EXPECT_EQ(fastFlags[i], c.expectedFlags) << c.name;
     }
     for (std::size_t i = 0; i < ref.size(); ++i) {

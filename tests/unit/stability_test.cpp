@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/stability_battery.h"
+#include "core/up_frame.h"
 #include "core/tangent_frame.h"
 
 namespace gsb {
@@ -17,7 +18,7 @@ bool finite4(glm::vec4 v) { return std::isfinite(v.x) && std::isfinite(v.y) && s
 TEST(Stability, RobustCpuTakesTheExpectedFallbackEverywhere) {
   int cases = 0;
   for (const StabilityCase& c : stabilityBattery()) {
-    if (c.rejected || c.cpuOnly) continue;
+    if (c.rejected || c.upRule) continue;
     ++cases;
     ASSERT_TRUE(validateMesh(c.mesh, c.name).isOk()) << c.name;
     std::vector<glm::vec3> normals;
@@ -38,7 +39,7 @@ TEST(Stability, Float32TwinDecidesLikeTheDoubleOne) {
   // The geometry shader evaluates the robust twin in float: its decisions must be the
   // same as the cpu path's (double) on every case, or the two sides would disagree.
   for (const StabilityCase& c : stabilityBattery()) {
-    if (c.rejected || c.cpuOnly) continue;
+    if (c.rejected || c.upRule) continue;
     const Mesh& m = c.mesh;
     for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
       const auto v = [&](int k) { return m.indices[3 * tri + std::size_t(k)]; };
@@ -59,7 +60,7 @@ TEST(Stability, RobustKilgardTwinTakesTheExpectedFallbackEverywhere) {
   // back an orthonormal frame around a unit N.
   int cases = 0;
   for (const StabilityCase& c : stabilityBattery()) {
-    if (c.rejected || c.cpuOnly) continue;
+    if (c.rejected || c.upRule) continue;
     ++cases;
     const Mesh& m = c.mesh;
     for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
@@ -139,14 +140,15 @@ TEST(Stability, NonFiniteInputIsRejectedNamingVertexAndAttribute) {
 }
 
 TEST(Stability, TangentUpRuleWithNormalParallelToUp) {
-  EXPECT_TRUE(std::isnan(tangentUpNaive({0, 1, 0}).x)) << "the slide's rule divides by |cross(up, N)| = 0";
+  EXPECT_TRUE(std::isnan(upTangentNaive({0, 1, 0}).x)) << "the slide's rule divides by |cross(up, N)| = 0";
   int flags = 0;
-  const glm::dvec4 t = tangentUpRobust({0, 1, 0}, &flags);
-  EXPECT_EQ(flags, kFlagBasisFromNormal);
-  EXPECT_NEAR(glm::length(glm::dvec3(t)), 1.0, 1e-15);
+  const glm::dvec3 t = upTangent<double>({0, 1, 0}, flags);
+  EXPECT_EQ(flags, kFlagUpParallel);
+  EXPECT_NEAR(glm::length(t), 1.0, 1e-15);
   EXPECT_NEAR(t.y, 0.0, 1e-15);
   // Away from up, the rule is the slide's: T is up projected into the tangent plane.
-  const glm::dvec4 side = tangentUpRobust({0, 0, 1}, &flags);
+  flags = 0;
+  const glm::dvec3 side = upTangent<double>({0, 0, 1}, flags);
   EXPECT_EQ(flags, kFlagNone);
   EXPECT_NEAR(side.y, 1.0, 1e-15);
 }
