@@ -51,6 +51,23 @@ if(GSBUMP_BUILD_DEMO)
 endif()
 include(GNUInstallDirs)
 
+# ---------------------------------------------------------------- what the C++ and the GLSL share
+# shaders/shared.defs is the one source of the frame flags, epsilons and scale limits,
+# texture units, attribute locations and the capture record; this writes its C++ header
+# (core/shared_defs.h) and its GLSL includes (embedded with shaders/, below).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(GSBUMP_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+set(GSBUMP_SHARED_DEFS_OUTPUTS ${GSBUMP_GENERATED_DIR}/core/shared_defs.h
+    ${GSBUMP_GENERATED_DIR}/shaders/lib/shared_defs.glsl ${GSBUMP_GENERATED_DIR}/shaders/lib/capture_record.glsl)
+add_custom_command(
+  OUTPUT ${GSBUMP_SHARED_DEFS_OUTPUTS}
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/cmake/gen_shared_defs.py ${PROJECT_SOURCE_DIR}/shaders/shared.defs
+          ${GSBUMP_GENERATED_DIR}/core/shared_defs.h ${GSBUMP_GENERATED_DIR}/shaders
+  DEPENDS ${PROJECT_SOURCE_DIR}/shaders/shared.defs ${PROJECT_SOURCE_DIR}/cmake/gen_shared_defs.py
+  COMMENT "Generating core/shared_defs.h and lib/shared_defs.glsl from shaders/shared.defs"
+  VERBATIM)
+add_custom_target(gsbump_shared_defs DEPENDS ${GSBUMP_SHARED_DEFS_OUTPUTS})
+
 # ---------------------------------------------------------------- core (GL-free)
 add_library(gsbump_core STATIC
   src/core/status.cpp
@@ -80,10 +97,17 @@ add_library(gsbump_core STATIC
 # includes (include/gsbump is on the interface path); <gsbump/gsbump.h> includes them all.
 target_include_directories(gsbump_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${GSBUMP_GENERATED_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gsbump>)
-set_source_files_properties(src/core/fast_tangents.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")  # sqrt inline (IEEE), no FMA contraction: every ISA rounds alike; never -ffast-math
-set_source_files_properties(src/core/displacement.cpp src/core/placement.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")  # bit-equal to the GPU's precise displacement, whatever -march
+set_source_files_properties(src/core/fast_tangents.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")  # sqrt inline (IEEE); never -ffast-math
 target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:gsbump_warnings>)
+# The C++ twins of the GLSL (core/tangent_frame.h, shading.h, ...) are templates, evaluated
+# in float where they emulate the shader: no FMA contraction in core or in anything of this
+# project that instantiates them, so they round like the GPU (docs/equivalence.md, "C++
+# twins against the GPU"); placement and displacement are bit-equal to the GPU's precise
+# code and the fast generators round alike on every ISA for the same reason.
+target_compile_options(gsbump_core PUBLIC $<BUILD_INTERFACE:-ffp-contract=off>)
+add_dependencies(gsbump_core gsbump_shared_defs)
 set_target_properties(gsbump_core PROPERTIES EXPORT_NAME core)
 add_library(gsbump::core ALIAS gsbump_core)
 
@@ -132,9 +156,10 @@ file(GLOB_RECURSE GSBUMP_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/sh
 add_custom_command(
   OUTPUT ${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
   COMMAND ${CMAKE_COMMAND} -DSHADER_ROOT=${PROJECT_SOURCE_DIR}/shaders
+          -DGENERATED_ROOT=${GSBUMP_GENERATED_DIR}/shaders
           -DOUTPUT=${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
-  DEPENDS ${GSBUMP_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${GSBUMP_SHADER_FILES} ${GSBUMP_SHARED_DEFS_OUTPUTS} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding shaders/")
 
 # ---------------------------------------------------------------- platform + renderer
@@ -152,6 +177,7 @@ add_library(gsbump_gl STATIC
 )
 target_include_directories(gsbump_gl PUBLIC src)
 target_link_libraries(gsbump_gl PUBLIC gsbump_core gsbump_glad PRIVATE PkgConfig::EGL PkgConfig::OSMESA gsbump_warnings)
+add_dependencies(gsbump_gl gsbump_shared_defs)
 
 # ---------------------------------------------------------------- the demo's window (the only GLFW user)
 if(GSBUMP_BUILD_DEMO)
@@ -209,6 +235,7 @@ install(TARGETS gsbump_core gsbump_io EXPORT gsbumpTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY src/core src/io DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsbump FILES_MATCHING PATTERN "*.h")
 install(FILES include/gsbump/gsbump.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsbump)
+install(FILES ${GSBUMP_GENERATED_DIR}/core/shared_defs.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsbump/core)
 install(TARGETS gsbump RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT gsbumpTargets NAMESPACE gsbump:: FILE gsbumpTargets.cmake DESTINATION ${GSBUMP_CMAKE_DIR})
 configure_package_config_file(cmake/gsbumpConfig.cmake.in ${PROJECT_BINARY_DIR}/gsbumpConfig.cmake

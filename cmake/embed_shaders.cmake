@@ -1,14 +1,30 @@
-# Writes every file under SHADER_ROOT into OUTPUT as a table of raw string literals,
-# so the binary carries its shaders and runs from any directory.
-file(GLOB_RECURSE files RELATIVE ${SHADER_ROOT} ${SHADER_ROOT}/*.vert ${SHADER_ROOT}/*.geom
-     ${SHADER_ROOT}/*.frag ${SHADER_ROOT}/*.glsl)
-list(SORT files)
+# Writes every file under SHADER_ROOT, and under GENERATED_ROOT (the GLSL includes made
+# from shaders/shared.defs by cmake/gen_shared_defs.py), into OUTPUT as a table of raw
+# string literals, so the binary carries its shaders and runs from any directory.
+cmake_minimum_required(VERSION 3.25)  # IN_LIST (script mode starts with no policies)
+set(patterns *.vert *.geom *.frag *.glsl)
+set(entries "")
+foreach(root IN ITEMS ${SHADER_ROOT} ${GENERATED_ROOT})
+  list(TRANSFORM patterns PREPEND ${root}/ OUTPUT_VARIABLE globs)
+  file(GLOB_RECURSE files RELATIVE ${root} ${globs})
+  foreach(f IN LISTS files)
+    if(f IN_LIST names)
+      message(FATAL_ERROR "shader '${f}' exists in shaders/ and among the generated includes")
+    endif()
+    list(APPEND names ${f})
+    list(APPEND entries "${f}|${root}")
+  endforeach()
+endforeach()
+list(SORT entries)
 set(body "// Generated from shaders/ by cmake/embed_shaders.cmake. Do not edit.\n#include \"render/shader_library.h\"\nnamespace gsb {\nconst EmbeddedShader kEmbeddedShaders[] = {\n")
-foreach(f IN LISTS files)
-  file(READ ${SHADER_ROOT}/${f} text)
+foreach(e IN LISTS entries)
+  string(REPLACE "|" ";" parts "${e}")
+  list(GET parts 0 f)
+  list(GET parts 1 root)
+  file(READ ${root}/${f} text)
   string(APPEND body "  {\"${f}\", R\"GSBSHADER(${text})GSBSHADER\"},\n")
 endforeach()
-list(LENGTH files n)
+list(LENGTH entries n)
 string(APPEND body "};\nconst int kEmbeddedShaderCount = ${n};\n}  // namespace gsb\n")
 file(WRITE ${OUTPUT}.tmp "${body}")
 file(COPY_FILE ${OUTPUT}.tmp ${OUTPUT} ONLY_IF_DIFFERENT)

@@ -1,13 +1,14 @@
 // Vertex stage of the attribute paths (cpu, cpu-smooth, analytic): the tangent arrives
 // as an attribute (xyz, w = handedness), computed on the CPU; no geometry stage.
 // Displaced scenes arrive here already displaced on the CPU (displaceMesh()).
+#include "lib/shared_defs.glsl"  // texture units, attribute locations (shaders/shared.defs)
 #include "lib/tangent_frame.glsl"
 #include "lib/tangent_space_outputs.glsl"
 
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec2 a_texcoord;
-layout(location = 3) in vec4 a_tangent;
+layout(location = kAttribPosition) in vec3 a_position;
+layout(location = kAttribNormal) in vec3 a_normal;
+layout(location = kAttribTexcoord) in vec2 a_texcoord;
+layout(location = kAttribTangent) in vec4 a_tangent;
 
 uniform mat4 u_mvp;
 

@@ -5,6 +5,7 @@
 //   u_mode 2  fallback mask: alpha 1 on triangles whose setup took a fallback (colour by
 //             flag), magenta where a frame vector is NaN/Inf; alpha 0 elsewhere
 //   u_mode 3  grey diffuse shading with the perturbed normal (under the frame lines)
+#include "lib/shared_defs.glsl"  // texture units, attribute locations (shaders/shared.defs)
 #include "lib/shading.glsl"
 #include "lib/tangent_frame.glsl"
 
@@ -21,7 +22,7 @@ in DebugIn {
 uniform int u_mode;
 uniform vec3 u_lightPosObj0;  // first light, object space
 #ifdef GSB_NORMAL_MAP
-layout(binding = 0) uniform sampler2D u_normalMap;
+layout(binding = kUnitNormalMap) uniform sampler2D u_normalMap;
 #endif
 
 out vec4 o_color;

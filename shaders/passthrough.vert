@@ -5,15 +5,16 @@
 //   GSB_DISPLACE  move the vertex along its normal by the height map first
 //                 (lib/displace.glsl); the geometry stage then builds the frame and the
 //                 normal of the displaced triangle.
+#include "lib/shared_defs.glsl"  // texture units, attribute locations (shaders/shared.defs)
 #ifdef GSB_DISPLACE
 #include "lib/displace.glsl"
 #endif
 #ifdef GSB_PLACE
 #include "lib/placement.glsl"
 #endif
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec2 a_texcoord;
+layout(location = kAttribPosition) in vec3 a_position;
+layout(location = kAttribNormal) in vec3 a_normal;
+layout(location = kAttribTexcoord) in vec2 a_texcoord;
 
 uniform mat4 u_mvp;
 

@@ -1,6 +1,7 @@
 // Fragment stage shared by every path. The derivative path (GSB_DERIVATIVE_FRAME)
 // builds its frame here, per pixel, from the passthrough vertex stage's outputs; every
 // other path receives tangent-space light and view vectors.
+#include "lib/shared_defs.glsl"  // texture units, attribute locations (shaders/shared.defs)
 #include "lib/shading.glsl"
 
 #ifdef GSB_DERIVATIVE_FRAME
@@ -27,7 +28,7 @@ uniform mat4 u_shadowMvp;
 #endif
 #ifdef GSB_SHADOW
 // Light 0's shadow map (shadow_depth.vert), depth compare with 2x2 bilinear PCF.
-layout(binding = 4) uniform sampler2DShadow u_shadowMap;
+layout(binding = kUnitShadowMap) uniform sampler2DShadow u_shadowMap;
 #endif
 
 uniform vec3 u_lightColor[GSB_LIGHT_COUNT];
@@ -38,10 +39,10 @@ uniform vec3 u_specular;
 uniform float u_shininess;
 #endif
 #ifdef GSB_NORMAL_MAP
-layout(binding = 0) uniform sampler2D u_normalMap;
+layout(binding = kUnitNormalMap) uniform sampler2D u_normalMap;
 #endif
 #ifdef GSB_BASE_TEXTURE
-layout(binding = 1) uniform sampler2D u_baseColor;
+layout(binding = kUnitBaseColor) uniform sampler2D u_baseColor;
 #endif
 
 layout(location = 0) out vec4 fragColor;

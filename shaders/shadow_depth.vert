@@ -2,15 +2,16 @@
 // Draws the same surface as the shading pass of the path: the gs paths displace here
 // exactly as passthrough.vert does (GSB_DISPLACE), the attribute paths upload the
 // CPU-displaced mesh, and the two are equal to the bit (src/core/displacement.h).
+#include "lib/shared_defs.glsl"  // texture units, attribute locations (shaders/shared.defs)
 #ifdef GSB_DISPLACE
 #include "lib/displace.glsl"
 #endif
 #ifdef GSB_PLACE
 #include "lib/placement.glsl"
 #endif
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec2 a_texcoord;
+layout(location = kAttribPosition) in vec3 a_position;
+layout(location = kAttribNormal) in vec3 a_normal;
+layout(location = kAttribTexcoord) in vec2 a_texcoord;
 
 uniform mat4 u_mvp;  // shadowViewProjection(scene) * model
 

@@ -36,15 +36,9 @@ out ShadeIn {
 } gs_out;
 
 #ifdef GSB_CAPTURE
-// One record per emitted corner, in primitive order: record 3*i + c is corner c of
-// triangle i of the draw (Renderer::captureFrames reads it back).
-layout(xfb_buffer = 0, xfb_offset = 0) out vec3 cap_t;
-layout(xfb_buffer = 0, xfb_offset = 12) out vec3 cap_b;
-layout(xfb_buffer = 0, xfb_offset = 24) out vec3 cap_n;
-layout(xfb_buffer = 0, xfb_offset = 36) out vec3 cap_viewTs;
-layout(xfb_buffer = 0, xfb_offset = 48) out vec3 cap_lightTs[GSB_LIGHT_COUNT];
-layout(xfb_buffer = 0, xfb_offset = 48 + 12 * GSB_LIGHT_COUNT) out float cap_flags;
-layout(xfb_buffer = 0, xfb_offset = 52 + 12 * GSB_LIGHT_COUNT) out vec3 cap_position;
+// One record per emitted corner (cap_t, cap_b, cap_n, cap_viewTs, cap_lightTs, cap_flags,
+// cap_position), laid out by shaders/shared.defs; Renderer::captureFrames reads it back.
+#include "lib/capture_record.glsl"
 #endif
 
 void main() {

@@ -2,8 +2,9 @@
 // pixel's perspective-correct barycentrics. The mesh is de-indexed; each corner carries
 // a one-hot barycentric and its triangle index. gl_Position is computed exactly as in
 // the shading passes (same expression, invariant), so the same triangle wins each pixel.
-layout(location = 0) in vec3 a_position;
-layout(location = 3) in vec4 a_corner;  // (one-hot barycentric, triangle index)
+#include "lib/shared_defs.glsl"  // texture units, attribute locations (shaders/shared.defs)
+layout(location = kAttribPosition) in vec3 a_position;
+layout(location = kAttribTangent) in vec4 a_corner;  // (one-hot barycentric, triangle index)
 
 uniform mat4 u_mvp;
 

@@ -7,7 +7,8 @@
 // weighted here, instead of by the fixed-function filter, whose weights llvmpipe keeps
 // to 8 bits; `precise` forbids fused multiply-adds. So p' is the CPU's to the bit,
 // and the displaced surface seen by the geometry stage is the one the cpu path uploads.
-layout(binding = 3) uniform sampler2D u_heightMap;  // R32F, one level
+#include "lib/shared_defs.glsl"  // texture units, attribute locations (shaders/shared.defs)
+layout(binding = kUnitHeightMap) uniform sampler2D u_heightMap;  // R32F, one level
 uniform float u_displaceAmount;
 
 float heightTexel(ivec2 size, int i, int j) {

@@ -11,6 +11,7 @@
 // Every normalisation is length-checked (docs/stability.md): a normal-map texel that
 // filters to the zero vector shades unperturbed, an eye or light lying on the surface
 // contributes no direction, and l = -v leaves no highlight, instead of NaN.
+#include "lib/shared_defs.glsl"  // texture units, attribute locations (shaders/shared.defs)
 #include "lib/safe_math.glsl"
 
 // rgb = n*0.5 + 0.5  <=>  n = rgb*2 - 1. C++: decodeNormal() in src/core/height_map.h.
@@ -20,7 +21,7 @@ vec3 decodeNormal(vec4 texel) {
 
 #ifdef GSB_CUBE_NORMALIZE
 // The Cg book's normalization cube map: a texture fetch instead of normalize() (l, v, h).
-layout(binding = 2) uniform samplerCube u_normalizeCube;
+layout(binding = kUnitNormalizeCube) uniform samplerCube u_normalizeCube;
 vec3 cubeNormalize(vec3 v) {
   return texture(u_normalizeCube, v).xyz * 2.0 - 1.0;
 }

@@ -82,17 +82,8 @@ vec3 toTangentSpace(FrameRows f, vec3 v) {
 
 // ------------------------------------------------------------ robust formulation
 
-const float kDegenerateEps = 1.0 / 262144.0;  // 2^-18
-const float kCollapseEps = 1.0 / 1024.0;      // 2^-10
-const int kFlagUvDegenerate = 1;
-const int kFlagAreaDegenerate = 2;
-const int kFlagFaceNormal = 4;
-const int kFlagFromBitangent = 8;
-const int kFlagBasisFromNormal = 16;
-const int kFlagUnperturbed = 32;
-const int kFlagFromTangent = 64;
-// --- 'tangent = up' method (lib/up_frame.glsl); shared with src/core/tangent_frame.h
-const int kFlagUpParallel = 128;
+// kDegenerateEps, kCollapseEps and the kFlag* bits (kFlagUpParallel for lib/up_frame.glsl too):
+// lib/shared_defs.glsl (shaders/shared.defs).
 
 struct RobustTriangle {
   vec3 sdir;        // along dP/ds (any positive length)

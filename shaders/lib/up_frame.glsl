@@ -3,9 +3,7 @@
 // choice of axes, the handedness rule and the float32 budget.
 #include "lib/tangent_frame.glsl"
 
-// --- shared constants (twins in src/core/up_frame.h); kFlagUpParallel is in lib/tangent_frame.glsl
-const vec3 kUpAxis = vec3(0.0, 1.0, 0.0);        // the slide's up
-const vec3 kUpSecondAxis = vec3(1.0, 0.0, 0.0);  // where N is parallel to up
+// kUpAxis, kUpSecondAxis and kFlagUpParallel: lib/shared_defs.glsl (shaders/shared.defs).
 
 // C++: upTangent(). Selects instead of a branch, as robustTangent.
 vec3 upTangent(vec3 n, inout int flags) {

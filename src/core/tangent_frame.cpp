@@ -21,13 +21,11 @@ TriangleDerivatives<double> derivativesOf(const Mesh& mesh, std::size_t tri) {
 }  // namespace
 
 std::string frameFlagNames(int flags) {
-  static const char* names[] = {"uv-degenerate", "area-degenerate", "face-normal", "from-bitangent", "basis-from-normal", "unperturbed",
-                                "from-tangent", "up-parallel"};
   std::string s;
-  for (int i = 0; i < 8; ++i)
-    if (flags & (1 << i)) {
+  for (const FrameFlagName& f : kFrameFlagNames)
+    if (flags & f.bit) {
       if (!s.empty()) s += '+';
-      s += names[i];
+      s += f.name;
     }
   return s.empty() ? "none" : s;
 }

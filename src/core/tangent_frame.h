@@ -38,6 +38,7 @@
 #include <glm/glm.hpp>
 
 #include "core/mesh.h"
+#include "core/shared_defs.h"
 
 namespace gsb {
 
@@ -157,23 +158,11 @@ Vec3<T> toTangentSpace(const FrameRows<T>& f, Vec3<T> v) {
 // dP/ds is parallel to N. Neighbour frames (MikkTSpace's choice for degenerate faces)
 // need adjacency, which a geometry shader does not have: left out on both sides.
 
-enum FrameFlag : int {
-  kFlagNone = 0,
-  kFlagUvDegenerate = 1,       // det is zero relative to its terms
-  kFlagAreaDegenerate = 2,     // the triangle has (nearly) zero area
-  kFlagFaceNormal = 4,         // the vertex normal was unusable: the face normal was used
-  kFlagFromBitangent = 8,      // Gram-Schmidt of dP/ds collapsed: T rebuilt from dP/dt
-  kFlagBasisFromNormal = 16,   // no UV direction: Duff et al. basis around N
-  kFlagUnperturbed = 32,       // no normal either: identity frame, flat shading
-  kFlagFromTangent = 64,       // Kilgard only: dP/dt parallel to N, T rebuilt from B (from dP/ds)
-  // --- 'tangent = up' method (core/up_frame.h); shared with shaders/lib/tangent_frame.glsl
-  kFlagUpParallel = 128,       // up only: N within kCollapseEps of +-up, T from the second axis (+X)
-};
+// FrameFlag (kFlagUvDegenerate ... kFlagFromTangent, and kFlagUpParallel of the 'tangent =
+// up' method, core/up_frame.h), kDegenerateEps = 2^-18, kCollapseEps = 2^-10 and kFloatMin =
+// FLT_MIN come from core/shared_defs.h, generated with the GLSL's lib/shared_defs.glsl
+// from shaders/shared.defs.
 std::string frameFlagNames(int flags);  // "uv-degenerate+basis-from-normal", "none"
-
-constexpr double kDegenerateEps = 1.0 / 262144.0;  // 2^-18
-constexpr double kCollapseEps = 1.0 / 1024.0;      // 2^-10
-constexpr float kFloatMin = 1.17549435e-38f;       // FLT_MIN: smaller counts as zero (GPUs may flush)
 
 enum class Formulation { kRobust, kNaive };
 
@@ -197,20 +186,18 @@ int frexpExponent(T m) {
   else return int((std::bit_cast<std::uint64_t>(m) >> 52) & 0x7ffu) - 1022;
 }
 
-// x * 2^-e with e chosen so the largest |component| of x and y lands in [0.5, 1).
-// Returns false when that component is 0, below FLT_MIN or not finite. The scaling is
-// exact (GLSL twin: frexp/ldexp), and multiplying by an exact power of two rounds like
-// ldexp where a result leaves the normal range.
+// x * 2^-e with e chosen so the largest |component| m of x and y lands in [0.5, 1).
+// Returns false when m is 0, below FLT_MIN or not finite (x and y are then left as they
+// are, and no caller uses them). The scaling is exact; multiplying by an exact power of
+// two rounds like ldexp where a result leaves the normal range. GLSL: scaleToUnit() in
+// lib/safe_math.glsl, the same decisions: frexp/ldexp there, exponent bits here.
 //
-//
-// Fast path: for m in [2^-20, 2^20] the scaling is skipped. Every later product of up to
-// four such values (the area test multiplies four lengths, then by eps^2 = 2^-36) stays in
-// float's normal range, and since scaling by a power of two commutes with rounding, the
-// results are the scaled ones (a component whose products underflow is far below half
-// an ulp of the sums it enters).
-constexpr double kScaleFreeLow = 1.0 / 1048576.0;  // 2^-20
-constexpr double kScaleFreeHigh = 1048576.0;       // 2^20
-
+// Range left unscaled (both languages): for m in [kScaleFreeLow, kScaleFreeHigh] =
+// [2^-20, 2^20] e = 0. Every later product of up to four such values (the area test
+// multiplies four lengths, then by eps^2 = 2^-36) stays in float's normal range, and
+// since scaling by a power of two commutes with rounding, the decisions and the
+// normalised results are those of the scaled values (a component whose products
+// underflow is far below half an ulp of the sums it enters).
 template <class T, int N>
 bool scaleToUnit(glm::vec<N, T, glm::defaultp>& x, glm::vec<N, T, glm::defaultp>& y) {
   T m = 0;
@@ -270,22 +257,29 @@ void duffBasis(Vec3<T> n, Vec3<T>& b1, Vec3<T>& b2) {
   b2 = Vec3<T>(b, sgn + n.y * n.y * a, -n.y);
 }
 
-// Unit vector along v, or false when v is too short to have a direction.
-// GLSL: safeNormalize().
-// Fast path as in GLSL: |v|^2 in [2^-40, 2^40] needs no scaling. (GLSL's inversesqrt
-// may differ from 1/sqrt by 2 ulp; the error budget allows for it.)
+// Unit vector along v, or false (and the zero vector) when v is too short or too long
+// to have a direction: its largest |component| m below FLT_MIN (GPUs may flush it) or
+// infinite. GLSL: safeNormalize() in lib/safe_math.glsl, the same steps: one select of
+// the exact factor kNormalizeDown, 1 or kNormalizeUp by m (2^-70 above 2^60, 2^80 below
+// 2^-50, core/shared_defs.h), then v * (1 / sqrt(dot(v, v))), which mirrors GLSL's
+// v * inversesqrt(dot(v, v)) (docs/equivalence.md, "C++ twins against the GPU"). After
+// the scaling m is in [2^-50, 2^60]: dot(v, v) cannot overflow, and the squares a GPU may
+// flush to zero (subnormal ones, below 2^-126) change it by less than 2^-26 of its value,
+// a quarter of an ulp, so flushing or not gives the same float unless the exact sum lies
+// that close to a rounding boundary (measured: docs/equivalence.md). Power-of-two scaling is exact,
+// so it does not change the result where it is not needed. Branch-free, so a SIMD
+// rasteriser pays nothing for the rare case. Preconditions: v not NaN, every component
+// zero or normal (a GPU may flush a subnormal input); for T = double, |components| <
+// 2^580 (dot(v, v) stays finite after the scaling).
 template <class T>
 bool safeNormalize(Vec3<T> v, Vec3<T>& out) {
-  const T d = glm::dot(v, v);
-  if (d >= T(kScaleFreeLow * kScaleFreeLow) && d <= T(kScaleFreeHigh * kScaleFreeHigh)) {
-    out = v * (T(1) / std::sqrt(d));
-    return true;
-  }
-  Vec3<T> dummy(0);
-  out = Vec3<T>(0);
-  if (!scaleToUnit<T, 3>(v, dummy)) return false;
-  out = v * (T(1) / std::sqrt(glm::dot(v, v)));
-  return true;
+  const Vec3<T> a = glm::abs(v);
+  const T m = std::max(a.x, std::max(a.y, a.z));
+  const T s = m > T(kNormalizeLarge) ? T(kNormalizeDown) : (m < T(kNormalizeSmall) ? T(kNormalizeUp) : T(1));
+  const Vec3<T> w = v * s;
+  const bool ok = m >= T(kFloatMin) && !std::isinf(m);
+  out = ok ? w * (T(1) / std::sqrt(glm::dot(w, w))) : Vec3<T>(0);
+  return ok;
 }
 
 template <class T>

@@ -36,9 +36,8 @@
 
 namespace gsb {
 
-// --- shared constants (twins in shaders/lib/up_frame.glsl); kFlagUpParallel is in FrameFlag
-constexpr double kUpAxis[3] = {0.0, 1.0, 0.0};        // the slide's up
-constexpr double kUpSecondAxis[3] = {1.0, 0.0, 0.0};  // where N is parallel to up
+// kUpAxis = (0, 1, 0), kUpSecondAxis = (1, 0, 0) and kFlagUpParallel: core/shared_defs.h
+// (shaders/shared.defs), the same values as the GLSL's.
 
 // The unit tangent of the rule around a unit normal n: T = normalize(cross(n,
 // normalize(cross(axis, n)))), axis = up, or the second axis (flags |= kFlagUpParallel)

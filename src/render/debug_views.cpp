@@ -6,6 +6,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/reference_shading.h"
+#include "core/shared_defs.h"
 #include "core/shading.h"
 #include "render/gl_program.h"
 
@@ -23,7 +24,7 @@ Status glErrors(const char* where) {
   return makeError(ErrorCode::kGlError, std::string(where) + ": glGetError reported " + codes);
 }
 
-// Indexed P, N, uv: what passthrough.vert reads (locations 0, 1, 2).
+// Indexed P, N, uv: what passthrough.vert reads (kAttribPosition, kAttribNormal, kAttribTexcoord).
 struct DebugMesh {
   GLuint vao = 0, vbo = 0, ibo = 0;
   GLsizei count = 0;
@@ -43,12 +44,13 @@ struct DebugMesh {
     glNamedBufferStorage(ibo, GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(), 0);
     glVertexArrayVertexBuffer(vao, 0, vbo, 0, 8 * sizeof(float));
     glVertexArrayElementBuffer(vao, ibo);
+    const GLuint locations[3] = {kAttribPosition, kAttribNormal, kAttribTexcoord};
     const GLint sizes[3] = {3, 3, 2};
     const GLuint offsets[3] = {0, 3 * sizeof(float), 6 * sizeof(float)};
-    for (GLuint loc = 0; loc < 3; ++loc) {
-      glEnableVertexArrayAttrib(vao, loc);
-      glVertexArrayAttribFormat(vao, loc, sizes[loc], GL_FLOAT, GL_FALSE, offsets[loc]);
-      glVertexArrayAttribBinding(vao, loc, 0);
+    for (int i = 0; i < 3; ++i) {
+      glEnableVertexArrayAttrib(vao, locations[i]);
+      glVertexArrayAttribFormat(vao, locations[i], sizes[i], GL_FLOAT, GL_FALSE, offsets[i]);
+      glVertexArrayAttribBinding(vao, locations[i], 0);
     }
   }
   ~DebugMesh() {
@@ -149,7 +151,7 @@ Result<ImageF> DebugViews::render(const Scene& scene, DebugView view, Path frame
     glUniformMatrix4fv(glGetUniformLocation(surface.value(), "u_mvp"), 1, GL_FALSE, glm::value_ptr(viewProj * d.model));
     const ObjectSpacePoints pts = objectSpacePoints(scene, d);
     glUniform3fv(glGetUniformLocation(surface.value(), "u_lightPosObj0"), 1, glm::value_ptr(pts.lights[0]));
-    if (textures[std::size_t(d.material)]) glBindTextureUnit(0, textures[std::size_t(d.material)]);
+    if (textures[std::size_t(d.material)]) glBindTextureUnit(kUnitNormalMap, textures[std::size_t(d.material)]);
     meshes[std::size_t(d.mesh)]->draw();
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
@@ -274,7 +276,7 @@ void ScreenPresenter::drawImage(const ImageF& image, int fbWidth, int fbHeight) 
   glClearColor(0, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT);
   glUseProgram(imageProgram_);
-  glBindTextureUnit(0, texture_);
+  glBindTextureUnit(kUnitPresentImage, texture_);
   glBindVertexArray(emptyVao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glUseProgram(0);

@@ -11,6 +11,7 @@
 
 #include "core/displacement.h"
 #include "core/placement.h"
+#include "core/shared_defs.h"
 #include "core/tangent_frame.h"
 #include "core/shading.h"
 #include "core/torus.h"
@@ -24,7 +25,7 @@ struct Vertex {
   glm::vec3 position;
   glm::vec3 normal;
   glm::vec2 texcoord;
-  glm::vec4 tangent;  // unused (zero) on the gs paths, which never bind location 3
+  glm::vec4 tangent;  // unused (zero) on the gs paths, which never bind kAttribTangent
 };
 
 // One mesh as the path's vertex stage wants it.
@@ -134,10 +135,10 @@ class GpuMesh {
         glDisableVertexArrayAttrib(vao, loc);
       }
     };
-    attrib(0, 3, offsetof(Vertex, position), true);
-    attrib(1, 3, offsetof(Vertex, normal), true);
-    attrib(2, 2, offsetof(Vertex, texcoord), true);
-    attrib(3, 4, offsetof(Vertex, tangent), withTangent);
+    attrib(kAttribPosition, 3, offsetof(Vertex, position), true);
+    attrib(kAttribNormal, 3, offsetof(Vertex, normal), true);
+    attrib(kAttribTexcoord, 2, offsetof(Vertex, texcoord), true);
+    attrib(kAttribTangent, 4, offsetof(Vertex, tangent), withTangent);
   }
   ~GpuMesh() {
     glDeleteVertexArrays(1, &vao_);
@@ -192,11 +193,11 @@ class GpuTexture {
 };
 
 // The displacement height map: one R32F level, read with texelFetch only
-// (shaders/lib/displace.glsl weights the four texels itself), bound to unit 3.
+// (shaders/lib/displace.glsl weights the four texels itself), bound to unit kUnitHeightMap.
 class HeightTexture {
  public:
   explicit HeightTexture(const ImageF& h) : texture_(h) {}
-  void bind() const { glBindTextureUnit(3, texture_.id()); }
+  void bind() const { glBindTextureUnit(kUnitHeightMap, texture_.id()); }
 
  private:
   GpuTexture texture_;
@@ -231,7 +232,7 @@ class ShadowMap {
   ShadowMap& operator=(const ShadowMap&) = delete;
   bool complete() const { return glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE; }
   GLuint fbo() const { return fbo_; }
-  void bind() const { glBindTextureUnit(4, depth_); }
+  void bind() const { glBindTextureUnit(kUnitShadowMap, depth_); }
 
  private:
   GLuint depth_ = 0, fbo_ = 0;
@@ -281,9 +282,9 @@ struct SceneTextures {
   SceneTextures(const SceneTextures&) = delete;
   SceneTextures& operator=(const SceneTextures&) = delete;
   void bind(int material) const {
-    if (normalMaps[std::size_t(material)]) glBindTextureUnit(0, normalMaps[std::size_t(material)]->id());
-    if (baseColors[std::size_t(material)]) glBindTextureUnit(1, baseColors[std::size_t(material)]->id());
-    if (cube) glBindTextureUnit(2, cube);
+    if (normalMaps[std::size_t(material)]) glBindTextureUnit(kUnitNormalMap, normalMaps[std::size_t(material)]->id());
+    if (baseColors[std::size_t(material)]) glBindTextureUnit(kUnitBaseColor, baseColors[std::size_t(material)]->id());
+    if (cube) glBindTextureUnit(kUnitNormalizeCube, cube);
     if (height) height->bind();
   }
 };
@@ -559,7 +560,8 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
   if (!prog.isOk()) return prog.status();
   const Program& p = *prog.value();
   const int lights = int(scene.lights.size());
-  const std::size_t floatsPerCorner = 3 * std::size_t(4 + lights) + 1 + 3;  // t, b, n, view, lights[], flags, position
+  const CaptureLayout layout = captureLayout(std::size_t(lights));  // lib/capture_record.glsl, from shaders/shared.defs
+  const std::size_t floatsPerCorner = layout.floats;
   const SceneTextures textures(scene, true);  // the height map, when the vertex stage displaces
   // A complete framebuffer must be bound even with rasterisation off: a surfaceless
   // context has no default framebuffer, and Mesa then skips the draw silently.
@@ -586,7 +588,7 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
     GLuint buffer = 0;
     glCreateBuffers(1, &buffer);
     glNamedBufferStorage(buffer, GLsizeiptr(3 * chunkTris * floatsPerCorner * sizeof(float)), nullptr, GL_MAP_READ_BIT);
-    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, kBindingCaptureBuffer, buffer);
     std::vector<float> raw(corners * floatsPerCorner);
     std::size_t written = 0;
     {
@@ -605,7 +607,7 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
                                 raw.data() + 3 * first * floatsPerCorner);
       }
     }
-    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, kBindingCaptureBuffer, 0);
     glDeleteBuffers(1, &buffer);
     if (written != m.triangleCount()) {
       glDeleteQueries(1, &query);
@@ -617,12 +619,11 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
     std::vector<CapturedCorner> draw(corners);
     for (std::size_t c = 0; c < corners; ++c) {
       const float* f = raw.data() + c * floatsPerCorner;
-      const auto v3 = [&](int i) { return glm::vec3(f[3 * i], f[3 * i + 1], f[3 * i + 2]); };
-      draw[c].t = v3(0), draw[c].b = v3(1), draw[c].n = v3(2), draw[c].viewTs = v3(3);
-      for (int k = 0; k < lights; ++k) draw[c].lightTs[std::size_t(k)] = v3(4 + k);
-      draw[c].flags = int(f[3 * (4 + lights)]);
-      const float* pos = f + 3 * (4 + lights) + 1;
-      draw[c].position = glm::vec3(pos[0], pos[1], pos[2]);
+      const auto v3 = [&](std::size_t at) { return glm::vec3(f[at], f[at + 1], f[at + 2]); };
+      draw[c].t = v3(layout.t), draw[c].b = v3(layout.b), draw[c].n = v3(layout.n), draw[c].viewTs = v3(layout.viewTs);
+      for (int k = 0; k < lights; ++k) draw[c].lightTs[std::size_t(k)] = v3(layout.lightTs + 3 * std::size_t(k));
+      draw[c].flags = int(f[layout.flags]);
+      draw[c].position = v3(layout.position);
     }
     out.push_back(std::move(draw));
   }

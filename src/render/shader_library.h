@@ -2,8 +2,11 @@
 // time (cmake/embed_shaders.cmake), and the assembly of one stage's source strings.
 //
 // Naming rule for shaders/: <what it does>.<stage> for stage entry points (vert, geom,
-// frag) and lib/<topic>.glsl for interface-free functions shared between stages; each
-// lib function has a C++ twin of the same name in src/core (see the file's header).
+// frag) and lib/<topic>.glsl for interface-free functions shared between stages; a lib
+// function with a C++ twin has one of the same name in src/core, and each file's header
+// names its twins and its GPU-only functions (derivativeFrame, cubeNormalize, ...). Two
+// lib files are generated from shaders/shared.defs and embedded with the rest:
+// lib/shared_defs.glsl (flags, epsilons, units, locations) and lib/capture_record.glsl.
 // `#include "lib/x.glsl"` lines are expanded here, each file at most once per stage.
 #pragma once
 

@@ -10,6 +10,8 @@ add_executable(gsbump_gpu_tests
   placement_test.cpp
   gltf_scene_test.cpp
   up_method_test.cpp
+  twin_test.cpp
+  shared_defs_test.cpp
 )
 target_link_libraries(gsbump_gpu_tests PRIVATE gsbump_check PkgConfig::STB GTest::gtest_main gsbump_warnings)
 # Every GPU test runs once per backend; GSBUMP_TEST_BACKEND picks it.

@@ -19,3 +19,14 @@ gtest_discover_tests(gsbump_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
 # src/core must build without any GL, EGL, OSMesa, GLFW or loader header.
 add_test(NAME unit.core_is_gl_free
          COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/src/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gl_free.cmake)
+
+# shaders/shared.defs is the one source of what the C++ and the GLSL share: no file
+# defines its names or writes its units, locations or feedback layout by hand; the
+# generated files are current; the generator refuses a malformed table.
+add_test(NAME unit.shared_defs_single_source
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_shared_defs.py single-source ${PROJECT_SOURCE_DIR})
+add_test(NAME unit.shared_defs_up_to_date
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_shared_defs.py up-to-date ${PROJECT_SOURCE_DIR}
+                 ${GSBUMP_GENERATED_DIR})
+add_test(NAME unit.shared_defs_refuses_malformed_tables
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_shared_defs.py refuses ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,10 @@
 // arithmetic), and never produce a non-finite frame; the naive twins fail where they must.
 #include <gtest/gtest.h>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <xmmintrin.h>
+#endif
+
 #include <cmath>
 #include <random>
 
@@ -178,6 +182,48 @@ TEST(Stability, SafeNormalizeRefusesWhatHasNoDirection) {
   EXPECT_NEAR(out.x, std::sqrt(0.5f), 1e-6f);
   ASSERT_TRUE(safeNormalize<float>(glm::vec3(0, 2e-38f, 0), out));
   EXPECT_EQ(out.y, 1.0f);
+}
+
+// Every component at FLT_MAX: scaled by 2^-64 (the old GLSL factor), the three squares
+// would sum past FLT_MAX and the result would be the zero vector reported as a direction.
+TEST(Stability, SafeNormalizeSurvivesThreeHugeComponents) {
+  glm::vec3 out;
+  const float big = 3.4e38f;
+  ASSERT_TRUE(safeNormalize<float>(glm::vec3(big, -big, big), out));
+  EXPECT_NEAR(glm::length(out), 1.0f, 1e-6f);
+  EXPECT_NEAR(out.x, 1.0f / std::sqrt(3.0f), 1e-6f);
+}
+
+// After safeNormalize's scaling the largest component is at least 2^-50 = kNormalizeSmall,
+// so the squares a GPU flushes to zero (subnormal ones) weigh less than a quarter ulp of
+// dot(v, v): the result is the same float whether they are flushed or kept. Checked by
+// evaluating it both ways on the CPU (SSE's flush-to-zero and denormals-are-zero bits),
+// on vectors whose small components have subnormal squares.
+TEST(Stability, SafeNormalizeGivesTheSameFloatWhetherSubnormalsFlushOrNot) {
+#if defined(__x86_64__) || defined(__i386__)
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> mant(-1.0, 1.0);
+  std::uniform_int_distribution<int> big(-126, -20), gap(10, 60);
+  int subnormalSquares = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const int e = big(rng);
+    glm::vec3 v(float(std::ldexp(0.5 + 0.5 * std::abs(mant(rng)), e)), float(std::ldexp(mant(rng), e - gap(rng))),
+                float(std::ldexp(mant(rng), e - gap(rng))));
+    if (!(std::abs(v.y) >= kFloatMin) || !(std::abs(v.z) >= kFloatMin)) continue;  // inputs stay normal
+    subnormalSquares += double(v.y) * v.y < double(kFloatMin) ? 1 : 0;
+    glm::vec3 keep, flush;
+    const bool okKeep = safeNormalize<float>(v, keep);
+    const unsigned saved = _mm_getcsr();
+    _mm_setcsr(saved | 0x8040u);
+    const bool okFlush = safeNormalize<float>(v, flush);
+    _mm_setcsr(saved);
+    ASSERT_EQ(okKeep, okFlush);
+    ASSERT_EQ(keep, flush) << v.x << " " << v.y << " " << v.z;
+  }
+  EXPECT_GT(subnormalSquares, 1000) << "the vectors must exercise the flush";
+#else
+  GTEST_SKIP() << "needs the SSE control register to flush subnormals";
+#endif
 }
 
 }  // namespace
