@@ -1,5 +1,6 @@
 // Tangent frames per triangle: the GLSL twin of src/core/tangent_frame.h.
-// Same names, same arguments, same order of operations; see that header for the
+// Same names, same arguments, the same arithmetic in the same order (selects where the
+// C++ branches, taking the same decisions); see that header for the
 // notation, the handedness convention, the preconditions of the naive formulation and
 // the fallback chain of the robust one.
 #include "lib/safe_math.glsl"

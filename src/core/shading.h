@@ -1,5 +1,7 @@
 // gsbump core: the C++ twin of shaders/lib/shading.glsl (same names, same order of
-// operations). The CPU reference image evaluates it in double.
+// operations; the GPU's pow and inversesqrt are its own, so the two agree within the
+// budget of docs/equivalence.md, not to the bit). The CPU reference image evaluates it
+// in double.
 #pragma once
 
 #include <array>

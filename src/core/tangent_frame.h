@@ -5,9 +5,13 @@
 // det = s1*t2 - s2*t1 (twice the signed UV area).
 //
 // Every function below exists twice, here and in the GLSL file, with the same name,
-// the same arguments and the same order of operations, so the CPU path (double) and
-// the geometry shader (float32) evaluate the same expression. The templates also run
-// in float, which the error-budget tests use to emulate the shader.
+// the same arguments and the same arithmetic in the same order (where C++ branches, the
+// GLSL selects with the same decision), so the CPU path (double) and the geometry shader
+// (float32) evaluate the same expression. normalizeMirror stands for GLSL's normalize.
+// The templates also run in float, which the error-budget tests use to emulate the
+// shader; tests/gpu/twin_test.cpp compares them with the captured GPU frames (bit-equal
+// on the stability battery; elsewhere the GPU's inversesqrt may differ by an ulp:
+// docs/equivalence.md, section 9).
 //
 // Handedness: w = +1 when (T, B, N) with B = dP/dt is right-handed, i.e.
 // dot(cross(N, dP/ds), dP/dt) >= 0; the shader rebuilds B = w * cross(N, T).
