@@ -70,7 +70,8 @@ void counters(benchmark::State& state, const gsb::Mesh& m, std::size_t outBytes)
   const double tris = double(m.triangleCount());
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(m.triangleCount()));
   state.counters["triangles"] = tris;
-  state.counters["ns_per_tri"] = benchmark::Counter(tris * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_tri"] = benchmark::Counter(tris * 1e-9,
+                                                    benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   const std::size_t in = m.positions.size() * (sizeof(glm::vec3) * 2 + sizeof(glm::vec2)) + m.indices.size() * sizeof(std::uint32_t);
   state.counters["bytes"] = double(in + outBytes);
 }
@@ -103,7 +104,8 @@ void BM_CornerTangentsNaive(benchmark::State& state) {
 
 void BM_SmoothVertexTangents(benchmark::State& state) {
   // tan1 and tan2 accumulators: two dvec3 per vertex.
-  run(state, [](const gsb::Mesh& m) { return gsb::smoothVertexTangents(m); }, 2 * sizeof(glm::dvec3));
+  run(
+      state, [](const gsb::Mesh& m) { return gsb::smoothVertexTangents(m); }, 2 * sizeof(glm::dvec3));
 }
 
 // Fast per-corner into a reused output buffer (touched once before timing): the
@@ -151,7 +153,8 @@ void BM_FastCornerTangentsFlags(benchmark::State& state) {
 
 // Fast per-corner returning a new std::vector per call, like the references above.
 void BM_FastCornerTangentsAlloc(benchmark::State& state) {
-  run(state, [](const gsb::Mesh& m) { return gsb::fastCornerTangents(m); }, 0, gsb::fastCornerStagingBytes());
+  run(
+      state, [](const gsb::Mesh& m) { return gsb::fastCornerTangents(m); }, 0, gsb::fastCornerStagingBytes());
 }
 
 // Fast per-vertex into a reused output buffer and workspace.
@@ -180,7 +183,8 @@ void BM_FastVertexTangentsPortable(benchmark::State& state) { fastVertex(state, 
 // Fast per-vertex returning a new std::vector (and a new workspace) per call.
 void BM_FastVertexTangentsAlloc(benchmark::State& state) {
   // The workspace: 8 floats and one count per vertex, plus the block staging.
-  run(state, [](const gsb::Mesh& m) { return gsb::fastVertexTangents(m); }, 8 * sizeof(float) + sizeof(std::uint32_t),
+  run(
+      state, [](const gsb::Mesh& m) { return gsb::fastVertexTangents(m); }, 8 * sizeof(float) + sizeof(std::uint32_t),
       gsb::fastVertexStagingBytes());
 }
 

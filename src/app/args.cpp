@@ -9,7 +9,9 @@ namespace {
 
 std::string commandLabel(const CommandSpec& spec) { return *spec.name ? std::string(spec.name) : std::string("the main job"); }
 
-std::string helpHint(const CommandSpec& spec) { return *spec.name ? " (see gsbump help " + std::string(spec.name) + ")" : " (see gsbump help)"; }
+std::string helpHint(const CommandSpec& spec) {
+  return *spec.name ? " (see gsbump help " + std::string(spec.name) + ")" : " (see gsbump help)";
+}
 
 const OptionSpec* findOption(const CommandSpec& spec, const std::string& name) {
   for (const OptionSpec& o : spec.options)
@@ -107,7 +109,9 @@ Result<float> parseFloat(const std::string& option, const std::string& text) {
 }
 
 Result<glm::vec3> parseFloatTriple(const std::string& option, const std::string& text) {
-  const auto bad = [&] { return makeError(ErrorCode::kUsage, "--" + option + ": '" + text + "' is malformed (expected three finite numbers X,Y,Z)"); };
+  const auto bad = [&] {
+    return makeError(ErrorCode::kUsage, "--" + option + ": '" + text + "' is malformed (expected three finite numbers X,Y,Z)");
+  };
   glm::vec3 v(0.0f);
   std::size_t start = 0;
   for (int i = 0; i < 3; ++i) {

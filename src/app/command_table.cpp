@@ -9,8 +9,8 @@
 #include "app/demo.h"
 #include "app/session.h"
 #include "app/study.h"
-#include "app/text.h"
 #include "app/tangents_cmd.h"
+#include "app/text.h"
 #include "core/path.h"
 
 namespace gsb {
@@ -62,9 +62,23 @@ const OptionSpec kFault{"fault", "NAME",
 const OptionSpec kScene{"scene", "S", "a scene of `gsbump scenes`"};
 
 std::vector<OptionSpec> compareOptions(const char* scene) {
-  return {{"scene", "S|all", scene}, kMesh, {"out-dir", "DIR", "images, difference and heat maps (default gsbump-out)"},
-          kSize, kTess, kNormalMap, kHeightMap, kBumpStrength, kDisplace, kDetailBump, kShadows, kStrict, kFormulation,
-          kFault, kJson, kVerboseTables, kGlDebug};
+  return {{"scene", "S|all", scene},
+          kMesh,
+          {"out-dir", "DIR", "images, difference and heat maps (default gsbump-out)"},
+          kSize,
+          kTess,
+          kNormalMap,
+          kHeightMap,
+          kBumpStrength,
+          kDisplace,
+          kDetailBump,
+          kShadows,
+          kStrict,
+          kFormulation,
+          kFault,
+          kJson,
+          kVerboseTables,
+          kGlDebug};
 }
 
 std::vector<CommandSpec> buildTable() {
@@ -75,52 +89,98 @@ std::vector<CommandSpec> buildTable() {
                compareOptions("only this scene (default all)"), cmdMain});
   t.back().options.insert(t.back().options.begin(), kBackendBoth);
   t.push_back({"scenes", "", "list the scenes", {kBackend}, cmdScenes});
-  t.push_back({"render", "--scene S|--mesh FILE --path P --out FILE.png [--size WxH]",
+  t.push_back({"render",
+               "--scene S|--mesh FILE --path P --out FILE.png [--size WxH]",
                "render one scene through one path to a PNG (--out - writes it to stdout)",
-               {kScene, kMesh, {"path", "P", keep(methodList(kInRender) + " (analytic: torus only)")},
+               {kScene,
+                kMesh,
+                {"path", "P", keep(methodList(kInRender) + " (analytic: torus only)")},
                 {"out", "FILE.png", "the image; an existing FIFO or device is written through, a symlink followed"},
-                kSize, kBackend, kTess, kNormalMap, kHeightMap, kBumpStrength, kDisplace, kDetailBump, kShadows, kStrict,
-                kOrbit, kLight, kFormulation, kGlDebug, kVerbose},
+                kSize,
+                kBackend,
+                kTess,
+                kNormalMap,
+                kHeightMap,
+                kBumpStrength,
+                kDisplace,
+                kDetailBump,
+                kShadows,
+                kStrict,
+                kOrbit,
+                kLight,
+                kFormulation,
+                kGlDebug,
+                kVerbose},
                cmdRender});
   t.push_back({"compare", "--scene S|all|--mesh FILE [--out-dir DIR] [--size WxH] [--json]",
                "compare one scene (or all) through every path on one backend; report as for the main job",
                compareOptions("the scene, or all"), cmdCompare});
   t.back().options.insert(t.back().options.begin() + 1, kBackend);
-  t.push_back({"stability", "[--json] [--mesh FILE]",
+  t.push_back({"stability",
+               "[--json] [--mesh FILE]",
                "the numerical-stability battery, robust vs naive, on egl and osmesa",
-               {kBackendBoth, kMeshCase, kStrict, kJson, kVerbose, kGlDebug}, cmdStability});
-  t.push_back({"bench", "[--quick] [--runs N] [--out-dir DIR] [--quiet] [--mesh FILE]",
+               {kBackendBoth, kMeshCase, kStrict, kJson, kVerbose, kGlDebug},
+               cmdStability});
+  t.push_back({"bench",
+               "[--quick] [--runs N] [--out-dir DIR] [--quiet] [--mesh FILE]",
                "error against run time: CSV, table and log-log plots",
-               {{"quick", nullptr, "the small sweep CI runs"}, {"runs", "N", "frames per case, 1..1000"},
+               {{"quick", nullptr, "the small sweep CI runs"},
+                {"runs", "N", "frames per case, 1..1000"},
                 {"out-dir", "DIR", "bench.csv and the plots (default gsbump-out/bench)"},
-                {"quiet", nullptr, "no progress line on stderr"}, kMeshCase, kStrict, kBackend, kVerbose, kGlDebug},
+                {"quiet", nullptr, "no progress line on stderr"},
+                kMeshCase,
+                kStrict,
+                kBackend,
+                kVerbose,
+                kGlDebug},
                cmdBench});
-  t.push_back({"demo", "[--scene S] [--path P] [--view V] [--size WxH] [--frames N --screenshot FILE.png]",
+  t.push_back({"demo",
+               "[--scene S] [--path P] [--view V] [--size WxH] [--frames N --screenshot FILE.png]",
                "a window (GLFW, GL 4.5 core): orbit, light, scene/path/bump/view switching, live gs-vs-cpu\n"
                "difference; H shows the keys; exit 3 without a display",
-               {{"scene", "S", "the first scene (default torus)"}, kMesh,
+               {{"scene", "S", "the first scene (default torus)"},
+                kMesh,
                 {"path", "P", "the first path (default gs)"},
                 {"view", "V", "shaded, normal-map, frames, handedness, difference, fallback"},
                 {"size", "WxH", "window size (default 512x512, at most 4096x4096)"},
                 {"frames", "N", "draw N frames and exit (1..1000000)"},
                 {"screenshot", "FILE.png", "after --frames: the last frame's image"},
                 {"window-shot", "FILE.png", "after --frames: the window's back buffer"},
-                {"script", "KEYS", "keys to press, one per frame (see H in the window)"}, kTess, kNormalMap, kHeightMap,
-                kBumpStrength, kOrbit, kLight, kGlDebug, kVerbose},
+                {"script", "KEYS", "keys to press, one per frame (see H in the window)"},
+                kTess,
+                kNormalMap,
+                kHeightMap,
+                kBumpStrength,
+                kOrbit,
+                kLight,
+                kGlDebug,
+                kVerbose},
                runDemo});
-  t.push_back({"study", "--scene S|--mesh FILE --out DIR [--size WxH]",
+  t.push_back({"study",
+               "--scene S|--mesh FILE --out DIR [--size WxH]",
                "what docs/study shows, for any scene: per-triangle frames (CSV), height, normal, frame,\n"
                "handedness and difference images, index.html",
-               {kScene, kMesh, {"out", "DIR", "the folder it writes"},
-                {"size", "WxH", "image size (default 256x256, at most 4096x4096)"}, kBackend, kTess, kStrict, kGlDebug,
+               {kScene,
+                kMesh,
+                {"out", "DIR", "the folder it writes"},
+                {"size", "WxH", "image size (default 256x256, at most 4096x4096)"},
+                kBackend,
+                kTess,
+                kStrict,
+                kGlDebug,
                 kVerbose},
                runStudy});
-  t.push_back({"tangents", "MESH --method M --out FILE [--strict]",
+  t.push_back({"tangents",
+               "MESH --method M --out FILE [--strict]",
                "export tangents with handedness: FILE.csv and FILE.gltf (docs/formats.md)",
                {{"method", "M", keep(methodList(kInTangents))},
-                {"out", "FILE", "FILE.csv and FILE.gltf (FILE.glb: a GLB instead of the glTF)"}, kStrict, kBackend,
-                kGlDebug, kVerbose},
-               runTangents, "MESH"});
+                {"out", "FILE", "FILE.csv and FILE.gltf (FILE.glb: a GLB instead of the glTF)"},
+                kStrict,
+                kBackend,
+                kGlDebug,
+                kVerbose},
+               runTangents,
+               "MESH"});
   t.push_back({"help", "[CMD]", "this overview, or one command's usage and options", {}, nullptr, "CMD"});
   return t;
 }
@@ -165,20 +225,23 @@ void printCommandHelp(const CommandSpec& c) {
 }
 
 void printOverview() {
-  std::printf("gsbump: tangent-space bump mapping with the frame built in a geometry shader,\n"
-              "checked against a CPU Lengyel path.\n\ncommands:\n");
+  std::printf(
+      "gsbump: tangent-space bump mapping with the frame built in a geometry shader,\n"
+      "checked against a CPU Lengyel path.\n\ncommands:\n");
   for (const CommandSpec& c : table()) {
     const std::string head = "  gsbump" + std::string(*c.name ? " " : "") + c.name;
     if (*c.synopsis) std::printf("%-18s %s\n", head.c_str(), c.synopsis);
     else std::printf("%-18s ", head.c_str());
     std::string summary = c.summary;
-    for (std::size_t at = 0; (at = summary.find('\n', at)) != std::string::npos; at += 20) summary.replace(at, 1, "\n" + std::string(19, ' '));
+    for (std::size_t at = 0; (at = summary.find('\n', at)) != std::string::npos; at += 20)
+      summary.replace(at, 1, "\n" + std::string(19, ' '));
     std::printf("%*s%s\n", *c.synopsis ? 19 : 0, "", summary.c_str());
   }
-  std::printf("\n`gsbump help CMD` or `gsbump CMD --help` lists a command's options.\n"
-              "paths (the method registry, core/path.h):\n%s"
-              "exit codes: 0 ok, 1 failed check or GL failure, 2 usage or input error, 3 no GL context\n",
-              methodHelp(kInRender).c_str());
+  std::printf(
+      "\n`gsbump help CMD` or `gsbump CMD --help` lists a command's options.\n"
+      "paths (the method registry, core/path.h):\n%s"
+      "exit codes: 0 ok, 1 failed check or GL failure, 2 usage or input error, 3 no GL context\n",
+      methodHelp(kInRender).c_str());
 }
 
 int runHelp(const Args& a) {

@@ -13,15 +13,15 @@
 
 #include <unistd.h>
 
-#include "check/bench.h"
-#include "check/bench_displacement.h"
 #include "app/demo.h"
 #include "app/png_io.h"
 #include "app/report_json.h"
 #include "app/scene_options.h"
 #include "app/session.h"
-#include "check/stability.h"
 #include "app/text.h"
+#include "check/bench.h"
+#include "check/bench_displacement.h"
+#include "check/stability.h"
 #include "io/errors.h"
 #include "io/mesh_scene.h"
 
@@ -95,14 +95,14 @@ Result<Mesh> stabilityMeshOf(const Args& a) {
   for (const Draw& d : built->scene.draws)
     if (Mesh scratch; d.bump) appendMesh(extra, surfaceMesh(built->scene, d, scratch));
   if (extra.triangleCount() == 0)
-    return io::badInput(*a.get("mesh"), io::BadInput::kNoTexcoords, "no part has texture coordinates; the stability cases build frames from them");
+    return io::badInput(*a.get("mesh"), io::BadInput::kNoTexcoords,
+                        "no part has texture coordinates; the stability cases build frames from them");
   return extra;
 }
 
 void printStabilityHeader() {
   std::printf("%-22s %-7s %-10s %-6s %9s %-31s %-31s %-31s %9s %9s %9s %8s %-15s %s\n", "case", "backend", "path", "form", "cond",
-              "expected fallback", "gs fallback", "cpu fallback", "gs_err", "cpu_err", "input_err", "err/bud", "nan gs,cpu f/p",
-              "verdict");
+              "expected fallback", "gs fallback", "cpu fallback", "gs_err", "cpu_err", "input_err", "err/bud", "nan gs,cpu f/p", "verdict");
 }
 
 void printStabilityRow(StabilityRow& r, Backend b) {
@@ -112,11 +112,12 @@ void printStabilityRow(StabilityRow& r, Backend b) {
   const bool rejected = r.verdict == "rejected" || (r.gsFlags < 0 && r.cpuFlags < 0);
   std::printf("%-22s %-7s %-10s %-6s %9.3g %-31s %-31s %-31s %9s %9s %9s %8.3g %-15s %s%s%s\n", r.caseName.c_str(),
               std::string(backendName(b)).c_str(), rejected ? "-" : std::string(pathName(r.path)).c_str(),
-              rejected ? "-" : r.formulation == Formulation::kRobust ? "robust" : "naive",
-              r.condition, rejected ? "-" : flagsText(r.expectedFlags).c_str(), flagsText(r.gsFlags).c_str(),
-              flagsText(r.cpuFlags).c_str(), fmtDeg(r.gsErrorDeg).c_str(), fmtDeg(r.cpuErrorDeg).c_str(),
-              fmtDeg(r.inputErrorDeg).c_str(), r.maxErrorOverBudget, nans.c_str(), r.verdict.c_str(), r.note.empty() ? "" : ": ",
-              r.note.c_str());
+              rejected                                ? "-"
+              : r.formulation == Formulation::kRobust ? "robust"
+                                                      : "naive",
+              r.condition, rejected ? "-" : flagsText(r.expectedFlags).c_str(), flagsText(r.gsFlags).c_str(), flagsText(r.cpuFlags).c_str(),
+              fmtDeg(r.gsErrorDeg).c_str(), fmtDeg(r.cpuErrorDeg).c_str(), fmtDeg(r.inputErrorDeg).c_str(), r.maxErrorOverBudget,
+              nans.c_str(), r.verdict.c_str(), r.note.empty() ? "" : ": ", r.note.c_str());
 }
 
 }  // namespace

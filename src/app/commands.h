@@ -13,9 +13,9 @@ namespace gsb {
 // `gsbump CMD --help` and `-h` print the usage (exit 0).
 int runCli(int argc, char** argv);
 
-int cmdMain(const Args& args);      // every scene, egl and osmesa (src/app/compare_cmd.cpp)
-int cmdCompare(const Args& args);   // src/app/compare_cmd.cpp
-int cmdRender(const Args& args);    // src/app/commands.cpp
+int cmdMain(const Args& args);     // every scene, egl and osmesa (src/app/compare_cmd.cpp)
+int cmdCompare(const Args& args);  // src/app/compare_cmd.cpp
+int cmdRender(const Args& args);   // src/app/commands.cpp
 int cmdScenes(const Args& args);
 int cmdStability(const Args& args);
 int cmdBench(const Args& args);

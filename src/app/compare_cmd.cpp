@@ -154,8 +154,7 @@ std::vector<std::string> sceneNames(const Args& a, const std::string& fallback) 
   std::vector<std::string> names;
   if (which == "all")
     for (const SceneInfo& i : sceneCatalog()) names.push_back(i.name);
-  else if (!which.empty())
-    names.push_back(which);
+  else if (!which.empty()) names.push_back(which);
   return names;
 }
 

@@ -24,9 +24,7 @@ int sceneWidth(const std::vector<CompareRun>& runs) {
 
 std::string backendText(Backend b) { return std::string(backendName(b)); }
 
-std::string pairName(const PairResult& p, const char* sep = ":") {
-  return std::string(pathName(p.a)) + sep + std::string(pathName(p.b));
-}
+std::string pairName(const PairResult& p, const char* sep = ":") { return std::string(pathName(p.a)) + sep + std::string(pathName(p.b)); }
 
 std::string fraction(double x) { return std::isinf(x) ? "inf" : std::isnan(x) ? "nan" : x >= 10 ? format("%.3g", x) : format("%.3f", x); }
 
@@ -37,8 +35,7 @@ const char* budgetOf(const BudgetCheck& c) { return c.isFrames ? "per-triangle" 
 const BudgetCheck* worstCheck(const ComparisonReport& r) {
   const BudgetCheck* worst = nullptr;
   for (const BudgetCheck& c : r.checks)
-    if (!worst || (!c.pass() && worst->pass()) ||
-        (c.pass() == worst->pass() && !(c.maxErrorOverBudget() <= worst->maxErrorOverBudget())))
+    if (!worst || (!c.pass() && worst->pass()) || (c.pass() == worst->pass() && !(c.maxErrorOverBudget() <= worst->maxErrorOverBudget())))
       worst = &c;
   return worst;
 }
@@ -108,7 +105,9 @@ std::string byDesign(const std::vector<CompareRun>& runs) {
       analytic |= p.a == Path::kAnalytic, derivative |= p.a == Path::kDerivative, smooth |= p.a == Path::kCpuSmooth;
     }
   std::string s;
-  const auto add = [&](bool on, const char* what) { if (on) s += (s.empty() ? "" : ", ") + std::string(what); };
+  const auto add = [&](bool on, const char* what) {
+    if (on) s += (s.empty() ? "" : ", ") + std::string(what);
+  };
   add(smooth, "cpu-smooth vs cpu (tangents averaged per vertex)");
   add(analytic, "analytic vs cpu (the per-triangle discretisation)");
   add(derivative, "derivative vs gs (screen-space derivatives)");
@@ -147,24 +146,26 @@ void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir
   double worst = 0;
   std::string worstWhere, failedNames;
   for (const CompareRun& run : runs) {
-    if (!run.report.pass()) failed++, failedNames += (failedNames.empty() ? "" : ", ") + printable(run.scene) + " " + backendText(run.backend);
+    if (!run.report.pass())
+      failed++, failedNames += (failedNames.empty() ? "" : ", ") + printable(run.scene) + " " + backendText(run.backend);
     if (const BudgetCheck* w = worstCheck(run.report); w && !(w->maxErrorOverBudget() <= worst))
       worst = w->maxErrorOverBudget(), worstWhere = w->name + ", " + printable(run.scene) + " " + backendText(run.backend);
   }
   const std::string count = std::to_string(runs.size()) + (runs.size() == 1 ? " run" : " runs");
   if (failed) {
     const std::string named = format("FAIL: %zu of %s over budget: %s", failed, count.c_str(), failedNames.c_str());
-    std::printf("%s\n", columns(named) <= kMaxColumns ? named.c_str()
-                                                      : format("FAIL: %zu of %s over budget (the FAIL lines)", failed, count.c_str()).c_str());
+    std::printf("%s\n", columns(named) <= kMaxColumns
+                            ? named.c_str()
+                            : format("FAIL: %zu of %s over budget (the FAIL lines)", failed, count.c_str()).c_str());
   } else {
-    std::printf("%s\n", fit("PASS: " + count + ", every check within budget; worst " + fraction(worst) +
-                            " of budget (" + worstWhere + ")").c_str());
+    std::printf("%s\n", fit("PASS: " + count + ", every check within budget; worst " + fraction(worst) + " of budget (" + worstWhere + ")")
+                            .c_str());
   }
   for (const CompareRun& run : runs) std::printf("%s\n", runLine(run, std::size_t(sceneWidth(runs)), checkWidth(runs)).c_str());
   if (const std::string d = byDesign(runs); !d.empty())
     for (const std::string& l : wrap(d, "differ by design, not checked: ", "  ")) std::printf("%s\n", l.c_str());
-  for (const std::string& l : wrap("images, difference maps and heat maps in " + printable(outDir) +
-                                       "/; --verbose prints every pair and check", "", "  "))
+  for (const std::string& l :
+       wrap("images, difference maps and heat maps in " + printable(outDir) + "/; --verbose prints every pair and check", "", "  "))
     std::printf("%s\n", l.c_str());
 }
 
@@ -172,18 +173,17 @@ namespace {
 
 void printPairTable(const std::vector<CompareRun>& runs) {
   const int w = sceneWidth(runs);
-  std::printf("\n%-*s %-7s %-15s %-7s %-26s %-8s %8s %s\n", w, "scene", "backend", "pair", "verdict", "max_abs(r,g,b)",
-              "mean_abs", "over_tol", "tolerance (budget)");
+  std::printf("\n%-*s %-7s %-15s %-7s %-26s %-8s %8s %s\n", w, "scene", "backend", "pair", "verdict", "max_abs(r,g,b)", "mean_abs",
+              "over_tol", "tolerance (budget)");
   for (const CompareRun& run : runs)
     for (const PairResult& p : run.report.pairs) {
       const DiffStats& d = p.diff;
       const double mean = std::max({d.meanAbs[0], d.meanAbs[1], d.meanAbs[2]});
       const char* verdict = !p.expectEqual ? "differs" : p.pass() ? "equal" : "FAIL";
-      std::printf("%s\n", fit(format("%-*s %-7s %-15s %-7s %.2e,%.2e,%.2e %.2e %8lld %.2e (%s)", w,
-                                     sceneText(run).c_str(), backendText(run.backend).c_str(),
-                                     pairName(p).c_str(), verdict, d.maxAbs[0], d.maxAbs[1], d.maxAbs[2], mean,
-                                     static_cast<long long>(d.pixelsOverTolerance), d.tolerance,
-                                     pairBudget(run, p).c_str())).c_str());
+      std::printf("%s\n", fit(format("%-*s %-7s %-15s %-7s %.2e,%.2e,%.2e %.2e %8lld %.2e (%s)", w, sceneText(run).c_str(),
+                                     backendText(run.backend).c_str(), pairName(p).c_str(), verdict, d.maxAbs[0], d.maxAbs[1], d.maxAbs[2],
+                                     mean, static_cast<long long>(d.pixelsOverTolerance), d.tolerance, pairBudget(run, p).c_str()))
+                              .c_str());
     }
 }
 
@@ -195,7 +195,8 @@ std::string checkDetail(const BudgetCheck& c) {
   const FrameCheckReport& f = c.frames;
   const WorstTriangle* w = f.worst.empty() ? nullptr : &f.worst[0];
   std::string fallbacks;
-  for (const auto& [flags, n] : f.fallbackCorners) fallbacks += (fallbacks.empty() ? "" : ", ") + frameFlagNames(flags) + " x" + std::to_string(n);
+  for (const auto& [flags, n] : f.fallbackCorners)
+    fallbacks += (fallbacks.empty() ? "" : ", ") + frameFlagNames(flags) + " x" + std::to_string(n);
   std::string s = format("T p99 %.2e, L max %.2e deg; handedness mismatches %zu; worst tri %zu (draw %d, cond %.3g, alpha %.3g); ",
                          f.tangent.p99Deg, f.light.maxDeg, f.handednessMismatches, w ? w->triangle : 0, w ? w->draw : 0,
                          w ? w->condition : 0.0, w ? w->alpha : 0.0);
@@ -216,10 +217,11 @@ void printCheck(const CompareRun& run, const BudgetCheck& c, int w) {
     max = format("%.2e", c.pixels.maxAbs), mean = format("%.2e", c.pixels.meanAbs);
     over = c.pixels.pixelsOverBudget, total = c.pixels.covered;
   }
-  std::printf("%s\n", fit(format("%-*s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s", w, sceneText(run).c_str(),
-                                 backendText(run.backend).c_str(), c.name.c_str(), c.pass() ? "pass" : "FAIL", max.c_str(),
-                                 mean.c_str(), fraction(c.maxErrorOverBudget()).c_str(),
-                                 (std::to_string(over) + "/" + std::to_string(total)).c_str(), budgetOf(c))).c_str());
+  std::printf("%s\n",
+              fit(format("%-*s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s", w, sceneText(run).c_str(), backendText(run.backend).c_str(),
+                         c.name.c_str(), c.pass() ? "pass" : "FAIL", max.c_str(), mean.c_str(), fraction(c.maxErrorOverBudget()).c_str(),
+                         (std::to_string(over) + "/" + std::to_string(total)).c_str(), budgetOf(c)))
+                  .c_str());
   for (const std::string& l : wrap(checkDetail(c), "    ", "    ")) std::printf("%s\n", l.c_str());
 }
 
@@ -232,7 +234,8 @@ void printRunNotes(const CompareRun& run, bool firstBackend, int w) {
     const std::string text = format("frame budget %.3g rad; kilgard vs lengyel (double): T max %.3f° mean %.3f°, B max %.3f° mean %.3f°",
                                     r.budget.maxFrameAngle, r.convention.maxTangentDeg, r.convention.meanTangentDeg,
                                     r.convention.maxBitangentDeg, r.convention.meanBitangentDeg);
-    const std::string scene = sceneText(run) + std::string(std::size_t(w) > columns(sceneText(run)) ? std::size_t(w) - columns(sceneText(run)) : 0, ' ');
+    const std::string scene = sceneText(run) +
+                              std::string(std::size_t(w) > columns(sceneText(run)) ? std::size_t(w) - columns(sceneText(run)) : 0, ' ');
     for (const std::string& l : wrap(text, scene + " ", "    ")) std::printf("%s\n", l.c_str());
   }
   for (const std::string& why : r.skippedChecks)
@@ -246,8 +249,8 @@ void printRunNotes(const CompareRun& run, bool firstBackend, int w) {
 void printTables(const std::vector<CompareRun>& runs) {
   printPairTable(runs);
   const int w = sceneWidth(runs);
-  std::printf("\n%-*s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s\n", w, "scene", "backend", "check", "pass", "max", "mean",
-              "max/budget", "over_budget", "budget");
+  std::printf("\n%-*s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s\n", w, "scene", "backend", "check", "pass", "max", "mean", "max/budget",
+              "over_budget", "budget");
   for (const CompareRun& run : runs)
     for (const BudgetCheck& c : run.report.checks) printCheck(run, c, w);
   std::printf("\n");

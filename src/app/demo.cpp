@@ -66,9 +66,11 @@ Result<ViewOptions> viewOptionsOf(const Args& args) {
   ViewOptions v;
   if (auto o = args.get("orbit")) {
     auto t = parseFloatTriple("orbit", *o);
-    if (!t.isOk()) return makeError(ErrorCode::kUsage, "--orbit: '" + *o + "' is malformed (expected YAW,PITCH,DIST in degrees and scene units)");
+    if (!t.isOk())
+      return makeError(ErrorCode::kUsage, "--orbit: '" + *o + "' is malformed (expected YAW,PITCH,DIST in degrees and scene units)");
     const glm::vec3 x = t.value();
-    if (std::abs(x.y) > kMaxPitchDeg) return makeError(ErrorCode::kUsage, "--orbit: pitch " + std::to_string(x.y) + " is outside -89..89 degrees");
+    if (std::abs(x.y) > kMaxPitchDeg)
+      return makeError(ErrorCode::kUsage, "--orbit: pitch " + std::to_string(x.y) + " is outside -89..89 degrees");
     if (!(x.z > 0.0f)) return makeError(ErrorCode::kUsage, "--orbit: distance must be > 0");
     v.orbit = Orbit{x.x, x.y, x.z};
   }
@@ -119,8 +121,8 @@ std::string_view bumpName(BumpChoice b) {
 
 namespace {
 
-constexpr int kBumpSize = 256;          // the built-in maps' size (src/core/scene.cpp)
-constexpr float kBrickRelief = 4.0f;    // the scenes' default strengths (src/core/scene.cpp)
+constexpr int kBumpSize = 256;        // the built-in maps' size (src/core/scene.cpp)
+constexpr float kBrickRelief = 4.0f;  // the scenes' default strengths (src/core/scene.cpp)
 constexpr float kStuccoRelief = 24.0f;
 
 float defaultStrength(BumpChoice b) { return b == BumpChoice::kStucco ? kStuccoRelief : kBrickRelief; }
@@ -165,15 +167,16 @@ void syncWithScene(DemoState& st, const Scene& scene) {
 namespace {
 
 template <class T>
-T cycle(T v, int count, int step) { return T(((int(v) + step) % count + count) % count); }
+T cycle(T v, int count, int step) {
+  return T(((int(v) + step) % count + count) % count);
+}
 
 Path nextPath(Path p, int step, bool analytic) {
   const auto all = allPaths();
   const int n = int(all.size());
   int i = int(std::find(all.begin(), all.end(), p) - all.begin());
   do i = ((i + step) % n + n) % n;
-  while (!(method(all[std::size_t(i)]).available & kInDemo) ||
-         ((method(all[std::size_t(i)]).needs & kNeedsAnalyticSurface) && !analytic));
+  while (!(method(all[std::size_t(i)]).available & kInDemo) || ((method(all[std::size_t(i)]).needs & kNeedsAnalyticSurface) && !analytic));
   return all[std::size_t(i)];
 }
 
@@ -221,7 +224,8 @@ bool demoKey(DemoState& s, int key, int mods) {
   switch (key) {
     case 'H': s.help = !s.help; return true;
     case 'T': s.overlay = !s.overlay; return true;
-    case 'Q': case kKeyEscape: s.quit = true; return true;
+    case 'Q':
+    case kKeyEscape: s.quit = true; return true;
     case 'S': {
       const int n = int(names.size());
       s.scene = names[std::size_t(((sceneIndex() + step) % n + n) % n)];
@@ -242,7 +246,12 @@ bool demoKey(DemoState& s, int key, int mods) {
     case ']': changeStrength(s, 1.25f); return true;
     case '[': changeStrength(s, 0.8f); return true;
     case 'V': s.view = cycle(s.view, kDemoViewCount, step); return true;
-    case '1': case '2': case '3': case '4': case '5': case '6': s.view = DemoView(key - '1'); return true;
+    case '1':
+    case '2':
+    case '3':
+    case '4':
+    case '5':
+    case '6': s.view = DemoView(key - '1'); return true;
     case kKeyLeft: orbitOf(s).yawDeg -= 10.0f; return true;
     case kKeyRight: orbitOf(s).yawDeg += 10.0f; return true;
     case kKeyUp: {
@@ -255,9 +264,18 @@ bool demoKey(DemoState& s, int key, int mods) {
       o.pitchDeg = std::max(o.pitchDeg - 10.0f, -kMaxPitchDeg);
       return true;
     }
-    case '=': case kKeyPageUp: case kKeyKeypadAdd: zoom(s, 0.85f); return true;
-    case '-': case kKeyPageDown: case kKeyKeypadSubtract: zoom(s, 1.0f / 0.85f); return true;
-    case 'J': case 'L': case 'I': case 'K': case 'U': case 'O': {
+    case '=':
+    case kKeyPageUp:
+    case kKeyKeypadAdd: zoom(s, 0.85f); return true;
+    case '-':
+    case kKeyPageDown:
+    case kKeyKeypadSubtract: zoom(s, 1.0f / 0.85f); return true;
+    case 'J':
+    case 'L':
+    case 'I':
+    case 'K':
+    case 'U':
+    case 'O': {
       const float d = 0.1f * sceneScale(s);
       glm::vec3& l = lightOf(s);
       if (key == 'J') l.x -= d;
@@ -320,9 +338,7 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text) {
     st.text = text.substr(i, end - i);
     i = end;
     std::string t = st.text;
-    const auto bad = [&](const std::string& why) {
-      return makeError(ErrorCode::kUsage, "--script: token '" + st.text + "' " + why);
-    };
+    const auto bad = [&](const std::string& why) { return makeError(ErrorCode::kUsage, "--script: token '" + st.text + "' " + why); };
     for (;;) {
       if (t.rfind("shift+", 0) == 0 && t.size() > 6) st.mods |= kModShift, t = t.substr(6);
       else if (t.rfind("ctrl+", 0) == 0 && t.size() > 5) st.mods |= kModControl, t = t.substr(5);
@@ -348,8 +364,13 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text) {
       if (!numbers(t.substr(7), 1, v)) return bad("is malformed (expected scroll:N)");
       st.kind = ScriptStep::kScroll, st.dy = v[0];
     } else if (t == "left" || t == "right" || t == "up" || t == "down" || t == "esc" || t == "pageup" || t == "pagedown") {
-      st.key = t == "left" ? kKeyLeft : t == "right" ? kKeyRight : t == "up" ? kKeyUp : t == "down" ? kKeyDown
-               : t == "esc" ? kKeyEscape : t == "pageup" ? kKeyPageUp : kKeyPageDown;
+      st.key = t == "left"     ? kKeyLeft
+               : t == "right"  ? kKeyRight
+               : t == "up"     ? kKeyUp
+               : t == "down"   ? kKeyDown
+               : t == "esc"    ? kKeyEscape
+               : t == "pageup" ? kKeyPageUp
+                               : kKeyPageDown;
     } else if (t.size() == 1 && t[0] > ' ' && t[0] <= '~') {
       st.key = (t[0] >= 'a' && t[0] <= 'z') ? t[0] - 'a' + 'A' : t[0];
       DemoState probe;
@@ -383,8 +404,8 @@ std::string sci(double v) {
 
 }  // namespace
 
-Result<DemoImage> renderDemoView(Renderer& renderer, DebugViews& debug, const Scene& scene, DemoView view, Path path,
-                                 Path diffPath, int width, int height) {
+Result<DemoImage> renderDemoView(Renderer& renderer, DebugViews& debug, const Scene& scene, DemoView view, Path path, Path diffPath,
+                                 int width, int height) {
   DemoImage out;
   const bool debugView = view == DemoView::kNormalMap || view == DemoView::kHandedness || view == DemoView::kFrames ||
                          view == DemoView::kFallback;
@@ -405,8 +426,9 @@ Result<DemoImage> renderDemoView(Renderer& renderer, DebugViews& debug, const Sc
     case DemoView::kNormalMap:
     case DemoView::kHandedness:
     case DemoView::kFrames: {
-      const DebugView dv = view == DemoView::kNormalMap ? DebugView::kNormalMap
-                           : view == DemoView::kHandedness ? DebugView::kHandedness : DebugView::kTangentFrames;
+      const DebugView dv = view == DemoView::kNormalMap    ? DebugView::kNormalMap
+                           : view == DemoView::kHandedness ? DebugView::kHandedness
+                                                           : DebugView::kTangentFrames;
       auto img = debug.render(scene, dv, path, width, height);
       if (!img.isOk()) return img.status();
       out.image = std::move(img.value());
@@ -453,9 +475,7 @@ Result<DemoImage> renderDemoView(Renderer& renderer, DebugViews& debug, const Sc
 
 #ifdef GSBUMP_NO_DEMO
 // Built with -DGSBUMP_BUILD_DEMO=OFF: no GLFW window, so no demo (study still works).
-int runDemo(const Args&) {
-  return fail(makeError(ErrorCode::kUsage, "this build has no demo (configured with -DGSBUMP_BUILD_DEMO=OFF)"));
-}
+int runDemo(const Args&) { return fail(makeError(ErrorCode::kUsage, "this build has no demo (configured with -DGSBUMP_BUILD_DEMO=OFF)")); }
 #else
 namespace {
 
@@ -485,7 +505,8 @@ std::string describeState(const DemoState& s) {
   char b[320];
   const Orbit o = s.view3d.orbit.value_or(defaultOrbit(s.baseCamera));
   const glm::vec3 l = s.view3d.light.value_or(s.baseLight);
-  std::snprintf(b, sizeof b, "scene=%s path=%s diff=%s bump=%s strength=%s view=%s orbit=%.1f,%.1f,%.3f light=%.3f,%.3f,%.3f help=%d overlay=%d",
+  std::snprintf(b, sizeof b,
+                "scene=%s path=%s diff=%s bump=%s strength=%s view=%s orbit=%.1f,%.1f,%.3f light=%.3f,%.3f,%.3f help=%d overlay=%d",
                 s.scene.c_str(), std::string(pathName(s.path)).c_str(), std::string(pathName(s.diffPath)).c_str(),
                 std::string(bumpName(s.bump)).c_str(), s.strength ? sci(*s.strength).c_str() : "default",
                 std::string(demoViewName(s.view)).c_str(), o.yawDeg, o.pitchDeg, o.distance, l.x, l.y, l.z, int(s.help), int(s.overlay));
@@ -515,7 +536,9 @@ Result<DemoRun> demoRunOf(const Args& a) {
   }
   if (auto v = a.get("view")) {
     const auto parsed = parseDemoView(*v);
-    if (!parsed) return makeError(ErrorCode::kUsage, "--view: unknown view '" + *v + "' (known: shaded, normal-map, frames, handedness, difference, fallback)");
+    if (!parsed)
+      return makeError(ErrorCode::kUsage,
+                       "--view: unknown view '" + *v + "' (known: shaded, normal-map, frames, handedness, difference, fallback)");
     st.view = *parsed;
   }
   auto size = sizeOf(a, {512, 512}, 4096);
@@ -581,7 +604,8 @@ struct DemoLoop {
   PixelCheck livePixels;
   ImageF viewImage, previous;
   std::size_t previousOverlayLines = 0;
-  std::chrono::steady_clock::time_point lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(2);  // the first frame prints at once
+  std::chrono::steady_clock::time_point lastPrint = std::chrono::steady_clock::now() -
+                                                    std::chrono::seconds(2);  // the first frame prints at once
   std::string lastStatus, lastLive;
   std::size_t scriptAt = 0;
   std::string shownKey;
@@ -675,8 +699,7 @@ std::vector<std::string> statusLines(DemoLoop& l, const std::string& note, doubl
   if (!note.empty()) lines.push_back(note);
   if (st.help)
     for (const std::string& h : demoHelpLines()) lines.push_back(h);
-  else
-    lines.push_back("H: keys");
+  else lines.push_back("H: keys");
   return lines;
 }
 
@@ -684,8 +707,8 @@ std::vector<std::string> statusLines(DemoLoop& l, const std::string& note, doubl
 void reportStep(DemoLoop& l, const ScriptStep* step, std::size_t overlayLines) {
   if (step) {
     const std::size_t changed = changedPixels(l.previous, l.viewImage);
-    std::printf("script: %-14s view_changed_pixels=%zu overlay_lines=%zu->%zu %s\n", step->text.c_str(), changed,
-                l.previousOverlayLines, overlayLines, describeState(l.run.st).c_str());
+    std::printf("script: %-14s view_changed_pixels=%zu overlay_lines=%zu->%zu %s\n", step->text.c_str(), changed, l.previousOverlayLines,
+                overlayLines, describeState(l.run.st).c_str());
     std::fflush(stdout);
   }
   l.previousOverlayLines = overlayLines;
@@ -755,7 +778,8 @@ int runDemo(const Args& a) {
   if (!renderer.isOk()) return fail(renderer.status());
   Renderer& r = *renderer.value();
   if (d.verbose)
-    std::printf("demo: %s; %s, %s, %s\n", win.describe().c_str(), r.info().vendor.c_str(), r.info().renderer.c_str(), r.info().version.c_str());
+    std::printf("demo: %s; %s, %s, %s\n", win.describe().c_str(), r.info().vendor.c_str(), r.info().renderer.c_str(),
+                r.info().version.c_str());
   DemoLoop loop(d, win, r);
   if (Status s = loop.presenter.init(); !s) return fail(s);
   DemoState& st = d.st;

@@ -64,16 +64,16 @@ std::string_view bumpName(BumpChoice b);
 struct DemoState {
   std::string scene = "torus";
   Path path = Path::kGs;
-  Path diffPath = Path::kCpu;   // the second path of the difference view
+  Path diffPath = Path::kCpu;  // the second path of the difference view
   BumpChoice bump = BumpChoice::kScene;
   std::optional<float> strength;  // height-map relief in texels; unset: the scene's default
   DemoView view = DemoView::kShaded;
-  ViewOptions view3d;             // camera and light; unset: the scene's
+  ViewOptions view3d;  // camera and light; unset: the scene's
   bool help = false, overlay = true, quit = false;
   // Filled in by whoever builds the scene (the handlers need them to start an orbit).
-  bool fileBump = false;          // a --normal-map / --height-map was given
-  bool hasMesh = false;           // a --mesh FILE was given: scene "mesh" joins the cycle
-  bool hasAnalytic = false;       // the current scene has an analytic frame
+  bool fileBump = false;     // a --normal-map / --height-map was given
+  bool hasMesh = false;      // a --mesh FILE was given: scene "mesh" joins the cycle
+  bool hasAnalytic = false;  // the current scene has an analytic frame
   Camera baseCamera{};
   glm::vec3 baseLight{0.0f};
 };
@@ -110,8 +110,8 @@ struct DemoImage {
   ImageF image;
   std::string note;
 };
-Result<DemoImage> renderDemoView(Renderer& renderer, DebugViews& debug, const Scene& scene, DemoView view, Path path,
-                                 Path diffPath, int width, int height);
+Result<DemoImage> renderDemoView(Renderer& renderer, DebugViews& debug, const Scene& scene, DemoView view, Path path, Path diffPath,
+                                 int width, int height);
 
 // `gsbump demo`: exit 0, 2 on bad options, 3 without a display, 1 on GL failures.
 int runDemo(const Args& args);

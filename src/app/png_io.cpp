@@ -3,13 +3,13 @@
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <memory>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -91,10 +91,12 @@ Result<OutputTarget> resolveOutput(const std::string& path) {
       return OutputTarget{p, shown, false};
     }
     if (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)) {
-      if (access(p.c_str(), W_OK) != 0) return makeError(ErrorCode::kIo, "output '" + shown + "' (" + kindOf(st.st_mode) + ") is not writable");
+      if (access(p.c_str(), W_OK) != 0)
+        return makeError(ErrorCode::kIo, "output '" + shown + "' (" + kindOf(st.st_mode) + ") is not writable");
       return OutputTarget{p, shown, true};
     }
-    return makeError(ErrorCode::kIo, "output '" + shown + "' is " + kindOf(st.st_mode) + "; only a regular file, a FIFO or a character device can be written");
+    return makeError(ErrorCode::kIo, "output '" + shown + "' is " + kindOf(st.st_mode) +
+                                         "; only a regular file, a FIFO or a character device can be written");
   }
   return makeError(ErrorCode::kIo, "output '" + path + "' has too many levels of symbolic links");
 }
@@ -102,7 +104,8 @@ Result<OutputTarget> resolveOutput(const std::string& path) {
 // Writes all of `bytes` to `fd` with SIGPIPE ignored, so a reader that closed early is an
 // EPIPE error reported here, not a silent death by signal.
 Status writeAll(int fd, const std::string& bytes, const std::string& shown) {
-  struct sigaction ignore {}, saved {};
+  struct sigaction ignore {
+  }, saved{};
   ignore.sa_handler = SIG_IGN;
   sigemptyset(&ignore.sa_mask);
   sigaction(SIGPIPE, &ignore, &saved);
@@ -174,14 +177,14 @@ Status checkOutputDir(const std::string& dir) {
     if (access(p.c_str(), W_OK | X_OK) != 0) return makeError(ErrorCode::kIo, "directory '" + dir + "' is not writable");
     return Status::ok();
   }
-  if (fs::is_symlink(fs::symlink_status(p, ec)))
-    return makeError(ErrorCode::kIo, "'" + dir + "' is a symbolic link to a missing target");
+  if (fs::is_symlink(fs::symlink_status(p, ec))) return makeError(ErrorCode::kIo, "'" + dir + "' is a symbolic link to a missing target");
   for (fs::path up = p.parent_path();; up = up.parent_path()) {
     if (up.empty()) up = ".";
     const fs::file_status us = fs::status(up, ec);
     if (fs::exists(us)) {
       if (!fs::is_directory(us)) return makeError(ErrorCode::kIo, "cannot create '" + dir + "': '" + up.string() + "' is not a directory");
-      if (access(up.c_str(), W_OK | X_OK) != 0) return makeError(ErrorCode::kIo, "cannot create '" + dir + "': '" + up.string() + "' is not writable");
+      if (access(up.c_str(), W_OK | X_OK) != 0)
+        return makeError(ErrorCode::kIo, "cannot create '" + dir + "': '" + up.string() + "' is not writable");
       return Status::ok();
     }
     if (up == "." || up == up.root_path()) return makeError(ErrorCode::kIo, "cannot create '" + dir + "'");
@@ -204,13 +207,15 @@ Status writeOutput(const std::string& path, const std::string& bytes) {
 Status writeTextFile(const std::string& path, const std::string& text) { return writeOutput(path, text); }
 
 Status writePng(const std::string& path, const ImageF& rgba) {
-  if (path == "-" && isatty(1)) return makeError(ErrorCode::kIo, "output '-': standard output is a terminal; redirect it to a file or a pipe");
+  if (path == "-" && isatty(1))
+    return makeError(ErrorCode::kIo, "output '-': standard output is a terminal; redirect it to a file or a pipe");
   if (Status st = checkWritable(path); !st) return st;
   const ImageRGBA8 q = toRGBA8(rgba);
   std::vector<unsigned char> flipped(q.data.size());
   const std::size_t row = std::size_t(q.width) * 4;
   for (int y = 0; y < q.height; ++y)
-    std::copy_n(q.data.begin() + std::ptrdiff_t(std::size_t(q.height - 1 - y) * row), row, flipped.begin() + std::ptrdiff_t(std::size_t(y) * row));
+    std::copy_n(q.data.begin() + std::ptrdiff_t(std::size_t(q.height - 1 - y) * row), row,
+                flipped.begin() + std::ptrdiff_t(std::size_t(y) * row));
   // Encode in memory, then write through the checked path (stb's own file writer does
   // not report fwrite/fclose failures).
   std::string bytes;

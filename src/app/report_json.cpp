@@ -11,41 +11,61 @@ json angles(const AngleStats& a) { return {{"max_deg", a.maxDeg}, {"mean_deg", a
 
 json pairJson(const PairResult& p) {
   const auto rgba = [](const std::array<double, 4>& a) { return json::array({a[0], a[1], a[2], a[3]}); };
-  return {{"a", std::string(pathName(p.a))},
-          {"b", std::string(pathName(p.b))},
-          {"expect_equal", p.expectEqual},
-          {"max_abs", rgba(p.diff.maxAbs)},
-          {"mean_abs", rgba(p.diff.meanAbs)},
-          {"pixels_over_tolerance", p.diff.pixelsOverTolerance},
-          {"non_finite", p.diff.nonFinite},
-          {"tolerance", p.diff.tolerance}};
+  return {{"a", std::string(pathName(p.a))}, {"b", std::string(pathName(p.b))},  {"expect_equal", p.expectEqual},
+          {"max_abs", rgba(p.diff.maxAbs)},  {"mean_abs", rgba(p.diff.meanAbs)}, {"pixels_over_tolerance", p.diff.pixelsOverTolerance},
+          {"non_finite", p.diff.nonFinite},  {"tolerance", p.diff.tolerance}};
 }
 
 json frameCheckJson(const BudgetCheck& c) {
   const FrameCheckReport& f = c.frames;
   json worst = json::array(), fallbacks = json::array();
   for (const WorstTriangle& w : f.worst)
-    worst.push_back({{"draw", w.draw}, {"triangle", w.triangle}, {"error_over_budget", w.errorOverBudget},
-                     {"tangent_deg", w.tangentDeg}, {"condition", w.condition}, {"alpha", w.alpha}});
+    worst.push_back({{"draw", w.draw},
+                     {"triangle", w.triangle},
+                     {"error_over_budget", w.errorOverBudget},
+                     {"tangent_deg", w.tangentDeg},
+                     {"condition", w.condition},
+                     {"alpha", w.alpha}});
   for (const auto& t : f.fallbackTriangles)
     fallbacks.push_back({{"draw", t.draw}, {"triangle", t.triangle}, {"fallback", frameFlagNames(t.flags)}});
-  return {{"name", c.name}, {"pass", c.pass()}, {"corners", f.corners}, {"corners_over_budget", f.cornersOverBudget},
-          {"max_error_over_budget", f.maxErrorOverBudget}, {"handedness_mismatches", f.handednessMismatches},
-          {"non_finite", f.nonFinite}, {"tangent", angles(f.tangent)}, {"bitangent", angles(f.bitangent)},
-          {"normal", angles(f.normal)}, {"light", angles(f.light)}, {"view", angles(f.view)},
-          {"worst_triangles", worst}, {"fallback_triangles", fallbacks}, {"flag_mismatches", f.flagMismatches}};
+  return {{"name", c.name},
+          {"pass", c.pass()},
+          {"corners", f.corners},
+          {"corners_over_budget", f.cornersOverBudget},
+          {"max_error_over_budget", f.maxErrorOverBudget},
+          {"handedness_mismatches", f.handednessMismatches},
+          {"non_finite", f.nonFinite},
+          {"tangent", angles(f.tangent)},
+          {"bitangent", angles(f.bitangent)},
+          {"normal", angles(f.normal)},
+          {"light", angles(f.light)},
+          {"view", angles(f.view)},
+          {"worst_triangles", worst},
+          {"fallback_triangles", fallbacks},
+          {"flag_mismatches", f.flagMismatches}};
 }
 
 json pixelCheckJson(const BudgetCheck& c) {
   const PixelCheck& p = c.pixels;
-  return {{"name", c.name}, {"pass", c.pass()}, {"covered_pixels", p.covered}, {"pixels_over_budget", p.pixelsOverBudget},
-          {"non_finite", p.nonFinite}, {"max_abs", p.maxAbs}, {"mean_abs", p.meanAbs},
-          {"max_error_over_budget", p.maxErrorOverBudget}, {"worst_pixel", json::array({p.worstX, p.worstY})}};
+  return {{"name", c.name},
+          {"pass", c.pass()},
+          {"covered_pixels", p.covered},
+          {"pixels_over_budget", p.pixelsOverBudget},
+          {"non_finite", p.nonFinite},
+          {"max_abs", p.maxAbs},
+          {"mean_abs", p.meanAbs},
+          {"max_error_over_budget", p.maxErrorOverBudget},
+          {"worst_pixel", json::array({p.worstX, p.worstY})}};
 }
 
 json authoredJson(const AuthoredComparison& c) {
-  return {{"method", c.method}, {"corners", c.corners}, {"max_deg", c.maxDeg}, {"mean_deg", c.meanDeg}, {"p95_deg", c.p95Deg},
-          {"handedness_mismatches", c.handednessMismatches}, {"uv_fallback_corners", c.flaggedCorners}};
+  return {{"method", c.method},
+          {"corners", c.corners},
+          {"max_deg", c.maxDeg},
+          {"mean_deg", c.meanDeg},
+          {"p95_deg", c.p95Deg},
+          {"handedness_mismatches", c.handednessMismatches},
+          {"uv_fallback_corners", c.flaggedCorners}};
 }
 
 }  // namespace
@@ -58,8 +78,10 @@ json comparisonJson(const CompareRun& run) {
             {"height", r.height},
             {"frame_budget_rad", r.budget.maxFrameAngle},
             {"convention",
-             {{"tangent_max_deg", r.convention.maxTangentDeg}, {"tangent_mean_deg", r.convention.meanTangentDeg},
-              {"bitangent_max_deg", r.convention.maxBitangentDeg}, {"bitangent_mean_deg", r.convention.meanBitangentDeg}}},
+             {{"tangent_max_deg", r.convention.maxTangentDeg},
+              {"tangent_mean_deg", r.convention.meanTangentDeg},
+              {"bitangent_max_deg", r.convention.maxBitangentDeg},
+              {"bitangent_mean_deg", r.convention.meanBitangentDeg}}},
             {"pass", r.pass()},
             {"pairs", json::array()},
             {"checks", json::array()},

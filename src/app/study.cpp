@@ -35,8 +35,8 @@ std::vector<StudyImage> studyImageList() {
   list.push_back({"view-normal-map.png", "perturbed normal in object space, n_obj * 0.5 + 0.5 (gs frame)"});
   for (const Method& m : kMethods)
     if ((m.available & kInStudy) && m.frameShownAs == m.id)
-      list.push_back({studyFramesFile(m.id), "per-triangle frame at the centroid: T red, B green, N blue (" + std::string(m.name) +
-                                                 ", geometry shader lines)"});
+      list.push_back({studyFramesFile(m.id),
+                      "per-triangle frame at the centroid: T red, B green, N blue (" + std::string(m.name) + ", geometry shader lines)"});
   const std::vector<StudyImage> rest = {
       {"view-handedness.png", "handedness per triangle: green w = +1, red w = -1 (mirrored UVs)"},
       {"view-fallback.png", "fallback overlay: flagged triangles coloured, NaN/Inf pixels magenta"},
@@ -101,8 +101,8 @@ std::string htmlEscape(const std::string& s) {
 
 // The images of the study and the differences measured while making them.
 struct StudyImages {
-  std::map<std::string, ImageF> images;  // file name -> image
-  double tolerance = 0;                  // the scene's channel tolerance
+  std::map<std::string, ImageF> images;          // file name -> image
+  double tolerance = 0;                          // the scene's channel tolerance
   double gsCpu = 0, kilgardGs = 0, cubeErr = 0;  // largest rgb difference of each heat map's pair
 };
 
@@ -186,26 +186,28 @@ Result<FrameTable> frameTable(Renderer& r, const Scene& scene) {
 }
 
 std::string studySummary(const Scene& scene, int w, int h, const StudyImages& im, const FrameTable& f) {
-  return "scene " + scene.name + ", " + std::to_string(w) + "x" + std::to_string(h) + ", " + std::to_string(f.triangles) +
-         " triangles (" + std::to_string(f.mirrored) + " mirrored, " + std::to_string(f.flagged) + " with a fallback); gs vs cpu max " +
-         sci(im.gsCpu) + " (tolerance " + sci(im.tolerance) + "); gs-kilgard vs gs max " + sci(im.kilgardGs) +
-         ", Kilgard's T off Lengyel's by up to " + sci(f.kilgardMaxDeg) + " deg (mean " +
-         sci(f.triangles ? f.kilgardSumDeg / double(f.triangles) : 0.0) + "); cube map vs normalize() max " + sci(im.cubeErr);
+  return "scene " + scene.name + ", " + std::to_string(w) + "x" + std::to_string(h) + ", " + std::to_string(f.triangles) + " triangles (" +
+         std::to_string(f.mirrored) + " mirrored, " + std::to_string(f.flagged) + " with a fallback); gs vs cpu max " + sci(im.gsCpu) +
+         " (tolerance " + sci(im.tolerance) + "); gs-kilgard vs gs max " + sci(im.kilgardGs) + ", Kilgard's T off Lengyel's by up to " +
+         sci(f.kilgardMaxDeg) + " deg (mean " + sci(f.triangles ? f.kilgardSumDeg / double(f.triangles) : 0.0) +
+         "); cube map vs normalize() max " + sci(im.cubeErr);
 }
 
 std::string studyHtml(const Scene& scene, int w, int h, const std::string& summary, const std::map<std::string, ImageF>& images) {
   std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>gsbump study: " + htmlEscape(scene.name) +
                      "</title>\n<style>body{font-family:sans-serif;background:#222;color:#ddd}figure{display:inline-block;margin:8px;"
-                     "width:" + std::to_string(std::max(w, 256)) + "px;vertical-align:top}img{image-rendering:pixelated;width:100%}"
-                     "figcaption{font-size:13px}a{color:#8cf}</style></head><body>\n<h1>gsbump study: " + htmlEscape(scene.name) +
-                     "</h1>\n<p>" + htmlEscape(scene.description) + "</p>\n<p>" + htmlEscape(summary) +
+                     "width:" +
+                     std::to_string(std::max(w, 256)) +
+                     "px;vertical-align:top}img{image-rendering:pixelated;width:100%}"
+                     "figcaption{font-size:13px}a{color:#8cf}</style></head><body>\n<h1>gsbump study: " +
+                     htmlEscape(scene.name) + "</h1>\n<p>" + htmlEscape(scene.description) + "</p>\n<p>" + htmlEscape(summary) +
                      "</p>\n<p>Per-triangle frames from the geometry shader's frame capture: <a href=\"frames.csv\">frames.csv</a> "
                      "(corner 0 of each triangle; handedness = sign(dot(cross(T, B), N)); flags = FrameFlag bits of the three "
                      "corners; kilgard_*_deg = angle to Kilgard's frame at the same corner).</p>\n";
   for (const StudyImage& i : studyImageList()) {
     if (!images.count(i.file)) continue;
-    html += "<figure><img src=\"" + i.file + "\" alt=\"" + htmlEscape(i.caption) + "\"><figcaption><b>" + i.file + "</b>: " +
-            htmlEscape(i.caption) + "</figcaption></figure>\n";
+    html += "<figure><img src=\"" + i.file + "\" alt=\"" + htmlEscape(i.caption) + "\"><figcaption><b>" + i.file +
+            "</b>: " + htmlEscape(i.caption) + "</figcaption></figure>\n";
   }
   html += "<p>Made by <code>gsbump study --scene " + htmlEscape(scene.name) + " --out DIR --size " + std::to_string(w) + "x" +
           std::to_string(h) + "</code>.</p>\n</body></html>\n";
@@ -224,7 +226,8 @@ Status writeStudy(Renderer& r, const Scene& scene, int w, int h, const fs::path&
   const std::string summary = studySummary(scene, w, h, im, frames.value());
   if (Status st = writeTextFile((dir / "index.html").string(), studyHtml(scene, w, h, summary, im.images)); !st) return st;
   if (Status st = r.debugLog().take("study"); !st) return st;
-  std::printf("study: %s\nstudy: wrote %zu images, frames.csv and index.html to %s\n", summary.c_str(), im.images.size(), dir.string().c_str());
+  std::printf("study: %s\nstudy: wrote %zu images, frames.csv and index.html to %s\n", summary.c_str(), im.images.size(),
+              dir.string().c_str());
   return Status::ok();
 }
 

@@ -9,13 +9,13 @@
 
 #include "app/args.h"
 #include "app/png_io.h"
+#include "app/session.h"
 #include "core/tangent_frame.h"
 #include "io/errors.h"
 #include "io/flatten.h"
 #include "io/gltf_writer.h"
 #include "io/mesh_scene.h"
 #include "io/tangent_export.h"
-#include "app/session.h"
 
 namespace gsb {
 namespace fs = std::filesystem;
@@ -36,7 +36,8 @@ Result<io::TangentSet> gpuTangents(const io::LoadedAsset& asset, const io::FlatA
   if (!captured.isOk()) return captured.status();
   const std::size_t parts = flat.asset.parts.size();
   if (captured->size() != parts || ms->drawPart.size() != parts)
-    return makeError(ErrorCode::kInternal, "frame capture returned " + std::to_string(captured->size()) + " corner lists for " + std::to_string(parts) + " instances");
+    return makeError(ErrorCode::kInternal, "frame capture returned " + std::to_string(captured->size()) + " corner lists for " +
+                                               std::to_string(parts) + " instances");
   io::TangentSet set;
   for (std::size_t d = 0; d < parts; ++d) {
     const std::vector<CapturedCorner>& corners = captured.value()[d];
@@ -70,8 +71,9 @@ int runTangents(const Args& a) {
   const std::string mesh = a.positional.value_or("");
   const auto method = a.get("method"), out = a.get("out");
   if (mesh.empty() || !method || !out)
-    return fail(makeError(ErrorCode::kUsage, "tangents needs a mesh file, --method and --out: gsbump tangents MESH --method M --out FILE (M: " +
-                                                 methodList(kInTangents) + ")"));
+    return fail(
+        makeError(ErrorCode::kUsage, "tangents needs a mesh file, --method and --out: gsbump tangents MESH --method M --out FILE (M: " +
+                                         methodList(kInTangents) + ")"));
   const MethodLookup found = findMethod(*method, kInTangents, "--method", "method");
   if (!found.path) return fail(makeError(ErrorCode::kUsage, found.error));
   const std::optional<Path> path = found.path;
@@ -128,12 +130,13 @@ int runTangents(const Args& a) {
   }
   std::size_t rows = 0;
   for (const auto& t : set.tangents) rows += t.size();
-  std::printf("tangents (%s, per %s): %zu rows in %s; %s copy with TANGENT%s in %s\n", set.method.c_str(), set.perCorner ? "corner" : "vertex",
-              rows, csvPath.c_str(), glb ? "GLB" : "glTF", set.perCorner ? " (unwelded: one vertex per corner)" : "", gltfPath.c_str());
+  std::printf("tangents (%s, per %s): %zu rows in %s; %s copy with TANGENT%s in %s\n", set.method.c_str(),
+              set.perCorner ? "corner" : "vertex", rows, csvPath.c_str(), glb ? "GLB" : "glTF",
+              set.perCorner ? " (unwelded: one vertex per corner)" : "", gltfPath.c_str());
   const auto plural = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
-  std::printf("wrote %s in %s, one per instance, in world space (input %s in %s)\n", plural(vertexCount(copy), "vertex", "vertices").c_str(),
-              plural(copy.parts.size(), "mesh", "meshes").c_str(), plural(vertexCount(asset.value()), "vertex", "vertices").c_str(),
-              plural(asset->parts.size(), "part", "parts").c_str());
+  std::printf("wrote %s in %s, one per instance, in world space (input %s in %s)\n",
+              plural(vertexCount(copy), "vertex", "vertices").c_str(), plural(copy.parts.size(), "mesh", "meshes").c_str(),
+              plural(vertexCount(asset.value()), "vertex", "vertices").c_str(), plural(asset->parts.size(), "part", "parts").c_str());
   return 0;
 }
 

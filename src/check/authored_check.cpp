@@ -89,7 +89,9 @@ Result<std::vector<AuthoredComparison>> compareWithAuthored(Renderer& renderer, 
 
 std::string authoredLine(const AuthoredComparison& c) {
   char b[256];
-  std::snprintf(b, sizeof b, "authored:%-4s vs file tangents: max %.3g mean %.3g p95 %.3g deg over %zu corners; handedness mismatches %zu (%zu UV-fallback corners left out)",
+  std::snprintf(b, sizeof b,
+                "authored:%-4s vs file tangents: max %.3g mean %.3g p95 %.3g deg over %zu corners; handedness mismatches %zu (%zu "
+                "UV-fallback corners left out)",
                 c.method.c_str(), c.maxDeg, c.meanDeg, c.p95Deg, c.corners, c.handednessMismatches, c.flaggedCorners);
   return b;
 }

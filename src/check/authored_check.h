@@ -19,8 +19,8 @@
 namespace gsb {
 
 struct AuthoredComparison {
-  std::string method;             // "cpu" or "gs"
-  std::size_t corners = 0;        // corners of parts that carry authored tangents
+  std::string method;                          // "cpu" or "gs"
+  std::size_t corners = 0;                     // corners of parts that carry authored tangents
   double maxDeg = 0, meanDeg = 0, p95Deg = 0;  // angle to the authored tangent, Gram-Schmidt against the vertex normal
   std::size_t handednessMismatches = 0;        // w differs, on corners without a UV fallback flag
   std::size_t flaggedCorners = 0;              // corners with a UV or area fallback (left out of the mismatches)

@@ -7,10 +7,10 @@
 
 #include "core/analytic_reference.h"
 #include "core/frame_check.h"
+#include "core/method_tangents.h"
 #include "core/svg_plot.h"
 #include "core/tangent_frame.h"
 #include "core/torus.h"
-#include "core/method_tangents.h"
 
 namespace gsb {
 
@@ -20,7 +20,7 @@ const std::vector<BenchMethod>& benchMethods() {
     for (const Method& row : kMethods)
       if (row.available & kInBench) list.push_back({row.name.data(), row.id, false});
     list.push_back({"cpu-cubemap", Path::kCpu, true});
-    list.push_back({"gs-naive", Path::kGs, false, Formulation::kNaive});  // what the robust formulation costs
+    list.push_back({"gs-naive", Path::kGs, false, Formulation::kNaive});             // what the robust formulation costs
     list.push_back({"cpu+gs-pass", Path::kCpu, false, Formulation::kRobust, true});  // what a geometry stage costs by itself
     return list;
   }();
@@ -89,8 +89,7 @@ Result<AngleAccum> tangentError(Renderer& renderer, const Scene& scene, const Be
 }  // namespace
 
 Result<std::vector<BenchRow>> runBench(Renderer& renderer, const BenchOptions& o) {
-  const std::vector<BenchConfig> sweep =
-      o.scene ? std::vector<BenchConfig>{{o.scene->name, {0, 0}, 512, 512}} : benchSweep(o.quick);
+  const std::vector<BenchConfig> sweep = o.scene ? std::vector<BenchConfig>{{o.scene->name, {0, 0}, 512, 512}} : benchSweep(o.quick);
   const int runs = o.runs > 0 ? o.runs : (o.quick ? 3 : 7);
   std::vector<BenchRow> rows;
   std::size_t done = 0;
@@ -127,8 +126,8 @@ Result<std::vector<BenchRow>> runBench(Renderer& renderer, const BenchOptions& o
       for (std::size_t i = 0; i < passes.size(); ++i) times[i].push_back(passes[i]->timedDraw());
     auto vis = renderer.renderVisibility(plain, cfg.width, cfg.height);
     if (!vis.isOk()) return vis.status();
-    const std::vector<glm::dvec4> reference =
-        plain.torus ? shadeTorusAnalytic(plain, vis.value()) : shadeReference(plain, FrameConvention::kLengyel, vis.value()).color;
+    const std::vector<glm::dvec4> reference = plain.torus ? shadeTorusAnalytic(plain, vis.value())
+                                                          : shadeReference(plain, FrameConvention::kLengyel, vis.value()).color;
     for (std::size_t i = 0; i < passes.size(); ++i) {
       const BenchMethod& m = *methods[i];
       BenchRow row;
@@ -174,9 +173,9 @@ std::string benchCsv(const std::vector<BenchRow>& rows) {
       "tangent_err_mean_deg,tangent_err_max_deg,shade_rmse,shade_max,reference\n";
   for (const BenchRow& r : rows)
     s += r.method + "," + r.scene + "," + tessText(r.tess) + "," + std::to_string(r.triangles) + "," + std::to_string(r.pixels) + "," +
-         num(r.setupMs) + "," + num(r.frameMsMedian) + "," + num(r.frameMsMin) + "," + num(r.frameMsMax) + "," +
-         std::to_string(r.runs) + "," + num(r.tangentErrMeanDeg) + "," + num(r.tangentErrMaxDeg) + "," + num(r.shadeRmse) + "," +
-         num(r.shadeMax) + "," + r.reference + "\n";
+         num(r.setupMs) + "," + num(r.frameMsMedian) + "," + num(r.frameMsMin) + "," + num(r.frameMsMax) + "," + std::to_string(r.runs) +
+         "," + num(r.tangentErrMeanDeg) + "," + num(r.tangentErrMaxDeg) + "," + num(r.shadeRmse) + "," + num(r.shadeMax) + "," +
+         r.reference + "\n";
   return s;
 }
 

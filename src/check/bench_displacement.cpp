@@ -55,12 +55,12 @@ double shadowedFraction(const ImageF& plain, const ImageF& shadowed, const Visib
     if (!(vis.texels[p].w > 0)) continue;
     ++covered;
     double drop = 0;
-    for (int c = 0; c < 3; ++c) drop = std::max(drop, double(plain.data[4 * p + std::size_t(c)]) - double(shadowed.data[4 * p + std::size_t(c)]));
+    for (int c = 0; c < 3; ++c)
+      drop = std::max(drop, double(plain.data[4 * p + std::size_t(c)]) - double(shadowed.data[4 * p + std::size_t(c)]));
     dark += drop > 0.01 ? 1 : 0;
   }
   return covered ? double(dark) / double(covered) : 0.0;
 }
-
 
 // The brick wall seen head-on from far away through a narrow frustum: nearly
 // orthographic, so displacing along the view direction moves no pixel (parallax below
@@ -235,15 +235,15 @@ Result<std::vector<DisplacementRow>> runDisplacementBench(Renderer& renderer, co
 }
 
 std::string displacementCsv(const std::vector<DisplacementRow>& rows) {
-  std::string s = "method,tess,triangles,pixels,compared_pixels,setup_ms,frame_ms_median,shadow_frame_ms_median,runs,"
-                  "diff_rmse_vs_bump,diff_max_vs_bump,shadowed_fraction\n";
+  std::string s =
+      "method,tess,triangles,pixels,compared_pixels,setup_ms,frame_ms_median,shadow_frame_ms_median,runs,"
+      "diff_rmse_vs_bump,diff_max_vs_bump,shadowed_fraction\n";
   char line[400];
   for (const DisplacementRow& r : rows) {
     char shadowed[32] = "";
     if (!std::isnan(r.shadowedFraction)) std::snprintf(shadowed, sizeof shadowed, "%.4g", r.shadowedFraction);
-    std::snprintf(line, sizeof line, "%s,%d,%zu,%zu,%zu,%.4g,%.4g,%.4g,%d,%.4g,%.4g,%s\n", r.method.c_str(), r.tess, r.triangles,
-                  r.pixels, r.comparedPixels, r.setupMs, r.frameMsMedian, r.shadowFrameMsMedian, r.runs, r.diffRmse, r.diffMax,
-                  shadowed);
+    std::snprintf(line, sizeof line, "%s,%d,%zu,%zu,%zu,%.4g,%.4g,%.4g,%d,%.4g,%.4g,%s\n", r.method.c_str(), r.tess, r.triangles, r.pixels,
+                  r.comparedPixels, r.setupMs, r.frameMsMedian, r.shadowFrameMsMedian, r.runs, r.diffRmse, r.diffMax, shadowed);
     s += line;
   }
   return s;

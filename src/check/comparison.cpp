@@ -64,8 +64,8 @@ SetupOptions setupFor(const Method& m, const ComparisonOptions& o) {
   return {m.faults ? o.fault : Fault::kNone, m.naive ? o.formulation : Formulation::kRobust};
 }
 
-Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surface, int width, int height,
-                       const ComparisonOptions& o, ComparisonReport& r) {
+Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surface, int width, int height, const ComparisonOptions& o,
+                       ComparisonReport& r) {
   // The CPU references see the surface the attribute paths draw; the gs paths displace
   // the scene's own meshes on the GPU.
   Result<VisibilityBuffer> vis = renderer.renderVisibility(surface, width, height);
@@ -117,8 +117,7 @@ Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surf
 
 }  // namespace
 
-Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, int width, int height,
-                                       const ComparisonOptions& options) {
+Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, int width, int height, const ComparisonOptions& options) {
   ComparisonReport r;
   r.scene = scene.name;
   r.width = width, r.height = height;
@@ -156,8 +155,7 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
       const bool expectEqual = pairing.expect == PairExpectation::kEqual ||
                                (pairing.expect == PairExpectation::kEqualUnderCondition && conditionHolds(m, b));
       if (!budgets.count(m.convention)) budgets[m.convention] = sceneBudget(surface, m.convention);
-      PairResult pr{m.id, b.id, expectEqual,
-                    compareImages(r.images.at(m.id), r.images.at(b.id), budgets.at(m.convention).channelTolerance),
+      PairResult pr{m.id, b.id, expectEqual, compareImages(r.images.at(m.id), r.images.at(b.id), budgets.at(m.convention).channelTolerance),
                     pairing.condition};
       r.pairs.push_back(pr);
     }

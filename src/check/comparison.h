@@ -46,14 +46,12 @@ struct PairResult {
   bool expectEqual = true;
   DiffStats diff;
   std::string_view condition;  // the registry row's: where equal, or why they differ by design
-  bool pass() const {
-    return !expectEqual || (std::isfinite(diff.tolerance) && diff.pixelsOverTolerance == 0 && diff.nonFinite == 0);
-  }
+  bool pass() const { return !expectEqual || (std::isfinite(diff.tolerance) && diff.pixelsOverTolerance == 0 && diff.nonFinite == 0); }
 };
 
 // One of the budgeted checks.
 struct BudgetCheck {
-  std::string name;      // "frames:gs", "pixels:gs:cpu", "pixels:gs:reference", ...
+  std::string name;  // "frames:gs", "pixels:gs:cpu", "pixels:gs:reference", ...
   bool isFrames = false;
   bool isPositions = false;  // "positions:gs": displaced corners, in `pixels` (covered = corners, over budget = not bit-equal)
   FrameCheckReport frames;
@@ -63,9 +61,9 @@ struct BudgetCheck {
 };
 
 struct ComparisonOptions {
-  Fault fault = Fault::kNone;  // injected into the gs path (tests of the checks)
+  Fault fault = Fault::kNone;                      // injected into the gs path (tests of the checks)
   Formulation formulation = Formulation::kRobust;  // of the gs and cpu paths
-  bool budgetChecks = true;    // frame capture, visibility buffer and reference shading
+  bool budgetChecks = true;                        // frame capture, visibility buffer and reference shading
 };
 
 struct ComparisonReport {

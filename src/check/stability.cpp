@@ -172,13 +172,13 @@ std::size_t compareCorners(StabilityRow& r, const std::vector<CapturedCorner>& g
 
 // What a row's verdict is decided from, beyond the row itself.
 struct RowEvidence {
-  const char* gsName;      // "gs", "gs-kilgard"
-  const char* cpuName;     // "cpu", "twin": in "fallback gs ..., cpu ..."
-  const char* cpuPhrase;   // "cpu", "its twin": in "where gs and cpu took"
+  const char* gsName;                      // "gs", "gs-kilgard"
+  const char* cpuName;                     // "cpu", "twin": in "fallback gs ..., cpu ..."
+  const char* cpuPhrase;                   // "cpu", "its twin": in "where gs and cpu took"
   std::size_t captured = 0, expected = 0;  // corners from the geometry stage and on the CPU side
   std::size_t flagMismatches = 0;
   bool userMesh = false;
-  int caseFlags = 0;       // the case's expected flags
+  int caseFlags = 0;                        // the case's expected flags
   const FrameCheckReport* check = nullptr;  // robust rows only
 };
 
@@ -193,17 +193,14 @@ void decideVerdict(StabilityRow& r, const RowEvidence& e) {
   r.maxErrorOverBudget = e.check->maxErrorOverBudget;
   if (e.userMesh) r.expectedFlags = r.cpuFlags;  // reported as what the CPU twin decided
   std::string why;
-  if (e.captured != e.expected)
-    why = "captured " + std::to_string(e.captured) + " corners, expected " + std::to_string(e.expected);
+  if (e.captured != e.expected) why = "captured " + std::to_string(e.captured) + " corners, expected " + std::to_string(e.expected);
   else if (e.userMesh && e.flagMismatches > 0)
     why = std::to_string(e.flagMismatches) + " corners where " + e.gsName + " and " + e.cpuPhrase + " took different fallbacks";
   else if (!e.userMesh && (r.gsFlags != e.caseFlags || r.cpuFlags != e.caseFlags || !r.flagsUniform))
     why = std::string("fallback ") + e.gsName + " " + frameFlagNames(r.gsFlags) + ", " + e.cpuName + " " + frameFlagNames(r.cpuFlags) +
           ", expected " + frameFlagNames(e.caseFlags);
-  else if (!e.check->pass())
-    why = e.check->firstFailure;
-  else if (r.nanFramesGs + r.nanFramesCpu + r.nanPixelsGs + r.nanPixelsCpu > 0)
-    why = "non-finite output";
+  else if (!e.check->pass()) why = e.check->firstFailure;
+  else if (r.nanFramesGs + r.nanFramesCpu + r.nanPixelsGs + r.nanPixelsCpu > 0) why = "non-finite output";
   r.pass = why.empty();
   r.verdict = r.pass ? "pass" : "FAIL";
   r.note = why;
@@ -254,7 +251,7 @@ struct PathCheck {
   Path path;
   FrameConvention convention;
   std::vector<CornerFrame> (*cpuSide)(const Mesh&, Formulation);
-  bool cpuImage;  // the cpu path is rendered too (its NaN and changed pixels)
+  bool cpuImage;                             // the cpu path is rendered too (its NaN and changed pixels)
   const char *gsName, *cpuName, *cpuPhrase;  // RowEvidence's
 };
 const PathCheck kLengyelCheck{Path::kGs, FrameConvention::kLengyel, cpuFrames, true, "gs", "cpu", "cpu"};
@@ -287,8 +284,8 @@ Status pathRows(Renderer& renderer, const CaseContext& k, const PathCheck& pc, s
       else (i == 0 ? r.changedPixelsGs : r.changedPixelsCpu) = changedPixels(img.value(), robustImage[i]);
     }
     if (pc.cpuImage && k.c.zeroTexelMap) r.nanPixelsCpu += zeroTexelCpuNaNs(f == Formulation::kNaive);
-    const FrameCheckReport check =
-        f == Formulation::kRobust ? checkFrames(k.scene, pc.convention, cap.value(), Formulation::kRobust) : FrameCheckReport{};
+    const FrameCheckReport check = f == Formulation::kRobust ? checkFrames(k.scene, pc.convention, cap.value(), Formulation::kRobust)
+                                                             : FrameCheckReport{};
     decideVerdict(r, {pc.gsName, pc.cpuName, pc.cpuPhrase, g.size(), cpu.size(), mismatches, k.userMesh, k.c.expectedFlags, &check});
     rows.push_back(r);
   }

@@ -18,21 +18,21 @@ struct StabilityRow {
   // columns: its flags, its frame error and NaN frames; no image).
   Path path = Path::kGs;
   Formulation formulation = Formulation::kRobust;
-  double condition = 0;          // UV-Jacobian condition number (max over triangles)
+  double condition = 0;  // UV-Jacobian condition number (max over triangles)
   int expectedFlags = 0;
-  int gsFlags = -1, cpuFlags = -1;   // OR over corners; -1 when not run
-  bool flagsUniform = true;      // every corner took the same flags
-  double gsErrorDeg = 0;         // max angle of T, B, N against the robust double reference
-  double cpuErrorDeg = 0;        // the cpu path's uploaded float frame against the same
-  double inputErrorDeg = 0;      // frame from float inputs vs from the intended double geometry
-  double maxErrorOverBudget = 0; // frame check (robust only)
+  int gsFlags = -1, cpuFlags = -1;  // OR over corners; -1 when not run
+  bool flagsUniform = true;         // every corner took the same flags
+  double gsErrorDeg = 0;            // max angle of T, B, N against the robust double reference
+  double cpuErrorDeg = 0;           // the cpu path's uploaded float frame against the same
+  double inputErrorDeg = 0;         // frame from float inputs vs from the intended double geometry
+  double maxErrorOverBudget = 0;    // frame check (robust only)
   std::size_t nanFramesGs = 0, nanFramesCpu = 0, nanPixelsGs = 0, nanPixelsCpu = 0;
   // Naive rows: pixels whose colour differs visibly (> 1/255) from the robust render:
   // NaN frames often shade as silently black pixels, not as NaN pixels.
   std::size_t changedPixelsGs = 0, changedPixelsCpu = 0;
-  std::string verdict;           // robust: pass / FAIL / rejected; naive: ok / differs / wrong / nan
-  std::string note;              // rejection message, or what failed
-  bool pass = true;              // robust rows: the case's expected outcome holds
+  std::string verdict;  // robust: pass / FAIL / rejected; naive: ok / differs / wrong / nan
+  std::string note;     // rejection message, or what failed
+  bool pass = true;     // robust rows: the case's expected outcome holds
 };
 
 // All cases: for each, the gs rows (robust, naive), then the gs-kilgard rows (robust,
@@ -41,7 +41,6 @@ struct StabilityRow {
 // named `extraName`: no fallback is known in advance, so its robust row passes when the
 // gs and cpu paths took the same fallback at every corner, the frame check passes and
 // nothing is NaN or Inf.
-Result<std::vector<StabilityRow>> runStability(Renderer& renderer, const Mesh* extra = nullptr,
-                                               const std::string& extraName = "mesh");
+Result<std::vector<StabilityRow>> runStability(Renderer& renderer, const Mesh* extra = nullptr, const std::string& extraName = "mesh");
 
 }  // namespace gsb

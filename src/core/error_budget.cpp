@@ -78,8 +78,7 @@ TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri, FrameConvention
   b.sinGs = std::min(b.sinS, b.sinT);
   const double det = s1 * t2 - s2 * t1;
   b.detRelError = det == 0.0 ? INFINITY : kUnitRoundoff * (3.0 * (std::abs(s1 * t2) + std::abs(s2 * t1)) / std::abs(det) + 1.0);
-  b.frameAngle = b.detRelError >= 1.0 ? 3.14159265358979323846
-                                      : kUnitRoundoff * ((3 * b.alpha + kFrameOps) / b.sinGs + kCpuFrameUlps);
+  b.frameAngle = b.detRelError >= 1.0 ? 3.14159265358979323846 : kUnitRoundoff * ((3 * b.alpha + kFrameOps) / b.sinGs + kCpuFrameUlps);
   b.condition = uvJacobianCondition(mesh, tri);
   if (convention == FrameConvention::kUp) {
     for (const CornerD& k : c) {

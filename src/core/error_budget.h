@@ -32,12 +32,12 @@
 namespace gsb {
 
 constexpr double kUnitRoundoff = 1.0 / 16777216.0;  // 2^-24
-constexpr double kFrameOps = 10.0;      // numerator(2), normalise(2), projection(3), cross(2), margin(1)
-constexpr double kCpuFrameUlps = 6.0;   // round-to-float(0.5) + cross in the VS(2) + normalise input N(2) + margin
-constexpr double kDotUlps = 6.0;        // two 3-term dot products (gamma_3 each)
-constexpr double kShadeUlps = 24.0;     // normalise l, v, h, n; 3 dots; pow; sums (per path)
-constexpr double kInterpUlps = 8.0;     // varying interpolation (plane equation + perspective divide),
-                                        // times (1 + the triangle's screen-space sliver factor)
+constexpr double kFrameOps = 10.0;                  // numerator(2), normalise(2), projection(3), cross(2), margin(1)
+constexpr double kCpuFrameUlps = 6.0;               // round-to-float(0.5) + cross in the VS(2) + normalise input N(2) + margin
+constexpr double kDotUlps = 6.0;                    // two 3-term dot products (gamma_3 each)
+constexpr double kShadeUlps = 24.0;                 // normalise l, v, h, n; 3 dots; pow; sums (per path)
+constexpr double kInterpUlps = 8.0;                 // varying interpolation (plane equation + perspective divide),
+                                                    // times (1 + the triangle's screen-space sliver factor)
 // GLSL 4.50 sec. 4.7.1: pow(x, y) is "inherited from exp2(y * log2(x))", and log2 has an
 // absolute error of up to 2^-21 for x in [0.5, 2]. For the highlight x = n.h near 1 this
 // moves y*log2(x) by y * 2^-21, i.e. the result by a relative ln(2) * y * 2^-21, plus
@@ -57,13 +57,13 @@ constexpr double kUpNormalUlps = 5.0;
 constexpr double kUpFrameOps = 10.0;
 
 struct TriangleBudget {
-  double alpha = 1;          // cancellation ratio of Lengyel's numerator
-  double sinGs = 1;          // min sine between dP/ds or dP/dt and the corner normals
-  double sinS = 1, sinT = 1; // the same for dP/ds and for dP/dt alone
-  double detRelError = 0;    // bound on the relative float32 error of det; >= 1: its sign is unreliable
-  double frameAngle = 0;     // dtheta_gs + dtheta_cpu, radians (pi when det's sign is unreliable)
-  double condition = 1;      // condition number of Lengyel's M_ST = [s1 t1; s2 t2] (reported)
-  double sinUp = 1;          // min over corners of |cross(axis, N)|, the up rule's axis (kUp only)
+  double alpha = 1;           // cancellation ratio of Lengyel's numerator
+  double sinGs = 1;           // min sine between dP/ds or dP/dt and the corner normals
+  double sinS = 1, sinT = 1;  // the same for dP/ds and for dP/dt alone
+  double detRelError = 0;     // bound on the relative float32 error of det; >= 1: its sign is unreliable
+  double frameAngle = 0;      // dtheta_gs + dtheta_cpu, radians (pi when det's sign is unreliable)
+  double condition = 1;       // condition number of Lengyel's M_ST = [s1 t1; s2 t2] (reported)
+  double sinUp = 1;           // min over corners of |cross(axis, N)|, the up rule's axis (kUp only)
 };
 
 // `convention` picks the frame whose float32 error frameAngle bounds: Lengyel's and
@@ -82,12 +82,12 @@ double cornerFrameBudget(const TriangleBudget& tb, int flags, FrameConvention co
 // What one triangle of one draw may contribute to a pixel's error.
 struct TriangleShadingBudget {
   TriangleBudget frame;
-  double vectorError = 0;                      // |dL_i| <= vectorError * |light - P_i| at each corner
-  double epsView = 0;                          // relative error bound of the interpolated view vector
-  std::array<double, kMaxLights> epsLight{};   // same, per light
-  double gainLight = 0;                        // max d(shade)/dl = 1 + s + s*p (base <= 1)
-  double gainView = 0;                         // max d(shade)/dv = s*p
-  double channelTolerance = 0;                 // gs vs cpu, per channel, for this triangle's pixels
+  double vectorError = 0;                     // |dL_i| <= vectorError * |light - P_i| at each corner
+  double epsView = 0;                         // relative error bound of the interpolated view vector
+  std::array<double, kMaxLights> epsLight{};  // same, per light
+  double gainLight = 0;                       // max d(shade)/dl = 1 + s + s*p (base <= 1)
+  double gainView = 0;                        // max d(shade)/dv = s*p
+  double channelTolerance = 0;                // gs vs cpu, per channel, for this triangle's pixels
 };
 TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw, std::size_t tri,
                                             FrameConvention convention = FrameConvention::kLengyel);
@@ -97,15 +97,15 @@ TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw
 // (docs/equivalence.md, sec. 6). Evaluated at the reference pixel's own n, l_k, v, so it
 // is sharp where the highlight is dim and wide where it is bright.
 struct PixelInputs {
-  glm::dvec3 n;                              // unit decoded normal
-  glm::dvec3 v;                              // unit view vector
-  std::array<glm::dvec3, kMaxLights> l{};    // unit light vectors
+  glm::dvec3 n;                                 // unit decoded normal
+  glm::dvec3 v;                                 // unit view vector
+  std::array<glm::dvec3, kMaxLights> l{};       // unit light vectors
   std::array<double, kMaxLights> lightColor{};  // largest channel of each light
   int lights = 0;
-  int powEvaluations = 1;                    // GPU evaluations of pow compared (2 for gs vs cpu)
-  double base = 0;                           // largest base-colour channel
+  int powEvaluations = 1;  // GPU evaluations of pow compared (2 for gs vs cpu)
+  double base = 0;         // largest base-colour channel
   double ambient = 0;
-  double specular = 0, shininess = 1;        // specular = 0 when the variant has none
+  double specular = 0, shininess = 1;  // specular = 0 when the variant has none
 };
 struct PixelPerturbation {
   double n = 0, v = 0, base = 0;
@@ -122,7 +122,7 @@ double pixelShadingBound(const PixelInputs& in, const PixelPerturbation& d);
 double screenSliverFactor(const glm::dvec4 clip[3], int width, int height);
 
 struct SceneBudget {
-  double maxFrameAngle = 0;   // radians, over all triangles
+  double maxFrameAngle = 0;     // radians, over all triangles
   double channelTolerance = 0;  // per RGB channel, absolute, over all pixels
 };
 

@@ -43,24 +43,24 @@
 namespace gsb {
 namespace {
 
-constexpr int kBlock = 128;  // triangles per staging block (about 20 KiB of staging: stays in L1)
+constexpr int kBlock = 128;                                 // triangles per staging block (about 20 KiB of staging: stays in L1)
 constexpr std::size_t kStreamBytes = std::size_t(8) << 20;  // outputs this large are written around the caches
 
 // Certificate constants (docs/cpu-tangents.md derives each margin).
-constexpr float kRangeLow = 0x1p-40f;   // squared edge / texcoord-delta lengths
+constexpr float kRangeLow = 0x1p-40f;  // squared edge / texcoord-delta lengths
 constexpr float kRangeHigh = 0x1p40f;
-constexpr float kTiny = 0x1p-100f;      // |sdir|^2, |tdir|^2, |s1 t2| + |s2 t1| at least this
+constexpr float kTiny = 0x1p-100f;  // |sdir|^2, |tdir|^2, |s1 t2| + |s2 t1| at least this
 constexpr float kHuge = 0x1p100f;
 constexpr float kAreaTest = 4.0f * float(kDegenerateEps * kDegenerateEps);  // (2 eps)^2
 constexpr float kUvTest = 2.0f * float(kDegenerateEps);                     // 2 eps
-constexpr float kAlpha2 = 0x1p16f;      // alpha <= 2^8
-constexpr float kNormalLow = 0x1p-16f;  // |N|^2
+constexpr float kAlpha2 = 0x1p16f;                                          // alpha <= 2^8
+constexpr float kNormalLow = 0x1p-16f;                                      // |N|^2
 constexpr float kNormalHigh = 0x1p16f;
-constexpr float kCollapse2 = 0x1p-18f;  // sin(N, dP/ds) > 2^-9 (robust: 2^-10)
-constexpr float kHanded2 = 0x1p-20f;    // |triple| > 2^-10 of its scale
-constexpr float kVertexRel2 = 0x1p-28f; // per-vertex sum error <= 2^-14 of the sum
+constexpr float kCollapse2 = 0x1p-18f;        // sin(N, dP/ds) > 2^-9 (robust: 2^-10)
+constexpr float kHanded2 = 0x1p-20f;          // |triple| > 2^-10 of its scale
+constexpr float kVertexRel2 = 0x1p-28f;       // per-vertex sum error <= 2^-14 of the sum
 constexpr float kVertexCollapse2 = 0x1p-12f;  // per-vertex sin(N, sum dP/ds) > 2^-6
-constexpr float kUnit = 0x1p-24f;       // u = 2^-24
+constexpr float kUnit = 0x1p-24f;             // u = 2^-24
 constexpr float kBoundSlack = 1.0f + 0x1p-8f;
 
 // 2^-floor(log2(q)/2) for a positive normal q: multiplying a vector whose squared length
@@ -204,8 +204,8 @@ GSB_ALWAYS_INLINE void cornerKernel(CornerStage& __restrict s, int n) {
     const float l2 = std::fabs(e2x) + std::fabs(e2y) + std::fabs(e2z);
     const float ls = std::fabs(t2) * l1 + std::fabs(t1) * l2;
     const float lt = std::fabs(s1) * l2 + std::fabs(s2) * l1;
-    int ok = inRange(ee1, kRangeLow, kRangeHigh) & inRange(ee2, kRangeLow, kRangeHigh) &
-             inRange(dd1, kRangeLow, kRangeHigh) & inRange(dd2, kRangeLow, kRangeHigh);
+    int ok = inRange(ee1, kRangeLow, kRangeHigh) & inRange(ee2, kRangeLow, kRangeHigh) & inRange(dd1, kRangeLow, kRangeHigh) &
+             inRange(dd2, kRangeLow, kRangeHigh);
     ok &= int(ff > kAreaTest * (ee1 * ee2));
     ok &= int(std::fabs(det) > kUvTest * terms) & int(terms >= kTiny);
     ok &= inRange(ss, kTiny, kHuge) & inRange(tt, kTiny, kHuge);
@@ -309,7 +309,8 @@ GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out
     }
   }
 #if GSB_HAVE_AVX2_CLONE
-  if constexpr (kAvx2) if (stream) _mm_sfence();
+  if constexpr (kAvx2)
+    if (stream) _mm_sfence();
 #endif
   st.fastCount = tris - st.fallbackCount;
   return st;
@@ -318,7 +319,9 @@ GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out
 FastTangentStats cornerPortable(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver<false>(mesh, out, flags); }
 #if GSB_HAVE_AVX2_CLONE
 GSB_TARGET_AVX2 FastTangentStats cornerAvx2(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver<true>(mesh, out, flags); }
-GSB_TARGET_AVX512 FastTangentStats cornerAvx512(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver<true>(mesh, out, flags); }
+GSB_TARGET_AVX512 FastTangentStats cornerAvx512(const Mesh& mesh, glm::vec4* out, int* flags) {
+  return cornerDriver<true>(mesh, out, flags);
+}
 #endif
 
 // ---------------------------------------------------------------- per-vertex
@@ -438,9 +441,9 @@ GSB_ALWAYS_INLINE void triangleKernel(VertexStage& __restrict s, int n) {
     const float nb = std::fabs(bx) + std::fabs(by) + std::fabs(bz);
     const float ar = std::fabs(r);
     const float kap = 3.0f * (terms * ar) + 4.0f;
-    const int ok = inRange(ee1, kRangeLow, kRangeHigh) & inRange(ee2, kRangeLow, kRangeHigh) &
-                   inRange(dd1, kRangeLow, kRangeHigh) & inRange(dd2, kRangeLow, kRangeHigh) & int(terms >= kTiny) &
-                   int(aa >= kTiny) & int(bb >= kTiny) & int(std::fabs(det) > kUvTest * terms);
+    const int ok = inRange(ee1, kRangeLow, kRangeHigh) & inRange(ee2, kRangeLow, kRangeHigh) & inRange(dd1, kRangeLow, kRangeHigh) &
+                   inRange(dd2, kRangeLow, kRangeHigh) & int(terms >= kTiny) & int(aa >= kTiny) & int(bb >= kTiny) &
+                   int(std::fabs(det) > kUvTest * terms);
     s.rec[0][i] = ax * r;
     s.rec[1][i] = ay * r;
     s.rec[2][i] = az * r;
@@ -686,10 +689,8 @@ FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, 
   FastTangentStats st;
 #if GSB_HAVE_AVX2_CLONE
   const FastIsa use = resolveIsa(isa);
-  if (use == FastIsa::kAvx512)
-    st = vertexAvx512(mesh, out.data(), acc, work.count.data(), redo);
-  else if (use == FastIsa::kAvx2)
-    st = vertexAvx2(mesh, out.data(), acc, work.count.data(), redo);
+  if (use == FastIsa::kAvx512) st = vertexAvx512(mesh, out.data(), acc, work.count.data(), redo);
+  else if (use == FastIsa::kAvx2) st = vertexAvx2(mesh, out.data(), acc, work.count.data(), redo);
   else
 #else
   (void)isa;

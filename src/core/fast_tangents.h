@@ -105,8 +105,7 @@ struct FastTangentStats {
 // Per-corner robust Lengyel tangents into `out` (3 * triangleCount()), FrameFlag bits
 // into `flags` unless empty. Same results as cornerTangents(mesh, kRobust, nullptr,
 // &flags): identical flags and w, xyz within fastCornerTangentBound.
-FastTangentStats fastCornerTangents(const Mesh& mesh, std::span<glm::vec4> out, std::span<int> flags = {},
-                                    FastIsa isa = FastIsa::kAuto);
+FastTangentStats fastCornerTangents(const Mesh& mesh, std::span<glm::vec4> out, std::span<int> flags = {}, FastIsa isa = FastIsa::kAuto);
 std::vector<glm::vec4> fastCornerTangents(const Mesh& mesh, std::vector<int>* flags = nullptr, FastIsa isa = FastIsa::kAuto);
 
 // Scratch memory of fastVertexTangents (per vertex: 8 floats of sums and error bounds,
@@ -120,8 +119,7 @@ struct FastVertexWorkspace {
 // Per-vertex (smooth) Lengyel tangents into `out` (vertexCount()). Same results as
 // smoothVertexTangents(mesh): identical w (and NaN where it gives NaN, which for finite
 // input it never does), xyz within fastVertexTangentBounds.
-FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, FastVertexWorkspace& work,
-                                    FastIsa isa = FastIsa::kAuto);
+FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, FastVertexWorkspace& work, FastIsa isa = FastIsa::kAuto);
 std::vector<glm::vec4> fastVertexTangents(const Mesh& mesh, FastIsa isa = FastIsa::kAuto);
 
 // Bytes of fixed-size structure-of-arrays staging (on the stack, independent of the

@@ -11,8 +11,7 @@
 
 namespace gsb {
 
-std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention,
-                                             Formulation formulation) {
+std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention, Formulation formulation) {
   if (convention != FrameConvention::kLengyel && convention != FrameConvention::kKilgard && convention != FrameConvention::kUp)
     unsupportedCombination("referenceCorners: no geometry-stage frame for this convention");
   const Mesh& mesh = scene.meshes[std::size_t(draw.mesh)];
@@ -32,8 +31,8 @@ std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& dr
       if (convention == FrameConvention::kKilgard && formulation == Formulation::kNaive) {
         f = kilgardFrame<double>(n, g.cn, g.dn);
       } else if (convention == FrameConvention::kKilgard) {
-        const RobustKilgardCorner<double> kc =
-            robustKilgardFrame<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]), rt);
+        const RobustKilgardCorner<double> kc = robustKilgardFrame<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]),
+                                                                          rt);
         f = kc.rows;
         n = f.n;
         r.flags = kc.flags;
@@ -45,8 +44,7 @@ std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& dr
       } else if (formulation == Formulation::kNaive) {
         f = lengyelFrame<double>(n, lengyelTangent<double>(n, d.sdir, d.tdir));
       } else {
-        const RobustCorner<double> rc =
-            robustTangent<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]), rt);
+        const RobustCorner<double> rc = robustTangent<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]), rt);
         n = rc.normal;
         f = lengyelFrame<double>(n, rc.tangent);
         r.flags = rc.flags;
@@ -83,8 +81,8 @@ AngleStats stats(std::vector<double>& v) {
 
 }  // namespace
 
-FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
-                             const std::vector<std::vector<CapturedCorner>>& captured, Formulation formulation) {
+FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention, const std::vector<std::vector<CapturedCorner>>& captured,
+                             Formulation formulation) {
   FrameCheckReport r;
   std::vector<double> at, ab, an, al, av;
   std::vector<WorstTriangle> tris;
@@ -115,8 +113,8 @@ FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
           ++r.nonFinite;
           w.errorOverBudget = INFINITY;
           if (r.firstFailure.empty())
-            r.firstFailure = "draw " + std::to_string(di) + " triangle " + std::to_string(tri) + " corner " +
-                             std::to_string(c) + ": non-finite frame";
+            r.firstFailure = "draw " + std::to_string(di) + " triangle " + std::to_string(tri) + " corner " + std::to_string(c) +
+                             ": non-finite frame";
           continue;
         }
         if (g.flags != kFlagNone) {
@@ -140,7 +138,10 @@ FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
         // Error over budget for each vector; the worst names the failure.
         const double fb = cornerFrameBudget(tb, e.flags, convention);
         const double vb = fb + (kDotUlps + 1) * kUnitRoundoff;
-        struct Item { const char* what; double err, bound, deg; };
+        struct Item {
+          const char* what;
+          double err, bound, deg;
+        };
         std::vector<Item> items = {{"tangent", glm::length(t - e.t), fb, angT},
                                    {"bitangent", glm::length(b - e.b), fb, angB},
                                    {"normal", glm::length(n - e.n), fb, angN},
@@ -161,8 +162,8 @@ FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
           ++r.cornersOverBudget;
           if (r.firstFailure.empty() && worstItem) {
             char buf[256];
-            std::snprintf(buf, sizeof buf, "draw %zu triangle %zu corner %d: %s off by %.3g (%.3f deg), budget %.3g",
-                          di, tri, c, worstItem->what, worstItem->err, worstItem->deg, worstItem->bound);
+            std::snprintf(buf, sizeof buf, "draw %zu triangle %zu corner %d: %s off by %.3g (%.3f deg), budget %.3g", di, tri, c,
+                          worstItem->what, worstItem->err, worstItem->deg, worstItem->bound);
             r.firstFailure = buf;
           }
         }

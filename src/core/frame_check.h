@@ -29,7 +29,7 @@ namespace gsb {
 struct CapturedCorner {
   glm::vec3 t, b, n, viewTs;
   std::array<glm::vec3, kMaxLights> lightTs{};
-  int flags = 0;  // FrameFlag bits (robust formulation)
+  int flags = 0;             // FrameFlag bits (robust formulation)
   glm::vec3 position{0.0f};  // the corner as the geometry stage received it (displaced when the scene is)
 };
 
@@ -39,14 +39,14 @@ struct ReferenceCorner {
   glm::dvec3 t, b, n, viewTs;
   std::array<glm::dvec3, kMaxLights> lightTs{};
   std::array<double, kMaxLights> lightLength{};  // |light - P|
-  double viewLength = 0;                          // |eye - P|
+  double viewLength = 0;                         // |eye - P|
   int flags = 0;
 };
 // 3 per triangle, in index order. Lengyel and Kilgard use `formulation`: robust
 // (robustTangent, robustKilgardFrame, with their FrameFlag bits) or naive (as published);
 // up has the robust one only (upFrame, core/up_frame.h).
 std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention,
-                                             Formulation formulation = Formulation::kRobust);
+                                              Formulation formulation = Formulation::kRobust);
 
 struct AngleStats {
   double maxDeg = 0, meanDeg = 0, p99Deg = 0;
@@ -84,8 +84,7 @@ struct FrameCheckReport {
 };
 
 // `captured[d]` holds 3 corners per triangle of scene.draws[d].
-FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention,
-                             const std::vector<std::vector<CapturedCorner>>& captured,
+FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention, const std::vector<std::vector<CapturedCorner>>& captured,
                              Formulation formulation = Formulation::kRobust);
 
 }  // namespace gsb

@@ -10,7 +10,7 @@
 namespace gsb {
 
 struct DiffStats {
-  std::array<double, 4> maxAbs{};   // per channel r, g, b, a
+  std::array<double, 4> maxAbs{};  // per channel r, g, b, a
   std::array<double, 4> meanAbs{};
   std::int64_t pixelsOverTolerance = 0;  // pixels where any channel differs by more than tolerance
   std::int64_t nonFinite = 0;            // pixels holding NaN or Inf in either image

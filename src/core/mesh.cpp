@@ -26,28 +26,25 @@ Status validateMesh(const Mesh& mesh, const std::string& name) {
   const std::size_t n = mesh.positions.size();
   if (n == 0) return makeError(ErrorCode::kInvalidInput, what + "has no vertices");
   if (mesh.normals.size() != n)
-    return makeError(ErrorCode::kInvalidInput, what + "has " + std::to_string(mesh.normals.size()) +
-                                                    " normals for " + std::to_string(n) + " vertices");
+    return makeError(ErrorCode::kInvalidInput,
+                     what + "has " + std::to_string(mesh.normals.size()) + " normals for " + std::to_string(n) + " vertices");
   if (mesh.texcoords.size() != n)
     return makeError(ErrorCode::kInvalidInput,
                      what + "has no texture coordinates for every vertex; the geometry-shader and Lengyel paths need them");
   if (mesh.indices.empty() || mesh.indices.size() % 3 != 0)
-    return makeError(ErrorCode::kInvalidInput, what + "index count " + std::to_string(mesh.indices.size()) +
-                                                    " is not a positive multiple of 3");
+    return makeError(ErrorCode::kInvalidInput,
+                     what + "index count " + std::to_string(mesh.indices.size()) + " is not a positive multiple of 3");
   for (std::size_t i = 0; i < mesh.indices.size(); ++i)
     if (mesh.indices[i] >= n)
-      return makeError(ErrorCode::kInvalidInput, what + "index " + std::to_string(i) + " = " +
-                                                      std::to_string(mesh.indices[i]) + " is out of range (" +
-                                                      std::to_string(n) + " vertices)");
+      return makeError(ErrorCode::kInvalidInput, what + "index " + std::to_string(i) + " = " + std::to_string(mesh.indices[i]) +
+                                                     " is out of range (" + std::to_string(n) + " vertices)");
   for (std::size_t v = 0; v < n; ++v) {
     const char* attr = nullptr;
     const char* kind = nullptr;
     if (!finite(mesh.positions[v])) attr = "position", kind = kindOf(mesh.positions[v]);
     else if (!finite(mesh.normals[v])) attr = "normal", kind = kindOf(mesh.normals[v]);
     else if (!finite(mesh.texcoords[v])) attr = "texcoord", kind = kindOf(mesh.texcoords[v]);
-    if (attr)
-      return makeError(ErrorCode::kNonFinite,
-                       what + "vertex " + std::to_string(v) + " " + attr + " is " + kind);
+    if (attr) return makeError(ErrorCode::kNonFinite, what + "vertex " + std::to_string(v) + " " + attr + " is " + kind);
   }
   return Status::ok();
 }
@@ -62,14 +59,16 @@ void appendMesh(Mesh& mesh, const Mesh& other) {
 
 Mesh makeBox(glm::vec3 h, float repeat) {
   // Each face: (corner, axisX, axisY) with cross(axisX, axisY) along the outward normal.
-  struct Face { glm::vec3 corner, ax, ay; };
+  struct Face {
+    glm::vec3 corner, ax, ay;
+  };
   const Face faces[6] = {
-      {{-h.x, -h.y, h.z}, {2 * h.x, 0, 0}, {0, 2 * h.y, 0}},    // +Z
-      {{h.x, -h.y, -h.z}, {-2 * h.x, 0, 0}, {0, 2 * h.y, 0}},   // -Z
-      {{h.x, -h.y, h.z}, {0, 0, -2 * h.z}, {0, 2 * h.y, 0}},    // +X
-      {{-h.x, -h.y, -h.z}, {0, 0, 2 * h.z}, {0, 2 * h.y, 0}},   // -X
-      {{-h.x, h.y, h.z}, {2 * h.x, 0, 0}, {0, 0, -2 * h.z}},    // +Y
-      {{-h.x, -h.y, -h.z}, {2 * h.x, 0, 0}, {0, 0, 2 * h.z}},   // -Y
+      {{-h.x, -h.y, h.z}, {2 * h.x, 0, 0}, {0, 2 * h.y, 0}},   // +Z
+      {{h.x, -h.y, -h.z}, {-2 * h.x, 0, 0}, {0, 2 * h.y, 0}},  // -Z
+      {{h.x, -h.y, h.z}, {0, 0, -2 * h.z}, {0, 2 * h.y, 0}},   // +X
+      {{-h.x, -h.y, -h.z}, {0, 0, 2 * h.z}, {0, 2 * h.y, 0}},  // -X
+      {{-h.x, h.y, h.z}, {2 * h.x, 0, 0}, {0, 0, -2 * h.z}},   // +Y
+      {{-h.x, -h.y, -h.z}, {2 * h.x, 0, 0}, {0, 0, 2 * h.z}},  // -Y
   };
   Mesh box;
   for (const Face& f : faces)

@@ -5,8 +5,7 @@
 
 namespace gsb {
 
-Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh, Formulation formulation,
-                                         const TorusParams* torus) {
+Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh, Formulation formulation, const TorusParams* torus) {
   MethodTangents t;
   switch (method.upload) {
     case Upload::kCornerTangents:
@@ -18,9 +17,7 @@ Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh,
       t.perCorner = true;
       t.tangents = cornerUpTangents(mesh, &t.normals, &t.flags);
       return t;
-    case Upload::kVertexTangents:
-      t.tangents = smoothVertexTangents(mesh, &t.flags);
-      return t;
+    case Upload::kVertexTangents: t.tangents = smoothVertexTangents(mesh, &t.flags); return t;
     case Upload::kAnalyticTangents:
       if (!torus) break;
       t.tangents = torusAnalyticTangents(*torus);

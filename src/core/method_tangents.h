@@ -14,7 +14,7 @@
 namespace gsb {
 
 struct MethodTangents {
-  bool perCorner = false;          // 3 per triangle in index order (de-indexed), else one per vertex
+  bool perCorner = false;           // 3 per triangle in index order (de-indexed), else one per vertex
   std::vector<glm::vec4> tangents;  // xyz, w = handedness
   std::vector<glm::vec3> normals;   // per corner: the unit normal each frame is built around; empty where
                                     // the frame is built around the vertex normal as stored (per vertex, naive)
@@ -25,7 +25,6 @@ struct MethodTangents {
 // smoothVertexTangents; kAnalyticTangents: torusAnalyticTangents (torus required);
 // kCornerUpTangents: cornerUpTangents. kIndexedNoTangent, or kAnalyticTangents without a
 // torus, is kUsage naming the method.
-Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh, Formulation formulation,
-                                         const TorusParams* torus);
+Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh, Formulation formulation, const TorusParams* torus);
 
 }  // namespace gsb

@@ -49,8 +49,7 @@ std::vector<glm::dvec4> toDouble(const ImageF& img) {
   return out;
 }
 
-ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, const VisibilityBuffer& vis,
-                              Formulation formulation) {
+ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, const VisibilityBuffer& vis, Formulation formulation) {
   ReferenceImage out;
   out.width = vis.width, out.height = vis.height;
   const std::size_t pixels = std::size_t(vis.width) * vis.height;
@@ -66,7 +65,8 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
   for (const Draw& d : scene.draws) {
     corners.push_back(referenceCorners(scene, d, convention, formulation));
     std::vector<TriangleShadingBudget> b;
-    for (std::size_t t = 0; t < scene.meshes[std::size_t(d.mesh)].triangleCount(); ++t) b.push_back(triangleShadingBudget(scene, d, t, convention));
+    for (std::size_t t = 0; t < scene.meshes[std::size_t(d.mesh)].triangleCount(); ++t)
+      b.push_back(triangleShadingBudget(scene, d, t, convention));
     budgets.push_back(std::move(b));
   }
   const int lights = int(scene.lights.size());
@@ -123,7 +123,8 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
       n = glm::dvec3(s.value) * 2.0 - 1.0;  // decodeNormal()
       // rgb*2 - 1 doubles the sampling error; normalising doubles it again relative to |n|.
       ref.n = 2.0 * 2.0 * glm::length(glm::dvec3(s.error)) / glm::length(n);
-      const TexelSample sp = sampleLinearRepeat(*mat.normalMap, uv, kPairUvFactor * uvErr * std::max(mat.normalMap->width, mat.normalMap->height));
+      const TexelSample sp = sampleLinearRepeat(*mat.normalMap, uv,
+                                                kPairUvFactor * uvErr * std::max(mat.normalMap->width, mat.normalMap->height));
       pair.n = 2.0 * 2.0 * glm::length(glm::dvec3(sp.pairError)) / glm::length(n);
     }
     glm::dvec3 base = glm::dvec3(mat.baseTint);
@@ -132,7 +133,8 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
       const TexelSample s = sampleLinearRepeat(*mat.baseColor, uv, uvErr * std::max(mat.baseColor->width, mat.baseColor->height));
       base = glm::dvec3(s.value) * glm::dvec3(mat.baseTint);
       ref.base = std::max({s.error.r, s.error.g, s.error.b}) * tint;
-      const TexelSample sp = sampleLinearRepeat(*mat.baseColor, uv, kPairUvFactor * uvErr * std::max(mat.baseColor->width, mat.baseColor->height));
+      const TexelSample sp = sampleLinearRepeat(*mat.baseColor, uv,
+                                                kPairUvFactor * uvErr * std::max(mat.baseColor->width, mat.baseColor->height));
       pair.base = std::max({sp.pairError.r, sp.pairError.g, sp.pairError.b}) * tint;
     }
     const glm::dvec3 c = shadeTangentSpace<double>(n, base, viewTs, lightTs, lightColor, lights, double(scene.ambient),
@@ -154,8 +156,8 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
     const double vectorError = tb.frame.frameAngle + kDotUlps * u + interp;
     ref.v = pair.v = 2.0 * vectorError * viewLongest / glm::length(viewTs);
     for (int k = 0; k < lights; ++k)
-      ref.l[std::size_t(k)] = pair.l[std::size_t(k)] =
-          2.0 * vectorError * lightLongest[std::size_t(k)] / glm::length(lightTs[std::size_t(k)]);
+      ref.l[std::size_t(k)] = pair.l[std::size_t(k)] = 2.0 * vectorError * lightLongest[std::size_t(k)] /
+                                                       glm::length(lightTs[std::size_t(k)]);
     in.powEvaluations = 1;
     out.tolerance[p] = pixelShadingBound(in, ref) + kShadeUlps * u;
     in.powEvaluations = 2;
@@ -191,9 +193,7 @@ PixelCheck checkPixels(const ImageF& gpu, const std::vector<glm::dvec4>& ref, co
   return r;
 }
 
-PixelCheck checkPixels(const ImageF& a, const ImageF& b, const std::vector<double>& budget) {
-  return checkPixels(a, toDouble(b), budget);
-}
+PixelCheck checkPixels(const ImageF& a, const ImageF& b, const std::vector<double>& budget) { return checkPixels(a, toDouble(b), budget); }
 
 ImageF heatMap(const ImageF& gpu, const std::vector<glm::dvec4>& ref, const std::vector<double>& budget) {
   ImageF out(gpu.width, gpu.height, 4);

@@ -42,13 +42,12 @@ constexpr glm::vec4 kClearColor{0.02f, 0.02f, 0.03f, 1.0f};
 ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, const VisibilityBuffer& vis,
                               Formulation formulation = Formulation::kRobust);
 
-
 struct PixelCheck {
   std::size_t covered = 0;           // pixels with a triangle
   std::size_t pixelsOverBudget = 0;  // any channel over its pixel's budget, or non-finite
   std::size_t nonFinite = 0;
-  double maxAbs = 0, meanAbs = 0;    // over covered pixels, max over r,g,b
-  double maxErrorOverBudget = 0;     // max over pixels of error / budget
+  double maxAbs = 0, meanAbs = 0;  // over covered pixels, max over r,g,b
+  double maxErrorOverBudget = 0;   // max over pixels of error / budget
   int worstX = -1, worstY = -1;
   bool pass() const { return pixelsOverBudget == 0 && nonFinite == 0; }
 };

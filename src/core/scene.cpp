@@ -92,8 +92,8 @@ Scene twoPlanes(const SceneOptions& o, const MapSet& maps) {
   s.name = "two-planes";
   const glm::ivec2 n = tessOr(o, {1, 1});
   const auto uv = [](float a, float b) { return glm::vec2(2 * a, 2 * b); };
-  Mesh m = makeGrid(n.x, n.y, {-1, 0, -1}, {2, 0, 0}, {0, 2, 0}, uv);            // wall, normal +Z
-  appendMesh(m, makeGrid(n.x, n.y, {-1, 0, 1}, {2, 0, 0}, {0, 0, -2}, uv));      // floor, normal +Y
+  Mesh m = makeGrid(n.x, n.y, {-1, 0, -1}, {2, 0, 0}, {0, 2, 0}, uv);        // wall, normal +Z
+  appendMesh(m, makeGrid(n.x, n.y, {-1, 0, 1}, {2, 0, 0}, {0, 0, -2}, uv));  // floor, normal +Y
   s.meshes.push_back(std::move(m));
   s.materials.push_back(brickMaterial(maps, true));
   s.draws.push_back({0, 0, glm::mat4(1.0f)});
@@ -282,7 +282,8 @@ Status validateScene(const Scene& s) {
     if (d.mesh < 0 || std::size_t(d.mesh) >= s.meshes.size() || d.material < 0 || std::size_t(d.material) >= s.materials.size())
       return makeError(ErrorCode::kInternal, "scene '" + s.name + "': draw refers to a missing mesh or material");
     if (!isRigid(d.model))
-      return makeError(ErrorCode::kInvalidInput, "scene '" + s.name + "': a model matrix is not rigid (rotation, translation, uniform scale)");
+      return makeError(ErrorCode::kInvalidInput,
+                       "scene '" + s.name + "': a model matrix is not rigid (rotation, translation, uniform scale)");
     if (!isValidPlacement(d.placement))
       return makeError(ErrorCode::kInvalidInput, "scene '" + s.name + "': a placement is not a finite, invertible affine matrix");
     placed = placed || !isIdentity(d.placement);
@@ -409,8 +410,8 @@ Status pathAvailable(const Scene& scene, Path path) {
     return makeError(ErrorCode::kUsage, "path '" + std::string(m.name) + "' is not available on the displaced scene '" + scene.name +
                                             "' (" + std::string(m.notDisplacedWhy) + ")");
   if ((m.needs & kNeedsAnalyticSurface) && !scene.torus)
-    return makeError(ErrorCode::kUsage, "path '" + std::string(m.name) + "' needs an analytic frame; scene '" + scene.name +
-                                            "' has none (only torus)");
+    return makeError(ErrorCode::kUsage,
+                     "path '" + std::string(m.name) + "' needs an analytic frame; scene '" + scene.name + "' has none (only torus)");
   return Status::ok();
 }
 

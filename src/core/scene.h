@@ -28,9 +28,9 @@ namespace gsb {
 // Feature bits: the shader variant a scene needs. Bits 0-7 are material features;
 // bits 8-10 hold the light count (1..4).
 enum Feature : std::uint32_t {
-  kFeatureNormalMap = 1u << 0,    // sample a tangent-space normal map (else the flat normal)
-  kFeatureBaseTexture = 1u << 1,  // sample a base-colour texture (else a constant colour)
-  kFeatureSpecular = 1u << 2,     // Blinn-Phong specular term
+  kFeatureNormalMap = 1u << 0,      // sample a tangent-space normal map (else the flat normal)
+  kFeatureBaseTexture = 1u << 1,    // sample a base-colour texture (else a constant colour)
+  kFeatureSpecular = 1u << 2,       // Blinn-Phong specular term
   kFeatureCubeNormalize = 1u << 3,  // normalise l, v, h by a normalization cube map (the Cg book's), not normalize()
   kFeatureDisplace = 1u << 4,       // vertices move along the normal by the height map; per-face normals
   kFeatureShadow = 1u << 5,         // a shadow-map pass for light 0, looked up by every path
@@ -45,7 +45,7 @@ struct Material {
   std::string name;
   std::shared_ptr<const ImageRGBA8> normalMap;  // required when kFeatureNormalMap
   std::shared_ptr<const ImageRGBA8> baseColor;  // required when kFeatureBaseTexture
-  glm::vec3 baseTint{1.0f};                      // multiplies the base colour
+  glm::vec3 baseTint{1.0f};                     // multiplies the base colour
   glm::vec3 specular{0.0f};
   float shininess = 1.0f;
 };
@@ -89,23 +89,23 @@ struct Scene {
   std::vector<Light> lights;
   float ambient = 0.1f;
   Camera camera;
-  std::uint32_t features = 0;           // material bits | lightCountBits(lights.size())
-  std::optional<TorusParams> torus;     // set when meshes[0] is the analytic torus
+  std::uint32_t features = 0;                                    // material bits | lightCountBits(lights.size())
+  std::optional<TorusParams> torus;                              // set when meshes[0] is the analytic torus
   std::shared_ptr<const std::vector<ImageRGBA8>> normalizeCube;  // required when kFeatureCubeNormalize
-  std::optional<Displacement> displacement;  // required when kFeatureDisplace (src/core/displacement.h)
+  std::optional<Displacement> displacement;                      // required when kFeatureDisplace (src/core/displacement.h)
 };
 
 // Inputs a user can change from the command line.
 struct SceneOptions {
-  std::optional<glm::ivec2> tess;                  // --tess S,T (parametric meshes only)
-  std::optional<float> bumpStrength;               // --bump-strength (height-map relief in texels)
-  std::shared_ptr<const ImageRGBA8> normalMap;     // --normal-map FILE (replaces every material's)
-  std::shared_ptr<const ImageF> heightMap;         // --height-map FILE (converted with bumpStrength)
-  std::string meshFile;                            // --mesh FILE: io::buildSceneOrMesh loads it (buildScene ignores it)
-  std::optional<float> displace;                   // --displace AMOUNT (brick-wall, two-planes, torus)
-  bool detailBump = false;                         // --detail-bump: keep the normal map on the displaced surface
-  bool shadows = false;                            // --shadows: shadow map for light 0
-  bool strict = false;                             // --strict: a mesh file's first load warning is an error (exit 2)
+  std::optional<glm::ivec2> tess;               // --tess S,T (parametric meshes only)
+  std::optional<float> bumpStrength;            // --bump-strength (height-map relief in texels)
+  std::shared_ptr<const ImageRGBA8> normalMap;  // --normal-map FILE (replaces every material's)
+  std::shared_ptr<const ImageF> heightMap;      // --height-map FILE (converted with bumpStrength)
+  std::string meshFile;                         // --mesh FILE: io::buildSceneOrMesh loads it (buildScene ignores it)
+  std::optional<float> displace;                // --displace AMOUNT (brick-wall, two-planes, torus)
+  bool detailBump = false;                      // --detail-bump: keep the normal map on the displaced surface
+  bool shadows = false;                         // --shadows: shadow map for light 0
+  bool strict = false;                          // --strict: a mesh file's first load warning is an error (exit 2)
 };
 
 struct SceneInfo {

@@ -15,8 +15,8 @@ namespace gsb {
 // `naive` mirrors the GSB_NAIVE variant (plain normalize, for the stability report).
 template <class T>
 Vec3<T> shadeTangentSpace(Vec3<T> n, Vec3<T> base, Vec3<T> viewTs, const std::array<Vec3<T>, kMaxLights>& lightTs,
-                          const std::array<Vec3<T>, kMaxLights>& lightColor, int lightCount, T ambient, Vec3<T> specular,
-                          T shininess, bool specularOn, bool naive = false) {
+                          const std::array<Vec3<T>, kMaxLights>& lightColor, int lightCount, T ambient, Vec3<T> specular, T shininess,
+                          bool specularOn, bool naive = false) {
   Vec3<T> nHat, v, l, h;
   if (naive) {
     nHat = normalizeMirror<T>(n);

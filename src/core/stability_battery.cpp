@@ -8,8 +8,8 @@ namespace gsb {
 namespace {
 
 // One triangle (or more) from intended double data; normals default to the face normal.
-StabilityCase make(std::string name, std::string what, std::vector<glm::dvec3> p, std::vector<glm::dvec2> uv,
-                   int expected, std::vector<glm::dvec3> n = {}) {
+StabilityCase make(std::string name, std::string what, std::vector<glm::dvec3> p, std::vector<glm::dvec2> uv, int expected,
+                   std::vector<glm::dvec3> n = {}) {
   StabilityCase c;
   c.name = std::move(name);
   c.what = std::move(what);
@@ -49,18 +49,20 @@ std::vector<StabilityCase> stabilityBattery() {
   constexpr int kBasis = kFlagBasisFromNormal;
   std::vector<StabilityCase> b;
   // --- UV determinant exactly zero and near zero
-  b.push_back(make("uv-shared-corner", "two corners share a texcoord: det = 0", {kP0, kP1, kP2}, {{0, 0}, {0, 0}, {0, 1}}, kFlagUvDegenerate | kBasis));
-  b.push_back(make("uv-collinear", "the three texcoords lie on a line: det = 0", {kP0, kP1, kP2}, {{0, 0}, {0.5, 0.5}, {1, 1}}, kFlagUvDegenerate | kBasis));
+  b.push_back(make("uv-shared-corner", "two corners share a texcoord: det = 0", {kP0, kP1, kP2}, {{0, 0}, {0, 0}, {0, 1}},
+                   kFlagUvDegenerate | kBasis));
+  b.push_back(make("uv-collinear", "the three texcoords lie on a line: det = 0", {kP0, kP1, kP2}, {{0, 0}, {0.5, 0.5}, {1, 1}},
+                   kFlagUvDegenerate | kBasis));
   for (double rel : {1e-4, 1e-5, 1e-6, 1e-9}) {
     // (1,1) and (1,1+rel): det = rel against products of size 1.
     char n[64];
     std::snprintf(n, sizeof n, "uv-near-zero-%.0e", rel);
-    b.push_back(make(n, "det relative to its terms: below 2^-18 = 3.8e-6 it is a fallback", {kP0, kP1, kP2},
-                     {{0, 0}, {1, 1}, {1, 1 + rel}}, rel > kDegenerateEps ? 0 : (kFlagUvDegenerate | kBasis)));
+    b.push_back(make(n, "det relative to its terms: below 2^-18 = 3.8e-6 it is a fallback", {kP0, kP1, kP2}, {{0, 0}, {1, 1}, {1, 1 + rel}},
+                     rel > kDegenerateEps ? 0 : (kFlagUvDegenerate | kBasis)));
   }
   // --- zero-area and needle triangles
-  b.push_back(make("zero-area", "collinear positions", {kP0, {1, 0, 0}, {2, 0, 0}}, {{0, 0}, {1, 0}, {0, 1}},
-                   kFlagAreaDegenerate | kBasis, {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}}));
+  b.push_back(make("zero-area", "collinear positions", {kP0, {1, 0, 0}, {2, 0, 0}}, {{0, 0}, {1, 0}, {0, 1}}, kFlagAreaDegenerate | kBasis,
+                   {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}}));
   for (double aspect : {1e3, 1e5, 1e7}) {
     char n[64];
     std::snprintf(n, sizeof n, "needle-%.0e", aspect);
@@ -71,7 +73,8 @@ std::vector<StabilityCase> stabilityBattery() {
   // --- normals against the face
   {
     const glm::dvec3 bevel = glm::normalize(glm::dvec3(0.5, 0, 1));
-    b.push_back(make("bevel", "vertex normals tilted 27 degrees (a bevel)", {kP0, kP1, kP2}, {{0, 0}, {1, 0}, {0, 1}}, 0, {bevel, bevel, bevel}));
+    b.push_back(
+        make("bevel", "vertex normals tilted 27 degrees (a bevel)", {kP0, kP1, kP2}, {{0, 0}, {1, 0}, {0, 1}}, 0, {bevel, bevel, bevel}));
     const glm::dvec3 along = glm::normalize(glm::dvec3(1, 0, 1e-5));
     b.push_back(make("normal-along-tangent", "vertex normal 1e-5 rad from dP/ds: Gram-Schmidt collapses", {kP0, kP1, kP2},
                      {{0, 0}, {1, 0}, {0, 1}}, kFlagFromBitangent, {along, along, along}));
@@ -80,8 +83,8 @@ std::vector<StabilityCase> stabilityBattery() {
   }
   // --- mirroring and winding
   b.push_back(make("mirrored-uv", "u runs against x: handedness -1", {kP0, kP1, kP2}, {{0, 0}, {-1, 0}, {0, 1}}, 0));
-  b.push_back(make("mirror-seam", "two triangles meeting on an edge with opposite handedness",
-                   {kP0, kP1, kP2, kP1, {1, 1, 0}, kP2}, {{0, 0}, {1, 0}, {0, 1}, {1, 0}, {0, 1}, {1, 1}}, 0));
+  b.push_back(make("mirror-seam", "two triangles meeting on an edge with opposite handedness", {kP0, kP1, kP2, kP1, {1, 1, 0}, kP2},
+                   {{0, 0}, {1, 0}, {0, 1}, {1, 0}, {0, 1}, {1, 1}}, 0));
   b.push_back(make("flipped-winding", "clockwise triangle with a +Z vertex normal", {kP0, kP2, kP1}, {{0, 0}, {0, 1}, {1, 0}}, 0,
                    {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}}));
   // --- far from the origin: float positions round the triangle

@@ -18,15 +18,15 @@
 namespace gsb {
 
 struct StabilityCase {
-  std::string name;       // "uv-near-zero-1e-6"
-  std::string what;       // one line: what makes it hard
-  Mesh mesh;              // float, as the paths receive it
+  std::string name;                           // "uv-near-zero-1e-6"
+  std::string what;                           // one line: what makes it hard
+  Mesh mesh;                                  // float, as the paths receive it
   std::vector<glm::dvec3> intendedPositions;  // the same mesh before rounding to float
   std::vector<glm::dvec2> intendedTexcoords;
   int expectedFlags = 0;  // FrameFlag bits expected at every corner (robust)
   bool rejected = false;  // expected to be refused on load (validateMesh)
   ErrorCode expectedError = ErrorCode::kOk;
-  bool upRule = false;    // exercises the 'tangent = up' rule (methods up, cpu-up), not gs's frame
+  bool upRule = false;        // exercises the 'tangent = up' rule (methods up, cpu-up), not gs's frame
   bool zeroTexelMap = false;  // shaded with a normal map that filters to the zero vector
 };
 

@@ -14,14 +14,14 @@ namespace gsb {
 
 enum class ErrorCode {
   kOk = 0,
-  kUsage,           // bad command-line argument
-  kInvalidInput,    // an input file, mesh or image that cannot be used
-  kNonFinite,       // NaN or Inf in an input attribute
-  kIo,              // a file could not be read or written
-  kContextFailed,   // the requested GL backend could not make a context
-  kShaderFailed,    // a shader variant did not compile or link
-  kGlError,         // GL reported an error or a high-severity debug message
-  kInternal,        // a broken invariant inside gsbump
+  kUsage,          // bad command-line argument
+  kInvalidInput,   // an input file, mesh or image that cannot be used
+  kNonFinite,      // NaN or Inf in an input attribute
+  kIo,             // a file could not be read or written
+  kContextFailed,  // the requested GL backend could not make a context
+  kShaderFailed,   // a shader variant did not compile or link
+  kGlError,        // GL reported an error or a high-severity debug message
+  kInternal,       // a broken invariant inside gsbump
 };
 
 const char* errorCodeName(ErrorCode code);
@@ -43,7 +43,7 @@ inline Status makeError(ErrorCode code, std::string message) { return Status{cod
 template <class T>
 class Result {
  public:
-  Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(T value) : value_(std::move(value)) {}          // NOLINT: implicit by design
   Result(Status status) : status_(std::move(status)) {}  // NOLINT
   bool isOk() const { return value_.has_value(); }
   const Status& status() const { return status_; }

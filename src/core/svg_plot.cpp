@@ -37,28 +37,37 @@ std::string logLogPlotSvg(const std::string& title, const std::string& xLabel, c
   const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#7f7f7f"};
   std::string o;
   char buf[512];
-  std::snprintf(buf, sizeof buf, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" font-family=\"sans-serif\" font-size=\"13\">\n", W, H);
+  std::snprintf(buf, sizeof buf,
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" font-family=\"sans-serif\" font-size=\"13\">\n", W,
+                H);
   o += buf;
   o += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"28\" font-size=\"16\">%s</text>\n", L, esc(title).c_str());
   o += buf;
   for (int e = int(x0); e <= int(x1); ++e) {
     const double x = px(std::pow(10.0, e));
-    std::snprintf(buf, sizeof buf, "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/><text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">1e%d</text>\n",
-                  x, T, x, H - B, x, H - B + 18, e);
+    std::snprintf(
+        buf, sizeof buf,
+        "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/><text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">1e%d</text>\n",
+        x, T, x, H - B, x, H - B + 18, e);
     o += buf;
   }
   for (int e = int(y0); e <= int(y1); ++e) {
     const double y = py(std::pow(10.0, e));
-    std::snprintf(buf, sizeof buf, "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
-                  L, y, W - R, y, L - 6, y + 4, e);
+    std::snprintf(
+        buf, sizeof buf,
+        "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n", L,
+        y, W - R, y, L - 6, y + 4, e);
     o += buf;
   }
-  std::snprintf(buf, sizeof buf, "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" stroke=\"black\"/>\n", L, T, W - L - R, H - T - B);
+  std::snprintf(buf, sizeof buf, "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" stroke=\"black\"/>\n", L, T, W - L - R,
+                H - T - B);
   o += buf;
-  std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">%s</text>\n", (L + W - R) / 2, H - 25, esc(xLabel).c_str());
+  std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">%s</text>\n", (L + W - R) / 2, H - 25,
+                esc(xLabel).c_str());
   o += buf;
-  std::snprintf(buf, sizeof buf, "<text transform=\"translate(22,%g) rotate(-90)\" text-anchor=\"middle\">%s</text>\n", (T + H - B) / 2, esc(yLabel).c_str());
+  std::snprintf(buf, sizeof buf, "<text transform=\"translate(22,%g) rotate(-90)\" text-anchor=\"middle\">%s</text>\n", (T + H - B) / 2,
+                esc(yLabel).c_str());
   o += buf;
   for (std::size_t si = 0; si < series.size(); ++si) {
     const PlotSeries& s = series[si];
@@ -78,9 +87,10 @@ std::string logLogPlotSvg(const std::string& title, const std::string& xLabel, c
     }
     std::snprintf(buf, sizeof buf, "<polyline points=\"%s\" fill=\"none\" stroke=\"%s\" stroke-width=\"1.8\"/>\n", pts.c_str(), c);
     o += buf;
-    std::snprintf(buf, sizeof buf, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"%s\" stroke-width=\"3\"/><text x=\"%g\" y=\"%g\">%s</text>\n",
-                  W - R + 15, T + 20 + 22.0 * double(si), W - R + 40, T + 20 + 22.0 * double(si), c, W - R + 46,
-                  T + 24 + 22.0 * double(si), esc(s.name).c_str());
+    std::snprintf(buf, sizeof buf,
+                  "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"%s\" stroke-width=\"3\"/><text x=\"%g\" y=\"%g\">%s</text>\n",
+                  W - R + 15, T + 20 + 22.0 * double(si), W - R + 40, T + 20 + 22.0 * double(si), c, W - R + 46, T + 24 + 22.0 * double(si),
+                  esc(s.name).c_str());
     o += buf;
   }
   o += "</svg>\n";

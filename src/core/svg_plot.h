@@ -9,8 +9,8 @@ namespace gsb {
 
 struct PlotSeries {
   std::string name;
-  std::vector<double> x, y;           // positive values; others are skipped
-  std::vector<std::string> labels;    // per point, may be empty
+  std::vector<double> x, y;         // positive values; others are skipped
+  std::vector<std::string> labels;  // per point, may be empty
 };
 
 // Returns the SVG document.

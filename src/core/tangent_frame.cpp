@@ -51,9 +51,9 @@ std::vector<glm::vec4> cornerTangents(const Mesh& mesh, Formulation f, std::vect
 
 void robustTriangleCorners(const Mesh& mesh, std::size_t tri, glm::vec4* tangents, glm::vec3* normals, int* flags) {
   const auto raw = [&](int c) { return mesh.indices[3 * tri + std::size_t(c)]; };
-  const RobustTriangle<double> rt = robustTriangle<double>(
-      glm::dvec3(mesh.positions[raw(0)]), glm::dvec3(mesh.positions[raw(1)]), glm::dvec3(mesh.positions[raw(2)]),
-      glm::dvec2(mesh.texcoords[raw(0)]), glm::dvec2(mesh.texcoords[raw(1)]), glm::dvec2(mesh.texcoords[raw(2)]));
+  const RobustTriangle<double> rt = robustTriangle<double>(glm::dvec3(mesh.positions[raw(0)]), glm::dvec3(mesh.positions[raw(1)]),
+                                                           glm::dvec3(mesh.positions[raw(2)]), glm::dvec2(mesh.texcoords[raw(0)]),
+                                                           glm::dvec2(mesh.texcoords[raw(1)]), glm::dvec2(mesh.texcoords[raw(2)]));
   for (int c = 0; c < 3; ++c) {
     const RobustCorner<double> rc = robustTangent<double>(glm::dvec3(mesh.normals[raw(c)]), rt);
     tangents[c] = glm::vec4(rc.tangent);
@@ -96,8 +96,8 @@ void smoothTangentsImpl(const Mesh& mesh, std::size_t count, const Map& map, glm
     if (!slots[0] && !slots[1] && !slots[2]) continue;
     const glm::dvec2 w0(mesh.texcoords[k[0]]), w1(mesh.texcoords[k[1]]), w2(mesh.texcoords[k[2]]);
     if (uvDegenerate<double>(w0, w1, w2)) continue;
-    const TriangleDerivatives<double> d = lengyelTriangle<double>(
-        glm::dvec3(mesh.positions[k[0]]), glm::dvec3(mesh.positions[k[1]]), glm::dvec3(mesh.positions[k[2]]), w0, w1, w2);
+    const TriangleDerivatives<double> d = lengyelTriangle<double>(glm::dvec3(mesh.positions[k[0]]), glm::dvec3(mesh.positions[k[1]]),
+                                                                  glm::dvec3(mesh.positions[k[2]]), w0, w1, w2);
     const double ls = norm1(d.sdir), lt = norm1(d.tdir);
     for (std::size_t slot : slots) {
       if (!slot) continue;
@@ -209,8 +209,8 @@ std::vector<glm::vec4> smoothVertexTangents(const Mesh& mesh, std::vector<int>* 
   return out;
 }
 
-void smoothVertexTangentsOf(const Mesh& mesh, const std::vector<std::uint32_t>& vertices, std::uint32_t* slotScratch,
-                            glm::vec4* out, int* flags, glm::vec3* normals) {
+void smoothVertexTangentsOf(const Mesh& mesh, const std::vector<std::uint32_t>& vertices, std::uint32_t* slotScratch, glm::vec4* out,
+                            int* flags, glm::vec3* normals) {
   std::memset(slotScratch, 0, sizeof(std::uint32_t) * mesh.vertexCount());
   for (std::size_t i = 0; i < vertices.size(); ++i) slotScratch[vertices[i]] = std::uint32_t(i + 1);
   smoothTangentsImpl(mesh, vertices.size(), ListedVertices{slotScratch, &vertices}, out, flags, normals);

@@ -46,9 +46,12 @@
 
 namespace gsb {
 
-template <class T> using Vec2 = glm::vec<2, T, glm::defaultp>;
-template <class T> using Vec3 = glm::vec<3, T, glm::defaultp>;
-template <class T> using Vec4 = glm::vec<4, T, glm::defaultp>;
+template <class T>
+using Vec2 = glm::vec<2, T, glm::defaultp>;
+template <class T>
+using Vec3 = glm::vec<3, T, glm::defaultp>;
+template <class T>
+using Vec4 = glm::vec<4, T, glm::defaultp>;
 
 // GLSL normalize(v) = v * inversesqrt(dot(v, v)).
 template <class T>
@@ -220,7 +223,7 @@ struct RobustTriangle {
   Vec3<T> faceNormal;  // cross(e1, e2), scaled
   Vec3<T> sHat, tHat;  // unit sdir, tdir, once per triangle (valid when sOk, tOk)
   bool sOk = false, tOk = false;
-  T detSign = T(1);    // sign(det) (+1 for det = 0): Kilgard's Cn = -detSign sHat, Dn = detSign tHat
+  T detSign = T(1);  // sign(det) (+1 for det = 0): Kilgard's Cn = -detSign sHat, Dn = detSign tHat
   int flags = kFlagNone;
 };
 
@@ -237,8 +240,7 @@ RobustTriangle<T> robustTriangle(Vec3<T> p0, Vec3<T> p1, Vec3<T> p2, Vec2<T> w0,
   const bool uvOk = scaleToUnit<T, 2>(d1, d2);
   r.faceNormal = glm::cross(e1, e2);
   const T eps = T(kDegenerateEps);
-  if (!edgesOk || glm::dot(r.faceNormal, r.faceNormal) <= eps * eps * glm::dot(e1, e1) * glm::dot(e2, e2))
-    r.flags |= kFlagAreaDegenerate;
+  if (!edgesOk || glm::dot(r.faceNormal, r.faceNormal) <= eps * eps * glm::dot(e1, e1) * glm::dot(e2, e2)) r.flags |= kFlagAreaDegenerate;
   const T det = d1.x * d2.y - d2.x * d1.y;
   if (!uvOk || std::abs(det) <= eps * (std::abs(d1.x * d2.y) + std::abs(d2.x * d1.y))) r.flags |= kFlagUvDegenerate;
   const T sgn = det < T(0) ? T(-1) : T(1);
@@ -445,8 +447,8 @@ CornerD cornerOf(const Mesh& mesh, std::size_t tri, int c);
 // rounded once to float. With the robust formulation `normals` (if not null) receives
 // the unit normal each corner's frame is built around (the face normal where the vertex
 // normal was unusable) and `flags` the FrameFlag bits per corner.
-std::vector<glm::vec4> cornerTangents(const Mesh& mesh, Formulation f = Formulation::kRobust,
-                                      std::vector<glm::vec3>* normals = nullptr, std::vector<int>* flags = nullptr);
+std::vector<glm::vec4> cornerTangents(const Mesh& mesh, Formulation f = Formulation::kRobust, std::vector<glm::vec3>* normals = nullptr,
+                                      std::vector<int>* flags = nullptr);
 // One triangle of cornerTangents (robust): its three corners' tangents, normals and
 // flags (normals, flags may be null). The fast generators' fallback (fast_tangents.h)
 // calls the same function, so their uncertified triangles are the reference's by
@@ -484,14 +486,13 @@ bool uvDegenerate(Vec2<T> w0, Vec2<T> w1, Vec2<T> w2) {
 // Never a zero or non-finite tangent for finite input. `normals` (if not null) receives
 // the unit normal each vertex's frame is built around (the face normal where the vertex
 // normal was unusable), as cornerTangents does.
-std::vector<glm::vec4> smoothVertexTangents(const Mesh& mesh, std::vector<int>* flags = nullptr,
-                                            std::vector<glm::vec3>* normals = nullptr);
+std::vector<glm::vec4> smoothVertexTangents(const Mesh& mesh, std::vector<int>* flags = nullptr, std::vector<glm::vec3>* normals = nullptr);
 // The same for the listed vertices only (each at most once), written to out[v] and, if
 // not null, flags[v] and normals[v]: the same sums in the same triangle order, so the
 // results are bit-identical to smoothVertexTangents'. `slotScratch` has vertexCount()
 // entries of scratch memory. The fast generator's fallback (fast_tangents.h) calls it.
-void smoothVertexTangentsOf(const Mesh& mesh, const std::vector<std::uint32_t>& vertices, std::uint32_t* slotScratch,
-                            glm::vec4* out, int* flags = nullptr, glm::vec3* normals = nullptr);
+void smoothVertexTangentsOf(const Mesh& mesh, const std::vector<std::uint32_t>& vertices, std::uint32_t* slotScratch, glm::vec4* out,
+                            int* flags = nullptr, glm::vec3* normals = nullptr);
 
 // 2-norm condition number of the UV Jacobian [[s1, s2], [t1, t2]] of a triangle
 // (1 for an isotropic mapping, infinite for det = 0).

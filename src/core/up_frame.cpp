@@ -14,9 +14,9 @@ std::vector<glm::vec4> cornerUpTangents(const Mesh& mesh, std::vector<glm::vec3>
   if (flags) flags->assign(mesh.indices.size(), kFlagNone);
   for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
     const auto raw = [&](int c) { return mesh.indices[3 * tri + std::size_t(c)]; };
-    const RobustTriangle<double> rt = robustTriangle<double>(
-        glm::dvec3(mesh.positions[raw(0)]), glm::dvec3(mesh.positions[raw(1)]), glm::dvec3(mesh.positions[raw(2)]),
-        glm::dvec2(mesh.texcoords[raw(0)]), glm::dvec2(mesh.texcoords[raw(1)]), glm::dvec2(mesh.texcoords[raw(2)]));
+    const RobustTriangle<double> rt = robustTriangle<double>(glm::dvec3(mesh.positions[raw(0)]), glm::dvec3(mesh.positions[raw(1)]),
+                                                             glm::dvec3(mesh.positions[raw(2)]), glm::dvec2(mesh.texcoords[raw(0)]),
+                                                             glm::dvec2(mesh.texcoords[raw(1)]), glm::dvec2(mesh.texcoords[raw(2)]));
     for (int c = 0; c < 3; ++c) {
       const std::size_t k = 3 * tri + std::size_t(c);
       const RobustCorner<double> uc = upFrame<double>(glm::dvec3(mesh.normals[raw(c)]), rt);

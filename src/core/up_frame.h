@@ -85,7 +85,6 @@ glm::dvec3 upTangentNaive(glm::dvec3 n);
 // The `cpu-up` method: per triangle corner (3 per triangle, in index order), upFrame in
 // double, rounded once to float. `normals` (if not null) receives the unit normal each
 // corner's frame is built around, `flags` the FrameFlag bits per corner.
-std::vector<glm::vec4> cornerUpTangents(const Mesh& mesh, std::vector<glm::vec3>* normals = nullptr,
-                                        std::vector<int>* flags = nullptr);
+std::vector<glm::vec4> cornerUpTangents(const Mesh& mesh, std::vector<glm::vec3>* normals = nullptr, std::vector<int>* flags = nullptr);
 
 }  // namespace gsb

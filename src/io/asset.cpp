@@ -138,19 +138,23 @@ Status validateAsset(const LoadedAsset& a) {
     const std::size_t n = m.positions.size();
     if (n == 0 || m.indices.empty()) return badInput(a.file, BadInput::kEmpty, part + " has no triangles");
     if (n > kMaxVertices || m.indices.size() > kMaxIndices)
-      return badInput(a.file, BadInput::kAbsurdCount, part + " has " + std::to_string(n) + " vertices and " +
-                                                          std::to_string(m.indices.size()) + " indices; the limits are " +
-                                                          std::to_string(kMaxVertices) + " and " + std::to_string(kMaxIndices));
+      return badInput(a.file, BadInput::kAbsurdCount,
+                      part + " has " + std::to_string(n) + " vertices and " + std::to_string(m.indices.size()) +
+                          " indices; the limits are " + std::to_string(kMaxVertices) + " and " + std::to_string(kMaxIndices));
     if (m.normals.size() != n || m.texcoords.size() != n)
       return makeError(ErrorCode::kInternal, a.file + ": " + part + ": attribute counts differ");
     if (m.indices.size() % 3 != 0)
       return badInput(a.file, BadInput::kNotTriangles, part + ": " + std::to_string(m.indices.size()) + " indices is not a multiple of 3");
     for (std::size_t i = 0; i < m.indices.size(); ++i)
       if (m.indices[i] >= n)
-        return badInput(a.file, BadInput::kIndexRange, part + ": index " + std::to_string(i) + " is " + std::to_string(m.indices[i]) +
-                                                           " but there are " + std::to_string(n) + " vertices");
+        return badInput(a.file, BadInput::kIndexRange,
+                        part + ": index " + std::to_string(i) + " is " + std::to_string(m.indices[i]) + " but there are " +
+                            std::to_string(n) + " vertices");
     for (std::size_t v = 0; v < n; ++v) {
-      const char* bad = !finite(m.positions[v]) ? "position" : !finite(m.normals[v]) ? "normal" : !finite(m.texcoords[v]) ? "texcoord" : nullptr;
+      const char* bad = !finite(m.positions[v])   ? "position"
+                        : !finite(m.normals[v])   ? "normal"
+                        : !finite(m.texcoords[v]) ? "texcoord"
+                                                  : nullptr;
       if (bad) return badInput(a.file, BadInput::kNonFinite, part + ": vertex " + std::to_string(v) + " " + bad + " is NaN or Inf");
     }
     for (std::uint32_t v : p.repairedNormals)
@@ -161,7 +165,8 @@ Status validateAsset(const LoadedAsset& a) {
         const glm::vec4& t = (*p.tangents)[v];
         if (!finite(t)) return badInput(a.file, BadInput::kNonFinite, part + ": vertex " + std::to_string(v) + " tangent is NaN or Inf");
         if (t.w != 1.0f && t.w != -1.0f)
-          return badInput(a.file, BadInput::kBadTangent, part + ": vertex " + std::to_string(v) + " tangent w is " + std::to_string(t.w) + ", not +1 or -1");
+          return badInput(a.file, BadInput::kBadTangent,
+                          part + ": vertex " + std::to_string(v) + " tangent w is " + std::to_string(t.w) + ", not +1 or -1");
       }
     }
     if (p.material >= int(a.materials.size()) || p.material < -1)

@@ -45,7 +45,7 @@ struct LoadedMaterial {
 struct LoadedPart {
   std::string name;
   Mesh mesh;
-  int material = -1;                              // index into LoadedAsset::materials, -1 none
+  int material = -1;  // index into LoadedAsset::materials, -1 none
   NormalSource normals = NormalSource::kFile;
   std::optional<std::vector<glm::vec4>> tangents;  // authored (glTF TANGENT), per vertex
   // False when these faces have no texture coordinates (a glTF primitive without the

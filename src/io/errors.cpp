@@ -4,12 +4,11 @@ namespace gsb::io {
 
 namespace {
 constexpr BadInput kAll[] = {
-    BadInput::kMissingFile, BadInput::kNotRegularFile, BadInput::kUnreadable,   BadInput::kUnknownFormat,
-    BadInput::kBadMagic,    BadInput::kTruncated,      BadInput::kParse,        BadInput::kSchema,
-    BadInput::kAccessorRange, BadInput::kBufferViewRange, BadInput::kBadReference, BadInput::kIndexRange,
-    BadInput::kNotTriangles, BadInput::kNonFinite,     BadInput::kAbsurdCount,  BadInput::kBadTangent,
-    BadInput::kNoTexcoords, BadInput::kUnsupported,    BadInput::kImageDecode,  BadInput::kImageEmpty,
-    BadInput::kImageTooLarge, BadInput::kEmpty,       BadInput::kEncoding,
+    BadInput::kMissingFile,   BadInput::kNotRegularFile, BadInput::kUnreadable,   BadInput::kUnknownFormat, BadInput::kBadMagic,
+    BadInput::kTruncated,     BadInput::kParse,          BadInput::kSchema,       BadInput::kAccessorRange, BadInput::kBufferViewRange,
+    BadInput::kBadReference,  BadInput::kIndexRange,     BadInput::kNotTriangles, BadInput::kNonFinite,     BadInput::kAbsurdCount,
+    BadInput::kBadTangent,    BadInput::kNoTexcoords,    BadInput::kUnsupported,  BadInput::kImageDecode,   BadInput::kImageEmpty,
+    BadInput::kImageTooLarge, BadInput::kEmpty,          BadInput::kEncoding,
 };
 }  // namespace
 

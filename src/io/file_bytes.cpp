@@ -19,7 +19,8 @@ Result<std::string> readFileBytes(const std::string& file, const std::string& wh
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) return badInput(file, BadInput::kUnreadable, self + ": cannot read its size (" + ec.message() + ")");
   if (size > kMaxFileBytes)
-    return badInput(file, BadInput::kUnreadable, self + " is " + std::to_string(size) + " bytes; the limit is " + std::to_string(kMaxFileBytes));
+    return badInput(file, BadInput::kUnreadable,
+                    self + " is " + std::to_string(size) + " bytes; the limit is " + std::to_string(kMaxFileBytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) return badInput(file, BadInput::kUnreadable, self + " cannot be opened");
   std::string bytes(std::size_t(size), '\0');

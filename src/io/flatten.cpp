@@ -30,8 +30,9 @@ Result<FlatAsset> flattenAsset(const LoadedAsset& a) {
     const LoadedPart& src = a.parts[std::size_t(inst.part)];
     const glm::mat4 placement(inst.world);
     if (!isValidPlacement(placement))
-      return badInput(a.file, BadInput::kNonFinite, "the world matrix of " + (inst.node.empty() ? std::string("a node") : inst.node) +
-                                                        " is not a finite, invertible affine matrix in float");
+      return badInput(a.file, BadInput::kNonFinite,
+                      "the world matrix of " + (inst.node.empty() ? std::string("a node") : inst.node) +
+                          " is not a finite, invertible affine matrix in float");
     const bool mirrored = glm::determinant(glm::dmat3(inst.world)) < 0;
     const Mesh* mesh = &src.mesh;
     if (mirrored) {

@@ -30,7 +30,10 @@ bool fileExists(const std::string& path, void* user) {
   const fs::file_status st = fs::status(path, ec);
   if (!ec && fs::is_regular_file(st)) return true;
   Status s = badInput(ctx->file, ec || !fs::exists(st) ? BadInput::kMissingFile : BadInput::kNotRegularFile,
-                      "referenced file '" + path + "' " + (ec || !fs::exists(st) ? "does not exist" : fs::is_directory(st) ? "is a directory" : "is not a regular file"));
+                      "referenced file '" + path + "' " +
+                          (ec || !fs::exists(st)  ? "does not exist"
+                           : fs::is_directory(st) ? "is a directory"
+                                                  : "is not a regular file"));
   ctx->failures[path] = s;
   if (!ctx->failure) ctx->failure = s;
   return false;
@@ -65,8 +68,8 @@ struct ImageContext {
   std::string file;
 };
 
-bool keepImageBytes(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
-                    const unsigned char* bytes, int size, void* user) {
+bool keepImageBytes(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int, const unsigned char* bytes, int size,
+                    void* user) {
   auto* ctx = static_cast<ImageContext*>(user);
   if (image->bufferView >= 0) {
     // tinygltf 2.7 hands over &buffer.data[view.byteOffset] with view.byteLength and no
@@ -102,13 +105,19 @@ Status checkGlbContainer(const std::string& file, const std::string& b) {
   if (b.compare(0, 4, "glTF") != 0) return badInput(file, BadInput::kBadMagic, "first 4 bytes are not 'glTF' (not a GLB file)");
   if (le32(b, 4) != 2) return badInput(file, BadInput::kBadMagic, "GLB version " + std::to_string(le32(b, 4)) + ", only 2 is read");
   const std::uint64_t length = le32(b, 8);
-  if (length > b.size()) return badInput(file, BadInput::kTruncated, "GLB header declares " + std::to_string(length) + " bytes, the file has " + std::to_string(b.size()));
-  if (length < b.size()) return badInput(file, BadInput::kSchema, "GLB header declares " + std::to_string(length) + " bytes, the file has " + std::to_string(b.size()) + " (trailing data)");
+  if (length > b.size())
+    return badInput(file, BadInput::kTruncated,
+                    "GLB header declares " + std::to_string(length) + " bytes, the file has " + std::to_string(b.size()));
+  if (length < b.size())
+    return badInput(file, BadInput::kSchema,
+                    "GLB header declares " + std::to_string(length) + " bytes, the file has " + std::to_string(b.size()) +
+                        " (trailing data)");
   if (length < 20) return badInput(file, BadInput::kTruncated, "GLB has no JSON chunk header");
   const std::uint64_t jsonLen = le32(b, 12);
   if (le32(b, 16) != 0x4E4F534Au) return badInput(file, BadInput::kSchema, "first GLB chunk is not JSON");
   if (jsonLen == 0 || 20 + jsonLen > length)
-    return badInput(file, BadInput::kTruncated, "JSON chunk of " + std::to_string(jsonLen) + " bytes does not fit in the " + std::to_string(length) + "-byte file");
+    return badInput(file, BadInput::kTruncated,
+                    "JSON chunk of " + std::to_string(jsonLen) + " bytes does not fit in the " + std::to_string(length) + "-byte file");
   if (jsonLen % 4) return badInput(file, BadInput::kSchema, "JSON chunk length " + std::to_string(jsonLen) + " is not a multiple of 4");
   const std::uint64_t binAt = 20 + jsonLen;
   if (binAt == length) return Status::ok();
@@ -116,7 +125,9 @@ Status checkGlbContainer(const std::string& file, const std::string& b) {
   const std::uint64_t binLen = le32(b, std::size_t(binAt));
   if (le32(b, std::size_t(binAt) + 4) != 0x004E4942u) return badInput(file, BadInput::kSchema, "second GLB chunk is not BIN");
   if (binAt + 8 + binLen > length)
-    return badInput(file, BadInput::kTruncated, "BIN chunk of " + std::to_string(binLen) + " bytes ends past the end of the file (" + std::to_string(length) + " bytes)");
+    return badInput(file, BadInput::kTruncated,
+                    "BIN chunk of " + std::to_string(binLen) + " bytes ends past the end of the file (" + std::to_string(length) +
+                        " bytes)");
   if (binLen % 4) return badInput(file, BadInput::kSchema, "BIN chunk length " + std::to_string(binLen) + " is not a multiple of 4");
   return Status::ok();
 }
@@ -213,36 +224,44 @@ struct Reader {
     bool okType = false;
     for (int c : componentTypes) okType = okType || a.componentType == c;
     if (!okType)
-      return badInput(file, BadInput::kSchema, acc + " has component type " + std::to_string(a.componentType) + ", not one " + what + " may have" +
-                                                   (isSmallInteger(a.componentType) ? typeHint : ""));
+      return badInput(file, BadInput::kSchema,
+                      acc + " has component type " + std::to_string(a.componentType) + ", not one " + what + " may have" +
+                          (isSmallInteger(a.componentType) ? typeHint : ""));
     if (a.count < 1) return badInput(file, BadInput::kSchema, acc + " has count 0");
     if (a.bufferView < 0) return badInput(file, BadInput::kUnsupported, acc + " has no buffer view (all zeros)");
     if (std::size_t(a.bufferView) >= model.bufferViews.size())
       return badInput(file, BadInput::kBadReference, acc + " uses buffer view " + std::to_string(a.bufferView) + ", which does not exist");
     const tinygltf::BufferView& bv = model.bufferViews[std::size_t(a.bufferView)];
     if (bv.buffer < 0 || std::size_t(bv.buffer) >= model.buffers.size())
-      return badInput(file, BadInput::kBadReference, "buffer view " + std::to_string(a.bufferView) + " uses buffer " + std::to_string(bv.buffer) + ", which does not exist");
+      return badInput(file, BadInput::kBadReference,
+                      "buffer view " + std::to_string(a.bufferView) + " uses buffer " + std::to_string(bv.buffer) +
+                          ", which does not exist");
     const std::uint64_t bufferBytes = model.buffers[std::size_t(bv.buffer)].data.size();
     if (std::uint64_t(bv.byteOffset) > bufferBytes || std::uint64_t(bv.byteLength) > bufferBytes - bv.byteOffset)
-      return badInput(file, BadInput::kBufferViewRange, "buffer view " + std::to_string(a.bufferView) + " spans bytes " + std::to_string(bv.byteOffset) + ".." +
-                                                            std::to_string(std::uint64_t(bv.byteOffset) + bv.byteLength) + " of buffer " +
-                                                            std::to_string(bv.buffer) + ", which has " + std::to_string(bufferBytes));
+      return badInput(file, BadInput::kBufferViewRange,
+                      "buffer view " + std::to_string(a.bufferView) + " spans bytes " + std::to_string(bv.byteOffset) + ".." +
+                          std::to_string(std::uint64_t(bv.byteOffset) + bv.byteLength) + " of buffer " + std::to_string(bv.buffer) +
+                          ", which has " + std::to_string(bufferBytes));
     const int comps = type == TINYGLTF_TYPE_SCALAR ? 1 : type == TINYGLTF_TYPE_VEC2 ? 2 : type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
     const std::uint64_t elem = std::uint64_t(comps) * std::uint64_t(componentBytes(a.componentType));
     const std::uint64_t stride = bv.byteStride ? std::uint64_t(bv.byteStride) : elem;
     if (bv.byteStride && (stride < elem || stride > 252 || stride % 4))
-      return badInput(file, BadInput::kSchema, "buffer view " + std::to_string(a.bufferView) + " byteStride " + std::to_string(stride) +
-                                                   " is not a multiple of 4 in " + std::to_string(elem) + "..252");
+      return badInput(file, BadInput::kSchema,
+                      "buffer view " + std::to_string(a.bufferView) + " byteStride " + std::to_string(stride) +
+                          " is not a multiple of 4 in " + std::to_string(elem) + "..252");
     const std::uint64_t count = a.count;
     if (count > maxCount)
-      return badInput(file, BadInput::kAbsurdCount, acc + " has count " + std::to_string(count) + "; the limit is " + std::to_string(maxCount));
+      return badInput(file, BadInput::kAbsurdCount,
+                      acc + " has count " + std::to_string(count) + "; the limit is " + std::to_string(maxCount));
     const std::uint64_t needs = std::uint64_t(a.byteOffset) + stride * (count - 1) + elem;  // < 2^60: no overflow
     if (std::uint64_t(a.byteOffset) > (std::uint64_t(1) << 40) || needs > bufferBytes)
-      return badInput(file, BadInput::kAbsurdCount, acc + " claims " + std::to_string(count) + " elements: needs " + std::to_string(needs) +
-                                                        " bytes, but buffer " + std::to_string(bv.buffer) + " holds only " + std::to_string(bufferBytes));
+      return badInput(file, BadInput::kAbsurdCount,
+                      acc + " claims " + std::to_string(count) + " elements: needs " + std::to_string(needs) + " bytes, but buffer " +
+                          std::to_string(bv.buffer) + " holds only " + std::to_string(bufferBytes));
     if (needs > bv.byteLength)
-      return badInput(file, BadInput::kAccessorRange, acc + " reads past the end of buffer view " + std::to_string(a.bufferView) + " (needs " +
-                                                          std::to_string(needs) + " bytes, has " + std::to_string(bv.byteLength) + ")");
+      return badInput(file, BadInput::kAccessorRange,
+                      acc + " reads past the end of buffer view " + std::to_string(a.bufferView) + " (needs " + std::to_string(needs) +
+                          " bytes, has " + std::to_string(bv.byteLength) + ")");
     View v;
     v.base = model.buffers[std::size_t(bv.buffer)].data.data() + bv.byteOffset + a.byteOffset;
     v.count = std::size_t(count);
@@ -270,8 +289,9 @@ struct Reader {
     const bool integer = v->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
     const bool unnormalizedAllowed = quantized && (kind == Attr::kPosition || kind == Attr::kTexcoord);
     if (integer && !v->normalized && !unnormalizedAllowed)
-      return badInput(file, BadInput::kSchema, "accessor " + std::to_string(index) + " (" + what + ") has integer components that are not normalized" +
-                                                   (kind == Attr::kTexcoord && !quantized ? kQuantizationHint : ""));
+      return badInput(file, BadInput::kSchema,
+                      "accessor " + std::to_string(index) + " (" + what + ") has integer components that are not normalized" +
+                          (kind == Attr::kTexcoord && !quantized ? kQuantizationHint : ""));
     const std::size_t bytes = std::size_t(componentBytes(v->componentType));
     std::vector<glm::vec<N, float>> out(v->count);
     for (std::size_t i = 0; i < v->count; ++i) {
@@ -289,7 +309,8 @@ struct Reader {
 
   Result<std::vector<std::uint32_t>> indices(int index) const {
     auto v = view(index, "indices", TINYGLTF_TYPE_SCALAR,
-                  {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT}, kMaxIndices);
+                  {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                  kMaxIndices);
     if (!v.isOk()) return v.status();
     std::vector<std::uint32_t> out(v->count);
     for (std::size_t i = 0; i < v->count; ++i) {
@@ -397,9 +418,10 @@ bool sameMapping(const std::optional<UvTransform>& a, const std::optional<UvTran
 // shading it does not do (docs/formats.md lists the same).
 bool implementedExtension(const std::string& ext) {
   static const char* const kImplemented[] = {
-      "KHR_mesh_quantization",         "KHR_texture_transform",     "KHR_materials_emissive_strength", "KHR_materials_ior",
-      "KHR_materials_specular",        "KHR_materials_clearcoat",   "KHR_materials_sheen",             "KHR_materials_transmission",
-      "KHR_materials_volume",          "KHR_materials_iridescence", "KHR_materials_anisotropy",        "KHR_materials_dispersion",
+      "KHR_mesh_quantization",     "KHR_texture_transform",      "KHR_materials_emissive_strength",
+      "KHR_materials_ior",         "KHR_materials_specular",     "KHR_materials_clearcoat",
+      "KHR_materials_sheen",       "KHR_materials_transmission", "KHR_materials_volume",
+      "KHR_materials_iridescence", "KHR_materials_anisotropy",   "KHR_materials_dispersion",
       "KHR_materials_unlit",
   };
   for (const char* e : kImplemented)
@@ -409,9 +431,9 @@ bool implementedExtension(const std::string& ext) {
 
 // ------------------------------------------------------------ the loader
 
-constexpr int kMaxNodeDepth = 1024;                               // node hierarchy levels
-constexpr std::size_t kMaxInstances = std::size_t(1) << 20;       // placements of parts
-constexpr double kAffineTolerance = 1e-6;                         // a node matrix's last row
+constexpr int kMaxNodeDepth = 1024;                          // node hierarchy levels
+constexpr std::size_t kMaxInstances = std::size_t(1) << 20;  // placements of parts
+constexpr double kAffineTolerance = 1e-6;                    // a node matrix's last row
 
 template <int C, int R>
 bool finiteMatrix(const glm::mat<C, R, double>& m) {
@@ -454,16 +476,20 @@ struct Loader {
       return badInput(file, BadInput::kBadReference, what + " uses texture " + std::to_string(textureIndex) + ", which does not exist");
     const int src = model.textures[std::size_t(textureIndex)].source;
     if (src < 0 || std::size_t(src) >= model.images.size())
-      return badInput(file, BadInput::kBadReference, "texture " + std::to_string(textureIndex) + " has image source " + std::to_string(src) + ", which does not exist");
+      return badInput(file, BadInput::kBadReference,
+                      "texture " + std::to_string(textureIndex) + " has image source " + std::to_string(src) + ", which does not exist");
     if (auto it = decoded.find(src); it != decoded.end()) return it->second;
     const tinygltf::Image& img = model.images[std::size_t(src)];
     const auto bytes = images.bytes.find(src);
     if (bytes == images.bytes.end()) {
       if (!img.uri.empty() && !tinygltf::IsDataURI(img.uri))
         if (auto f = fsc.failures.find(resolve(baseDir, img.uri)); f != fsc.failures.end()) return f->second;
-      return badInput(file, BadInput::kMissingFile, "image " + std::to_string(src) + (img.uri.empty() ? "" : " '" + img.uri.substr(0, 80) + "'") + " could not be read");
+      return badInput(file, BadInput::kMissingFile,
+                      "image " + std::to_string(src) + (img.uri.empty() ? "" : " '" + img.uri.substr(0, 80) + "'") + " could not be read");
     }
-    auto t = decodeImage(file, "image " + std::to_string(src) + (img.uri.empty() || tinygltf::IsDataURI(img.uri) ? "" : " '" + img.uri + "'"), bytes->second);
+    auto t = decodeImage(file,
+                         "image " + std::to_string(src) + (img.uri.empty() || tinygltf::IsDataURI(img.uri) ? "" : " '" + img.uri + "'"),
+                         bytes->second);
     if (!t.isOk()) return t.status();
     decoded.emplace(src, t.value());
     return t;
@@ -480,7 +506,8 @@ struct Loader {
     for (const char* key : {"offset", "scale"}) {
       if (!v.Has(key)) continue;
       const tinygltf::Value& a = v.Get(key);
-      if (!a.IsArray() || a.ArrayLen() != 2 || !a.Get(0).IsNumber() || !a.Get(1).IsNumber()) return schema(w + " " + key + " is not an array of 2 numbers");
+      if (!a.IsArray() || a.ArrayLen() != 2 || !a.Get(0).IsNumber() || !a.Get(1).IsNumber())
+        return schema(w + " " + key + " is not an array of 2 numbers");
       const glm::dvec2 x(a.Get(0).GetNumberAsDouble(), a.Get(1).GetNumberAsDouble());
       if (!std::isfinite(x.x) || !std::isfinite(x.y)) return badInput(file, BadInput::kNonFinite, w + " " + key + " is NaN or Inf");
       (std::strcmp(key, "offset") == 0 ? t.offset : t.scale) = x;
@@ -546,10 +573,11 @@ struct Loader {
       } else {
         const std::string named = file + ": " + what + " ('" + lm.name + "'): ";
         if (btSet != ntSet)
-          a.warnings.push_back(named + "baseColorTexture uses TEXCOORD_" + std::to_string(btSet) + " and normalTexture TEXCOORD_" + std::to_string(ntSet) +
-                               "; both are drawn with TEXCOORD_" + std::to_string(ntSet));
+          a.warnings.push_back(named + "baseColorTexture uses TEXCOORD_" + std::to_string(btSet) + " and normalTexture TEXCOORD_" +
+                               std::to_string(ntSet) + "; both are drawn with TEXCOORD_" + std::to_string(ntSet));
         if (!sameMapping(ntTransform, btTransform))
-          a.warnings.push_back(named + "baseColorTexture has another KHR_texture_transform than normalTexture; both are drawn with the normal texture's");
+          a.warnings.push_back(
+              named + "baseColorTexture has another KHR_texture_transform than normalTexture; both are drawn with the normal texture's");
       }
     }
     a.materials.push_back(std::move(lm));
@@ -574,7 +602,8 @@ struct Loader {
     const tinygltf::Node& n = model.nodes[std::size_t(i)];
     const std::string what = nodeLabel(i);
     const auto check = [&](const std::vector<double>& v, std::size_t want, const char* key) -> Status {
-      if (!v.empty() && v.size() != want) return schema(what + " " + key + " has " + std::to_string(v.size()) + " numbers, not " + std::to_string(want));
+      if (!v.empty() && v.size() != want)
+        return schema(what + " " + key + " has " + std::to_string(v.size()) + " numbers, not " + std::to_string(want));
       for (double x : v)
         if (!std::isfinite(x)) return badInput(file, BadInput::kNonFinite, what + " " + key + " is NaN or Inf");
       return Status::ok();
@@ -598,7 +627,8 @@ struct Loader {
     if (!n.rotation.empty()) {
       double x = n.rotation[0], y = n.rotation[1], z = n.rotation[2], w = n.rotation[3];
       const double len = std::sqrt(x * x + y * y + z * z + w * w);
-      if (!(len > 0) || !std::isfinite(len)) return schema(what + " rotation is not a unit quaternion (its length is " + std::to_string(len) + ")");
+      if (!(len > 0) || !std::isfinite(len))
+        return schema(what + " rotation is not a unit quaternion (its length is " + std::to_string(len) + ")");
       x /= len, y /= len, z /= len, w /= len;  // glTF requires unit length; writers round
       m[0] = glm::dvec4(1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w), 0);
       m[1] = glm::dvec4(2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w), 0);
@@ -620,8 +650,9 @@ struct Loader {
     for (std::size_t p = 0; p < count; ++p)
       for (int c : model.nodes[p].children) {
         if (c < 0 || std::size_t(c) >= count)
-          return badInput(file, BadInput::kBadReference, nodeLabel(int(p)) + " lists child " + std::to_string(c) + ", which does not exist (there are " +
-                                                             std::to_string(count) + " nodes)");
+          return badInput(file, BadInput::kBadReference,
+                          nodeLabel(int(p)) + " lists child " + std::to_string(c) + ", which does not exist (there are " +
+                              std::to_string(count) + " nodes)");
         if (std::size_t(c) == p) return schema(nodeLabel(c) + " lists itself as a child");
         if (parent[std::size_t(c)] >= 0)
           return schema(nodeLabel(c) + " is listed as a child twice (by node " + std::to_string(parent[std::size_t(c)]) + " and node " +
@@ -651,17 +682,20 @@ struct Loader {
     if (!model.scenes.empty()) {
       const int s = model.defaultScene == -1 ? 0 : model.defaultScene;
       if (s < 0 || std::size_t(s) >= model.scenes.size())
-        return badInput(file, BadInput::kBadReference, "the default scene is " + std::to_string(s) + ", which does not exist (there are " +
-                                                           std::to_string(model.scenes.size()) + " scenes)");
+        return badInput(file, BadInput::kBadReference,
+                        "the default scene is " + std::to_string(s) + ", which does not exist (there are " +
+                            std::to_string(model.scenes.size()) + " scenes)");
       const tinygltf::Scene& scene = model.scenes[std::size_t(s)];
       sceneWhat = "scene " + std::to_string(s) + (scene.name.empty() ? "" : " ('" + scene.name.substr(0, 80) + "')");
       std::vector<char> listed(count, 0);
       for (int r : scene.nodes) {
         if (r < 0 || std::size_t(r) >= count)
-          return badInput(file, BadInput::kBadReference, sceneWhat + " lists node " + std::to_string(r) + ", which does not exist (there are " +
-                                                             std::to_string(count) + " nodes)");
+          return badInput(file, BadInput::kBadReference,
+                          sceneWhat + " lists node " + std::to_string(r) + ", which does not exist (there are " + std::to_string(count) +
+                              " nodes)");
         if (parent[std::size_t(r)] >= 0)
-          return schema(sceneWhat + " lists " + nodeLabel(r) + " as a root node, but node " + std::to_string(parent[std::size_t(r)]) + " has it as a child");
+          return schema(sceneWhat + " lists " + nodeLabel(r) + " as a root node, but node " + std::to_string(parent[std::size_t(r)]) +
+                        " has it as a child");
         if (listed[std::size_t(r)]) return schema(sceneWhat + " lists " + nodeLabel(r) + " twice");
         listed[std::size_t(r)] = 1;
         roots.push_back(r);
@@ -684,21 +718,27 @@ struct Loader {
     while (!stack.empty()) {
       const Item it = stack.back();
       stack.pop_back();
-      if (it.depth > kMaxNodeDepth) return schema("the node hierarchy is deeper than " + std::to_string(kMaxNodeDepth) + " levels at " + nodeLabel(it.node));
+      if (it.depth > kMaxNodeDepth)
+        return schema("the node hierarchy is deeper than " + std::to_string(kMaxNodeDepth) + " levels at " + nodeLabel(it.node));
       auto local = localMatrix(it.node);
       if (!local.isOk()) return local.status();
       const glm::dmat4 world = it.parentWorld * local.value();
       const tinygltf::Node& n = model.nodes[std::size_t(it.node)];
       if (!finiteMatrix(world))
-        return badInput(file, BadInput::kNonFinite, nodeLabel(it.node) + ": the world matrix (the transforms down to it, composed) is not finite");
+        return badInput(file, BadInput::kNonFinite,
+                        nodeLabel(it.node) + ": the world matrix (the transforms down to it, composed) is not finite");
       if (n.mesh != -1) {
         if (n.mesh < 0 || std::size_t(n.mesh) >= model.meshes.size())
-          return badInput(file, BadInput::kBadReference, nodeLabel(it.node) + " uses mesh " + std::to_string(n.mesh) + ", which does not exist (there are " +
-                                                             std::to_string(model.meshes.size()) + ")");
+          return badInput(file, BadInput::kBadReference,
+                          nodeLabel(it.node) + " uses mesh " + std::to_string(n.mesh) + ", which does not exist (there are " +
+                              std::to_string(model.meshes.size()) + ")");
         const double det = glm::determinant(glm::dmat3(world));
-        if (!std::isfinite(det)) return badInput(file, BadInput::kNonFinite, nodeLabel(it.node) + ": the world matrix's determinant is not finite");
-        if (det == 0) return schema(nodeLabel(it.node) + ": the world matrix is singular (determinant 0), so its mesh has no shape to draw");
-        if (out.size() >= kMaxInstances) return badInput(file, BadInput::kAbsurdCount, "more than " + std::to_string(kMaxInstances) + " nodes draw a mesh");
+        if (!std::isfinite(det))
+          return badInput(file, BadInput::kNonFinite, nodeLabel(it.node) + ": the world matrix's determinant is not finite");
+        if (det == 0)
+          return schema(nodeLabel(it.node) + ": the world matrix is singular (determinant 0), so its mesh has no shape to draw");
+        if (out.size() >= kMaxInstances)
+          return badInput(file, BadInput::kAbsurdCount, "more than " + std::to_string(kMaxInstances) + " nodes draw a mesh");
         out.push_back({it.node, n.mesh, world});
       }
       for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.push_back({*c, it.depth + 1, world});
@@ -734,7 +774,8 @@ struct Loader {
       // Not required (that was refused before): the accessors may carry uncompressed data.
       for (const auto& [semantic, acc] : prim.attributes)
         if (acc >= 0 && std::size_t(acc) < model.accessors.size() && model.accessors[std::size_t(acc)].bufferView < 0)
-          return badInput(file, BadInput::kUnsupported, name + " is Draco-compressed (KHR_draco_mesh_compression) and " + semantic + " has no uncompressed data");
+          return badInput(file, BadInput::kUnsupported,
+                          name + " is Draco-compressed (KHR_draco_mesh_compression) and " + semantic + " has no uncompressed data");
     }
     const int pos = attr("POSITION"), nor = attr("NORMAL"), tan = attr("TANGENT");
     if (pos == -2) return schema(name + " has no POSITION attribute");
@@ -743,7 +784,8 @@ struct Loader {
     const std::string uvName = "TEXCOORD_" + std::to_string(mat->texCoord);
     const int uv = attr(uvName);
     LoadedPart part;
-    part.name = (mesh.name.empty() ? "mesh " + std::to_string(mi) : mesh.name) + (mesh.primitives.size() > 1 ? "#" + std::to_string(pi) : "");
+    part.name = (mesh.name.empty() ? "mesh " + std::to_string(mi) : mesh.name) +
+                (mesh.primitives.size() > 1 ? "#" + std::to_string(pi) : "");
     part.material = mat->index;
     auto p = r.attribute<3>(pos, "POSITION", Attr::kPosition);
     if (!p.isOk()) return p.status();
@@ -800,12 +842,14 @@ struct Loader {
     if (mode == TINYGLTF_MODE_TRIANGLES && order.size() % 3)
       return badInput(file, BadInput::kNotTriangles, name + " has " + std::to_string(order.size()) + " indices, not a multiple of 3");
     if (mode != TINYGLTF_MODE_TRIANGLES && order.size() > 2 && 3 * std::uint64_t(order.size() - 2) > kMaxIndices)
-      return badInput(file, BadInput::kAbsurdCount, name + " (" + modeName(mode) + ") has " + std::to_string(order.size()) + " vertices: over " +
-                                                        std::to_string(kMaxIndices / 3) + " triangles");
+      return badInput(file, BadInput::kAbsurdCount,
+                      name + " (" + modeName(mode) + ") has " + std::to_string(order.size()) + " vertices: over " +
+                          std::to_string(kMaxIndices / 3) + " triangles");
     for (std::size_t i = 0; i < order.size(); ++i)
       if (order[i] >= n)
-        return badInput(file, BadInput::kIndexRange, name + ": index " + std::to_string(i) + " is " + std::to_string(order[i]) + " but there are " +
-                                                         std::to_string(n) + " vertices");
+        return badInput(file, BadInput::kIndexRange,
+                        name + ": index " + std::to_string(i) + " is " + std::to_string(order[i]) + " but there are " + std::to_string(n) +
+                            " vertices");
     part.mesh.indices = triangleList(mode, std::move(order));
     if (part.mesh.indices.empty()) {
       ++tally.noTriangles;
@@ -816,7 +860,8 @@ struct Loader {
     if (!part.repairedNormals.empty()) {
       const std::size_t k = part.repairedNormals.size();
       a.warnings.push_back(file + ": part " + std::to_string(a.parts.size()) + " '" + part.name + "': " + std::to_string(k) +
-                           (k == 1 ? " zero-length or non-finite normal" : " zero-length or non-finite normals") + " replaced by face normals");
+                           (k == 1 ? " zero-length or non-finite normal" : " zero-length or non-finite normals") +
+                           " replaced by face normals");
     }
     a.parts.push_back(std::move(part));
     return Status::ok();
@@ -827,9 +872,11 @@ struct Loader {
     a.file = file;
     a.format = format;
     for (const std::string& ext : model.extensionsRequired)
-      if (!implementedExtension(ext)) return badInput(file, BadInput::kUnsupported, "requires extension " + ext + ", which gsbump does not implement");
+      if (!implementedExtension(ext))
+        return badInput(file, BadInput::kUnsupported, "requires extension " + ext + ", which gsbump does not implement");
     Reader r{file, model};
-    r.quantized = std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), "KHR_mesh_quantization") != model.extensionsUsed.end();
+    r.quantized = std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), "KHR_mesh_quantization") !=
+                  model.extensionsUsed.end();
 
     std::string sceneWhat;
     bool noNodes = false;
@@ -855,12 +902,17 @@ struct Loader {
     }
     if (a.parts.empty()) {
       if (tally.pointsOrLines && !tally.noTriangles)
-        return badInput(file, BadInput::kNotTriangles, "nothing but points and lines to draw: " + tally.firstPointsOrLines +
-                                                           "; only TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN (modes 4, 5, 6) are drawn");
-      if (tally.noTriangles) return badInput(file, BadInput::kEmpty, "no triangles: every triangle primitive has fewer than 3 vertices or only degenerate strip triangles");
+        return badInput(file, BadInput::kNotTriangles,
+                        "nothing but points and lines to draw: " + tally.firstPointsOrLines +
+                            "; only TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN (modes 4, 5, 6) are drawn");
+      if (tally.noTriangles)
+        return badInput(file, BadInput::kEmpty,
+                        "no triangles: every triangle primitive has fewer than 3 vertices or only degenerate strip triangles");
       if (noNodes) return badInput(file, BadInput::kEmpty, "no mesh primitives");
-      return badInput(file, BadInput::kEmpty, sceneWhat + " draws no mesh" +
-                                                  (unused ? " (" + std::to_string(unused) + (unused == 1 ? " mesh is" : " meshes are") + " used by no node of it)" : ""));
+      return badInput(file, BadInput::kEmpty,
+                      sceneWhat + " draws no mesh" +
+                          (unused ? " (" + std::to_string(unused) + (unused == 1 ? " mesh is" : " meshes are") + " used by no node of it)"
+                                  : ""));
     }
 
     if (noNodes) {
@@ -924,8 +976,10 @@ Result<LoadedAsset> parseGltf(const std::string& file, const std::string& bytes,
     if (fsc.failure) return *fsc.failure;
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     if (err.size() > 300) err = err.substr(0, 300) + "...";
-    const bool json = err.find("JSON") != std::string::npos || err.find("json") != std::string::npos || err.find("parse error") != std::string::npos;
-    return badInput(file, json ? BadInput::kParse : BadInput::kSchema, "tinygltf: " + (err.empty() ? std::string("rejected the file") : err));
+    const bool json = err.find("JSON") != std::string::npos || err.find("json") != std::string::npos ||
+                      err.find("parse error") != std::string::npos;
+    return badInput(file, json ? BadInput::kParse : BadInput::kSchema,
+                    "tinygltf: " + (err.empty() ? std::string("rejected the file") : err));
   }
   if (model.asset.version.empty() || model.asset.version.compare(0, 2, "2.") != 0)
     return badInput(file, BadInput::kSchema, "asset.version is '" + model.asset.version.substr(0, 20) + "', not 2.x");

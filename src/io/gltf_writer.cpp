@@ -37,15 +37,17 @@ struct Builder {
     while (bin.size() % 4) bin += '\0';
     const std::size_t offset = bin.size();
     bin.append(static_cast<const char*>(data), bytes);
-    views += std::string(viewCount ? "," : "") + "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" + std::to_string(bytes) +
-             (target ? ",\"target\":" + std::to_string(target) : std::string()) + "}";
+    views += std::string(viewCount ? "," : "") + "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) +
+             ",\"byteLength\":" + std::to_string(bytes) + (target ? ",\"target\":" + std::to_string(target) : std::string()) + "}";
     return viewCount++;
   }
 
-  int add(const void* data, std::size_t bytes, int componentType, const char* type, std::size_t count, int target, const std::string& extra = "") {
+  int add(const void* data, std::size_t bytes, int componentType, const char* type, std::size_t count, int target,
+          const std::string& extra = "") {
     const int v = view(data, bytes, target);
-    accessors += std::string(accessorCount ? "," : "") + "{\"bufferView\":" + std::to_string(v) + ",\"componentType\":" +
-                 std::to_string(componentType) + ",\"count\":" + std::to_string(count) + ",\"type\":\"" + type + "\"" + extra + "}";
+    accessors += std::string(accessorCount ? "," : "") + "{\"bufferView\":" + std::to_string(v) +
+                 ",\"componentType\":" + std::to_string(componentType) + ",\"count\":" + std::to_string(count) + ",\"type\":\"" + type +
+                 "\"" + extra + "}";
     return accessorCount++;
   }
 };
@@ -64,14 +66,18 @@ Document build(const LoadedAsset& a, const std::vector<std::optional<std::vector
   std::string meshes, nodes, sceneNodes;
   // A part without texcoords has no TEXCOORD_0, so it cannot use a textured material (the
   // textures would have no coordinates): it gets an untextured twin of its material.
-  const auto textured = [&](int m) { return m >= 0 && std::size_t(m) < a.materials.size() && (a.materials[std::size_t(m)].normalMap || a.materials[std::size_t(m)].baseColor); };
+  const auto textured = [&](int m) {
+    return m >= 0 && std::size_t(m) < a.materials.size() &&
+           (a.materials[std::size_t(m)].normalMap || a.materials[std::size_t(m)].baseColor);
+  };
   std::vector<int> untexturedOf(a.materials.size(), -1), untextured;
   for (std::size_t i = 0; i < a.parts.size(); ++i) {
     const LoadedPart& p = a.parts[i];
     const Mesh& m = p.mesh;
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (const glm::vec3& v : m.positions) lo = glm::min(lo, v), hi = glm::max(hi, v);
-    const std::string minmax = ",\"min\":[" + num(lo.x) + "," + num(lo.y) + "," + num(lo.z) + "],\"max\":[" + num(hi.x) + "," + num(hi.y) + "," + num(hi.z) + "]";
+    const std::string minmax = ",\"min\":[" + num(lo.x) + "," + num(lo.y) + "," + num(lo.z) + "],\"max\":[" + num(hi.x) + "," + num(hi.y) +
+                               "," + num(hi.z) + "]";
     const int pos = b.add(m.positions.data(), m.positions.size() * 12, 5126, "VEC3", m.positions.size(), kArrayBuffer, minmax);
     const int nor = b.add(m.normals.data(), m.normals.size() * 12, 5126, "VEC3", m.normals.size(), kArrayBuffer);
     std::string attrs = "\"POSITION\":" + std::to_string(pos) + ",\"NORMAL\":" + std::to_string(nor);
@@ -102,7 +108,8 @@ Document build(const LoadedAsset& a, const std::vector<std::optional<std::vector
   int texCount = 0;
   const auto addTexture = [&](const LoadedTexture& t) {
     std::string image;
-    if (embedImages) image = "{\"bufferView\":" + std::to_string(b.view(t.encoded.data(), t.encoded.size(), 0)) + ",\"mimeType\":" + quoted(t.mime) + "}";
+    if (embedImages)
+      image = "{\"bufferView\":" + std::to_string(b.view(t.encoded.data(), t.encoded.size(), 0)) + ",\"mimeType\":" + quoted(t.mime) + "}";
     else image = "{\"uri\":\"data:" + t.mime + ";base64," + base64(t.encoded) + "\"}";
     images += std::string(texCount ? "," : "") + image;
     textures += std::string(texCount ? "," : "") + "{\"source\":" + std::to_string(texCount) + "}";
@@ -113,7 +120,8 @@ Document build(const LoadedAsset& a, const std::vector<std::optional<std::vector
     std::string pbr = "\"baseColorFactor\":[" + num(f.r) + "," + num(f.g) + "," + num(f.b) + "," + num(f.a) + "],\"metallicFactor\":0";
     if (withTextures && m.baseColor) pbr += ",\"baseColorTexture\":{\"index\":" + std::to_string(addTexture(*m.baseColor)) + "}";
     std::string mat = "{\"name\":" + quoted(withTextures ? m.name : m.name + " (untextured)") + ",\"pbrMetallicRoughness\":{" + pbr + "}";
-    if (withTextures && m.normalMap) mat += ",\"normalTexture\":{\"index\":" + std::to_string(addTexture(*m.normalMap)) + ",\"scale\":" + num(m.normalScale) + "}";
+    if (withTextures && m.normalMap)
+      mat += ",\"normalTexture\":{\"index\":" + std::to_string(addTexture(*m.normalMap)) + ",\"scale\":" + num(m.normalScale) + "}";
     return mat + "}";
   };
   for (std::size_t i = 0; i < a.materials.size(); ++i) materials += std::string(i ? "," : "") + material(a.materials[i], true);
@@ -139,7 +147,8 @@ std::string base64(const std::string& in) {
   out.reserve((in.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < in.size(); i += 3) {
-    const std::uint32_t v = std::uint32_t(std::uint8_t(in[i])) << 16 | std::uint32_t(std::uint8_t(in[i + 1])) << 8 | std::uint8_t(in[i + 2]);
+    const std::uint32_t v = std::uint32_t(std::uint8_t(in[i])) << 16 | std::uint32_t(std::uint8_t(in[i + 1])) << 8 |
+                            std::uint8_t(in[i + 2]);
     out += k[v >> 18], out += k[(v >> 12) & 63], out += k[(v >> 6) & 63], out += k[v & 63];
   }
   if (i + 1 == in.size()) {
@@ -160,8 +169,8 @@ std::string gltfText(const LoadedAsset& a, const std::vector<std::optional<std::
 Result<std::string> glbBytes(const LoadedAsset& a, const std::vector<std::optional<std::vector<glm::vec4>>>& tangents) {
   Document d = build(a, tangents, true);
   std::string json = d.json + "}]}";
-  while (json.size() % 4) json += ' ';      // the JSON chunk is padded with spaces
-  while (d.bin.size() % 4) d.bin += '\0';   // the BIN chunk with zeros (byteLength above stays unpadded)
+  while (json.size() % 4) json += ' ';     // the JSON chunk is padded with spaces
+  while (d.bin.size() % 4) d.bin += '\0';  // the BIN chunk with zeros (byteLength above stays unpadded)
   if (12 + 8 + json.size() + 8 + d.bin.size() > std::numeric_limits<std::uint32_t>::max())
     return makeError(ErrorCode::kUsage, "the GLB would be larger than 4 GiB, the container's limit; write a .gltf instead");
   std::string out;

@@ -30,8 +30,9 @@ Result<LoadedTexture> decodeImage(const std::string& file, const std::string& wh
     const std::uint32_t pw = be32(16), ph = be32(20);
     if (pw == 0 || ph == 0) return badInput(file, BadInput::kImageEmpty, what + " is " + std::to_string(pw) + "x" + std::to_string(ph));
     if (pw > std::uint32_t(maxSide) || ph > std::uint32_t(maxSide))
-      return badInput(file, BadInput::kImageTooLarge, what + " is " + std::to_string(pw) + "x" + std::to_string(ph) + "; the limit is " +
-                                                          std::to_string(maxSide) + " per side");
+      return badInput(file, BadInput::kImageTooLarge,
+                      what + " is " + std::to_string(pw) + "x" + std::to_string(ph) + "; the limit is " + std::to_string(maxSide) +
+                          " per side");
   }
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int len = int(bytes.size());
@@ -40,8 +41,9 @@ Result<LoadedTexture> decodeImage(const std::string& file, const std::string& wh
     return badInput(file, BadInput::kImageDecode, what + " (" + tex.mime + ") cannot be decoded: " + stbi_failure_reason());
   if (w < 1 || h < 1) return badInput(file, BadInput::kImageEmpty, what + " is " + std::to_string(w) + "x" + std::to_string(h));
   if (w > maxSide || h > maxSide)
-    return badInput(file, BadInput::kImageTooLarge, what + " is " + std::to_string(w) + "x" + std::to_string(h) +
-                                                        "; the limit is " + std::to_string(maxSide) + " per side");
+    return badInput(file, BadInput::kImageTooLarge,
+                    what + " is " + std::to_string(w) + "x" + std::to_string(h) + "; the limit is " + std::to_string(maxSide) +
+                        " per side");
   int w2 = 0, h2 = 0;
   std::unique_ptr<stbi_uc, void (*)(void*)> px(stbi_load_from_memory(data, len, &w2, &h2, &n, 4), stbi_image_free);
   if (!px) return badInput(file, BadInput::kImageDecode, what + " (" + tex.mime + ") cannot be decoded: " + stbi_failure_reason());

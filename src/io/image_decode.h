@@ -14,8 +14,7 @@ namespace gsb::io {
 
 // `file` and `what` name the image in the message ("mesh.gltf", "image 2").
 // Output is RGBA8, bottom row first (core/image.h).
-Result<LoadedTexture> decodeImage(const std::string& file, const std::string& what, std::string bytes,
-                                  int maxSide = kMaxTextureSide);
+Result<LoadedTexture> decodeImage(const std::string& file, const std::string& what, std::string bytes, int maxSide = kMaxTextureSide);
 
 // Reads and decodes an image file (readFileBytes + decodeImage).
 Result<LoadedTexture> loadImageFile(const std::string& file, const std::string& what, const std::string& path,

@@ -22,7 +22,8 @@ std::shared_ptr<const ImageRGBA8> withNormalScale(const std::shared_ptr<const Im
     n.x *= scale, n.y *= scale;  // glTF: scaledNormal = normalize((n * 2 - 1) * vec3(scale, scale, 1))
     const float len = glm::length(n);
     n = len > 0 && std::isfinite(len) ? n / len : glm::vec3(0, 0, 1);
-    for (int c = 0; c < 3; ++c) out->data[i + std::size_t(c)] = std::uint8_t(std::lround(std::clamp(n[c] * 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f));
+    for (int c = 0; c < 3; ++c)
+      out->data[i + std::size_t(c)] = std::uint8_t(std::lround(std::clamp(n[c] * 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f));
     out->data[i + 3] = img->data[i + 3];
   }
   return out;
@@ -91,8 +92,9 @@ Result<MeshScene> sceneFromAsset(std::shared_ptr<const LoadedAsset> asset, const
     const LoadedPart& p = asset->parts[std::size_t(inst.part)];
     const glm::mat4 placement(inst.world);
     if (!isValidPlacement(placement))
-      return badInput(asset->file, BadInput::kNonFinite, "the world matrix of " + (inst.node.empty() ? std::string("a node") : inst.node) +
-                                                             " is not a finite, invertible affine matrix in float");
+      return badInput(asset->file, BadInput::kNonFinite,
+                      "the world matrix of " + (inst.node.empty() ? std::string("a node") : inst.node) +
+                          " is not a finite, invertible affine matrix in float");
     int mesh = meshOf[std::size_t(inst.part)];
     if (glm::determinant(glm::dmat3(inst.world)) < 0) {
       if (mirroredMeshOf[std::size_t(inst.part)] < 0) {

@@ -32,7 +32,7 @@ struct MeshScene {
   // One line per part without texcoords ("FILE: part 2 'Body': no texcoords, bump
   // mapping left out"); every command prints them.
   std::vector<std::string> bumpLeftOut;
-  std::vector<int> drawPart;                 // scene.draws[i] draws asset->parts[drawPart[i]]
+  std::vector<int> drawPart;  // scene.draws[i] draws asset->parts[drawPart[i]]
   // The loader's warnings (LoadedAsset::warnings: what was skipped or replaced), one
   // line each; every command prints them, with or without --verbose.
   std::vector<std::string> warnings;

@@ -204,7 +204,8 @@ struct Key {
 };
 struct KeyHash {
   std::size_t operator()(const Key& k) const {
-    const std::uint64_t h = (std::uint64_t(std::uint32_t(k.v)) * 1000003u + std::uint32_t(k.vt)) * 1000003u + std::uint32_t(k.vn);  // wraps: unsigned
+    const std::uint64_t h = (std::uint64_t(std::uint32_t(k.v)) * 1000003u + std::uint32_t(k.vt)) * 1000003u +
+                            std::uint32_t(k.vn);  // wraps: unsigned
     return std::hash<std::uint64_t>()(h);
   }
 };
@@ -213,9 +214,8 @@ struct KeyHash {
 // alone in the MTL's directory, for the absolute Windows paths exporters write) or
 // does not decode is a warning and no texture; a texture over the size limit or a file
 // that cannot be read stays an error (`fatal`).
-std::optional<LoadedTexture> loadTexture(const std::string& file, const std::string& material, const char* keyword,
-                                         const std::string& name, const std::string& dir, const char* without,
-                                         std::vector<std::string>& warnings, Status& fatal) {
+std::optional<LoadedTexture> loadTexture(const std::string& file, const std::string& material, const char* keyword, const std::string& name,
+                                         const std::string& dir, const char* without, std::vector<std::string>& warnings, Status& fatal) {
   const std::string rel = portablePath(name);
   if (rel.empty()) return std::nullopt;
   std::string path = resolve(dir, rel);
@@ -260,8 +260,8 @@ Status loadMaterials(const std::string& file, const std::vector<tinyobj::materia
       lm.baseColor = loadTexture(file, m.name, "map_Kd", m.diffuse_texname, dirs[i], "no base colour texture", a.warnings, fatal);
       if (!fatal) return fatal;
       const bool norm = !m.normal_texname.empty();
-      auto t = loadTexture(file, m.name, norm ? "norm" : "bump", norm ? m.normal_texname : m.bump_texname, dirs[i],
-                           "default normal map", a.warnings, fatal);
+      auto t = loadTexture(file, m.name, norm ? "norm" : "bump", norm ? m.normal_texname : m.bump_texname, dirs[i], "default normal map",
+                           a.warnings, fatal);
       if (!fatal) return fatal;
       if (t && !norm && isGrey(*t->image)) {
         // A height map: gsbump's own height-to-normal conversion, -bm texels of relief.
@@ -345,15 +345,18 @@ Result<LoadedAsset> parseChecked(const std::string& file, const std::string& obj
       for (std::size_t c = 0; c < k; ++c) {
         const tinyobj::index_t& ix = m.indices[base + c];
         if (ix.vertex_index < 0 || std::size_t(ix.vertex_index) >= nv)
-          return badInput(file, BadInput::kIndexRange, face + ": vertex index " + std::to_string(static_cast<long long>(ix.vertex_index) + 1) +
-                                                           " but there are " + std::to_string(nv) + " vertices");
+          return badInput(file, BadInput::kIndexRange,
+                          face + ": vertex index " + std::to_string(static_cast<long long>(ix.vertex_index) + 1) + " but there are " +
+                              std::to_string(nv) + " vertices");
         if (ix.texcoord_index < 0) textured = false;
         else if (std::size_t(ix.texcoord_index) >= nt)
-          return badInput(file, BadInput::kIndexRange, face + ": texcoord index " + std::to_string(static_cast<long long>(ix.texcoord_index) + 1) +
-                                                           " but there are " + std::to_string(nt) + " texcoords");
+          return badInput(file, BadInput::kIndexRange,
+                          face + ": texcoord index " + std::to_string(static_cast<long long>(ix.texcoord_index) + 1) + " but there are " +
+                              std::to_string(nt) + " texcoords");
         if (ix.normal_index >= 0 && std::size_t(ix.normal_index) >= nn)
-          return badInput(file, BadInput::kIndexRange, face + ": normal index " + std::to_string(static_cast<long long>(ix.normal_index) + 1) +
-                                                           " but there are " + std::to_string(nn) + " normals");
+          return badInput(file, BadInput::kIndexRange,
+                          face + ": normal index " + std::to_string(static_cast<long long>(ix.normal_index) + 1) + " but there are " +
+                              std::to_string(nn) + " normals");
       }
       if (k < 3) {
         base += k;
@@ -411,8 +414,9 @@ Result<LoadedAsset> parseChecked(const std::string& file, const std::string& obj
   const auto [lines, points] = linesAndPoints(objText);
   if (a.parts.empty()) {
     if (lines + points > 0)
-      return badInput(file, BadInput::kNotTriangles, "no faces, only " + std::to_string(lines) + " line and " + std::to_string(points) +
-                                                         " point elements (l, p); only faces are drawn");
+      return badInput(file, BadInput::kNotTriangles,
+                      "no faces, only " + std::to_string(lines) + " line and " + std::to_string(points) +
+                          " point elements (l, p); only faces are drawn");
     return badInput(file, BadInput::kEmpty, "no faces");
   }
   if (lines + points > 0)
@@ -437,8 +441,8 @@ Result<LoadedAsset> parseChecked(const std::string& file, const std::string& obj
 
 }  // namespace
 
-Result<LoadedAsset> parseObj(const std::string& file, const std::string& objText, const std::string& mtlText,
-                             const std::string& baseDir, bool loadTextures) {
+Result<LoadedAsset> parseObj(const std::string& file, const std::string& objText, const std::string& mtlText, const std::string& baseDir,
+                             bool loadTextures) {
   if (Status st = checkEncoding(file, "the file", objText); !st) return st;
   if (Status st = checkEncoding(file, "the MTL text", mtlText); !st) return st;
   std::string obj = objText, mtl = mtlText;

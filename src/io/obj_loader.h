@@ -32,7 +32,7 @@ Result<LoadedAsset> loadObj(const std::string& path);
 // `objText` and `mtlText` already in memory (`mtlText` stands for all the files the
 // OBJ's `mtllib` lines name); textures are read relative to `baseDir` unless
 // `loadTextures` is false (then they are ignored). The fuzz target calls this.
-Result<LoadedAsset> parseObj(const std::string& file, const std::string& objText, const std::string& mtlText,
-                             const std::string& baseDir, bool loadTextures = true);
+Result<LoadedAsset> parseObj(const std::string& file, const std::string& objText, const std::string& mtlText, const std::string& baseDir,
+                             bool loadTextures = true);
 
 }  // namespace gsb::io

@@ -106,7 +106,8 @@ Result<std::vector<TangentRow>> parseTangentCsv(const std::string& text) {
     char kind[16] = {0};
     float x, y, z, w;
     int consumed = 0;
-    if (std::sscanf(line.c_str(), "%d,%15[a-z],%zu,%zu,%f,%f,%f,%f,%d%n", &r.part, kind, &r.index, &r.vertex, &x, &y, &z, &w, &r.flags, &consumed) != 9 ||
+    if (std::sscanf(line.c_str(), "%d,%15[a-z],%zu,%zu,%f,%f,%f,%f,%d%n", &r.part, kind, &r.index, &r.vertex, &x, &y, &z, &w, &r.flags,
+                    &consumed) != 9 ||
         std::size_t(consumed) != line.size() || (std::string(kind) != "corner" && std::string(kind) != "vertex"))
       return makeError(ErrorCode::kInvalidInput, "tangent CSV: line " + std::to_string(no) + " is malformed");
     r.corner = std::string(kind) == "corner";

@@ -69,7 +69,8 @@ class EglContext final : public GlContext {
 // Initialises `display` and makes a current 4.5 core context on it, or says why not.
 Result<std::unique_ptr<GlContext>> contextOn(EGLDisplay display, const std::string& what, bool debug) {
   EGLint major = 0, minor = 0;
-  if (!eglInitialize(display, &major, &minor)) return makeError(ErrorCode::kContextFailed, what + ": eglInitialize failed (" + eglErrorName(eglGetError()) + ")");
+  if (!eglInitialize(display, &major, &minor))
+    return makeError(ErrorCode::kContextFailed, what + ": eglInitialize failed (" + eglErrorName(eglGetError()) + ")");
   const auto fail = [&](const std::string& step) -> Status {
     const std::string msg = what + ": " + step + " (" + eglErrorName(eglGetError()) + ")";
     eglTerminate(display);
@@ -88,10 +89,14 @@ Result<std::unique_ptr<GlContext>> contextOn(EGLDisplay display, const std::stri
     if (!hasExtension(exts, "EGL_KHR_no_config_context")) return fail("no EGLConfig with EGL_OPENGL_BIT");
     config = EGL_NO_CONFIG_KHR;
   }
-  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
-                                   EGL_CONTEXT_MINOR_VERSION, 5,
-                                   EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                   EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE,
+  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                   4,
+                                   EGL_CONTEXT_MINOR_VERSION,
+                                   5,
+                                   EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                   EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                   EGL_CONTEXT_OPENGL_DEBUG,
+                                   debug ? EGL_TRUE : EGL_FALSE,
                                    EGL_NONE};
   EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
   if (ctx == EGL_NO_CONTEXT) return fail("eglCreateContext for OpenGL 4.5 core failed");
@@ -101,8 +106,8 @@ Result<std::unique_ptr<GlContext>> contextOn(EGLDisplay display, const std::stri
     eglTerminate(display);
     return makeError(ErrorCode::kContextFailed, msg);
   }
-  return std::unique_ptr<GlContext>(std::make_unique<EglContext>(
-      display, ctx, what + ", EGL " + std::to_string(major) + "." + std::to_string(minor)));
+  return std::unique_ptr<GlContext>(
+      std::make_unique<EglContext>(display, ctx, what + ", EGL " + std::to_string(major) + "." + std::to_string(minor)));
 }
 
 }  // namespace

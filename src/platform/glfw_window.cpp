@@ -29,11 +29,13 @@ struct GlfwWindow::Impl {
 
 Result<std::unique_ptr<GlfwWindow>> GlfwWindow::open(const WindowOptions& o) {
   if (!envSet("DISPLAY") && !envSet("WAYLAND_DISPLAY"))
-    return makeError(ErrorCode::kContextFailed, "demo: no display (DISPLAY is not set); use 'gsbump render' for headless images, or run the demo under xvfb-run");
+    return makeError(ErrorCode::kContextFailed,
+                     "demo: no display (DISPLAY is not set); use 'gsbump render' for headless images, or run the demo under xvfb-run");
   glfwSetErrorCallback(onError);
   g_lastError.clear();
   if (!glfwInit())
-    return makeError(ErrorCode::kContextFailed, "demo: no display could be opened (" + g_lastError + "); use 'gsbump render' for headless images");
+    return makeError(ErrorCode::kContextFailed,
+                     "demo: no display could be opened (" + g_lastError + "); use 'gsbump render' for headless images");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -99,8 +101,8 @@ GetProcAddressFn GlfwWindow::getProcAddress() const {
 
 std::string GlfwWindow::describe() const {
   const glm::ivec2 fb = framebufferSize();
-  return std::string("GLFW ") + glfwGetVersionString() + ", window " + std::to_string(impl_->width) + "x" +
-         std::to_string(impl_->height) + " (framebuffer " + std::to_string(fb.x) + "x" + std::to_string(fb.y) + ")";
+  return std::string("GLFW ") + glfwGetVersionString() + ", window " + std::to_string(impl_->width) + "x" + std::to_string(impl_->height) +
+         " (framebuffer " + std::to_string(fb.x) + "x" + std::to_string(fb.y) + ")";
 }
 
 void GlfwWindow::setHandlers(WindowHandlers handlers) { impl_->handlers = std::move(handlers); }

@@ -19,18 +19,25 @@ namespace gsb {
 
 // Key codes of the keys the demo uses that are not printable ASCII (GLFW's values).
 enum WindowKey : int {
-  kKeyEscape = 256, kKeyEnter = 257, kKeyTab = 258,
-  kKeyRight = 262, kKeyLeft = 263, kKeyDown = 264, kKeyUp = 265,
-  kKeyPageUp = 266, kKeyPageDown = 267,
-  kKeyKeypadSubtract = 333, kKeyKeypadAdd = 334,
+  kKeyEscape = 256,
+  kKeyEnter = 257,
+  kKeyTab = 258,
+  kKeyRight = 262,
+  kKeyLeft = 263,
+  kKeyDown = 264,
+  kKeyUp = 265,
+  kKeyPageUp = 266,
+  kKeyPageDown = 267,
+  kKeyKeypadSubtract = 333,
+  kKeyKeypadAdd = 334,
 };
 enum WindowMod : int { kModShift = 1, kModControl = 2, kModAlt = 4 };
 enum WindowButton : int { kButtonLeft = 0, kButtonRight = 1, kButtonMiddle = 2 };
 
 struct WindowHandlers {
-  std::function<void(int key, int mods)> key;                          // press and repeat
+  std::function<void(int key, int mods)> key;                            // press and repeat
   std::function<void(double dx, double dy, int button, int mods)> drag;  // pixels, a button held
-  std::function<void(double dy)> scroll;                               // wheel notches, + = away
+  std::function<void(double dy)> scroll;                                 // wheel notches, + = away
 };
 
 struct WindowOptions {

@@ -32,13 +32,19 @@ class OsmesaContext final : public GlContext {
 Result<std::unique_ptr<GlContext>> createOsmesaContext(const ContextOptions&) {
   // OSMesa has no debug-context attribute; KHR_debug output is enabled on the context
   // itself by the renderer (glEnable(GL_DEBUG_OUTPUT)).
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,         OSMESA_DEPTH_BITS, 24,
-                         OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                         OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         4,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         5,
+                         0};
   OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!ctx)
-    return makeError(ErrorCode::kContextFailed,
-                     "backend osmesa: OSMesaCreateContextAttribs failed for an OpenGL 4.5 core context");
+  if (!ctx) return makeError(ErrorCode::kContextFailed, "backend osmesa: OSMesaCreateContextAttribs failed for an OpenGL 4.5 core context");
   auto context = std::make_unique<OsmesaContext>(ctx);
   if (!context->makeCurrent()) return makeError(ErrorCode::kContextFailed, "backend osmesa: OSMesaMakeCurrent failed");
   return std::unique_ptr<GlContext>(std::move(context));

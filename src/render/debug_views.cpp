@@ -6,8 +6,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/reference_shading.h"
-#include "core/shared_defs.h"
 #include "core/shading.h"
+#include "core/shared_defs.h"
 #include "render/gl_program.h"
 
 namespace gsb {
@@ -80,12 +80,10 @@ GLuint uploadTexture(const ImageRGBA8& img) {
   return id;
 }
 
-
 }  // namespace
 
 std::string noFrameView(Path p) {
-  return "debug views: '" + std::string(pathName(p)) + "' has no per-triangle frame to show (" +
-         std::string(method(p).summary) + ")";
+  return "debug views: '" + std::string(pathName(p)) + "' has no per-triangle frame to show (" + std::string(method(p).summary) + ")";
 }
 
 DebugViews::~DebugViews() {
@@ -121,8 +119,7 @@ Result<ImageF> DebugViews::render(const Scene& scene, DebugView view, Path frame
   Result<GLuint> lines = view == DebugView::kTangentFrames ? program(true, frame, normalMap) : Result<GLuint>(GLuint(0));
   if (!lines.isOk()) return lines.status();
   FloatTarget target(width, height, GL_RGBA32F);
-  if (!target.complete())
-    return makeError(ErrorCode::kGlError, "debug view: RGBA32F framebuffer is incomplete");
+  if (!target.complete()) return makeError(ErrorCode::kGlError, "debug view: RGBA32F framebuffer is incomplete");
   std::vector<GLuint> textures;
   for (const Material& m : scene.materials) textures.push_back(normalMap && m.normalMap ? uploadTexture(*m.normalMap) : 0);
   std::vector<std::unique_ptr<DebugMesh>> meshes;

@@ -5,8 +5,7 @@
 namespace gsb {
 namespace {
 
-void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint id, GLenum severity, GLsizei length, const GLchar* message,
-                               const void* user) {
+void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint id, GLenum severity, GLsizei length, const GLchar* message, const void* user) {
   std::string text = "GL debug [id " + std::to_string(id) + (type == GL_DEBUG_TYPE_ERROR ? ", error" : "") + "] " +
                      std::string(message, length > 0 ? std::size_t(length) : std::char_traits<char>::length(message));
   static_cast<GlDebugLog*>(const_cast<void*>(user))->record(type == GL_DEBUG_TYPE_ERROR ? GL_DEBUG_SEVERITY_HIGH : severity, text);

@@ -139,8 +139,8 @@ Result<const Program*> ProgramCache::get(const VariantKey& key) {
   if (auto it = programs_.find(key); it != programs_.end()) return &it->second;
   std::vector<StageSpec> stages{{GL_VERTEX_SHADER, vertexEntry(key), vertexDefines(key)}};
   if (geometryEntry(key))
-    stages.push_back({GL_GEOMETRY_SHADER, geometryEntry(key),
-                      key.setup == Setup::kAttributePassthroughGs ? vertexDefines(key) : geometryDefines(key)});
+    stages.push_back(
+        {GL_GEOMETRY_SHADER, geometryEntry(key), key.setup == Setup::kAttributePassthroughGs ? vertexDefines(key) : geometryDefines(key)});
   stages.push_back({GL_FRAGMENT_SHADER, fragmentEntry(key), fragmentDefines(key)});
   Result<GLuint> prog = buildProgram(stages, "variant '" + describeVariant(key) + "'");
   if (!prog.isOk()) return prog.status();

@@ -28,8 +28,14 @@ namespace gsb {
 // kFeatureDisplace, set when the vertex stage displaces (the gs paths' geometry).
 // kGsUp is the 'tangent = up' geometry stage (lib/up_frame.glsl).
 enum class Setup : std::uint32_t {
-  kGsLengyel = 1, kGsKilgard = 2, kAttribute = 3, kVisibility = 4, kDerivative = 5, kAttributePassthroughGs = 6,
-  kShadowDepth = 7, kGsUp = 8
+  kGsLengyel = 1,
+  kGsKilgard = 2,
+  kAttribute = 3,
+  kVisibility = 4,
+  kDerivative = 5,
+  kAttributePassthroughGs = 6,
+  kShadowDepth = 7,
+  kGsUp = 8
 };
 
 // The setup of a method, from its registry row (core/path.h): attribute stage -> kAttribute;
@@ -68,10 +74,10 @@ static_assert(everyMethodHasASetup(), "a registry row's (stage, convention) has 
 // can show each one is caught by the frame check and the image check.
 enum class Fault : std::uint32_t {
   kNone = 0,
-  kFlipBitangent,   // B = -B
-  kNoGramSchmidt,   // T = normalize(dP/ds), not orthogonalised against N
-  kSwapTexcoords,   // corners 1 and 2 exchange texcoords in the setup
-  kNoNormalize,     // T = dP/ds - N (N.dP/ds), not normalised
+  kFlipBitangent,        // B = -B
+  kNoGramSchmidt,        // T = normalize(dP/ds), not orthogonalised against N
+  kSwapTexcoords,        // corners 1 and 2 exchange texcoords in the setup
+  kNoNormalize,          // T = dP/ds - N (N.dP/ds), not normalised
   kDisplaceNoHalfTexel,  // displaced scenes: the height map sampled without GL's half-texel offset
 };
 const char* faultName(Fault f);
@@ -85,11 +91,11 @@ struct VariantKey {
   std::uint32_t features;  // kFeature* | lightCountBits(n)
   bool capture = false;    // geometry stage also writes its frames to transform feedback
   Fault fault = Fault::kNone;
-  bool naive = false;      // gs, gs-kilgard, cpu: the published text as written instead of the robust formulation
+  bool naive = false;  // gs, gs-kilgard, cpu: the published text as written instead of the robust formulation
   // Bit fields of packed(), low to high; each value is checked to fit its field below.
   static constexpr int kFeatureBits = 16, kSetupBits = 4, kCaptureBits = 1, kFaultBits = 3, kNaiveBits = 1;
-  static constexpr int kSetupShift = kFeatureBits, kCaptureShift = kSetupShift + kSetupBits,
-                       kFaultShift = kCaptureShift + kCaptureBits, kNaiveShift = kFaultShift + kFaultBits;
+  static constexpr int kSetupShift = kFeatureBits, kCaptureShift = kSetupShift + kSetupBits, kFaultShift = kCaptureShift + kCaptureBits,
+                       kNaiveShift = kFaultShift + kFaultBits;
   std::uint32_t packed() const {
     return features | (std::uint32_t(setup) << kSetupShift) | (std::uint32_t(capture) << kCaptureShift) |
            (std::uint32_t(fault) << kFaultShift) | (std::uint32_t(naive) << kNaiveShift);

@@ -2,20 +2,20 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <cstddef>
+#include <map>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/displacement.h"
+#include "core/method_tangents.h"
 #include "core/placement.h"
+#include "core/shading.h"
 #include "core/shared_defs.h"
 #include "core/tangent_frame.h"
-#include "core/shading.h"
 #include "core/torus.h"
-#include "core/method_tangents.h"
 #include "render/gl_program.h"
 
 namespace gsb {
@@ -82,7 +82,8 @@ MeshUpload meshFor(const Scene& scene, const Draw& draw, Path path, Formulation 
     const Mesh& own = scene.meshes[std::size_t(draw.mesh)];
     MeshUpload up;
     up.vertices.reserve(own.vertexCount());
-    for (std::size_t v = 0; v < own.vertexCount(); ++v) up.vertices.push_back({own.positions[v], own.normals[v], own.texcoords[v], glm::vec4(0)});
+    for (std::size_t v = 0; v < own.vertexCount(); ++v)
+      up.vertices.push_back({own.positions[v], own.normals[v], own.texcoords[v], glm::vec4(0)});
     up.indices = own.indices;
     return up;
   }
@@ -108,8 +109,7 @@ MeshUpload meshFor(const Scene& scene, const Draw& draw, Path path, Formulation 
   }
   if (mt.perCorner)
     for (std::size_t c = 0; c < count; ++c) up.indices.push_back(std::uint32_t(c));
-  else
-    up.indices = m.indices;
+  else up.indices = m.indices;
   return up;
 }
 
@@ -238,7 +238,6 @@ class ShadowMap {
   GLuint depth_ = 0, fbo_ = 0;
 };
 
-
 namespace {
 
 void setVec3(GLint loc, glm::vec3 v) {
@@ -269,7 +268,8 @@ struct SceneTextures {
       glTextureStorage2D(cube, 1, GL_RGBA8, faces[0].width, faces[0].height);
       glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
       for (int f = 0; f < 6; ++f)
-        glTextureSubImage3D(cube, 0, 0, 0, f, faces[0].width, faces[0].height, 1, GL_RGBA, GL_UNSIGNED_BYTE, faces[std::size_t(f)].data.data());
+        glTextureSubImage3D(cube, 0, 0, 0, f, faces[0].width, faces[0].height, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                            faces[std::size_t(f)].data.data());
       glTextureParameteri(cube, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
       glTextureParameteri(cube, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
       glTextureParameteri(cube, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -288,7 +288,6 @@ struct SceneTextures {
     if (height) height->bind();
   }
 };
-
 
 // Uniforms shared by every draw of a pass, then those of one draw (only those the
 // variant kept: a location of -1 is a feature the scene left out).
@@ -351,8 +350,8 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GetProcAddressFn getProc, boo
   const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(getProc));
   if (version == 0) return makeError(ErrorCode::kContextFailed, "could not load OpenGL entry points through the context");
   if (GLAD_VERSION_MAJOR(version) < 4 || (GLAD_VERSION_MAJOR(version) == 4 && GLAD_VERSION_MINOR(version) < 5))
-    return makeError(ErrorCode::kContextFailed, "the context offers OpenGL " + std::to_string(GLAD_VERSION_MAJOR(version)) +
-                                                    "." + std::to_string(GLAD_VERSION_MINOR(version)) + "; gsbump needs 4.5 core");
+    return makeError(ErrorCode::kContextFailed, "the context offers OpenGL " + std::to_string(GLAD_VERSION_MAJOR(version)) + "." +
+                                                    std::to_string(GLAD_VERSION_MINOR(version)) + "; gsbump needs 4.5 core");
   std::unique_ptr<Renderer> r(new Renderer());
   r->info_ = {glString(GL_VENDOR), glString(GL_RENDERER), glString(GL_VERSION)};
   if (debugOutput) r->debug_.install();
@@ -455,8 +454,7 @@ ImageF PreparedPass::read() const {
   return out;
 }
 
-Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path path, int width, int height,
-                                                         const SetupOptions& setup) {
+Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path path, int width, int height, const SetupOptions& setup) {
   if (Status st = pathAvailable(scene, path); !st) return st;
   if (Status st = setupAllowed(path, setup); !st) return st;
   if (Status st = checkSize(width, height); !st) return st;
@@ -551,8 +549,8 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
     std::string captured;
     for (const Method& m : kMethods)
       if (m.capture) captured += (captured.empty() ? "" : ", ") + std::string(m.name);
-    return makeError(ErrorCode::kUsage, "frame capture reads the geometry stage: " + captured + " only, not '" +
-                                            std::string(pathName(path)) + "'");
+    return makeError(ErrorCode::kUsage,
+                     "frame capture reads the geometry stage: " + captured + " only, not '" + std::string(pathName(path)) + "'");
   }
   VariantKey key = variantFor(scene, path, setup);
   key.capture = true;
@@ -613,8 +611,8 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
       glDeleteQueries(1, &query);
       glDisable(GL_RASTERIZER_DISCARD);
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      return makeError(ErrorCode::kGlError, "frame capture wrote " + std::to_string(written) + " triangles, expected " +
-                                                std::to_string(m.triangleCount()));
+      return makeError(ErrorCode::kGlError,
+                       "frame capture wrote " + std::to_string(written) + " triangles, expected " + std::to_string(m.triangleCount()));
     }
     std::vector<CapturedCorner> draw(corners);
     for (std::size_t c = 0; c < corners; ++c) {

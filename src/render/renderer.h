@@ -15,8 +15,8 @@
 
 #include "core/frame_check.h"
 #include "core/image.h"
-#include "core/reference_shading.h"
 #include "core/path.h"
+#include "core/reference_shading.h"
 #include "core/scene.h"
 #include "core/status.h"
 #include "platform/context.h"
@@ -50,10 +50,10 @@ class PreparedPass {
   ~PreparedPass();
   PreparedPass(const PreparedPass&) = delete;
   PreparedPass& operator=(const PreparedPass&) = delete;
-  void draw() const;    // one frame into the pass's RGBA32F target (no readback, no finish)
+  void draw() const;         // one frame into the pass's RGBA32F target (no readback, no finish)
   double timedDraw() const;  // glFinish, draw, glFinish: wall milliseconds of one frame
-  ImageF read() const;  // the target's pixels, row 0 = bottom
-  double setupMs = 0;   // CPU frame work (tangents for the attribute paths) + upload, glFinish to glFinish
+  ImageF read() const;       // the target's pixels, row 0 = bottom
+  double setupMs = 0;        // CPU frame work (tangents for the attribute paths) + upload, glFinish to glFinish
 
  private:
   friend class Renderer;
@@ -79,8 +79,7 @@ class Renderer {
   // context's limits, or `setup` asks for a naive formulation or a fault the method's
   // registry row does not have; kShaderFailed/kGlError on GL trouble.
   Result<ImageF> render(const Scene& scene, Path path, int width, int height, const SetupOptions& setup = {});
-  Result<std::unique_ptr<PreparedPass>> prepare(const Scene& scene, Path path, int width, int height,
-                                                const SetupOptions& setup = {});
+  Result<std::unique_ptr<PreparedPass>> prepare(const Scene& scene, Path path, int width, int height, const SetupOptions& setup = {});
 
   // The visibility pass of the CPU reference: same camera and depth test as render().
   Result<VisibilityBuffer> renderVisibility(const Scene& scene, int width, int height);

@@ -28,7 +28,8 @@ Status expand(std::string_view file, std::vector<std::string>& seen, std::string
     const std::string_view key = "#include \"";
     if (line.rfind(key, 0) == 0) {
       const std::size_t end = line.find('"', key.size());
-      if (end == std::string::npos) return makeError(ErrorCode::kInternal, std::string(file) + ":" + std::to_string(lineNo) + ": malformed #include");
+      if (end == std::string::npos)
+        return makeError(ErrorCode::kInternal, std::string(file) + ":" + std::to_string(lineNo) + ": malformed #include");
       if (Status st = expand(line.substr(key.size(), end - key.size()), seen, out); !st) return st;
       out += "#line " + std::to_string(lineNo + 1) + " " + std::to_string(fileIndex) + "\n";
       continue;

@@ -19,7 +19,7 @@
 namespace gsb {
 
 struct EmbeddedShader {
-  const char* name;    // path relative to shaders/, e.g. "lib/shading.glsl"
+  const char* name;  // path relative to shaders/, e.g. "lib/shading.glsl"
   const char* source;
 };
 extern const EmbeddedShader kEmbeddedShaders[];

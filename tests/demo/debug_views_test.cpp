@@ -168,16 +168,15 @@ TEST(DemoControls, TheDefaultOrbitIsTheSceneCamera) {
 
 TEST(DemoControls, EveryBoundKeyChangesTheState) {
   // Keys as the window delivers them; each one must leave a different state behind.
-  const int keys[] = {'H', 'T', 'S', 'P', 'C', 'B', ']', '[', 'V', '3', kKeyLeft, kKeyRight, kKeyUp, kKeyDown,
-                      '=', '-', kKeyPageUp, kKeyPageDown, 'J', 'L', 'I', 'K', 'U', 'O', 'Q'};
+  const int keys[] = {'H',      'T', 'S', 'P',        'C',          'B', ']', '[', 'V', '3', kKeyLeft, kKeyRight, kKeyUp,
+                      kKeyDown, '=', '-', kKeyPageUp, kKeyPageDown, 'J', 'L', 'I', 'K', 'U', 'O',      'Q'};
   for (int key : keys) {
     DemoState s = stateFor("torus");
     const DemoState before = s;
     ASSERT_TRUE(demoKey(s, key, 0)) << key;
     const bool changed = s.help != before.help || s.overlay != before.overlay || s.quit != before.quit || s.scene != before.scene ||
-                         s.path != before.path || s.diffPath != before.diffPath || s.bump != before.bump ||
-                         s.strength != before.strength || s.view != before.view || s.view3d.orbit.has_value() ||
-                         s.view3d.light.has_value();
+                         s.path != before.path || s.diffPath != before.diffPath || s.bump != before.bump || s.strength != before.strength ||
+                         s.view != before.view || s.view3d.orbit.has_value() || s.view3d.light.has_value();
     EXPECT_TRUE(changed) << "key " << key;
   }
   DemoState s;

@@ -114,7 +114,8 @@ int main(int argc, char** argv) {
     for (int y = 0; y < a.height; ++y)
       for (int x = 0; x < a.width; ++x) {
         if (x <= maxX && y >= minY) continue;
-        for (int c = 0; c < 3; ++c) worstOutside = std::max(worstOutside, channelDiff(a, b, (std::size_t(y) * a.width + x) * 4 + std::size_t(c)));
+        for (int c = 0; c < 3; ++c)
+          worstOutside = std::max(worstOutside, channelDiff(a, b, (std::size_t(y) * a.width + x) * 4 + std::size_t(c)));
       }
     const int boxW = maxX + 1, boxH = a.height - minY;
     const bool ok = worstOutside <= 1 && boxH < a.height;

@@ -68,7 +68,11 @@ TEST_F(GpuTest, DisplacedScenesPassTheEquivalenceChecks) {
       EXPECT_TRUE(c->pass()) << name << " " << check << " max/budget " << c->maxErrorOverBudget();
     }
     // Not vacuous: the displaced surface is not the flat one.
-    const Scene flat = scene(name, [&] { SceneOptions o; o.tess = displaced(0, {48, 48}).tess; return o; }());
+    const Scene flat = scene(name, [&] {
+      SceneOptions o;
+      o.tess = displaced(0, {48, 48}).tess;
+      return o;
+    }());
     auto img = renderer_->render(s, Path::kGs, 128, 128), base = renderer_->render(flat, Path::kGs, 128, 128);
     ASSERT_TRUE(img.isOk() && base.isOk());
     EXPECT_GT(compareImages(img.value(), base.value(), 0.01).pixelsOverTolerance, 100);

@@ -54,7 +54,12 @@ TEST_P(Equivalence, FramesAndPixelsStayWithinTheirBudgets) {
     std::printf("%s %s: max error / budget %.3g\n", GetParam(), name, c->maxErrorOverBudget());
   }
   const BudgetCheck* frames = findCheck(r.value(), "frames:gs");
-  EXPECT_EQ(frames->frames.corners, 3 * [&] { std::size_t t = 0; for (const Draw& d : s.draws) t += s.meshes[std::size_t(d.mesh)].triangleCount(); return t; }());
+  EXPECT_EQ(
+      frames->frames.corners, 3 * [&] {
+        std::size_t t = 0;
+        for (const Draw& d : s.draws) t += s.meshes[std::size_t(d.mesh)].triangleCount();
+        return t;
+      }());
   EXPECT_GT(findCheck(r.value(), "pixels:gs:reference")->pixels.covered, std::size_t(kSize * kSize / 5));
 }
 
@@ -70,8 +75,8 @@ TEST_F(GpuTest, BudgetsAreNotVacuous) {
   };
   auto r = runComparison(*renderer_, scene("torus"), kSize, kSize);
   ASSERT_TRUE(r.isOk()) << r.status().message;
-  for (const Documented& d : {Documented{"frames:gs", 0.176, 5e-4}, Documented{"pixels:gs:cpu", 0.0483, 5e-5},
-                              Documented{"pixels:gs:reference", 0.136, 5e-4}}) {
+  for (const Documented& d :
+       {Documented{"frames:gs", 0.176, 5e-4}, Documented{"pixels:gs:cpu", 0.0483, 5e-5}, Documented{"pixels:gs:reference", 0.136, 5e-4}}) {
     const BudgetCheck* c = findCheck(r.value(), d.check);
     ASSERT_NE(c, nullptr) << d.check;
     std::printf("torus %s: max error / budget %.6g (docs/equivalence.md: %.3g)\n", d.check, c->maxErrorOverBudget(), d.ratio);
@@ -79,8 +84,7 @@ TEST_F(GpuTest, BudgetsAreNotVacuous) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllScenes, Equivalence,
-                         ::testing::Values("brick-wall", "two-planes", "torus", "instances", "sheared"),
+INSTANTIATE_TEST_SUITE_P(AllScenes, Equivalence, ::testing::Values("brick-wall", "two-planes", "torus", "instances", "sheared"),
                          [](const ::testing::TestParamInfo<const char*>& p) {
                            std::string n = p.param;
                            for (char& c : n) c = c == '-' ? '_' : c;
@@ -124,8 +128,8 @@ TEST_F(GpuTest, GsEqualsCpuWhereTheStagesInterpolateDifferently) {
   // The allowance is local: where no weight is near a rounding boundary the pixel keeps
   // the float32 budget of sec. 3 (44% of the covered pixels here, docs/equivalence.md).
   const std::vector<double>& budget = r->checkBudget.at("pixels:gs:cpu");
-  const std::size_t tight =
-      std::size_t(std::count_if(budget.begin(), budget.end(), [&](double b) { return b > 0 && b <= 10 * p.diff.tolerance; }));
+  const std::size_t tight = std::size_t(
+      std::count_if(budget.begin(), budget.end(), [&](double b) { return b > 0 && b <= 10 * p.diff.tolerance; }));
   EXPECT_GT(double(tight), 0.25 * double(c->pixels.covered));
 }
 

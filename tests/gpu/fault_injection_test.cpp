@@ -39,15 +39,15 @@ TEST_P(FaultInjection, FrameCheckAndImageChecksFail) {
   // The reference image carries 8-bit texture filtering precision (half an LSB of the
   // normal map, docs/equivalence.md sec. 6), so a frame error of a few degrees that
   // only tilts T out of the tangent plane can hide under it; frames and gs:cpu see it.
-  EXPECT_EQ(reference->pass(), !fc.referenceSees) << faultName(fc.fault) << ": gs vs reference image check, max error/budget "
-                                                  << reference->maxErrorOverBudget();
+  EXPECT_EQ(reference->pass(), !fc.referenceSees)
+      << faultName(fc.fault) << ": gs vs reference image check, max error/budget " << reference->maxErrorOverBudget();
   EXPECT_FALSE(r->pass());
   // The untouched gs-kilgard side must still pass: the checks blame the faulty path only.
   EXPECT_TRUE(findCheck(r.value(), "frames:gs-kilgard")->pass());
   const std::string where = fc.tess.x > 0 ? std::string(fc.scene) + " " + std::to_string(fc.tess.x) + "x" + std::to_string(fc.tess.y)
                                           : std::string(fc.scene);
-  std::printf("%s on %s: first failure: %s; %zu/%zu corners and %zu/%zu pixels over budget\n", faultName(fc.fault),
-              where.c_str(), frames->frames.firstFailure.c_str(), frames->frames.cornersOverBudget, frames->frames.corners,
+  std::printf("%s on %s: first failure: %s; %zu/%zu corners and %zu/%zu pixels over budget\n", faultName(fc.fault), where.c_str(),
+              frames->frames.firstFailure.c_str(), frames->frames.cornersOverBudget, frames->frames.corners,
               pixels->pixels.pixelsOverBudget, pixels->pixels.covered);
 }
 

@@ -32,8 +32,7 @@ struct TwinInputs {
 };
 
 // kilgard: gs-kilgard (else gs); naive: GSB_NAIVE.
-inline TwinCorner geometryStageTwin(const TwinInputs& in, int corner, bool kilgard, bool naive,
-                                    TwinFault fault = TwinFault::kNone) {
+inline TwinCorner geometryStageTwin(const TwinInputs& in, int corner, bool kilgard, bool naive, TwinFault fault = TwinFault::kNone) {
   TwinCorner out;
   FrameRows<float> f;
   const glm::vec3 nIn = in.n[std::size_t(corner)];

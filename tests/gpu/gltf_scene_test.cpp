@@ -24,9 +24,12 @@ io::MeshScene nodeScene() {
   const std::string nodes =
       "{\"name\":\"left\",\"mesh\":0,\"translation\":[-2,0,0]},"
       "{\"name\":\"mirror\",\"mesh\":0,\"translation\":[2,0,0],\"scale\":[-1,2,1]},"
-      "{\"name\":\"parent\",\"rotation\":[" + std::to_string(s) + ",0,0," + std::to_string(s) + "],\"children\":[3]},"
+      "{\"name\":\"parent\",\"rotation\":[" +
+      std::to_string(s) + ",0,0," + std::to_string(s) +
+      "],\"children\":[3]},"
       "{\"name\":\"child\",\"mesh\":0,\"translation\":[0,0,1]}";
-  const std::string json = g.json("\"meshes\":[{\"primitives\":[" + prim + "]}],\"nodes\":[" + nodes + "],\"scene\":0,\"scenes\":[{\"nodes\":[0,1,2]}]");
+  const std::string json = g.json("\"meshes\":[{\"primitives\":[" + prim + "]}],\"nodes\":[" + nodes +
+                                  "],\"scene\":0,\"scenes\":[{\"nodes\":[0,1,2]}]");
   auto a = io::parseGltf("nodes.gltf", json, false, "");
   EXPECT_TRUE(a.isOk()) << a.status().message;
   auto ms = io::sceneFromAsset(std::make_shared<const io::LoadedAsset>(std::move(a.value())), {});

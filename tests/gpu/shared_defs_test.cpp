@@ -81,8 +81,7 @@ TEST_F(GpuTest, SharedDefinitionsAreTheSameInGlslAndCpp) {
     EXPECT_EQ(glsl[i], std::bit_cast<std::uint32_t>(float(v)))
         << kSharedReals[i].name << ": GLSL " << std::bit_cast<float>(glsl[i]) << ", C++ " << v;
   }
-  for (std::size_t i = 0; i < kInts; ++i)
-    EXPECT_EQ(glsl[kReals + i], std::uint32_t(kSharedInts[i].value)) << kSharedInts[i].name;
+  for (std::size_t i = 0; i < kInts; ++i) EXPECT_EQ(glsl[kReals + i], std::uint32_t(kSharedInts[i].value)) << kSharedInts[i].name;
 }
 
 // The capture record: the byte offsets the geometry stage declares, from GL's own
@@ -101,9 +100,12 @@ TEST_F(GpuTest, CaptureRecordLayoutIsTheSameInGlslAndCpp) {
                              "capture layout test");
     ASSERT_TRUE(prog.isOk()) << prog.status().message;
     const CaptureLayout layout = captureLayout(std::size_t(lights));
-    const std::pair<const char*, std::size_t> fields[] = {{"cap_t", layout.t},           {"cap_b", layout.b},
-                                                          {"cap_n", layout.n},           {"cap_viewTs", layout.viewTs},
-                                                          {"cap_lightTs[0]", layout.lightTs}, {"cap_flags", layout.flags},
+    const std::pair<const char*, std::size_t> fields[] = {{"cap_t", layout.t},
+                                                          {"cap_b", layout.b},
+                                                          {"cap_n", layout.n},
+                                                          {"cap_viewTs", layout.viewTs},
+                                                          {"cap_lightTs[0]", layout.lightTs},
+                                                          {"cap_flags", layout.flags},
                                                           {"cap_position", layout.position}};
     for (const auto& [name, offset] : fields) {
       const GLuint index = glGetProgramResourceIndex(prog.value(), GL_TRANSFORM_FEEDBACK_VARYING, name);

@@ -144,11 +144,11 @@ TwinFlags kilgardTwinFlags(const Mesh& m) {
   TwinFlags t;
   for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
     const auto v = [&](int k) { return m.indices[3 * tri + std::size_t(k)]; };
-    const RobustTriangle<float> rf = robustTriangle<float>(m.positions[v(0)], m.positions[v(1)], m.positions[v(2)],
-                                                           m.texcoords[v(0)], m.texcoords[v(1)], m.texcoords[v(2)]);
-    const RobustTriangle<double> rd = robustTriangle<double>(
-        glm::dvec3(m.positions[v(0)]), glm::dvec3(m.positions[v(1)]), glm::dvec3(m.positions[v(2)]),
-        glm::dvec2(m.texcoords[v(0)]), glm::dvec2(m.texcoords[v(1)]), glm::dvec2(m.texcoords[v(2)]));
+    const RobustTriangle<float> rf = robustTriangle<float>(m.positions[v(0)], m.positions[v(1)], m.positions[v(2)], m.texcoords[v(0)],
+                                                           m.texcoords[v(1)], m.texcoords[v(2)]);
+    const RobustTriangle<double> rd = robustTriangle<double>(glm::dvec3(m.positions[v(0)]), glm::dvec3(m.positions[v(1)]),
+                                                             glm::dvec3(m.positions[v(2)]), glm::dvec2(m.texcoords[v(0)]),
+                                                             glm::dvec2(m.texcoords[v(1)]), glm::dvec2(m.texcoords[v(2)]));
     for (int k = 0; k < 3; ++k) {
       t.f.push_back(robustKilgardFrame<float>(m.normals[v(k)], rf).flags);
       t.d.push_back(robustKilgardFrame<double>(glm::dvec3(m.normals[v(k)]), rd).flags);

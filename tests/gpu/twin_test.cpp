@@ -157,9 +157,8 @@ constexpr std::uint64_t kSweepSeed = 20070125;  // fixed: the same triangles on 
 constexpr std::size_t kSweepTriangles = 20000;
 
 void report(const char* what, bool kilgard, bool naive, const TwinStats& st) {
-  std::printf("twin %s %s: %zu corners, %zu compared, %zu bit-identical, max %.3g ulp%s%s\n", what,
-              variantName(kilgard, naive), st.corners, st.compared, st.identical, st.maxUlp,
-              st.worst.empty() ? "" : " at ", st.worst.c_str());
+  std::printf("twin %s %s: %zu corners, %zu compared, %zu bit-identical, max %.3g ulp%s%s\n", what, variantName(kilgard, naive), st.corners,
+              st.compared, st.identical, st.maxUlp, st.worst.empty() ? "" : " at ", st.worst.c_str());
 }
 
 // What every comparison must show, whatever the ulps: the same robust fallback at every

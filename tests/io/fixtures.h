@@ -15,9 +15,7 @@
 
 namespace gsb::fixtures {
 
-inline void writeFile(const std::filesystem::path& p, const std::string& bytes) {
-  std::ofstream(p, std::ios::binary) << bytes;
-}
+inline void writeFile(const std::filesystem::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
 inline std::string replaceOnce(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
@@ -30,7 +28,8 @@ inline std::string png(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_
   std::vector<std::uint8_t> px(std::size_t(w) * h * 4);
   for (std::size_t i = 0; i < px.size(); i += 4) px[i] = r, px[i + 1] = g, px[i + 2] = b, px[i + 3] = a;
   std::string out;
-  stbi_write_png_to_func([](void* ctx, void* data, int size) { static_cast<std::string*>(ctx)->append(static_cast<char*>(data), std::size_t(size)); },
+  stbi_write_png_to_func([](void* ctx, void* data,
+                            int size) { static_cast<std::string*>(ctx)->append(static_cast<char*>(data), std::size_t(size)); },
                          &out, w, h, 4, px.data(), w * 4);
   return out;
 }
@@ -71,10 +70,13 @@ inline std::string quadJson(const std::string& bufferUri, bool material = false,
   if (bufferUri == "data") uri = ",\"uri\":\"data:application/octet-stream;base64," + io::base64(buf) + "\"";
   else if (!bufferUri.empty()) uri = ",\"uri\":\"" + bufferUri + "\"";
   std::string j = "{\"asset\":{\"version\":\"2.0\"},";
-  j += "\"meshes\":[{\"name\":\"quad\",\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1,\"TEXCOORD_0\":2,\"TANGENT\":3},\"indices\":4,\"mode\":4";
+  j += "\"meshes\":[{\"name\":\"quad\",\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1,\"TEXCOORD_0\":2,\"TANGENT\":3},"
+       "\"indices\":4,\"mode\":4";
   j += material ? ",\"material\":0}]}]," : "}]}],";
   if (material)
-    j += "\"materials\":[{\"name\":\"m\",\"normalTexture\":{\"index\":0,\"scale\":0.5}}],\"textures\":[{\"source\":0}],\"images\":[{\"uri\":\"" + imageUri + "\"}],";
+    j += "\"materials\":[{\"name\":\"m\",\"normalTexture\":{\"index\":0,\"scale\":0.5}}],\"textures\":[{\"source\":0}],\"images\":[{"
+         "\"uri\":\"" +
+         imageUri + "\"}],";
   j += "\"buffers\":[{\"byteLength\":204" + uri + "}],";
   j += "\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":48},{\"buffer\":0,\"byteOffset\":48,\"byteLength\":48},"
        "{\"buffer\":0,\"byteOffset\":96,\"byteLength\":32},{\"buffer\":0,\"byteOffset\":128,\"byteLength\":64},"
@@ -117,8 +119,8 @@ inline std::string quadGlb() { return glb(quadJson(""), quadBuffer()); }
 inline std::string mirroredObj() {
   return "# two UV islands, mirrored at x = 0\n"
          "v -1 -1 0\nv 0 -1 0\nv 0 1 0\nv -1 1 0\nv 1 -1 0\nv 1 1 0\n"
-         "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"   // left island
-         "vt 1 0\nvt 0 0\nvt 0 1\nvt 1 1\n"   // right island: u runs towards -x
+         "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"  // left island
+         "vt 1 0\nvt 0 0\nvt 0 1\nvt 1 1\n"  // right island: u runs towards -x
          "vn 0 0 1\n"
          "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n"
          "f 2/5/1 5/6/1 6/7/1\nf 2/5/1 6/7/1 3/8/1\n";

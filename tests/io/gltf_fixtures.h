@@ -43,7 +43,8 @@ struct GltfBuilder {
                     (stride ? ",\"byteStride\":" + std::to_string(stride) : "") + "}");
     bin += bytes;
     accessors.push_back("{\"bufferView\":" + std::to_string(views.size() - 1) + ",\"componentType\":" + std::to_string(componentType) +
-                        ",\"count\":" + std::to_string(count) + ",\"type\":\"" + type + "\"" + (normalized ? ",\"normalized\":true" : "") + "}");
+                        ",\"count\":" + std::to_string(count) + ",\"type\":\"" + type + "\"" + (normalized ? ",\"normalized\":true" : "") +
+                        "}");
     return int(accessors.size()) - 1;
   }
   int floats(const std::vector<float>& v, const std::string& type) { return add(v, kFloat, type); }
@@ -54,9 +55,9 @@ struct GltfBuilder {
   std::string json(const std::string& members) const {
     std::string b = bin;
     while (b.size() % 4) b += '\0';
-    return "{\"asset\":{\"version\":\"2.0\"}," + members + (members.empty() ? "" : ",") + "\"buffers\":[{\"byteLength\":" + std::to_string(b.size()) +
-           ",\"uri\":\"data:application/octet-stream;base64," + io::base64(b) + "\"}],\"bufferViews\":[" + joined(views) + "],\"accessors\":[" +
-           joined(accessors) + "]}";
+    return "{\"asset\":{\"version\":\"2.0\"}," + members + (members.empty() ? "" : ",") +
+           "\"buffers\":[{\"byteLength\":" + std::to_string(b.size()) + ",\"uri\":\"data:application/octet-stream;base64," + io::base64(b) +
+           "\"}],\"bufferViews\":[" + joined(views) + "],\"accessors\":[" + joined(accessors) + "]}";
   }
 };
 

@@ -42,7 +42,8 @@ void expectError(const Result<LoadedAsset>& a, BadInput kind, const std::string&
 std::string quadScene(const std::string& nodes, const std::string& scenes = "") {
   GltfBuilder g;
   const std::string prim = quadPrimitive(g);
-  return g.json("\"meshes\":[{\"name\":\"quad\",\"primitives\":[" + prim + "]}],\"nodes\":[" + nodes + "]" + (scenes.empty() ? "" : "," + scenes));
+  return g.json("\"meshes\":[{\"name\":\"quad\",\"primitives\":[" + prim + "]}],\"nodes\":[" + nodes + "]" +
+                (scenes.empty() ? "" : "," + scenes));
 }
 
 // ------------------------------------------------------------ scene graph
@@ -66,8 +67,10 @@ TEST(GltfScene, ParentRotationComposesOverChildTrs) {
   // Parent: 90 degrees about +Z, then translated by (10,0,0). Child: scaled by 2, then
   // translated by (1,0,0). world = parent * child, local = T * R * S.
   const double s = std::sqrt(0.5);
-  const std::string parent = "{\"name\":\"parent\",\"rotation\":[0,0," + std::to_string(s) + "," + std::to_string(s) + "],\"translation\":[10,0,0],\"children\":[1]}";
-  auto a = load(quadScene(parent + ",{\"name\":\"child\",\"mesh\":0,\"scale\":[2,2,2],\"translation\":[1,0,0]}", "\"scenes\":[{\"nodes\":[0]}]"));
+  const std::string parent = "{\"name\":\"parent\",\"rotation\":[0,0," + std::to_string(s) + "," + std::to_string(s) +
+                             "],\"translation\":[10,0,0],\"children\":[1]}";
+  auto a = load(
+      quadScene(parent + ",{\"name\":\"child\",\"mesh\":0,\"scale\":[2,2,2],\"translation\":[1,0,0]}", "\"scenes\":[{\"nodes\":[0]}]"));
   ASSERT_TRUE(a.isOk()) << a.status().message;
   ASSERT_EQ(a->instances.size(), 1u);
   const LoadedInstance& i = a->instances[0];
@@ -90,7 +93,8 @@ TEST(GltfScene, NegativeScaleKeepsItsDeterminant) {
 TEST(GltfScene, MatrixEqualsTheSameTrs) {
   // T (5,6,7) * R (90 degrees about Z) * S (2,3,4), column-major.
   const double s = std::sqrt(0.5);
-  const std::string trs = "{\"mesh\":0,\"translation\":[5,6,7],\"rotation\":[0,0," + std::to_string(s) + "," + std::to_string(s) + "],\"scale\":[2,3,4]}";
+  const std::string trs = "{\"mesh\":0,\"translation\":[5,6,7],\"rotation\":[0,0," + std::to_string(s) + "," + std::to_string(s) +
+                          "],\"scale\":[2,3,4]}";
   const std::string mat = "{\"mesh\":0,\"matrix\":[0,2,0,0, -3,0,0,0, 0,0,4,0, 5,6,7,1]}";
   auto a = load(quadScene(trs + "," + mat, "\"scenes\":[{\"nodes\":[0,1]}]"));
   ASSERT_TRUE(a.isOk()) << a.status().message;
@@ -107,8 +111,9 @@ TEST(GltfScene, NonAffineMatrixIsRefused) {
 // Node 0 (x = 1) in scene 0, node 1 (x = 2) in scene 1, node 2 (x = 3, child of node 3
 // at x = 100) in neither; node 3 has no mesh.
 std::string twoScenes(const std::string& defaultScene, bool scenes = true) {
-  const std::string nodes = "{\"name\":\"n0\",\"mesh\":0,\"translation\":[1,0,0]},{\"name\":\"n1\",\"mesh\":0,\"translation\":[2,0,0]},"
-                            "{\"name\":\"n2\",\"mesh\":0,\"translation\":[3,0,0]},{\"name\":\"n3\",\"translation\":[100,0,0],\"children\":[2]}";
+  const std::string nodes =
+      "{\"name\":\"n0\",\"mesh\":0,\"translation\":[1,0,0]},{\"name\":\"n1\",\"mesh\":0,\"translation\":[2,0,0]},"
+      "{\"name\":\"n2\",\"mesh\":0,\"translation\":[3,0,0]},{\"name\":\"n3\",\"translation\":[100,0,0],\"children\":[2]}";
   return quadScene(nodes, scenes ? defaultScene + "\"scenes\":[{\"nodes\":[0]},{\"nodes\":[1,3]}]" : "");
 }
 
@@ -153,7 +158,8 @@ TEST(GltfScene, MeshNoNodeUsesIsNotLoaded) {
   GltfBuilder g;
   const std::string p0 = quadPrimitive(g);
   // Mesh 1 is broken (a missing accessor) but drawn by no node: it is never read.
-  auto a = load(g.json("\"meshes\":[{\"primitives\":[" + p0 + "]},{\"primitives\":[{\"attributes\":{\"POSITION\":99}}]}],"
+  auto a = load(g.json("\"meshes\":[{\"primitives\":[" + p0 +
+                       "]},{\"primitives\":[{\"attributes\":{\"POSITION\":99}}]}],"
                        "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]"));
   ASSERT_TRUE(a.isOk()) << a.status().message;
   EXPECT_EQ(a->parts.size(), 1u);
@@ -161,17 +167,19 @@ TEST(GltfScene, MeshNoNodeUsesIsNotLoaded) {
 }
 
 TEST(GltfScene, SceneThatDrawsNothingIsEmpty) {
-  expectError(load(quadScene("{\"name\":\"empty\"}", "\"scenes\":[{\"nodes\":[0]}]")), BadInput::kEmpty, "scene 0 draws no mesh (1 mesh is used by no node");
+  expectError(load(quadScene("{\"name\":\"empty\"}", "\"scenes\":[{\"nodes\":[0]}]")), BadInput::kEmpty,
+              "scene 0 draws no mesh (1 mesh is used by no node");
 }
 
 TEST(GltfScene, CyclesAndSharedChildrenAreRefused) {
   expectError(load(quadScene("{\"mesh\":0,\"children\":[1]},{\"children\":[0]}")), BadInput::kSchema, "cycle");
   // A cycle below a proper root.
-  expectError(load(quadScene("{\"mesh\":0,\"children\":[1]},{\"children\":[2]},{\"children\":[1]}", "\"scenes\":[{\"nodes\":[0]}]")), BadInput::kSchema,
-              "twice");
+  expectError(load(quadScene("{\"mesh\":0,\"children\":[1]},{\"children\":[2]},{\"children\":[1]}", "\"scenes\":[{\"nodes\":[0]}]")),
+              BadInput::kSchema, "twice");
   expectError(load(quadScene("{\"mesh\":0},{\"children\":[2]},{\"children\":[1]}")), BadInput::kSchema, "cycle through node");
   expectError(load(quadScene("{\"mesh\":0,\"children\":[0]}")), BadInput::kSchema, "itself");
-  expectError(load(quadScene("{\"children\":[2]},{\"children\":[2]},{\"mesh\":0}", "\"scenes\":[{\"nodes\":[0,1]}]")), BadInput::kSchema, "twice");
+  expectError(load(quadScene("{\"children\":[2]},{\"children\":[2]},{\"mesh\":0}", "\"scenes\":[{\"nodes\":[0,1]}]")), BadInput::kSchema,
+              "twice");
   expectError(load(quadScene("{\"children\":[1]},{\"mesh\":0}", "\"scenes\":[{\"nodes\":[0,1]}]")), BadInput::kSchema, "as a root node");
   expectError(load(quadScene("{\"children\":[7]}")), BadInput::kBadReference, "child 7");
   expectError(load(quadScene("{\"mesh\":3}")), BadInput::kBadReference, "mesh 3");
@@ -192,7 +200,8 @@ TEST(GltfScene, DepthIsLimited) {
 }
 
 TEST(GltfScene, SingularOrNonFiniteWorldNamesTheNode) {
-  expectError(load(quadScene("{\"name\":\"flat\",\"mesh\":0,\"scale\":[1,0,1]}")), BadInput::kSchema, "node 0 ('flat'): the world matrix is singular");
+  expectError(load(quadScene("{\"name\":\"flat\",\"mesh\":0,\"scale\":[1,0,1]}")), BadInput::kSchema,
+              "node 0 ('flat'): the world matrix is singular");
   expectError(load(quadScene("{\"translation\":[1e308,0,0],\"children\":[1]},{\"name\":\"far\",\"mesh\":0,\"translation\":[1e308,0,0]}")),
               BadInput::kNonFinite, "node 1 ('far')");
   expectError(load(quadScene("{\"mesh\":0,\"rotation\":[0,0,0,0]}")), BadInput::kSchema, "unit quaternion");
@@ -212,8 +221,8 @@ std::string modeFile(const std::vector<float>& xy, int mode, const std::vector<s
     uv.insert(uv.end(), {xy[i], 1 - xy[i + 1]});
   }
   const int p = g.floats(pos, "VEC3"), n = g.floats(nor, "VEC3"), t = g.floats(uv, "VEC2");
-  std::string prim = "{\"attributes\":{\"POSITION\":" + std::to_string(p) + ",\"NORMAL\":" + std::to_string(n) + ",\"TEXCOORD_0\":" + std::to_string(t) +
-                     "},\"mode\":" + std::to_string(mode);
+  std::string prim = "{\"attributes\":{\"POSITION\":" + std::to_string(p) + ",\"NORMAL\":" + std::to_string(n) +
+                     ",\"TEXCOORD_0\":" + std::to_string(t) + "},\"mode\":" + std::to_string(mode);
   if (!indices.empty()) prim += ",\"indices\":" + std::to_string(g.indices(indices));
   return g.json("\"meshes\":[{\"primitives\":[" + prim + "}]}]");
 }
@@ -288,9 +297,10 @@ std::string quantizedFile(bool listed) {
   const int uv = g.add<std::uint16_t>({0, 65535, 65535, 65535, 32768, 0}, kUnsignedShort, "VEC2", true);
   const int nor = g.add<std::int8_t>({0, 0, 127, 0, 0, 127, 0, -128, 0}, kByte, "VEC3", true, 4);
   const int tan = g.add<std::int8_t>({127, 0, 0, 127, 127, 0, 0, -127, 127, 0, 0, -128}, kByte, "VEC4", true);
-  const std::string ext = listed ? "\"extensionsUsed\":[\"KHR_mesh_quantization\"],\"extensionsRequired\":[\"KHR_mesh_quantization\"]," : "";
-  return g.json(ext + "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) + ",\"TEXCOORD_0\":" + std::to_string(uv) +
-                ",\"NORMAL\":" + std::to_string(nor) + ",\"TANGENT\":" + std::to_string(tan) +
+  const std::string ext = listed ? "\"extensionsUsed\":[\"KHR_mesh_quantization\"],\"extensionsRequired\":[\"KHR_mesh_quantization\"],"
+                                 : "";
+  return g.json(ext + "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) +
+                ",\"TEXCOORD_0\":" + std::to_string(uv) + ",\"NORMAL\":" + std::to_string(nor) + ",\"TANGENT\":" + std::to_string(tan) +
                 "}}]}],\"nodes\":[{\"mesh\":0,\"scale\":[2,2,2],\"translation\":[0,0,1]}]");
 }
 
@@ -300,7 +310,7 @@ TEST(GltfQuantization, NormalizedIntegersDecodeAsTheSpecSays) {
   const LoadedPart& p = a->parts[0];
   EXPECT_EQ(p.mesh.positions[1], glm::vec3(1, 0, 0));
   EXPECT_EQ(p.mesh.positions[2], glm::vec3(-1, float(16384 / 32767.0), -1));  // -32768 -> max(c / 32767, -1) = -1
-  EXPECT_EQ(p.mesh.texcoords[0], glm::vec2(0, 0));                              // glTF (0, 1) -> (u, 1 - v)
+  EXPECT_EQ(p.mesh.texcoords[0], glm::vec2(0, 0));                            // glTF (0, 1) -> (u, 1 - v)
   EXPECT_EQ(p.mesh.texcoords[1], glm::vec2(1, 0));
   EXPECT_EQ(p.mesh.texcoords[2], glm::vec2(float(32768 / 65535.0), 1));
   EXPECT_EQ(p.mesh.normals[0], glm::vec3(0, 0, 1));
@@ -314,16 +324,14 @@ TEST(GltfQuantization, NormalizedIntegersDecodeAsTheSpecSays) {
   expectNear(placed(a->instances[0], glm::dvec3(p.mesh.positions[1])), {2, 0, 1});
 }
 
-TEST(GltfQuantization, OnlyWithTheExtensionListed) {
-  expectError(load(quantizedFile(false)), BadInput::kSchema, "KHR_mesh_quantization");
-}
+TEST(GltfQuantization, OnlyWithTheExtensionListed) { expectError(load(quantizedFile(false)), BadInput::kSchema, "KHR_mesh_quantization"); }
 
 TEST(GltfQuantization, UnnormalizedTexcoordsAndPositions) {
   GltfBuilder g;
   const int pos = g.add<std::uint8_t>({0, 0, 0, 10, 0, 0, 0, 10, 0}, kUnsignedByte, "VEC3", false, 4);
   const int uv = g.add<std::uint8_t>({0, 0, 2, 0, 0, 3}, kUnsignedByte, "VEC2", false, 4);
-  auto a = load(g.json("\"extensionsUsed\":[\"KHR_mesh_quantization\"],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) +
-                       ",\"TEXCOORD_0\":" + std::to_string(uv) + "}}]}]"));
+  auto a = load(g.json("\"extensionsUsed\":[\"KHR_mesh_quantization\"],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" +
+                       std::to_string(pos) + ",\"TEXCOORD_0\":" + std::to_string(uv) + "}}]}]"));
   ASSERT_TRUE(a.isOk()) << a.status().message;
   EXPECT_EQ(a->parts[0].mesh.positions[1], glm::vec3(10, 0, 0));
   EXPECT_EQ(a->parts[0].mesh.texcoords[1], glm::vec2(2, 1));
@@ -355,7 +363,8 @@ TEST(GltfTexcoords, BaseColourSetWhenThereIsNoNormalTexture) {
 }
 
 TEST(GltfTexcoords, BaseColourOnAnotherSetWarns) {
-  auto a = load(materialFile("{\"normalTexture\":{\"index\":0},\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0,\"texCoord\":1}}}"));
+  auto a = load(
+      materialFile("{\"normalTexture\":{\"index\":0},\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0,\"texCoord\":1}}}"));
   ASSERT_TRUE(a.isOk()) << a.status().message;
   EXPECT_EQ(a->parts[0].mesh.texcoords[2], glm::vec2(1, 1));  // TEXCOORD_0
   ASSERT_EQ(a->warnings.size(), 1u);
@@ -381,7 +390,8 @@ TEST(GltfTexcoords, MissingSetLoadsWithoutTexcoords) {
 TEST(GltfTexcoords, TextureTransformRotatesAsTheExtensionSays) {
   // offset (0, 1), rotation 90 degrees, scale (2, 1): uv' = T R S uv with R = [c s; -s c].
   const std::string tt = "\"extensions\":{\"KHR_texture_transform\":{\"offset\":[0,1],\"rotation\":1.5707963267948966,\"scale\":[2,1]}}";
-  auto a = load(materialFile("{\"normalTexture\":{\"index\":0," + tt + "}}", true, false, "\"extensionsUsed\":[\"KHR_texture_transform\"],"));
+  auto a = load(
+      materialFile("{\"normalTexture\":{\"index\":0," + tt + "}}", true, false, "\"extensionsUsed\":[\"KHR_texture_transform\"],"));
   ASSERT_TRUE(a.isOk()) << a.status().message;
   const Mesh& m = a->parts[0].mesh;
   // Vertex 1: glTF uv (1, 1): S (2, 1), R (1, -2), T (1, -1); gsbump (u, 1 - v) = (1, 2).
@@ -398,8 +408,10 @@ TEST(GltfTexcoords, TextureTransformRotatesAsTheExtensionSays) {
 
 TEST(GltfTexcoords, TextureTransformTexCoordOverridesAndBaseColourDiffers) {
   const std::string tt = "\"extensions\":{\"KHR_texture_transform\":{\"texCoord\":1,\"offset\":[0.5,0]}}";
-  auto a = load(materialFile("{\"normalTexture\":{\"index\":0," + tt + "},\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0,\"texCoord\":1}}}",
-                             true, true, "\"extensionsUsed\":[\"KHR_texture_transform\"],\"extensionsRequired\":[\"KHR_texture_transform\"],"));
+  auto a = load(materialFile("{\"normalTexture\":{\"index\":0," + tt +
+                                 "},\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0,\"texCoord\":1}}}",
+                             true, true,
+                             "\"extensionsUsed\":[\"KHR_texture_transform\"],\"extensionsRequired\":[\"KHR_texture_transform\"],"));
   ASSERT_TRUE(a.isOk()) << a.status().message;
   EXPECT_EQ(a->parts[0].mesh.texcoords[2], glm::vec2(1.25f, 0.25f));  // TEXCOORD_1 (0.75, 0.75) + (0.5, 0), v flipped
   ASSERT_EQ(a->warnings.size(), 1u);
@@ -413,7 +425,9 @@ TEST(GltfExtensions, RequiredExtensionsGsbumpDoesNotImplementAreNamed) {
     const std::string e = std::string("\"extensionsUsed\":[\"") + ext + "\"],\"extensionsRequired\":[\"" + ext + "\"],";
     expectError(load(materialFile("{}", true, false, e)), BadInput::kUnsupported, std::string("requires extension ") + ext);
   }
-  auto ok = load(materialFile("{}", true, false, "\"extensionsUsed\":[\"KHR_materials_emissive_strength\"],\"extensionsRequired\":[\"KHR_materials_emissive_strength\"],"));
+  auto ok = load(materialFile(
+      "{}", true, false,
+      "\"extensionsUsed\":[\"KHR_materials_emissive_strength\"],\"extensionsRequired\":[\"KHR_materials_emissive_strength\"],"));
   EXPECT_TRUE(ok.isOk()) << ok.status().message;
 }
 
@@ -421,7 +435,8 @@ TEST(GltfNormals, ZeroNormalsFromTheFileAreRepaired) {
   GltfBuilder g;
   const int pos = g.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
   const int nor = g.floats({0, 0, 0, 0, 0, 1, 0, 0, 1}, "VEC3");
-  auto a = load(g.json("\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) + ",\"NORMAL\":" + std::to_string(nor) + "}}]}]"));
+  auto a = load(g.json("\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) +
+                       ",\"NORMAL\":" + std::to_string(nor) + "}}]}]"));
   ASSERT_TRUE(a.isOk()) << a.status().message;
   EXPECT_EQ(a->parts[0].repairedNormals, (std::vector<std::uint32_t>{0}));
   EXPECT_EQ(a->parts[0].mesh.normals[0], glm::vec3(0, 0, 1));

@@ -15,8 +15,8 @@
 #include "io/gltf_writer.h"
 #include "io/mesh_scene.h"
 #include "io/obj_loader.h"
-#include "temp_dir.h"
 #include "io/tangent_export.h"
+#include "temp_dir.h"
 
 namespace gsb::io {
 namespace {
@@ -121,7 +121,8 @@ TEST(IoGltf, WrittenByGsbumpLoadsBack) {
   EXPECT_EQ(m.normals, part.mesh.normals);
   EXPECT_EQ(m.indices, part.mesh.indices);
   ASSERT_EQ(m.texcoords.size(), part.mesh.texcoords.size());
-  for (std::size_t i = 0; i < m.texcoords.size(); ++i) EXPECT_NEAR(m.texcoords[i].y, part.mesh.texcoords[i].y, 1e-6 * (1 + std::abs(part.mesh.texcoords[i].y)));
+  for (std::size_t i = 0; i < m.texcoords.size(); ++i)
+    EXPECT_NEAR(m.texcoords[i].y, part.mesh.texcoords[i].y, 1e-6 * (1 + std::abs(part.mesh.texcoords[i].y)));
   ASSERT_TRUE(back->parts[0].tangents);
   EXPECT_EQ(*back->parts[0].tangents, tangents);
 }
@@ -135,10 +136,10 @@ TEST(IoObj, MirroredIslandsAndSeam) {
   EXPECT_EQ(m.positions.size(), 8u);
   EXPECT_EQ(m.triangleCount(), 4u);
   const std::vector<glm::vec4> t = cornerTangents(m);
-  for (int c = 0; c < 6; ++c) EXPECT_EQ(t[std::size_t(c)].w, 1.0f) << c;        // left island
-  for (int c = 6; c < 12; ++c) EXPECT_EQ(t[std::size_t(c)].w, -1.0f) << c;      // mirrored island
-  EXPECT_NEAR(t[0].x, 1.0f, 1e-6f);   // u along +x on the left
-  EXPECT_NEAR(t[6].x, -1.0f, 1e-6f);  // and along -x on the right
+  for (int c = 0; c < 6; ++c) EXPECT_EQ(t[std::size_t(c)].w, 1.0f) << c;    // left island
+  for (int c = 6; c < 12; ++c) EXPECT_EQ(t[std::size_t(c)].w, -1.0f) << c;  // mirrored island
+  EXPECT_NEAR(t[0].x, 1.0f, 1e-6f);                                         // u along +x on the left
+  EXPECT_NEAR(t[6].x, -1.0f, 1e-6f);                                        // and along -x on the right
 }
 
 TEST(IoObj, DegenerateTrianglesLoadAndGiveFiniteFlaggedFrames) {
@@ -157,7 +158,9 @@ TEST(IoObj, DegenerateTrianglesLoadAndGiveFiniteFlaggedFrames) {
 }
 
 TEST(IoObj, PolygonsAreFanTriangulatedAndNormalsComputed) {
-  auto a = parseObj("p.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.5 1.5 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0.5 1.5\nvt 0 1\nf 1/1 2/2 3/3 4/4 5/5\n", "", "");
+  auto a = parseObj("p.obj",
+                    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.5 1.5 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0.5 1.5\nvt 0 1\nf 1/1 2/2 3/3 4/4 5/5\n",
+                    "", "");
   ASSERT_TRUE(a.isOk()) << a.status().message;
   EXPECT_EQ(a->parts[0].mesh.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3, 0, 3, 4}));
   for (const glm::vec3& n : a->parts[0].mesh.normals) EXPECT_NEAR(n.z, 1.0f, 1e-6f);
@@ -286,7 +289,8 @@ namespace {
 std::string jpeg(int w, int h, std::uint8_t grey) {
   std::vector<std::uint8_t> px(std::size_t(w) * h * 3, grey);
   std::string out;
-  stbi_write_jpg_to_func([](void* ctx, void* data, int size) { static_cast<std::string*>(ctx)->append(static_cast<char*>(data), std::size_t(size)); },
+  stbi_write_jpg_to_func([](void* ctx, void* data,
+                            int size) { static_cast<std::string*>(ctx)->append(static_cast<char*>(data), std::size_t(size)); },
                          &out, w, h, 3, px.data(), 95);
   return out;
 }
@@ -299,13 +303,15 @@ TEST(IoGltf, JpegDataUriAndPngInGlbBufferView) {
   bin += normal;
   std::string j = quadJson("", true);
   j = replaceOnce(j, "\"images\":[{\"uri\":\"n.png\"}]",
-                  "\"images\":[{\"bufferView\":5,\"mimeType\":\"image/png\"},{\"uri\":\"data:image/jpeg;base64," + base64(jpeg(4, 4, 200)) + "\"}]");
+                  "\"images\":[{\"bufferView\":5,\"mimeType\":\"image/png\"},{\"uri\":\"data:image/jpeg;base64," + base64(jpeg(4, 4, 200)) +
+                      "\"}]");
   j = replaceOnce(j, "\"textures\":[{\"source\":0}]", "\"textures\":[{\"source\":0},{\"source\":1}]");
   j = replaceOnce(j, "\"normalTexture\":{\"index\":0,\"scale\":0.5}}",
                   "\"normalTexture\":{\"index\":0,\"scale\":0.5},\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":1}}}");
   j = replaceOnce(j, "\"byteLength\":204}", "\"byteLength\":" + std::to_string(bin.size()) + "}");
   j = replaceOnce(j, "{\"buffer\":0,\"byteOffset\":192,\"byteLength\":12}]",
-                  "{\"buffer\":0,\"byteOffset\":192,\"byteLength\":12},{\"buffer\":0,\"byteOffset\":204,\"byteLength\":" + std::to_string(normal.size()) + "}]");
+                  "{\"buffer\":0,\"byteOffset\":192,\"byteLength\":12},{\"buffer\":0,\"byteOffset\":204,\"byteLength\":" +
+                      std::to_string(normal.size()) + "}]");
   auto a = parseGltf("q.glb", glb(j, bin), true, "");
   ASSERT_TRUE(a.isOk()) << a.status().message;
   ASSERT_EQ(a->materials.size(), 1u);

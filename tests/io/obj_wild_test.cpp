@@ -45,8 +45,11 @@ std::string twoMaterialObj(const std::string& header, const std::string& a, cons
   return header +
          "v -1 -1 0\nv 0 -1 0\nv 0 1 0\nv -1 1 0\nv 1 -1 0\nv 1 1 0\n"
          "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 1 0\nvt 0 0\nvt 0 1\nvt 1 1\nvn 0 0 1\n"
-         "usemtl " + a + "\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n"
-         "usemtl " + b + "\nf 2/5/1 5/6/1 6/7/1\nf 2/5/1 6/7/1 3/8/1\n";
+         "usemtl " +
+         a +
+         "\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n"
+         "usemtl " +
+         b + "\nf 2/5/1 5/6/1 6/7/1\nf 2/5/1 6/7/1 3/8/1\n";
 }
 
 TEST(ObjWild, BackslashQuotedAndBlankTexturePathsRelativeToTheMtl) {
@@ -158,7 +161,8 @@ TEST(ObjWild, MissingMtllibIsAWarningAndTheDefaultMaterial) {
   auto strict = buildSceneOrMesh("", o);
   ASSERT_FALSE(strict.isOk());
   EXPECT_EQ(strict.status().exitCode(), 2);
-  EXPECT_EQ(strict.status().message, obj + ": missing-file: mtllib '" + (t.dir / "gone.mtl").string() + "' does not exist; default material");
+  EXPECT_EQ(strict.status().message,
+            obj + ": missing-file: mtllib '" + (t.dir / "gone.mtl").string() + "' does not exist; default material");
 }
 
 TEST(ObjWild, MtllibWithBlanksQuotesAndBackslashes) {
@@ -202,9 +206,9 @@ TEST(ObjWild, FacesWithoutTexcoordsGoToTheirOwnPart) {
                                  "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
                                  "usemtl a\n"
                                  "f 1/1 2/2 3/3\n"
-                                 "f 2 5 6 3\n"        // a quad without texcoords: 2 triangles
+                                 "f 2 5 6 3\n"  // a quad without texcoords: 2 triangles
                                  "f 1/1 3/3 4/4\n"
-                                 "f 1/1 4 3/3\n");    // one corner without: the whole face is untextured
+                                 "f 1/1 4 3/3\n");  // one corner without: the whole face is untextured
   auto a = loadObj(obj);
   ASSERT_TRUE(a.isOk()) << a.status().message;
   EXPECT_TRUE(a->warnings.empty());
@@ -283,7 +287,7 @@ TEST(ObjWild, RepairedNormalIsTheAreaWeightedSumAcrossASeam) {
   const glm::vec3 shared = glm::normalize(glm::vec3(-1, 0, 2));
   for (std::size_t v = 0; v < p.mesh.positions.size(); ++v) {
     const glm::vec3 pos = p.mesh.positions[v];
-    const glm::vec3 want = pos == glm::vec3(0, 0, 0) ? glm::vec3(0, 0, 1)
+    const glm::vec3 want = pos == glm::vec3(0, 0, 0)   ? glm::vec3(0, 0, 1)
                            : pos == glm::vec3(2, 0, 1) ? glm::normalize(glm::vec3(-1, 0, 1))
                                                        : shared;
     EXPECT_NEAR(glm::distance(p.mesh.normals[v], want), 0.0f, 1e-6f) << "vertex " << v;
@@ -349,9 +353,10 @@ TEST(ObjWild, Utf16And32AreEncodingErrors) {
     int width;
     const char* needle;
   };
-  for (const Case& c : {Case{"le-bom", true, true, 2, "UTF-16 (little-endian BOM)"}, Case{"be-bom", false, true, 2, "UTF-16 (big-endian BOM)"},
-                        Case{"le", true, false, 2, "UTF-16 (little-endian, no BOM"}, Case{"be", false, false, 2, "UTF-16 (big-endian, no BOM"},
-                        Case{"32le-bom", true, true, 4, "UTF-32 (little-endian BOM)"}, Case{"32be", false, false, 4, "UTF-32 (big-endian, no BOM"}}) {
+  for (const Case& c :
+       {Case{"le-bom", true, true, 2, "UTF-16 (little-endian BOM)"}, Case{"be-bom", false, true, 2, "UTF-16 (big-endian BOM)"},
+        Case{"le", true, false, 2, "UTF-16 (little-endian, no BOM"}, Case{"be", false, false, 2, "UTF-16 (big-endian, no BOM"},
+        Case{"32le-bom", true, true, 4, "UTF-32 (little-endian BOM)"}, Case{"32be", false, false, 4, "UTF-32 (big-endian, no BOM"}}) {
     const std::string obj = t.file(std::string(c.name) + ".obj", wide(mirroredObj(), c.le, c.bom, c.width));
     auto a = loadObj(obj);
     ASSERT_FALSE(a.isOk()) << c.name;

@@ -28,7 +28,7 @@ struct Agreement {
   std::size_t failures = 0;
   double worst = 0;    // largest |dT| / bound
   double maxDiff = 0;  // largest |dT|
-  std::string first;  // the first failure, for the message
+  std::string first;   // the first failure, for the message
 };
 
 Agreement agree(const std::vector<glm::vec4>& fast, const std::vector<glm::vec4>& ref, const std::vector<double>& bound,
@@ -84,7 +84,8 @@ std::vector<NamedMesh> torusAndSceneMeshes() {
     auto s = buildScene(i.name, {});
     EXPECT_TRUE(s.isOk()) << s.status().message;
     if (!s.isOk()) continue;
-    for (std::size_t k = 0; k < s.value().meshes.size(); ++k) out.push_back({std::string(i.name) + "#" + std::to_string(k), s.value().meshes[k]});
+    for (std::size_t k = 0; k < s.value().meshes.size(); ++k)
+      out.push_back({std::string(i.name) + "#" + std::to_string(k), s.value().meshes[k]});
   }
   return out;
 }
@@ -238,8 +239,8 @@ TEST(FastTangents, DecisionsAreIdenticalNearEveryBoundary) {
   EXPECT_EQ(a.failures, 0u) << "seed " << seed << ": " << a.first;
   std::size_t flagged = 0;
   for (int f : refFlags) flagged += f != kFlagNone;
-  std::printf("boundary mesh (seed %u): %zu triangles fast, %zu redone, %zu corners flagged; worst |dT|/bound %.3g\n", seed,
-              st.fastCount, st.fallbackCount, flagged, a.worst);
+  std::printf("boundary mesh (seed %u): %zu triangles fast, %zu redone, %zu corners flagged; worst |dT|/bound %.3g\n", seed, st.fastCount,
+              st.fallbackCount, flagged, a.worst);
   EXPECT_GT(st.fastCount, m.triangleCount() / 4);  // the test exercises the fast path too
   EXPECT_GT(flagged, 1000u);                       // and real fallbacks
   // Per-vertex on the same triangles (every vertex used once).
@@ -281,8 +282,7 @@ TEST(FastTangents, Avx2CompilationIsBitIdenticalToThePortableOne) {
 
 TEST(FastTangents, Avx512CompilationIsBitIdenticalToThePortableOne) {
   if (std::string(fastTangentIsa(FastIsa::kAvx512)) != "avx512")
-    GTEST_SKIP() << "this CPU (or this build) lacks AVX-512 F/VL/DQ/BW: FastIsa::kAvx512 resolves to "
-                 << fastTangentIsa(FastIsa::kAvx512);
+    GTEST_SKIP() << "this CPU (or this build) lacks AVX-512 F/VL/DQ/BW: FastIsa::kAvx512 resolves to " << fastTangentIsa(FastIsa::kAvx512);
   expectBitIdenticalToPortable(FastIsa::kAvx512);
 }
 
@@ -306,7 +306,8 @@ TEST(FastTangents, AgreementCheckCatchesInjectedFaults) {
   const Fault faults[] = {
       {"flipped handedness", [](glm::vec4& t) { t.w = -t.w; }},
       {"unnormalised tangent (length 1 + 1e-4)", [](glm::vec4& t) { t = glm::vec4(glm::vec3(t) * 1.0001f, t.w); }},
-      {"tangent rotated 1e-4 rad about z", [](glm::vec4& t) {
+      {"tangent rotated 1e-4 rad about z",
+       [](glm::vec4& t) {
          const float c = std::cos(1e-4f), s = std::sin(1e-4f);
          t = glm::vec4(c * t.x - s * t.y, s * t.x + c * t.y, t.z, t.w);
        }},

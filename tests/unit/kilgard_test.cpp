@@ -133,7 +133,8 @@ TEST(KilgardRobust, LargeUvDegenerateRegionGivesFiniteFlaggedFrames) {
     ASSERT_TRUE(finiteRows(f[i].rows)) << "corner " << i;
     EXPECT_EQ(f[i].flags, d[i].flags) << "corner " << i << ": the float twin must decide like the double one";
     const std::size_t tri = i / 3;
-    const glm::vec2 w0 = m.texcoords[m.indices[3 * tri]], w1 = m.texcoords[m.indices[3 * tri + 1]], w2 = m.texcoords[m.indices[3 * tri + 2]];
+    const glm::vec2 w0 = m.texcoords[m.indices[3 * tri]], w1 = m.texcoords[m.indices[3 * tri + 1]],
+                    w2 = m.texcoords[m.indices[3 * tri + 2]];
     const bool flat = w0.x == w1.x && w1.x == w2.x;
     if (flat) {
       ++degenerate;
@@ -141,8 +142,8 @@ TEST(KilgardRobust, LargeUvDegenerateRegionGivesFiniteFlaggedFrames) {
       expectOrthonormalRightHanded(d[i].rows, 1e-12, "corner " + std::to_string(i));
       const KilgardGradients<double> g = kilgardGradients<double>(glm::dvec3(m.positions[m.indices[3 * tri]]),
                                                                   glm::dvec3(m.positions[m.indices[3 * tri + 1]]),
-                                                                  glm::dvec3(m.positions[m.indices[3 * tri + 2]]),
-                                                                  glm::dvec2(w0), glm::dvec2(w1), glm::dvec2(w2));
+                                                                  glm::dvec3(m.positions[m.indices[3 * tri + 2]]), glm::dvec2(w0),
+                                                                  glm::dvec2(w1), glm::dvec2(w2));
       naiveNaN += std::isfinite(g.dn.x) ? 0 : 1;
     } else {
       EXPECT_EQ(d[i].flags, kFlagNone) << "corner " << i;

@@ -93,8 +93,8 @@ Mesh mirrorSeam(bool split) {
     m.texcoords.insert(m.texcoords.end(), {{1, 0}, {1, 1}});
   }
   m.normals.assign(m.positions.size(), glm::vec3(0, 0, 1));
-  m.indices = {0, 2, 1, 2, 3, 1,              // left: diagonal 2-1 (counter-clockwise from +z)
-               s0, 4, 5, s0, 5, s1};          // right: diagonal s0-5, the mirror image of 2-1
+  m.indices = {0,  2, 1, 2,  3, 1,    // left: diagonal 2-1 (counter-clockwise from +z)
+               s0, 4, 5, s0, 5, s1};  // right: diagonal s0-5, the mirror image of 2-1
   return m;
 }
 

@@ -9,7 +9,9 @@
 namespace gsb {
 namespace {
 
-Mesh quad() { return makeGrid(1, 1, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, [](float a, float b) { return glm::vec2(a, b); }); }
+Mesh quad() {
+  return makeGrid(1, 1, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, [](float a, float b) { return glm::vec2(a, b); });
+}
 
 TEST(Mesh, GridIsValid) { EXPECT_TRUE(validateMesh(quad(), "q").isOk()); }
 

@@ -79,8 +79,8 @@ TEST(Placement, PlaceMeshKeepsTopologyAndReversedWindingFlipsFaces) {
 TEST(Placement, ValidPlacements) {
   EXPECT_TRUE(isValidPlacement(glm::mat4(1.0f)));
   EXPECT_TRUE(isValidPlacement(skew()));
-  EXPECT_TRUE(isValidPlacement(glm::scale(glm::mat4(1.0f), glm::vec3(1e-12f))));  // uniform: well conditioned
-  EXPECT_FALSE(isValidPlacement(glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 0.0f, 1.0f))));  // singular
+  EXPECT_TRUE(isValidPlacement(glm::scale(glm::mat4(1.0f), glm::vec3(1e-12f))));               // uniform: well conditioned
+  EXPECT_FALSE(isValidPlacement(glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 0.0f, 1.0f))));    // singular
   EXPECT_FALSE(isValidPlacement(glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 1e-13f, 1.0f))));  // too thin for float
   glm::mat4 nan(1.0f);
   nan[3][0] = NAN;

@@ -11,8 +11,8 @@
 #include <random>
 
 #include "core/stability_battery.h"
-#include "core/up_frame.h"
 #include "core/tangent_frame.h"
+#include "core/up_frame.h"
 
 namespace gsb {
 namespace {
@@ -47,8 +47,8 @@ TEST(Stability, Float32TwinDecidesLikeTheDoubleOne) {
     const Mesh& m = c.mesh;
     for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
       const auto v = [&](int k) { return m.indices[3 * tri + std::size_t(k)]; };
-      const RobustTriangle<float> rt = robustTriangle<float>(m.positions[v(0)], m.positions[v(1)], m.positions[v(2)],
-                                                             m.texcoords[v(0)], m.texcoords[v(1)], m.texcoords[v(2)]);
+      const RobustTriangle<float> rt = robustTriangle<float>(m.positions[v(0)], m.positions[v(1)], m.positions[v(2)], m.texcoords[v(0)],
+                                                             m.texcoords[v(1)], m.texcoords[v(2)]);
       for (int k = 0; k < 3; ++k) {
         const RobustCorner<float> rc = robustTangent<float>(m.normals[v(k)], rt);
         EXPECT_EQ(rc.flags, c.expectedFlags) << c.name << ": " << frameFlagNames(rc.flags);
@@ -69,11 +69,11 @@ TEST(Stability, RobustKilgardTwinTakesTheExpectedFallbackEverywhere) {
     const Mesh& m = c.mesh;
     for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
       const auto v = [&](int k) { return m.indices[3 * tri + std::size_t(k)]; };
-      const RobustTriangle<float> rf = robustTriangle<float>(m.positions[v(0)], m.positions[v(1)], m.positions[v(2)],
-                                                             m.texcoords[v(0)], m.texcoords[v(1)], m.texcoords[v(2)]);
-      const RobustTriangle<double> rd = robustTriangle<double>(
-          glm::dvec3(m.positions[v(0)]), glm::dvec3(m.positions[v(1)]), glm::dvec3(m.positions[v(2)]),
-          glm::dvec2(m.texcoords[v(0)]), glm::dvec2(m.texcoords[v(1)]), glm::dvec2(m.texcoords[v(2)]));
+      const RobustTriangle<float> rf = robustTriangle<float>(m.positions[v(0)], m.positions[v(1)], m.positions[v(2)], m.texcoords[v(0)],
+                                                             m.texcoords[v(1)], m.texcoords[v(2)]);
+      const RobustTriangle<double> rd = robustTriangle<double>(glm::dvec3(m.positions[v(0)]), glm::dvec3(m.positions[v(1)]),
+                                                               glm::dvec3(m.positions[v(2)]), glm::dvec2(m.texcoords[v(0)]),
+                                                               glm::dvec2(m.texcoords[v(1)]), glm::dvec2(m.texcoords[v(2)]));
       for (int k = 0; k < 3; ++k) {
         const RobustKilgardCorner<float> kf = robustKilgardFrame<float>(m.normals[v(k)], rf);
         const RobustKilgardCorner<double> kd = robustKilgardFrame<double>(glm::dvec3(m.normals[v(k)]), rd);

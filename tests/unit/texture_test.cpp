@@ -64,9 +64,9 @@ TEST(HeightToNormal, ZeroStrengthIsFlat) {
 
 TEST(BrickHeight, MortarLowBrickFacesHigh) {
   const ImageF h = makeBrickHeight(256, 4);
-  EXPECT_LT(h.at(0, 0, 0), 0.01f);    // corner of the tile: mortar
-  EXPECT_GT(h.at(64, 32, 0), 0.99f);  // middle of the first brick
-  EXPECT_LT(h.at(128, 64, 0), 0.01f); // course boundary
+  EXPECT_LT(h.at(0, 0, 0), 0.01f);     // corner of the tile: mortar
+  EXPECT_GT(h.at(64, 32, 0), 0.99f);   // middle of the first brick
+  EXPECT_LT(h.at(128, 64, 0), 0.01f);  // course boundary
   for (float v : h.data) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
 }
 

@@ -125,7 +125,8 @@ TEST(UpFrame, CornerTangentsAreTheTwinPerCorner) {
     const std::size_t tri = c / 3;
     const auto p = [&](int k) { return glm::dvec3(m.positions[m.indices[3 * tri + std::size_t(k)]]); };
     const auto w = [&](int k) { return glm::dvec2(m.texcoords[m.indices[3 * tri + std::size_t(k)]]); };
-    const RobustCorner<double> u = upFrame<double>(glm::dvec3(m.normals[m.indices[c]]), robustTriangle<double>(p(0), p(1), p(2), w(0), w(1), w(2)));
+    const RobustCorner<double> u = upFrame<double>(glm::dvec3(m.normals[m.indices[c]]),
+                                                   robustTriangle<double>(p(0), p(1), p(2), w(0), w(1), w(2)));
     EXPECT_EQ(t[c], glm::vec4(u.tangent)) << c;
     EXPECT_EQ(normals[c], glm::vec3(u.normal)) << c;
     EXPECT_EQ(flags[c], u.flags) << c;
@@ -145,8 +146,8 @@ std::vector<std::vector<CapturedCorner>> emulatedCapture(const Scene& s, bool fa
     std::vector<CapturedCorner> corners;
     for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
       const auto v = [&](int k) { return m.indices[3 * tri + std::size_t(k)]; };
-      const RobustTriangle<float> rt = robustTriangle<float>(m.positions[v(0)], m.positions[v(1)], m.positions[v(2)],
-                                                             m.texcoords[v(0)], m.texcoords[v(1)], m.texcoords[v(2)]);
+      const RobustTriangle<float> rt = robustTriangle<float>(m.positions[v(0)], m.positions[v(1)], m.positions[v(2)], m.texcoords[v(0)],
+                                                             m.texcoords[v(1)], m.texcoords[v(2)]);
       for (int k = 0; k < 3; ++k) {
         const RobustCorner<float> u = upFrame<float>(m.normals[v(k)], rt);
         FrameRows<float> f = lengyelFrame<float>(u.normal, u.tangent);
@@ -220,8 +221,7 @@ TEST(MethodRegistry, UpIsComparedWithItsTwinAndWithGs) {
 TEST(MethodRegistry, PathAvailabilityFollowsTheNeedsColumn) {
   auto wall = buildScene("brick-wall", {});
   ASSERT_TRUE(wall.isOk());
-  for (const Method& m : kMethods)
-    EXPECT_EQ(pathAvailable(wall.value(), m.id).isOk(), !(m.needs & kNeedsAnalyticSurface)) << m.name;
+  for (const Method& m : kMethods) EXPECT_EQ(pathAvailable(wall.value(), m.id).isOk(), !(m.needs & kNeedsAnalyticSurface)) << m.name;
 }
 
 }  // namespace
