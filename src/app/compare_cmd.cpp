@@ -111,9 +111,6 @@ Result<CompareRun> runOne(Renderer& renderer, const io::MeshScene& ms, Backend b
   }
   for (std::size_t d = 0; d < ms.scene.draws.size(); ++d)
     if (!ms.scene.draws[d].bump) run.bumpLeftOut.push_back(d);
-  if (const auto budget = run.report.checkBudget.find("pixels:gs:cpu"); budget != run.report.checkBudget.end())
-    run.pairBudgetRaised = std::any_of(budget->second.begin(), budget->second.end(),
-                                       [&](double t) { return t > run.report.budget.channelTolerance; });
   const ConventionDifference& c = run.report.convention;
   run.conventionCause = conventionCause(surfaceScene(ms.scene), std::max(c.maxTangentDeg, c.maxBitangentDeg));
   const fs::path dir = s.outDir / (ms.scene.name + "-" + std::string(backendName(b)));

@@ -47,12 +47,12 @@ const PairResult* findPair(const ComparisonReport& r, Path a, Path b) {
 }
 
 // Which budget decided a pair: the whole image's channel tolerance, that raised to the
-// per-pixel pair budget where it is larger (gs:cpu), or the per-pixel budget alone where
-// the whole-image bound is unbounded.
-std::string pairBudget(const CompareRun& run, const PairResult& p) {
-  if (p.a != Path::kGs || p.b != Path::kCpu) return "image";
-  if (!std::isfinite(run.report.budget.channelTolerance)) return "per-pixel";
-  return run.pairBudgetRaised ? "image|pixel" : "image";
+// per-pixel pair budget where it is larger (gs:cpu, up:cpu-up), or the per-pixel budget alone
+// where the whole-image bound is unbounded.
+std::string pairBudget(const PairResult& p) {
+  if (!p.perPixelBudget) return "image";
+  if (p.perPixelOnly) return "per-pixel";
+  return p.perPixelRaised ? "image|pixel" : "image";
 }
 
 // The worst-check column: as wide as the longest name it holds.
@@ -182,7 +182,7 @@ void printPairTable(const std::vector<CompareRun>& runs) {
       const char* verdict = !p.expectEqual ? "differs" : p.pass() ? "equal" : "FAIL";
       std::printf("%s\n", fit(format("%-*s %-7s %-15s %-7s %.2e,%.2e,%.2e %.2e %8lld %.2e (%s)", w, sceneText(run).c_str(),
                                      backendText(run.backend).c_str(), pairName(p).c_str(), verdict, d.maxAbs[0], d.maxAbs[1], d.maxAbs[2],
-                                     mean, static_cast<long long>(d.pixelsOverTolerance), d.tolerance, pairBudget(run, p).c_str()))
+                                     mean, static_cast<long long>(d.pixelsOverTolerance), d.tolerance, pairBudget(p).c_str()))
                               .c_str());
     }
 }

@@ -25,7 +25,6 @@ struct CompareRun {
   std::vector<AuthoredComparison> authored;  // a mesh file's TANGENTs against gs and cpu
   std::vector<std::size_t> bumpLeftOut;      // draws drawn without bump mapping
   std::string conventionCause;               // "sheared UVs" or ""
-  bool pairBudgetRaised = false;             // gs:cpu: the per-pixel budget exceeds the image's somewhere
 };
 
 // Why Kilgard's frame is not Lengyel's on `surface` (the scene as drawn), where they

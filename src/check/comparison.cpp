@@ -183,6 +183,7 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
           continue;
         }
         largest = std::max(largest, budget->second[px]);
+        if (wholeImage && budget->second[px] > p.diff.tolerance) p.perPixelRaised = true;
         for (int c = 0; c < 3; ++c)
           if (std::abs(double(a.data[4 * px + std::size_t(c)]) - double(b.data[4 * px + std::size_t(c)])) > tol) {
             ++over;
@@ -190,6 +191,8 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
           }
       }
       p.diff.pixelsOverTolerance = over;
+      p.perPixelBudget = true;
+      p.perPixelOnly = !wholeImage;
       if (!wholeImage) p.diff.tolerance = largest;
     }
   }

@@ -46,6 +46,12 @@ struct PairResult {
   bool expectEqual = true;
   DiffStats diff;
   std::string_view condition;  // the registry row's: where equal, or why they differ by design
+  // Which budget decided: the whole image's channel tolerance alone, or with a per-pixel pair
+  // budget (pixels:a:b) beside it: raising it where larger, or alone where the whole-image
+  // bound is unbounded.
+  bool perPixelBudget = false;  // a per-pixel pair budget was applied
+  bool perPixelRaised = false;  // it exceeds the whole image's tolerance somewhere
+  bool perPixelOnly = false;    // the whole-image tolerance is unbounded: the per-pixel budget alone
   bool pass() const { return !expectEqual || (std::isfinite(diff.tolerance) && diff.pixelsOverTolerance == 0 && diff.nonFinite == 0); }
 };
 
