@@ -74,6 +74,7 @@ add_library(gsbump_core STATIC
   src/core/mesh.cpp
   src/core/path.cpp
   src/core/up_frame.cpp
+  src/core/mikktspace.cpp
   src/core/method_tangents.cpp
   src/core/tangent_frame.cpp
   src/core/fast_tangents.cpp
@@ -99,7 +100,7 @@ target_include_directories(gsbump_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${GSBUMP_GENERATED_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gsbump>)
-set_source_files_properties(src/core/fast_tangents.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")  # sqrt inline (IEEE); never -ffast-math
+set_source_files_properties(src/core/fast_tangents.cpp src/core/mikktspace.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")  # sqrt inline (IEEE); never -ffast-math
 target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:gsbump_warnings>)
 # The C++ twins of the GLSL (core/tangent_frame.h, shading.h, ...) are templates, evaluated
 # in float where they emulate the shader: no FMA contraction in core or in anything of this

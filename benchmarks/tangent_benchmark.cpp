@@ -18,6 +18,7 @@
 #include <memory>
 
 #include "core/fast_tangents.h"
+#include "core/mikktspace.h"
 #include "core/tangent_frame.h"
 #include "core/torus.h"
 
@@ -188,6 +189,25 @@ void BM_FastVertexTangentsAlloc(benchmark::State& state) {
       gsb::fastVertexStagingBytes());
 }
 
+// MikkTSpace per corner (core/mikktspace.h) into a reused output buffer and workspace,
+// beside BM_FastVertexTangents in the same run. staging = the workspace's bytes.
+void BM_MikkTangents(benchmark::State& state) {
+  const gsb::Mesh& m = torusMesh(int(state.range(0)));
+  const long long rss = resetPeakRss();
+  auto out = uninitialised(m.indices.size());
+  const std::span<glm::vec4> o(out.get(), m.indices.size());
+  gsb::MikkWorkspace work;
+  gsb::MikkStats st = gsb::mikkTangents(m, o, work);  // first touch, untimed
+  for (auto _ : state) {
+    st = gsb::mikkTangents(m, o, work);
+    benchmark::DoNotOptimize(out.get());
+    benchmark::ClobberMemory();
+  }
+  counters(state, m, o.size_bytes() + work.bytes());
+  memoryCounters(state, rss, work.bytes());
+  state.counters["groups"] = double(st.groups);
+}
+
 }  // namespace
 
 BENCHMARK(BM_CornerTangentsRobust)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
@@ -200,5 +220,7 @@ BENCHMARK(BM_FastCornerTangentsPortable)->Arg(1024)->Arg(10000)->Arg(100000)->Ar
 BENCHMARK(BM_FastVertexTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastVertexTangentsPortable)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastVertexTangentsAlloc)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_MikkTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -132,7 +132,10 @@ int runTangents(const Args& a) {
   for (const auto& t : set.tangents) rows += t.size();
   std::printf("tangents (%s, per %s): %zu rows in %s; %s copy with TANGENT%s in %s\n", set.method.c_str(),
               set.perCorner ? "corner" : "vertex", rows, csvPath.c_str(), glb ? "GLB" : "glTF",
-              set.perCorner ? " (unwelded: one vertex per corner)" : "", gltfPath.c_str());
+              set.weldEqual   ? " (corners of a vertex merged where their tangents are equal)"
+              : set.perCorner ? " (unwelded: one vertex per corner)"
+                              : "",
+              gltfPath.c_str());
   const auto plural = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
   std::printf("wrote %s in %s, one per instance, in world space (input %s in %s)\n",
               plural(vertexCount(copy), "vertex", "vertices").c_str(), plural(copy.parts.size(), "mesh", "meshes").c_str(),

@@ -1,5 +1,6 @@
 #include "core/method_tangents.h"
 
+#include "core/mikktspace.h"
 #include "core/tangent_frame.h"
 #include "core/up_frame.h"
 
@@ -17,6 +18,13 @@ Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh,
       t.perCorner = true;
       t.tangents = cornerUpTangents(mesh, &t.normals, &t.flags);
       return t;
+    case Upload::kCornerMikkTangents: {
+      t.perCorner = true;
+      t.tangents.resize(mesh.indices.size());
+      MikkWorkspace work;
+      mikkTangents(mesh, t.tangents, work);
+      return t;
+    }
     case Upload::kVertexTangents: t.tangents = smoothVertexTangents(mesh, &t.flags); return t;
     case Upload::kAnalyticTangents:
       if (!torus) break;

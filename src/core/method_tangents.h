@@ -23,7 +23,8 @@ struct MethodTangents {
 
 // kCornerTangents: cornerTangents (formulation as given); kVertexTangents:
 // smoothVertexTangents; kAnalyticTangents: torusAnalyticTangents (torus required);
-// kCornerUpTangents: cornerUpTangents. kIndexedNoTangent, or kAnalyticTangents without a
+// kCornerUpTangents: cornerUpTangents; kCornerMikkTangents: mikkTangents (around the
+// stored vertex normals, no flags). kIndexedNoTangent, or kAnalyticTangents without a
 // torus, is kUsage naming the method.
 Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh, Formulation formulation, const TorusParams* torus);
 

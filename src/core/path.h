@@ -62,16 +62,18 @@ enum class Path : std::uint8_t {
   kDerivative,  // per-pixel cotangent frame from screen-space derivatives (Schüler 2013)
   kUp,          // geometry shader, the lecture's 'tangent = up' rule (core/up_frame.h)
   kCpuUp,       // CPU 'tangent = up' per triangle corner (double), uploaded as attributes
+  kMikktspace,  // CPU MikkTSpace per corner (core/mikktspace.h), uploaded as attributes
 };
 
 enum class SetupStage : std::uint8_t { kAttribute, kGeometry, kFragment, kCompute };
 enum class FrameConvention : std::uint8_t { kLengyel, kKilgard, kAnalytic, kDerivative, kUp };
 enum class Upload : std::uint8_t {
-  kIndexedNoTangent,  // indexed P, N, uv: the frame is built on the GPU
-  kCornerTangents,    // de-indexed, cornerTangents (core/tangent_frame.h)
-  kVertexTangents,    // indexed, smoothVertexTangents
-  kAnalyticTangents,  // indexed, torusAnalyticTangents
-  kCornerUpTangents,  // de-indexed, cornerUpTangents (core/up_frame.h)
+  kIndexedNoTangent,    // indexed P, N, uv: the frame is built on the GPU
+  kCornerTangents,      // de-indexed, cornerTangents (core/tangent_frame.h)
+  kVertexTangents,      // indexed, smoothVertexTangents
+  kAnalyticTangents,    // indexed, torusAnalyticTangents
+  kCornerUpTangents,    // de-indexed, cornerUpTangents (core/up_frame.h)
+  kCornerMikkTangents,  // de-indexed, mikkTangents (core/mikktspace.h)
 };
 enum class PairExpectation : std::uint8_t { kNone, kEqual, kEqualUnderCondition, kDiffersByDesign };
 
@@ -114,7 +116,7 @@ struct Method {
 inline constexpr std::uint8_t kTexNorm = kNeedsTexcoords | kNeedsNormals;
 
 // The registry. Row i is Path(i) (checked below).
-inline constexpr std::array<Method, 8> kMethods = {{
+inline constexpr std::array<Method, 9> kMethods = {{
     {.id = Path::kGs,
      .name = "gs",
      .summary = "geometry shader, Lengyel's dP/ds, dP/dt and Gram-Schmidt per corner",
@@ -229,6 +231,21 @@ inline constexpr std::array<Method, 8> kMethods = {{
      .capture = false,
      .frameShownAs = Path::kUp,
      .pairs = {},
+     .available = kInEvery},
+    {.id = Path::kMikktspace,
+     .name = "mikktspace",
+     .summary = "CPU MikkTSpace per corner (Mikkelsen 2008), the frames baked normal maps use",
+     .stage = SetupStage::kAttribute,
+     .convention = FrameConvention::kLengyel,
+     .upload = Upload::kCornerMikkTangents,
+     .naive = false,
+     .faults = false,
+     .needs = kTexNorm,
+     .notDisplacedWhy = "",
+     .capture = false,
+     .frameShownAs = std::nullopt,
+     .pairs = {{{Path::kGs, PairExpectation::kDiffersByDesign,
+                 "angle-weighted per-vertex frames, split only at mirror seams, against per-triangle ones"}}},
      .available = kInEvery},
 }};
 

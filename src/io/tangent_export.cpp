@@ -2,9 +2,12 @@
 
 #include "core/method_tangents.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <map>
 #include <sstream>
 
 namespace gsb::io {
@@ -38,6 +41,7 @@ Result<TangentSet> cpuTangents(const FlatAsset& flat, const Method& method) {
     set.flags.push_back(std::move(f));
   }
   set.perCorner = method.upload != Upload::kVertexTangents;
+  set.weldEqual = method.upload == Upload::kCornerMikkTangents;
   return set;
 }
 
@@ -131,6 +135,29 @@ LoadedAsset assetWithTangents(const LoadedAsset& a, const TangentSet& set, std::
     part.normals = src.normals;
     part.hasTexcoords = src.hasTexcoords;
     std::vector<glm::vec4> t;
+    if (set.perCorner && set.weldEqual && p < set.tangents.size()) {
+      // One vertex per (input vertex, exported tangent): equal bits merge.
+      const Mesh& m = src.mesh;
+      std::map<std::pair<std::uint32_t, std::array<std::uint32_t, 4>>, std::uint32_t> seen;
+      for (std::size_t c = 0; c < m.indices.size(); ++c) {
+        const std::uint32_t v = m.indices[c];
+        const glm::vec4 tc = tangentForExport(set.tangents[p][c]);
+        std::array<std::uint32_t, 4> bits{};
+        std::memcpy(bits.data(), &tc, sizeof bits);
+        const auto [it, fresh] = seen.emplace(std::make_pair(v, bits), std::uint32_t(part.mesh.positions.size()));
+        if (fresh) {
+          part.mesh.positions.push_back(m.positions[v]);
+          part.mesh.normals.push_back(m.normals[v]);
+          part.mesh.texcoords.push_back(m.texcoords[v]);
+          t.push_back(tc);
+        }
+        part.mesh.indices.push_back(it->second);
+      }
+      part.tangents = t;
+      tangents->push_back(std::move(t));
+      out.parts.push_back(std::move(part));
+      continue;
+    }
     if (set.perCorner) {
       const Mesh& m = src.mesh;
       for (std::size_t c = 0; c < m.indices.size(); ++c) {

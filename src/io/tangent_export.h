@@ -19,6 +19,9 @@ namespace gsb::io {
 struct TangentSet {
   std::string method;
   bool perCorner = true;
+  // Per corner, but the glTF copy merges the corners of one input vertex whose exported
+  // tangents are equal (mikktspace: vertices split only where MikkTSpace splits them).
+  bool weldEqual = false;
   std::vector<std::vector<glm::vec4>> tangents;  // [part][vertex or corner], xyz unit, w = +-1
   std::vector<std::vector<int>> flags;           // [part][...], FrameFlag bits (0 where a method has none)
 };

@@ -126,7 +126,7 @@ PY
     grep -q "^mesh:m.obj .* robust .* pass" stab.txt || fail "stability --mesh: no passing robust row for mesh:m.obj: $(grep mesh: stab.txt)"
     ;;
   mesh_tangents)
-    for m in cpu cpu-smooth gs gs-kilgard up cpu-up; do
+    for m in cpu cpu-smooth gs gs-kilgard up cpu-up mikktspace; do
       expect 0 "" tangents m.obj --method "$m" --out "t-$m"
       /usr/bin/python3 - "t-$m.csv" "t-$m.gltf" "$m" <<'PY' || failures=$((failures+1))
 # Round trip: the glTF copy's TANGENT accessor holds exactly the CSV's values.
@@ -143,9 +143,19 @@ acc = g["accessors"][prim["attributes"]["TANGENT"]]
 view = g["bufferViews"][acc["bufferView"]]
 vals = struct.unpack_from("<%df" % (4 * acc["count"]), buf, view.get("byteOffset", 0))
 f32 = lambda x: struct.unpack("<f", struct.pack("<f", float(x)))[0]
-assert acc["count"] == len(rows)
+# mikktspace merges the corners of a vertex with equal tangents: the glTF has fewer
+# vertices than the CSV has corner rows, and its index buffer says which is whose.
+if method == "mikktspace":
+    iacc = g["accessors"][prim["indices"]]
+    iview = g["bufferViews"][iacc["bufferView"]]
+    fmt = {5121: "B", 5123: "H", 5125: "I"}[iacc["componentType"]]
+    corner_vertex = struct.unpack_from("<%d%s" % (iacc["count"], fmt), buf, iview.get("byteOffset", 0) + iacc.get("byteOffset", 0))
+    assert acc["count"] < len(rows), (acc["count"], len(rows))
+else:
+    corner_vertex = list(range(len(rows)))
+    assert acc["count"] == len(rows)
 for i, r in enumerate(rows):
-    got = vals[4 * i: 4 * i + 4]
+    got = vals[4 * corner_vertex[i]: 4 * corner_vertex[i] + 4]
     want = tuple(f32(r[k]) for k in ("tx", "ty", "tz", "w"))
     assert got == want, (i, got, want)
     assert r["w"] in ("1", "-1"), r
@@ -157,11 +167,14 @@ if per_corner:
 print("ok: tangents", method, "CSV and glTF agree,", len(rows), "rows")
 PY
     done
+    # The merged mikktspace copy passes the Khronos glTF-Validator (tests/export/validate.mjs).
+    node "$(dirname "$0")/../export/validate.mjs" t-mikktspace.gltf > validate.txt 2>&1 || fail "validate.mjs on t-mikktspace.gltf: $(cat validate.txt)"
+    grep -q "t-mikktspace.gltf: 0 errors" validate.txt || fail "t-mikktspace.gltf does not validate: $(cat validate.txt)"
     # The exported glTF loads back with its tangents and exports the same ones again.
     expect 0 "" tangents t-cpu-smooth.gltf --method cpu-smooth --out again
     cmp <(cut -d, -f5-9 t-cpu-smooth.csv) <(cut -d, -f5-9 again.csv) || fail "re-export differs"
     expect 2 "unknown method 'fast'" tangents m.obj --method fast --out z
-    expect 2 "known: gs, gs-kilgard, cpu, cpu-smooth, up, cpu-up)" tangents m.obj --method fast --out z
+    expect 2 "known: gs, gs-kilgard, cpu, cpu-smooth, up, cpu-up, mikktspace)" tangents m.obj --method fast --out z
     expect 2 "method 'analytic' is not offered by this command" tangents m.obj --method analytic --out z
     expect 2 "tangents needs a mesh file" tangents --method cpu --out z
     expect 2 "output directory 'nodir' does not exist" tangents m.obj --method cpu --out nodir/z

@@ -1,0 +1,130 @@
+// gsbump core: MikkTSpace tangents (M. Mikkelsen, "Simulation of wrinkled surfaces
+// revisited", 2008), the frames tangent-space normal maps are baked against, computed the
+// way the reference implementation (mikktspace.c, documented in mikktspace.h) does, from
+// the thesis and that documented behaviour. Per triangle corner, float32, single-threaded.
+//
+// The algorithm, step by step (each step is the reference's):
+//  1. Weld: corners with identical position, normal and texcoord (float ==, so -0 == +0
+//     and a NaN never welds) are one vertex. Corners sharing a mesh index are identical,
+//     so the welding hashes the mesh's vertices, not its corners.
+//  2. Per triangle (P0..P2, uv0..uv2, e1 = P1-P0, e2 = P2-P0, (s1,t1) = uv1-uv0,
+//     (s2,t2) = uv2-uv0): area = s1*t2 - t1*s2 (twice the signed UV area),
+//     Os = t2*e1 - t1*e2, Ot = s1*e2 - s2*e1 (area * dP/ds, area * dP/dt). The triangle is
+//     orientation-preserving when area > 0. When |area| > FLT_MIN, Os and Ot are made unit
+//     and turned to point along dP/ds and dP/dt (multiplied by sign(area)/|O|), with
+//     magnitudes |Os|/|area|, |Ot|/|area|; a triangle is "group with any" (UV-degenerate)
+//     unless |area| > FLT_MIN and both magnitudes are > FLT_MIN. A triangle two of whose
+//     corners weld to the same vertex is degenerate (step 6).
+//  3. Neighbours: two non-degenerate triangles are neighbours across an edge they traverse
+//     in opposite directions (consistent winding); where more than two share an edge, the
+//     edge of the lowest-numbered triangle pairs with the next unpaired opposite one in
+//     triangle order.
+//  4. Groups, in the order of the corners of non-degenerate, non-UV-degenerate triangles:
+//     an unassigned corner starts a group at its vertex with its triangle's orientation
+//     and the group grows depth first through the neighbours across the two edges at that
+//     vertex (first the edge leaving it, then the one arriving), taking only triangles of
+//     the same orientation. A UV-degenerate triangle joins any group that reaches it; the
+//     first group to reach it anywhere sets its orientation. Mirror seams (orientation
+//     changes) therefore split a vertex into two frames.
+//  5. Per group, for the corners of its triangles: Os and Ot of every non-UV-degenerate
+//     member, projected onto the plane of the vertex normal and made unit, are summed
+//     weighted by the corner angle (between the projected edges at the vertex), with
+//     their magnitudes; the sums are made unit. A corner's members are all of its group
+//     except triangles (neither UV-degenerate) whose projected Os or Ot is exactly
+//     antiparallel to its own in float32 (dot <= -1: the reference's 180-degree angular
+//     threshold); all members of every corner when no two can be that close to
+//     antiparallel (checked per group: every direction within 89 degrees of the first).
+//  6. A degenerate triangle's corner takes the frame of the first corner (in triangle
+//     order) of a non-degenerate triangle at the same welded vertex.
+//  7. A corner left without a frame (its vertex has no non-degenerate triangle, or only
+//     UV-degenerate ones no group reached) gets the default: tangent (1,0,0), sign -1 (the
+//     reference's), flag kMikkDefault. A corner whose angle-weighted sum is zero (every
+//     member's Os parallel to the normal) gets tangent (1,0,0) with its group's sign and
+//     kMikkDefault (the reference leaves a zero vector there).
+//
+// Output: per corner (corner c of triangle f at 3*f + c) xyz = the unit tangent, w = +1
+// for orientation-preserving groups, -1 otherwise; the bitangent is w * cross(N, T).
+// Optional per corner: the unit bitangent direction and the two magnitudes.
+//
+// Sign convention. gsbump's texcoords are v-up (core/mesh.h, Blender's convention), so an
+// unmirrored chart on a counter-clockwise triangle has area > 0 and w = +1, the same
+// handedness Lengyel's w gives (core/tangent_frame.h). MikkTSpace run on raw glTF
+// texcoords (v down) gives the opposite sign: w = -1 there; glTF files written by Blender
+// (which runs it on v-up texcoords) have w = +1, as gsbump's export does.
+//
+// Normals are used as stored (the reference does not normalise them; gsbump's meshes
+// carry unit normals). Differences from the reference are float32 rounding only, apart
+// from the corner angle, which uses a polynomial arccos (Abramowitz-Stegun 4.4.46,
+// |error| <= 2e-8 rad) instead of libm's.
+//
+// Preconditions: indices.size() a multiple of 3, every index < vertexCount(), normals and
+// texcoords with vertexCount() entries; out.size() == indices.size(); flags empty or
+// indices.size(). Any values (degenerate, NaN, Inf) are accepted without a crash.
+//
+// Working memory (MikkWorkspace::bytes), for V vertices, W welded vertices and T triangles:
+// 32 V + 4 (2^ceil(log2(2 V)))  for welding (packed keys, hash table, weld ids),
+// 52 T (ids, neighbours, group per corner, orientation and UV-degeneracy, unit Os and Ot),
+// 4 (W + 1) + 12 T (vertex-to-triangle lists), 12 T + groups * 16 (groups and their
+// members), besides the output. About 150 bytes per triangle on a closed mesh.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/mesh.h"
+
+namespace gsb {
+
+enum MikkCornerFlag : std::uint8_t {
+  kMikkNone = 0,
+  kMikkInherited = 1,  // a degenerate triangle's corner: the frame of a neighbour at its vertex
+  kMikkDefault = 2,    // no direction: tangent (1,0,0) (step 7)
+};
+
+// Optional per-corner extras: the unit bitangent direction (dP/dt projected, summed and
+// made unit; zero where none) and the angle-weighted mean magnitudes |dP/ds|, |dP/dt|.
+struct MikkExtras {
+  glm::vec3 bitangent{0.0f, 1.0f, 0.0f};
+  float magS = 1.0f;
+  float magT = 1.0f;
+};
+
+struct MikkStats {
+  std::size_t weldedVertices = 0;       // distinct vertices after welding
+  std::size_t groups = 0;               // frames built (vertex, orientation group) pairs
+  std::size_t degenerateTriangles = 0;  // two corners welded to one vertex
+  std::size_t defaultCorners = 0;       // kMikkDefault
+  std::size_t pairwiseGroups = 0;       // groups that needed the per-corner member sets
+};
+
+// Scratch memory; keep one to reuse between calls.
+struct MikkWorkspace {
+  std::vector<float> keys;
+  std::vector<std::uint32_t> table, weld, cornerId, nb, group, vstart, vtri, gstart, gvert, members, stack;
+  std::vector<std::uint8_t> tflags, cflags;
+  std::vector<glm::vec3> os, ot;
+  std::vector<glm::vec3> scratchS, scratchT;
+  std::vector<float> scratchA;
+  std::size_t bytes() const;
+};
+
+// Known bugs to inject, so that a test can show its checks catch them: no handedness
+// split (triangles of either orientation join one group) and area instead of corner-angle
+// weights.
+enum class MikkFault : std::uint8_t { kNone, kNoHandednessSplit, kAreaWeights };
+
+// MikkTSpace tangents into out (3 per triangle). `weld`, when given, receives the welded
+// vertex id of every corner (ids dense from 0 in order of first appearance; a corner
+// with a NaN attribute gets its own).
+MikkStats mikkTangents(const Mesh& mesh, std::span<glm::vec4> out, MikkWorkspace& work, std::span<std::uint8_t> flags = {},
+                       std::span<MikkExtras> extras = {}, std::span<std::uint32_t> weld = {}, MikkFault fault = MikkFault::kNone);
+std::vector<glm::vec4> mikkTangents(const Mesh& mesh, std::vector<std::uint8_t>* flags = nullptr);
+
+// The reference's corner angle: arccos of a clamped cosine (polynomial, see above).
+float mikkAcos(float x);
+
+}  // namespace gsb
