@@ -61,11 +61,12 @@
 // texcoords with vertexCount() entries; out.size() == indices.size(); flags empty or
 // indices.size(). Any values (degenerate, NaN, Inf) are accepted without a crash.
 //
-// Working memory (MikkWorkspace::bytes), for V vertices, W welded vertices and T triangles:
-// 32 V + 4 (2^ceil(log2(2 V)))  for welding (packed keys, hash table, weld ids),
-// 52 T (ids, neighbours, group per corner, orientation and UV-degeneracy, unit Os and Ot),
-// 4 (W + 1) + 12 T (vertex-to-triangle lists), 12 T + groups * 16 (groups and their
-// members), besides the output. About 150 bytes per triangle on a closed mesh.
+// Working memory (MikkWorkspace::bytes), for V vertices, W welded ids, G groups and T
+// triangles, besides the output: welding 36 V + 4 H (packed keys, weld ids, the hash table
+// of H = the power of two >= 2 V slots); per corner 4 bytes each of welded id, neighbour,
+// group, group member and vertex-to-triangle entry, 1 of flags (63 T); per triangle 24 of
+// unit Os and Ot, 1 of flags (25 T); 8 W (list offsets and cursors), 8 G. The 1M-triangle
+// torus (V = W = G = 0.5M) needs 123 MB, about 120 bytes per triangle.
 #pragma once
 
 #include <cstddef>

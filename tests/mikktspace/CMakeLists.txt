@@ -4,7 +4,10 @@
 # inject a known bug and pass only when agree.mjs sees the disagreement.
 add_executable(mikk_cases mikk_cases.cpp)
 target_link_libraries(mikk_cases PRIVATE gsbump_core gsbump_warnings)
-find_program(GSBUMP_NODE node REQUIRED)
+find_program(GSBUMP_NODE node)  # the README test command installs it; absent, the tests fail naming node
+if(NOT GSBUMP_NODE)
+  set(GSBUMP_NODE node)
+endif()
 set(mikk_dir ${CMAKE_CURRENT_BINARY_DIR})
 foreach(fault none no-handedness area-weights)
   set(expect "")
