@@ -193,6 +193,7 @@ endif()
 # the app (tests/gpu checks that they carry no GLFW).
 add_library(gsbump_check STATIC
   src/check/comparison.cpp
+  src/check/comparison_reference.cpp
   src/check/stability.cpp
   src/check/authored_check.cpp
   src/check/bench.cpp
@@ -210,6 +211,7 @@ add_library(gsbump_app STATIC
   src/app/command_table.cpp
   src/app/compare_cmd.cpp
   src/app/compare_report.cpp
+  src/app/compare_reported.cpp
   src/app/report_json.cpp
   src/app/session.cpp
   src/app/text.cpp

@@ -4,23 +4,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/compare_reported.h"
 #include "app/text.h"
 #include "core/tangent_frame.h"
 
 namespace gsb {
 namespace {
-
-constexpr std::size_t kSceneColumns = 20;  // a longer scene name (a mesh file's) is cut
-
-// A run's scene name as printed: one line, at most kSceneColumns columns.
-std::string sceneText(const CompareRun& run) { return fit(printable(run.scene), kSceneColumns); }
-
-// The scene column: as wide as the longest name printed.
-int sceneWidth(const std::vector<CompareRun>& runs) {
-  std::size_t w = 5;
-  for (const CompareRun& run : runs) w = std::max(w, columns(sceneText(run)));
-  return int(w);
-}
 
 std::string backendText(Backend b) { return std::string(backendName(b)); }
 
@@ -44,15 +33,6 @@ const PairResult* findPair(const ComparisonReport& r, Path a, Path b) {
   for (const PairResult& p : r.pairs)
     if (p.a == a && p.b == b) return &p;
   return nullptr;
-}
-
-// Which budget decided a pair: the whole image's channel tolerance, that raised to the
-// per-pixel pair budget where it is larger (gs:cpu, up:cpu-up), or the per-pixel budget alone
-// where the whole-image bound is unbounded.
-std::string pairBudget(const PairResult& p) {
-  if (!p.perPixelBudget) return "image";
-  if (p.perPixelOnly) return "per-pixel";
-  return p.perPixelRaised ? "image|pixel" : "image";
 }
 
 // The worst-check column: as wide as the longest name it holds.
@@ -101,7 +81,7 @@ std::string byDesign(const std::vector<CompareRun>& runs) {
   bool analytic = false, derivative = false, smooth = false;
   for (const CompareRun& run : runs)
     for (const PairResult& p : run.report.pairs) {
-      if (p.expectEqual || p.diff.pixelsOverTolerance == 0) continue;
+      if (p.expectEqual || p.reported || p.diff.pixelsOverTolerance == 0) continue;
       analytic |= p.a == Path::kAnalytic, derivative |= p.a == Path::kDerivative, smooth |= p.a == Path::kCpuSmooth;
     }
   std::string s;
@@ -124,6 +104,23 @@ std::string byDesign(const std::vector<CompareRun>& runs) {
 }
 
 }  // namespace
+
+constexpr std::size_t kSceneColumns = 20;  // a longer scene name (a mesh file's) is cut
+
+std::string sceneText(const CompareRun& run) { return fit(printable(run.scene), kSceneColumns); }
+
+std::string pairBudget(const PairResult& p) {
+  if (!p.perPixelBudget) return "image";
+  if (p.perPixelOnly) return "per-pixel";
+  return p.perPixelRaised ? "image|pixel" : "image";
+}
+
+// As wide as the longest name printed.
+int sceneWidth(const std::vector<CompareRun>& runs) {
+  std::size_t w = 5;
+  for (const CompareRun& run : runs) w = std::max(w, columns(sceneText(run)));
+  return int(w);
+}
 
 std::string conventionCause(const Scene& surface, double differenceDeg) {
   double shearDeg = 0;  // largest over the bump-mapped triangles
@@ -164,6 +161,7 @@ void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir
   for (const CompareRun& run : runs) std::printf("%s\n", runLine(run, std::size_t(sceneWidth(runs)), checkWidth(runs)).c_str());
   if (const std::string d = byDesign(runs); !d.empty())
     for (const std::string& l : wrap(d, "differ by design, not checked: ", "  ")) std::printf("%s\n", l.c_str());
+  for (const std::string& l : reportedSummary(runs)) std::printf("%s\n", l.c_str());
   for (const std::string& l :
        wrap("images, difference maps and heat maps in " + printable(outDir) + "/; --verbose prints every pair and check", "", "  "))
     std::printf("%s\n", l.c_str());
@@ -177,6 +175,7 @@ void printPairTable(const std::vector<CompareRun>& runs) {
               "over_tol", "tolerance (budget)");
   for (const CompareRun& run : runs)
     for (const PairResult& p : run.report.pairs) {
+      if (p.reported) continue;  // in the reported-pairs table (app/compare_reported.h)
       const DiffStats& d = p.diff;
       const double mean = std::max({d.meanAbs[0], d.meanAbs[1], d.meanAbs[2]});
       const char* verdict = !p.expectEqual ? "differs" : p.pass() ? "equal" : "FAIL";
@@ -248,6 +247,7 @@ void printRunNotes(const CompareRun& run, bool firstBackend, int w) {
 
 void printTables(const std::vector<CompareRun>& runs) {
   printPairTable(runs);
+  printReportedTable(runs);
   const int w = sceneWidth(runs);
   std::printf("\n%-*s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s\n", w, "scene", "backend", "check", "pass", "max", "mean", "max/budget",
               "over_budget", "budget");

@@ -35,6 +35,16 @@ struct CompareRun {
 // trapezoid halves, 2.80° from orthogonal; the frames differ there by 2.87°.)
 std::string conventionCause(const Scene& surface, double differenceDeg);
 
+// A run's scene name as printed (one line, at most 20 columns) and the scene column's
+// width over the runs.
+std::string sceneText(const CompareRun& run);
+int sceneWidth(const std::vector<CompareRun>& runs);
+
+// Which budget decided a pair: "image" (the whole image's channel tolerance), "image|pixel"
+// (raised to the per-pixel pair budget where larger) or "per-pixel" (that alone, where the
+// whole-image bound is unbounded).
+std::string pairBudget(const PairResult& p);
+
 void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir);
 void printTables(const std::vector<CompareRun>& runs);
 

@@ -16,6 +16,21 @@ json pairJson(const PairResult& p) {
           {"non_finite", p.diff.nonFinite},  {"tolerance", p.diff.tolerance}};
 }
 
+// A pair the registry reports against a reference (gs vs mikktspace): the pair's fields,
+// "reported": true, its corner statistics and its image difference over the pair budget.
+json reportedPairJson(const PairResult& p) {
+  const CornerAgreement& c = p.corners;
+  json j = pairJson(p);
+  j["reported"] = true;
+  j["corners"] = {{"corners", c.corners},      {"compared", c.compared},    {"no_direction", c.noDirection},
+                  {"other_sign", c.otherSign}, {"median_deg", c.medianDeg}, {"p99_deg", c.p99Deg},
+                  {"max_deg", c.maxDeg}};
+  j["budget_fraction"] = p.budgetFraction;
+  j["pixels_over_budget"] = p.pixelsOverBudget;
+  j["budget"] = pairBudget(p);
+  return j;
+}
+
 json frameCheckJson(const BudgetCheck& c) {
   const FrameCheckReport& f = c.frames;
   json worst = json::array(), fallbacks = json::array();
@@ -89,7 +104,7 @@ json comparisonJson(const CompareRun& run) {
             // The draws drawn without bump mapping (parts without texcoords): every path
             // shades them with the same variant, and the pixel checks cover them.
             {"bump_left_out_draws", run.bumpLeftOut}};
-  for (const PairResult& p : r.pairs) j["pairs"].push_back(pairJson(p));
+  for (const PairResult& p : r.pairs) j["pairs"].push_back(p.reported ? reportedPairJson(p) : pairJson(p));
   for (const BudgetCheck& c : r.checks) j["checks"].push_back(c.isFrames ? frameCheckJson(c) : pixelCheckJson(c));
   if (!run.authored.empty()) {
     j["authored"] = json::array();

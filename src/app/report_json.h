@@ -15,6 +15,9 @@ namespace gsb {
 
 // One scene on one backend: scene, backend, width, height, frame_budget_rad, convention,
 // pass, pairs, checks, bump_left_out_draws and, for a mesh file with TANGENTs, authored.
+// A reported pair (gs vs mikktspace, ...) adds "reported": true, "corners" (corners,
+// compared, no_direction, other_sign, median_deg, p99_deg, max_deg), "budget_fraction"
+// (null where infinite), "pixels_over_budget" and "budget" (image, image|pixel, per-pixel).
 nlohmann::json comparisonJson(const CompareRun& run);
 
 // The runs: one run is its own object, more are {"runs": [...], "pass": ...}.

@@ -1,6 +1,7 @@
 #include "check/comparison.h"
 
 #include <algorithm>
+#include <functional>
 
 namespace gsb {
 namespace {
@@ -64,8 +65,17 @@ SetupOptions setupFor(const Method& m, const ComparisonOptions& o) {
   return {m.faults ? o.fault : Fault::kNone, m.naive ? o.formulation : Formulation::kRobust};
 }
 
+using Captured = std::vector<std::vector<CapturedCorner>>;
+
+// What addBudgetChecks hands on: each captured method's frames (once, as soon as they are
+// read) and the per-pixel pair budget of each convention it shaded a reference for.
+struct BudgetOutputs {
+  std::function<void(const Method&, const Captured&)> captured;
+  std::map<FrameConvention, std::vector<double>> pairBudget;
+};
+
 Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surface, int width, int height, const ComparisonOptions& o,
-                       ComparisonReport& r) {
+                       ComparisonReport& r, BudgetOutputs& out) {
   // The CPU references see the surface the attribute paths draw; the gs paths displace
   // the scene's own meshes on the GPU.
   Result<VisibilityBuffer> vis = renderer.renderVisibility(surface, width, height);
@@ -76,6 +86,7 @@ Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surf
     const SetupOptions setup = setupFor(m, o);
     auto captured = renderer.captureFrames(scene, m.id, setup);
     if (!captured.isOk()) return captured.status();
+    out.captured(m, captured.value());
     const std::string name(m.name);
     BudgetCheck frames;
     frames.name = "frames:" + name;
@@ -87,6 +98,7 @@ Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surf
 
     const ImageF& img = r.images.at(m.id);
     ReferenceImage ref = shadeReference(surface, m.convention, vis.value(), setup.formulation);
+    if (!out.pairBudget.count(m.convention)) out.pairBudget[m.convention] = ref.pairTolerance;
     // Its attribute twin (the pair expected equal): the per-pixel pair budget.
     for (const Pairing& pairing : m.pairs) {
       if (pairing.expect != PairExpectation::kEqual || !r.images.count(pairing.with)) continue;
@@ -113,6 +125,24 @@ Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surf
     r.checks.push_back(std::move(rc));
   }
   return Status::ok();
+}
+
+// A reported pair's image difference against the pair budget of a's convention: the
+// per-pixel pair budget where the budget checks derived one (the budget of pixels:gs:cpu,
+// which bounds an equal pair on its own), else the whole image's channel tolerance. A pixel
+// that differs where the budget is zero or not finite makes the fraction infinite.
+void measureAgainstBudget(PairResult& p, const ImageF& a, const ImageF& b, const std::vector<double>* pixel) {
+  p.perPixelBudget = p.perPixelOnly = pixel != nullptr;
+  const std::size_t n = a.data.size() / 4;
+  for (std::size_t px = 0; px < n; ++px) {
+    const double tol = pixel ? (px < pixel->size() ? (*pixel)[px] : 0.0) : p.diff.tolerance;
+    double d = 0;
+    for (int c = 0; c < 3; ++c)
+      d = std::max(d, std::abs(double(a.data[4 * px + std::size_t(c)]) - double(b.data[4 * px + std::size_t(c)])));
+    const double f = d == 0 ? 0.0 : std::isfinite(tol) && tol > 0 && std::isfinite(d) ? d / tol : INFINITY;
+    if (f > 1) ++p.pixelsOverBudget;
+    p.budgetFraction = std::max(p.budgetFraction, f);
+  }
 }
 
 }  // namespace
@@ -157,10 +187,25 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
       if (!budgets.count(m.convention)) budgets[m.convention] = sceneBudget(surface, m.convention);
       PairResult pr{m.id, b.id, expectEqual, compareImages(r.images.at(m.id), r.images.at(b.id), budgets.at(m.convention).channelTolerance),
                     pairing.condition};
+      pr.reported = pairing.expect == PairExpectation::kReported;
       r.pairs.push_back(pr);
     }
+  // The reported pairs' corner frames: each reference's once, a captured method's from the
+  // capture the budget checks make (or one of its own without them).
+  std::map<Path, MethodCorners> references;
+  std::map<std::pair<Path, Path>, CornerAgreement> agreement;
+  const auto agree = [&](const Method& m, const Captured* captured) {
+    for (const PairResult& p : r.pairs) {
+      if (!p.reported || p.a != m.id) continue;
+      const Method& ref = method(p.b);
+      if (ref.capture) unsupportedCombination("compare: a captured reference (" + std::string(ref.name) + ")");
+      if (!references.count(ref.id)) references[ref.id] = methodCorners(ref, surface, setupFor(ref, options).formulation, nullptr);
+      agreement[{p.a, p.b}] = compareCorners(methodCorners(m, surface, setupFor(m, options).formulation, captured), references.at(ref.id));
+    }
+  };
+  BudgetOutputs outputs{[&](const Method& m, const Captured& c) { agree(m, &c); }, {}};
   if (options.budgetChecks) {
-    if (Status st = addBudgetChecks(renderer, scene, surface, width, height, options, r); !st) return st;
+    if (Status st = addBudgetChecks(renderer, scene, surface, width, height, options, r, outputs); !st) return st;
     // The whole-image gs:cpu (and up:cpu-up) tolerance assumes both paths sample the textures at the same
     // texcoords; llvmpipe interpolates the geometry stage's outputs and the vertex stage's
     // differently at some sizes (1e-6 apart at 384x384 on the sheared plane), which can
@@ -195,6 +240,18 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
       p.perPixelOnly = !wholeImage;
       if (!wholeImage) p.diff.tolerance = largest;
     }
+  }
+  for (PairResult& p : r.pairs) {
+    if (!p.reported) continue;
+    const Method& m = method(p.a);
+    if (!agreement.count({p.a, p.b})) {
+      Result<Captured> captured = m.capture ? renderer.captureFrames(scene, m.id, setupFor(m, options)) : Captured{};
+      if (!captured.isOk()) return captured.status();
+      agree(m, m.capture ? &captured.value() : nullptr);
+    }
+    p.corners = agreement.at({p.a, p.b});
+    const auto pixel = outputs.pairBudget.find(m.convention);
+    measureAgainstBudget(p, r.images.at(p.a), r.images.at(p.b), pixel == outputs.pairBudget.end() ? nullptr : &pixel->second);
   }
   return r;
 }

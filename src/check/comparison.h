@@ -10,6 +10,14 @@
 //   derivative:gs   a per-pixel frame against per-corner ones
 //   up:cpu-up       equal within the same derived budget as gs:cpu, for the up frame
 //   up:gs           a convention difference by design (T follows +Y, not dP/ds)
+//   gs:mikktspace, gs-kilgard:mikktspace, cpu:mikktspace, cpu-smooth:mikktspace
+//                   reported (kReported), never a failure: how far the run-time frame is from
+//                   the one a MikkTSpace-baked normal map was made against, per corner
+//                   (CornerAgreement, check/comparison_reference.h) and in the image, as the
+//                   largest difference over the per-pixel pair budget of the method's
+//                   convention (pixels:gs:cpu's budget; the whole-image tolerance where the
+//                   budget checks are off): below 1, the run-time frame shades like the baked
+//                   convention within what float32 arithmetic alone allows
 // "Expected equal" is decided from the CPU frames (kilgardVersusLengyel and the smooth
 // tangents against the corner ones, in double), never from the images.
 //
@@ -27,10 +35,12 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "check/comparison_reference.h"
 #include "core/error_budget.h"
 #include "core/frame_check.h"
 #include "core/image_compare.h"
@@ -52,6 +62,11 @@ struct PairResult {
   bool perPixelBudget = false;  // a per-pixel pair budget was applied
   bool perPixelRaised = false;  // it exceeds the whole image's tolerance somewhere
   bool perPixelOnly = false;    // the whole-image tolerance is unbounded: the per-pixel budget alone
+  // kReported pairs (b the reference): never a failure.
+  bool reported = false;
+  CornerAgreement corners;            // a's corner frames against b's
+  double budgetFraction = 0;          // max over pixels and channels of |a - b| / the pixel's pair budget (inf: none finite)
+  std::int64_t pixelsOverBudget = 0;  // pixels where that exceeds 1
   bool pass() const { return !expectEqual || (std::isfinite(diff.tolerance) && diff.pixelsOverTolerance == 0 && diff.nonFinite == 0); }
 };
 

@@ -38,7 +38,9 @@
 //                pair must show: equal within the float32 pair budget (gs:cpu's derivation,
 //                for the pair's own convention), equal only under `condition` (a convention
 //                difference elsewhere), or different by design (reported as expected, never
-//                a failure)
+//                a failure), or reported against a reference (kReported: angle statistics
+//                per corner and the image difference as a fraction of the pair budget,
+//                check/comparison_reference.h; never a failure)
 //   available    the commands that offer it: render, compare, bench, tangents (export),
 //                study, demo
 #pragma once
@@ -75,7 +77,7 @@ enum class Upload : std::uint8_t {
   kCornerUpTangents,    // de-indexed, cornerUpTangents (core/up_frame.h)
   kCornerMikkTangents,  // de-indexed, mikkTangents (core/mikktspace.h)
 };
-enum class PairExpectation : std::uint8_t { kNone, kEqual, kEqualUnderCondition, kDiffersByDesign };
+enum class PairExpectation : std::uint8_t { kNone, kEqual, kEqualUnderCondition, kDiffersByDesign, kReported };
 
 // kNeedsUndisplaced: not on displaced scenes (`notDisplacedWhy` says why).
 enum MethodNeeds : std::uint8_t { kNeedsTexcoords = 1, kNeedsNormals = 2, kNeedsAnalyticSurface = 4, kNeedsUndisplaced = 8 };
@@ -114,6 +116,8 @@ struct Method {
 };
 
 inline constexpr std::uint8_t kTexNorm = kNeedsTexcoords | kNeedsNormals;
+// What gs, gs-kilgard, cpu and cpu-smooth are reported against: the MikkTSpace frames.
+inline constexpr Pairing kAgainstBaker{Path::kMikktspace, PairExpectation::kReported, "the frames a MikkTSpace-baked normal map expects"};
 
 // The registry. Row i is Path(i) (checked below).
 inline constexpr std::array<Method, 9> kMethods = {{
@@ -129,7 +133,7 @@ inline constexpr std::array<Method, 9> kMethods = {{
      .notDisplacedWhy = "",
      .capture = true,
      .frameShownAs = Path::kGs,
-     .pairs = {{{Path::kCpu, PairExpectation::kEqual}}},
+     .pairs = {{{Path::kCpu, PairExpectation::kEqual}, kAgainstBaker}},
      .available = kInEvery},
     {.id = Path::kGsKilgard,
      .name = "gs-kilgard",
@@ -144,7 +148,8 @@ inline constexpr std::array<Method, 9> kMethods = {{
      .capture = true,
      .frameShownAs = Path::kGsKilgard,
      .pairs = {{{Path::kGs, PairExpectation::kEqualUnderCondition,
-                 "where Kilgard's frame is Lengyel's (orthogonal UVs, vertex normal = face normal)"}}},
+                 "where Kilgard's frame is Lengyel's (orthogonal UVs, vertex normal = face normal)"},
+                kAgainstBaker}},
      .available = kInEvery},
     {.id = Path::kCpu,
      .name = "cpu",
@@ -158,7 +163,7 @@ inline constexpr std::array<Method, 9> kMethods = {{
      .notDisplacedWhy = "",
      .capture = false,
      .frameShownAs = Path::kGs,
-     .pairs = {},
+     .pairs = {{kAgainstBaker}},
      .available = kInEvery},
     {.id = Path::kCpuSmooth,
      .name = "cpu-smooth",
@@ -172,7 +177,7 @@ inline constexpr std::array<Method, 9> kMethods = {{
      .notDisplacedWhy = "",
      .capture = false,
      .frameShownAs = std::nullopt,
-     .pairs = {{{Path::kCpu, PairExpectation::kEqualUnderCondition, "where per-vertex accumulation changes nothing"}}},
+     .pairs = {{{Path::kCpu, PairExpectation::kEqualUnderCondition, "where per-vertex accumulation changes nothing"}, kAgainstBaker}},
      .available = kInRender | kInCompare | kInBench | kInTangents | kInDemo},
     {.id = Path::kAnalytic,
      .name = "analytic",
@@ -244,8 +249,7 @@ inline constexpr std::array<Method, 9> kMethods = {{
      .notDisplacedWhy = "",
      .capture = false,
      .frameShownAs = std::nullopt,
-     .pairs = {{{Path::kGs, PairExpectation::kDiffersByDesign,
-                 "angle-weighted per-vertex frames, split only at mirror seams, against per-triangle ones"}}},
+     .pairs = {},  // the reference of gs, gs-kilgard, cpu and cpu-smooth (kReported)
      .available = kInEvery},
 }};
 
@@ -263,13 +267,18 @@ constexpr bool namesUnique() {
       if (kMethods[i].name == kMethods[j].name) return false;
   return true;
 }
-// No method is compared with itself; an attribute method
+// No method is compared with itself; both methods of a reported pair have corner frames
+// (captured or uploaded); an attribute method
 // uploads tangents, a GPU one does not; a captured method builds its frame in the
 // geometry stage; a frame shown as another method's has that method's convention.
 constexpr bool rowsConsistent() {
   for (const Method& m : kMethods) {
     for (const Pairing& p : m.pairs)
       if (p.expect != PairExpectation::kNone && p.with == m.id) return false;
+    for (const Pairing& p : m.pairs)
+      if (p.expect == PairExpectation::kReported)
+        for (const Method* x : {&m, &method(p.with)})
+          if (!x->capture && x->stage != SetupStage::kAttribute) return false;
     if ((m.stage == SetupStage::kAttribute) == (m.upload == Upload::kIndexedNoTangent)) return false;
     if (m.capture && m.stage != SetupStage::kGeometry) return false;
     if (m.frameShownAs && method(*m.frameShownAs).convention != m.convention) return false;

@@ -17,3 +17,8 @@ endif()
 foreach(group report help json)
   add_test(NAME cli.${group} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py $<TARGET_FILE:gsbump> ${group})
 endforeach()
+# compare's figures against mikktspace (the baked frames): present, bounded where the
+# construction forces agreement, large where it forces disagreement, and a fault seen.
+foreach(group scenes meshes fault)
+  add_test(NAME cli.baker_${group} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/baker_test.py $<TARGET_FILE:gsbump> ${group})
+endforeach()
