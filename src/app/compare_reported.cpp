@@ -63,19 +63,21 @@ void printReportedTable(const std::vector<CompareRun>& runs) {
   if (!any) return;
   const std::size_t sw = std::size_t(sceneWidth(runs));
   std::printf("\nagainst the baked frames: tangent angle per corner (degrees, where both give a direction); image over the pair budget\n");
-  std::printf("%-*s %-7s %-24s %7s %7s %8s %8s %8s %6s %6s %9s %8s\n", int(sw), "scene", "backend", "pair", "corners", "compared", "median",
-              "p99", "max", "sign", "no_dir", "of_budget", "px_over");
+  // corners = compared + no_dir: the angles and the sign count are over the compared ones.
+  std::printf("%-*s %-7s %-21s %7s %7s %7s %7s %6s %6s %9s %8s\n", int(sw), "scene", "backend", "pair", "corners", "median", "p99", "max",
+              "sign", "no_dir", "of_budget", "px_over");
   for (const CompareRun& run : runs)
     for (const PairResult& p : run.report.pairs) {
       if (!p.reported) continue;
       const CornerAgreement& c = p.corners;
       std::string scene = sceneText(run);
       scene += std::string(sw > columns(scene) ? sw - columns(scene) : 0, ' ');
-      std::printf("%s\n", fit(format("%s %-7s %-24s %7zu %8zu %8.3f %8.3f %8.3f %6zu %6zu %9s %8lld", scene.c_str(),
-                                     std::string(backendName(run.backend)).c_str(), pairText(p).c_str(), c.corners, c.compared, c.medianDeg,
-                                     c.p99Deg, c.maxDeg, c.otherSign, c.noDirection, ratio(p.budgetFraction).c_str(),
-                                     static_cast<long long>(p.pixelsOverBudget)))
-                              .c_str());
+      const std::string pair = std::string(pathName(p.a)) + ":" + std::string(pathName(p.b));
+      std::printf("%s\n",
+                  fit(format("%s %-7s %-21s %7zu %7.3f %7.3f %7.3f %6zu %6zu %9s %8lld", scene.c_str(),
+                             std::string(backendName(run.backend)).c_str(), pair.c_str(), c.corners, c.medianDeg, c.p99Deg, c.maxDeg,
+                             c.otherSign, c.noDirection, ratio(p.budgetFraction).c_str(), static_cast<long long>(p.pixelsOverBudget)))
+                      .c_str());
     }
 }
 

@@ -98,7 +98,7 @@ def scenes(tmp):
     for text, what in ((out, "compare"), (verbose, "compare --verbose")):
         wide = [l for l in text.splitlines() if len(l) > 120]
         check(not wide, f"{what}: every line <= 120 columns {wide[:1]}")
-    check(sum(" vs mikktspace " in l for l in verbose.splitlines()) == 5 * len(METHODS), "--verbose: a row per scene and method")
+    check(sum(":mikktspace " in l for l in verbose.splitlines()) == 5 * len(METHODS), "--verbose: a row per scene and method")
 
 
 def meshes(tmp):
