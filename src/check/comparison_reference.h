@@ -55,7 +55,8 @@ MethodCorners methodCorners(const Method& m, const Scene& surface, Formulation f
 // `a` against the reference `ref` (same surface, same layout).
 CornerAgreement compareCorners(const MethodCorners& a, const MethodCorners& ref);
 
-// True where a reported pair's methods both have corner frames (captured or attribute).
+// True for a method with corner frames (captured or attribute); the registry requires it of
+// a reported pair's method, and an attribute method as its reference (core/path.h).
 constexpr bool hasCornerFrames(const Method& m) { return m.capture || m.stage == SetupStage::kAttribute; }
 
 }  // namespace gsb

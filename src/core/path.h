@@ -267,8 +267,8 @@ constexpr bool namesUnique() {
       if (kMethods[i].name == kMethods[j].name) return false;
   return true;
 }
-// No method is compared with itself; both methods of a reported pair have corner frames
-// (captured or uploaded); an attribute method
+// No method is compared with itself; a reported pair's method has corner frames (captured
+// or uploaded) and its reference is an attribute method (frames from the CPU); an attribute method
 // uploads tangents, a GPU one does not; a captured method builds its frame in the
 // geometry stage; a frame shown as another method's has that method's convention.
 constexpr bool rowsConsistent() {
@@ -276,9 +276,9 @@ constexpr bool rowsConsistent() {
     for (const Pairing& p : m.pairs)
       if (p.expect != PairExpectation::kNone && p.with == m.id) return false;
     for (const Pairing& p : m.pairs)
-      if (p.expect == PairExpectation::kReported)
-        for (const Method* x : {&m, &method(p.with)})
-          if (!x->capture && x->stage != SetupStage::kAttribute) return false;
+      if (p.expect == PairExpectation::kReported &&
+          ((!m.capture && m.stage != SetupStage::kAttribute) || method(p.with).stage != SetupStage::kAttribute))
+        return false;
     if ((m.stage == SetupStage::kAttribute) == (m.upload == Upload::kIndexedNoTangent)) return false;
     if (m.capture && m.stage != SetupStage::kGeometry) return false;
     if (m.frameShownAs && method(*m.frameShownAs).convention != m.convention) return false;
