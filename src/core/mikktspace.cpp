@@ -1,75 +1,135 @@
+// MikkTSpace tangents: see core/mikktspace.h (the manual: the seven steps).
+//
+// Layout, for speed (the results are those of the step-by-step description, bit for bit):
+//  - welding hashes each vertex's 8 floats into an open-addressing table of 64-bit
+//    entries (hash, vertex), probed in batches with the slots prefetched;
+//  - the per-triangle quantities of step 2 and everything step 5 needs per corner (the
+//    projected unit dP/ds, the projected dP/dt, the corner angle) come from one
+//    branch-free loop over blocks of triangles in structure-of-arrays staging, which the
+//    compiler vectorises (AVX-512 or AVX2 where the CPU has it), into one 32-byte record
+//    per corner. A group's members all sit at one welded vertex, whose normal they share,
+//    so each corner's own normal is the group's;
+//  - the vertex-to-corner lists are CSR arrays of corner ids, the neighbour of an edge is
+//    stored as the neighbour's edge (so its corner at a vertex is known without a search),
+//    and step 5 sums the records of a group's members in member order.
 #include "core/mikktspace.h"
 
 #include <algorithm>
+#include <bit>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define GSB_MIKK_CLONES 1
+#define GSB_MIKK_AVX2 __attribute__((target("avx2")))
+#define GSB_MIKK_AVX512 __attribute__((target("avx2,avx512f,avx512vl,avx512dq,avx512bw,prefer-vector-width=512")))
+#else
+#define GSB_MIKK_CLONES 0
+#endif
+#if defined(__GNUC__)
+#define GSB_MIKK_INLINE inline __attribute__((always_inline))
+#else
+#define GSB_MIKK_INLINE inline
+#endif
 
 namespace gsb {
 
 namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
+constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
 constexpr std::uint8_t kOrient = 1;  // orientation-preserving (UV area > 0)
 constexpr std::uint8_t kAny = 2;     // UV-degenerate: groups with any neighbour
 constexpr std::uint8_t kDegen = 4;   // two corners welded to one vertex
+constexpr int kBlock = 64;           // triangles per staging block
+constexpr int kRec = 8;              // floats per corner record: unit s (3), projected t (3), angle, unused
 
 inline bool notZero(float x) { return std::fabs(x) > FLT_MIN; }
 inline bool vNotZero(glm::vec3 v) { return notZero(v.x) || notZero(v.y) || notZero(v.z); }
 [[gnu::always_inline]] inline glm::vec3 unitIfNotZero(glm::vec3 v) { return vNotZero(v) ? v * (1.0f / std::sqrt(glm::dot(v, v))) : v; }
-[[gnu::always_inline]] inline glm::vec3 project(glm::vec3 v, glm::vec3 n) { return v - n * glm::dot(n, v); }
 
-std::uint32_t hashKey(const float* k) {
-  std::uint32_t w[8];
-  std::memcpy(w, k, sizeof w);
-  std::uint64_t h = 0x9e3779b97f4a7c15ull;
-  for (std::uint32_t x : w) h = (h ^ x) * 0xff51afd7ed558ccdull;
+// Bits of x with -0 made +0 (float == is bit equality on the rest, NaN aside).
+inline std::uint64_t bitsOf(float x) { return std::bit_cast<std::uint32_t>(x + 0.0f); }
+
+std::uint32_t hashVertex(const Mesh& m, std::size_t v) {
+  const glm::vec3 p = m.positions[v], n = m.normals[v];
+  const glm::vec2 t = m.texcoords[v];
+  const std::uint64_t a = (bitsOf(p.x) | bitsOf(p.y) << 32) * 0x9e3779b97f4a7c15ull;
+  const std::uint64_t b = (bitsOf(p.z) | bitsOf(n.x) << 32) * 0xc2b2ae3d27d4eb4full;
+  const std::uint64_t c = (bitsOf(n.y) | bitsOf(n.z) << 32) * 0x165667b19e3779f9ull;
+  const std::uint64_t d = (bitsOf(t.x) | bitsOf(t.y) << 32) * 0xff51afd7ed558ccdull;
+  std::uint64_t h = a ^ std::rotl(b, 17) ^ std::rotl(c, 31) ^ std::rotl(d, 47);
   h ^= h >> 33;  // murmur3's finaliser: every input bit reaches the low bits
   h *= 0xc4ceb9fe1a85ec53ull;
   h ^= h >> 33;
   return std::uint32_t(h);
 }
 
+bool sameVertex(const Mesh& m, std::size_t u, std::size_t v) {
+  return m.positions[u] == m.positions[v] && m.normals[u] == m.normals[v] && m.texcoords[u] == m.texcoords[v];
+}
+
+bool hasNan(const Mesh& m, std::size_t v) {
+  const glm::vec3 p = m.positions[v], n = m.normals[v];
+  const glm::vec2 t = m.texcoords[v];
+  return std::isnan(p.x) || std::isnan(p.y) || std::isnan(p.z) || std::isnan(n.x) || std::isnan(n.y) || std::isnan(n.z) ||
+         std::isnan(t.x) || std::isnan(t.y);
+}
+
 // Step 1: per mesh vertex, its welded id (dense, in order of first appearance) or kNone
 // when an attribute is NaN (never equal to anything). Returns the number of ids.
 std::uint32_t weldVertices(const Mesh& m, MikkWorkspace& w) {
   const std::size_t n = m.vertexCount();
-  w.keys.resize(n * 8);
-  w.weld.assign(n, kNone);
+  w.weld.resize(n);
   std::size_t cap = 16;
   while (cap < 2 * n) cap *= 2;
-  w.table.assign(cap, kNone);
+  w.table.assign(cap, kEmpty);
+  std::uint64_t* table = w.table.data();
   std::uint32_t ids = 0;
-  for (std::size_t v = 0; v < n; ++v) {
-    float* k = &w.keys[v * 8];
-    const float src[8] = {m.positions[v].x, m.positions[v].y, m.positions[v].z, m.normals[v].x,
-                          m.normals[v].y,   m.normals[v].z,   m.texcoords[v].x, m.texcoords[v].y};
-    bool nan = false;
-    for (int i = 0; i < 8; ++i) {
-      k[i] = src[i] + 0.0f;  // -0 becomes +0: float == is bit equality from here on
-      nan |= std::isnan(src[i]);
+  constexpr std::size_t kBatch = 32;  // hashes ahead of the probes, their slots prefetched
+  std::uint32_t hashes[kBatch];
+  for (std::size_t v0 = 0; v0 < n; v0 += kBatch) {
+    const std::size_t k = std::min(kBatch, n - v0);
+    for (std::size_t i = 0; i < k; ++i) {
+      hashes[i] = hashVertex(m, v0 + i);
+      __builtin_prefetch(table + (hashes[i] & (cap - 1)));
     }
-    if (nan) continue;
-    std::size_t slot = hashKey(k) & (cap - 1);
-    while (true) {
-      const std::uint32_t u = w.table[slot];
-      if (u == kNone) {
-        w.table[slot] = std::uint32_t(v);
-        w.weld[v] = ids++;
-        break;
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::size_t v = v0 + i;
+      if (hasNan(m, v)) {
+        w.weld[v] = kNone;
+        continue;
       }
-      if (std::memcmp(&w.keys[std::size_t(u) * 8], k, 8 * sizeof(float)) == 0) {
-        w.weld[v] = w.weld[u];
-        break;
+      const std::uint64_t h = hashes[i];
+      std::size_t slot = h & (cap - 1);
+      while (true) {
+        const std::uint64_t e = table[slot];
+        if (e == kEmpty) {
+          table[slot] = h << 32 | v;
+          w.weld[v] = ids++;
+          break;
+        }
+        const std::uint32_t u = std::uint32_t(e);
+        if (e >> 32 == h && sameVertex(m, u, v)) {
+          w.weld[v] = w.weld[u];
+          break;
+        }
+        slot = (slot + 1) & (cap - 1);
       }
-      slot = (slot + 1) & (cap - 1);
     }
   }
   return ids;
 }
 
+// c ? a : b for c in {0, 1}, with bit operations (the vectoriser takes it as a blend).
+GSB_MIKK_INLINE float pick(int c, float a, float b) {
+  const std::uint32_t m = 0u - std::uint32_t(c);
+  return std::bit_cast<float>((std::bit_cast<std::uint32_t>(a) & m) | (std::bit_cast<std::uint32_t>(b) & ~m));
+}
+
 // Abramowitz and Stegun 4.4.46 on [0,1], reflected for negative x.
-float acosPoly(float x) {
+GSB_MIKK_INLINE float acosPoly(float x) {
   const float a = std::fabs(x);
   float p = -0.0012624911f;
   p = p * a + 0.0066700901f;
@@ -80,18 +140,151 @@ float acosPoly(float x) {
   p = p * a - 0.2145988016f;
   p = p * a + 1.5707963050f;
   const float r = std::sqrt(1.0f - a) * p;
-  return x < 0.0f ? 3.14159265358979f - r : r;
+  return pick(int(x < 0.0f), 3.14159265358979f - r, r);
+}
+
+GSB_MIKK_INLINE float clampedAcos(float x) { return acosPoly(pick(int(x > 1.0f), 1.0f, pick(int(x < -1.0f), -1.0f, x))); }
+
+// Staging of one block of triangles: inputs per corner, outputs per triangle and corner.
+struct MikkStage {
+  alignas(64) float px[3][kBlock], py[3][kBlock], pz[3][kBlock];
+  alignas(64) float nx[3][kBlock], ny[3][kBlock], nz[3][kBlock];
+  alignas(64) float u[3][kBlock], v[3][kBlock];
+  alignas(64) float r[3][kRec][kBlock];  // per corner record, component-major
+  alignas(64) float magS[kBlock], magT[kBlock];
+  alignas(64) int flags[kBlock];  // kOrient | kAny
+};
+
+void gatherTriangles(const Mesh& m, std::size_t t0, int n, MikkStage& s) {
+  const std::uint32_t* I = m.indices.data() + 3 * t0;
+  for (int i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const std::uint32_t k = I[3 * i + c];
+      const glm::vec3 p = m.positions[k], nn = m.normals[k];
+      const glm::vec2 t = m.texcoords[k];
+      s.px[c][i] = p.x, s.py[c][i] = p.y, s.pz[c][i] = p.z;
+      s.nx[c][i] = nn.x, s.ny[c][i] = nn.y, s.nz[c][i] = nn.z;
+      s.u[c][i] = t.x, s.v[c][i] = t.y;
+    }
+  }
+}
+
+// The branch-free loop of steps 2 and 5 (per corner) over one block. Every expression
+// is the scalar description's, in its order (the file is built without FMA contraction
+// and without -ffast-math, so vector lanes round as scalar code does).
+GSB_MIKK_INLINE void triangleKernel(MikkStage& __restrict s, int n, bool areaWeights) {
+  for (int i = 0; i < n; ++i) {
+    const float e1x = s.px[1][i] - s.px[0][i], e1y = s.py[1][i] - s.py[0][i], e1z = s.pz[1][i] - s.pz[0][i];
+    const float e2x = s.px[2][i] - s.px[0][i], e2y = s.py[2][i] - s.py[0][i], e2z = s.pz[2][i] - s.pz[0][i];
+    const float s1 = s.u[1][i] - s.u[0][i], r1 = s.v[1][i] - s.v[0][i];
+    const float s2 = s.u[2][i] - s.u[0][i], r2 = s.v[2][i] - s.v[0][i];
+    const float area = s1 * r2 - r1 * s2;
+    float osx = r2 * e1x - r1 * e2x, osy = r2 * e1y - r1 * e2y, osz = r2 * e1z - r1 * e2z;
+    float otx = s1 * e2x - s2 * e1x, oty = s1 * e2y - s2 * e1y, otz = s1 * e2z - s2 * e1z;
+    const int orient = int(area > 0.0f);
+    const int areaOk = int(std::fabs(area) > FLT_MIN);
+    const float absArea = std::fabs(area);
+    const float lenS = std::sqrt(osx * osx + osy * osy + osz * osz), lenT = std::sqrt(otx * otx + oty * oty + otz * otz);
+    const float sgn = pick(orient, 1.0f, -1.0f);
+    const float qs = sgn / lenS, qt = sgn / lenT;
+    const int scaleS = areaOk & int(std::fabs(lenS) > FLT_MIN), scaleT = areaOk & int(std::fabs(lenT) > FLT_MIN);
+    osx = pick(scaleS, osx * qs, osx), osy = pick(scaleS, osy * qs, osy), osz = pick(scaleS, osz * qs, osz);
+    otx = pick(scaleT, otx * qt, otx), oty = pick(scaleT, oty * qt, oty), otz = pick(scaleT, otz * qt, otz);
+    // Divisions unconditional, results selected (a conditional division is control flow).
+    const float divS = lenS / absArea, divT = lenT / absArea;
+    const float mS = pick(areaOk, divS, 0.0f), mT = pick(areaOk, divT, 0.0f);
+    const int any = 1 - (areaOk & int(std::fabs(mS) > FLT_MIN) & int(std::fabs(mT) > FLT_MIN));
+    s.magS[i] = mS;
+    s.magT[i] = mT;
+    s.flags[i] = orient * kOrient + any * kAny;
+    // The fault's weight: the triangle's area, glm::length(glm::cross(e1, e2)).
+    const float fx = e1y * e2z - e2y * e1z, fy = e1z * e2x - e2z * e1x, fz = e1x * e2y - e2x * e1y;
+    const float faceLen = std::sqrt(fx * fx + fy * fy + fz * fz);
+#pragma GCC unroll 3
+    for (int c = 0; c < 3; ++c) {
+      const int prev = c == 0 ? 2 : c - 1, next = c == 2 ? 0 : c + 1;
+      const float nx = s.nx[c][i], ny = s.ny[c][i], nz = s.nz[c][i];
+      // s = unitIfNotZero(project(os, n)), b = project(ot, n).
+      const float ds = nx * osx + ny * osy + nz * osz;
+      const float px = osx - nx * ds, py = osy - ny * ds, pz = osz - nz * ds;
+      const int pNz = int(std::fabs(px) > FLT_MIN) | int(std::fabs(py) > FLT_MIN) | int(std::fabs(pz) > FLT_MIN);
+      const float pq = 1.0f / std::sqrt(px * px + py * py + pz * pz);
+      const float dt = nx * otx + ny * oty + nz * otz;
+      // The corner angle between the projected edges (cos 0 when an edge projects to zero).
+      const float ax = s.px[prev][i] - s.px[c][i], ay = s.py[prev][i] - s.py[c][i], az = s.pz[prev][i] - s.pz[c][i];
+      const float bx = s.px[next][i] - s.px[c][i], by = s.py[next][i] - s.py[c][i], bz = s.pz[next][i] - s.pz[c][i];
+      const float da = nx * ax + ny * ay + nz * az, db = nx * bx + ny * by + nz * bz;
+      const float v1x = ax - nx * da, v1y = ay - ny * da, v1z = az - nz * da;
+      const float v2x = bx - nx * db, v2y = by - ny * db, v2z = bz - nz * db;
+      const float l12 = std::sqrt(v1x * v1x + v1y * v1y + v1z * v1z) * std::sqrt(v2x * v2x + v2y * v2y + v2z * v2z);
+      const int v1Nz = int(std::fabs(v1x) > FLT_MIN) | int(std::fabs(v1y) > FLT_MIN) | int(std::fabs(v1z) > FLT_MIN);
+      const int v2Nz = int(std::fabs(v2x) > FLT_MIN) | int(std::fabs(v2y) > FLT_MIN) | int(std::fabs(v2z) > FLT_MIN);
+      const float ratio = (v1x * v2x + v1y * v2y + v1z * v2z) / l12;
+      const float cosine = pick(v1Nz & v2Nz & int(l12 > 0.0f), ratio, 0.0f);
+      const float arc = clampedAcos(cosine);
+      const float angle = pick(int(areaWeights), faceLen, arc);
+      s.r[c][0][i] = pick(pNz, px * pq, px);
+      s.r[c][1][i] = pick(pNz, py * pq, py);
+      s.r[c][2][i] = pick(pNz, pz * pq, pz);
+      s.r[c][3][i] = otx - nx * dt;
+      s.r[c][4][i] = oty - ny * dt;
+      s.r[c][5][i] = otz - nz * dt;
+      s.r[c][6][i] = pick(any, 0.0f, angle);
+      s.r[c][7][i] = 0.0f;
+    }
+  }
+}
+
+// Staged records -> the per-corner array (8 floats per corner, in corner order).
+void emitRecords(const MikkStage& s, int n, float* __restrict rec) {
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c)
+      for (int j = 0; j < kRec; ++j) rec[(3 * i + c) * kRec + j] = s.r[c][j][i];
+}
+
+GSB_MIKK_INLINE void triangleDriver(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) {
+  const std::size_t T = m.triangleCount();
+  MikkStage s;
+  for (std::size_t t0 = 0; t0 < T; t0 += kBlock) {
+    const int n = int(std::min<std::size_t>(kBlock, T - t0));
+    gatherTriangles(m, t0, n, s);
+    triangleKernel(s, n, areaWeights);
+    emitRecords(s, n, w.rec.data() + 3 * t0 * kRec);
+    for (int i = 0; i < n; ++i) w.tflags[t0 + std::size_t(i)] = std::uint8_t(s.flags[i]);
+    if (mags)
+      for (int i = 0; i < n; ++i) w.mags[t0 + std::size_t(i)] = glm::vec2(s.magS[i], s.magT[i]);
+  }
+}
+
+void trianglesPortable(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) { triangleDriver(m, w, areaWeights, mags); }
+#if GSB_MIKK_CLONES
+GSB_MIKK_AVX2 void trianglesAvx2(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) { triangleDriver(m, w, areaWeights, mags); }
+GSB_MIKK_AVX512 void trianglesAvx512(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) {
+  triangleDriver(m, w, areaWeights, mags);
+}
+#endif
+
+// Steps 2 and 5's per-corner part, with the best compilation the CPU has (all round alike).
+void perTriangle(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) {
+#if GSB_MIKK_CLONES
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                             __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+  if (avx512) return trianglesAvx512(m, w, areaWeights, mags);
+  if (avx2) return trianglesAvx2(m, w, areaWeights, mags);
+#endif
+  trianglesPortable(m, w, areaWeights, mags);
 }
 
 }  // namespace
 
-float mikkAcos(float x) { return acosPoly(x > 1.0f ? 1.0f : (x < -1.0f ? -1.0f : x)); }
+float mikkAcos(float x) { return clampedAcos(x); }
 
 std::size_t MikkWorkspace::bytes() const {
-  std::size_t b = keys.capacity() * sizeof(float) + tflags.capacity() + (os.capacity() + ot.capacity()) * sizeof(glm::vec3);
-  for (const auto* v : {&table, &weld, &cornerId, &nb, &group, &vstart, &vtri, &gstart, &gvert, &members, &stack})
+  std::size_t b = table.capacity() * sizeof(std::uint64_t) + tflags.capacity() + cflags.capacity();
+  for (const auto* v : {&weld, &cornerId, &nb, &group, &vstart, &vtri, &gstart, &members, &stack})
     b += v->capacity() * sizeof(std::uint32_t);
-  b += cflags.capacity();
+  b += rec.capacity() * sizeof(float) + mags.capacity() * sizeof(glm::vec2);
   b += (scratchS.capacity() + scratchT.capacity()) * sizeof(glm::vec3) + scratchA.capacity() * sizeof(float);
   return b;
 }
@@ -113,61 +306,43 @@ MikkStats mikkTangents(const Mesh& m, std::span<glm::vec4> out, MikkWorkspace& w
   const std::uint32_t* cid = w.cornerId.data();
   if (!weldOut.empty()) std::copy(cid, cid + C, weldOut.begin());
 
-  // Step 2: per-triangle derivatives and flags.
+  // Step 2 and the per-corner records of step 5.
   w.tflags.resize(T);
-  w.os.resize(T);
-  w.ot.resize(T);
-  std::vector<glm::vec2> mags;
-  if (!extras.empty()) mags.resize(T);
+  w.rec.resize(C * kRec);
+  if (!extras.empty()) w.mags.resize(T);
+  perTriangle(m, w, fault == MikkFault::kAreaWeights, !extras.empty());
+  std::uint8_t* tf = w.tflags.data();
+  const float* rec = w.rec.data();
   for (std::size_t f = 0; f < T; ++f) {
     const std::uint32_t a = cid[3 * f], b = cid[3 * f + 1], c = cid[3 * f + 2];
-    std::uint8_t fl = kAny;
     if (a == b || a == c || b == c) {
-      fl |= kDegen;
+      tf[f] |= kDegen;
       ++st.degenerateTriangles;
     }
-    const glm::vec3 p0 = m.positions[idx[3 * f]], p1 = m.positions[idx[3 * f + 1]], p2 = m.positions[idx[3 * f + 2]];
-    const glm::vec2 t0 = m.texcoords[idx[3 * f]], t1 = m.texcoords[idx[3 * f + 1]], t2 = m.texcoords[idx[3 * f + 2]];
-    const float s1 = t1.x - t0.x, r1 = t1.y - t0.y, s2 = t2.x - t0.x, r2 = t2.y - t0.y;
-    const glm::vec3 e1 = p1 - p0, e2 = p2 - p0;
-    const float area = s1 * r2 - r1 * s2;
-    glm::vec3 os = r2 * e1 - r1 * e2, ot = s2 * e1 * -1.0f + s1 * e2;
-    if (area > 0.0f) fl |= kOrient;
-    glm::vec2 mag(0.0f);
-    if (notZero(area)) {
-      const float absArea = std::fabs(area);
-      const float lenS = std::sqrt(glm::dot(os, os)), lenT = std::sqrt(glm::dot(ot, ot));
-      const float sgn = (fl & kOrient) ? 1.0f : -1.0f;
-      if (notZero(lenS)) os *= sgn / lenS;
-      if (notZero(lenT)) ot *= sgn / lenT;
-      mag = glm::vec2(lenS / absArea, lenT / absArea);
-      if (notZero(mag.x) && notZero(mag.y)) fl &= std::uint8_t(~kAny);
-    }
-    w.tflags[f] = fl;
-    w.os[f] = os;
-    w.ot[f] = ot;
-    if (!mags.empty()) mags[f] = mag;
   }
-  std::uint8_t* tf = w.tflags.data();
 
-  // Vertex-to-triangle lists of the non-degenerate triangles, in triangle order.
+  // Vertex-to-corner lists (corner ids 3t + k) of the non-degenerate triangles, in order.
   w.vstart.assign(std::size_t(ids) + 1, 0);
+  std::uint32_t* vsw = w.vstart.data();
   for (std::size_t f = 0; f < T; ++f)
     if (!(tf[f] & kDegen))
-      for (int k = 0; k < 3; ++k) ++w.vstart[cid[3 * f + k] + 1];
-  for (std::size_t v = 0; v < ids; ++v) w.vstart[v + 1] += w.vstart[v];
-  w.vtri.resize(w.vstart[ids]);
+      for (int k = 0; k < 3; ++k) ++vsw[cid[3 * f + k] + 1];
+  for (std::size_t v = 0; v < ids; ++v) vsw[v + 1] += vsw[v];
+  w.vtri.resize(vsw[ids]);
   {
     w.stack.assign(w.vstart.begin(), w.vstart.end() - 1);  // fill cursors
+    std::uint32_t* cur = w.stack.data();
+    std::uint32_t* vtw = w.vtri.data();
     for (std::size_t f = 0; f < T; ++f)
       if (!(tf[f] & kDegen))
-        for (int k = 0; k < 3; ++k) w.vtri[w.stack[cid[3 * f + k]]++] = std::uint32_t(f);
+        for (std::uint32_t k = 0; k < 3; ++k) vtw[cur[cid[3 * f + k]]++] = std::uint32_t(3 * f) + k;
   }
   const std::uint32_t* vs = w.vstart.data();
   const std::uint32_t* vt = w.vtri.data();
-  const auto cornerOf = [&](std::uint32_t t, std::uint32_t v) -> int { return cid[3 * t] == v ? 0 : (cid[3 * t + 1] == v ? 1 : 2); };
 
-  // Step 3: neighbours across edge k (corner k to corner k+1).
+  // Step 3: nb[3f + k] = the neighbour's edge (3t + e) across edge k (corner k to k + 1).
+  // Edge e of t runs from corner e to e + 1, the other way, so t's corner at f's corner
+  // k + 1 is e and at f's corner k is e + 1.
   w.nb.assign(C, kNone);
   std::uint32_t* nb = w.nb.data();
   for (std::size_t f = 0; f < T; ++f) {
@@ -175,169 +350,168 @@ MikkStats mikkTangents(const Mesh& m, std::span<glm::vec4> out, MikkWorkspace& w
     for (int k = 0; k < 3; ++k) {
       if (nb[3 * f + k] != kNone) continue;
       const std::uint32_t a = cid[3 * f + k], b = cid[3 * f + (k + 1) % 3];
-      const std::uint32_t* lo = std::upper_bound(vt + vs[a], vt + vs[a + 1], std::uint32_t(f));
-      for (const std::uint32_t* p = lo; p != vt + vs[a + 1]; ++p) {
-        const std::uint32_t t = *p;
-        const int j = cornerOf(t, a);
-        const int e = (j + 2) % 3;  // t's edge arriving at a
-        if (cid[3 * t + e] == b && nb[3 * t + e] == kNone) {
-          nb[3 * f + k] = t;
-          nb[3 * t + e] = std::uint32_t(f);
+      const std::uint32_t* end = vt + vs[a + 1];
+      const std::uint32_t* p = vt + vs[a];
+      while (p != end && *p <= 3 * f + 2) ++p;  // the triangles after f
+      for (; p != end; ++p) {
+        const std::uint32_t j = *p % 3, t3 = *p - j;
+        const std::uint32_t e = t3 + (j + 2) % 3;  // t's edge arriving at a
+        if (cid[e] == b && nb[e] == kNone) {
+          nb[3 * f + k] = e;
+          nb[e] = std::uint32_t(3 * f) + std::uint32_t(k);
           break;
         }
       }
     }
   }
 
-  // Step 4: groups. members holds corner indices (3*t + corner), contiguous per group.
+  // Step 4: groups. members holds corner ids, contiguous per group; the stack holds
+  // corner ids at the group's vertex.
   w.group.assign(C, kNone);
   std::uint32_t* grp = w.group.data();
-  w.members.clear();
+  w.members.resize(C);
   w.gstart.clear();
-  w.gvert.clear();
   w.stack.clear();
+  std::uint32_t* mem = w.members.data();
+  std::size_t memberCount = 0;
+  const auto pushNeighbours = [&](std::uint32_t cc) {
+    const std::uint32_t c = cc % 3, t3 = cc - c;
+    const std::uint32_t r = nb[t3 + (c + 2) % 3], l = nb[cc];
+    if (r != kNone) w.stack.push_back(r);
+    if (l != kNone) w.stack.push_back(l - l % 3 + (l % 3 + 1) % 3);
+  };
   for (std::size_t f = 0; f < T; ++f) {
     if (tf[f] & (kDegen | kAny)) continue;
-    for (int i = 0; i < 3; ++i) {
-      if (grp[3 * f + i] != kNone) continue;
-      const std::uint32_t g = std::uint32_t(w.gstart.size()), v = cid[3 * f + i];
+    for (std::uint32_t i = 0; i < 3; ++i) {
+      const std::uint32_t start = std::uint32_t(3 * f) + i;
+      if (grp[start] != kNone) continue;
+      const std::uint32_t g = std::uint32_t(w.gstart.size());
       const bool orient = tf[f] & kOrient;
-      w.gstart.push_back(std::uint32_t(w.members.size()));
-      w.gvert.push_back(v);
-      grp[3 * f + i] = g;
-      w.members.push_back(std::uint32_t(3 * f + i));
-      const auto pushNeighbours = [&](std::size_t t, int c) {
-        const std::uint32_t r = nb[3 * t + (c + 2) % 3], l = nb[3 * t + c];
-        if (r != kNone) w.stack.push_back(r);
-        if (l != kNone) w.stack.push_back(l);
-      };
-      pushNeighbours(f, i);
+      w.gstart.push_back(std::uint32_t(memberCount));
+      grp[start] = g;
+      mem[memberCount++] = start;
+      pushNeighbours(start);
       while (!w.stack.empty()) {
-        const std::uint32_t t = w.stack.back();
+        const std::uint32_t cc = w.stack.back();
         w.stack.pop_back();
-        const int c = cornerOf(t, v);
-        if (grp[3 * t + c] != kNone) continue;
+        if (grp[cc] != kNone) continue;
+        const std::uint32_t t = cc / 3;
         if ((tf[t] & kAny) && grp[3 * t] == kNone && grp[3 * t + 1] == kNone && grp[3 * t + 2] == kNone)
           tf[t] = std::uint8_t((tf[t] & ~kOrient) | (orient ? kOrient : 0));
         if (bool(tf[t] & kOrient) != orient && fault != MikkFault::kNoHandednessSplit) continue;
-        grp[3 * t + c] = g;
-        w.members.push_back(std::uint32_t(3 * t + c));
-        pushNeighbours(t, c);
+        grp[cc] = g;
+        mem[memberCount++] = cc;
+        pushNeighbours(cc);
       }
     }
   }
   const std::size_t G = w.gstart.size();
-  w.gstart.push_back(std::uint32_t(w.members.size()));
+  w.gstart.push_back(std::uint32_t(memberCount));
   st.groups = G;
 
-  // Defaults first (step 7); groups overwrite their corners.
-  for (std::size_t c = 0; c < C; ++c) out[c] = glm::vec4(1.0f, 0.0f, 0.0f, -1.0f);
-  w.cflags.assign(C, kMikkDefault);
+  w.cflags.resize(C);
   std::uint8_t* cf = w.cflags.data();
-  if (!extras.empty()) std::fill(extras.begin(), extras.end(), MikkExtras{});
+  const glm::vec2* mags = extras.empty() ? nullptr : w.mags.data();
+  const auto dirS = [&](std::uint32_t cc) { return glm::vec3(rec[cc * kRec], rec[cc * kRec + 1], rec[cc * kRec + 2]); };
+  const auto dirT = [&](std::uint32_t cc) { return glm::vec3(rec[cc * kRec + 3], rec[cc * kRec + 4], rec[cc * kRec + 5]); };
 
-  // Step 5: per group, the projected unit directions and corner angles of its members.
+  // Step 5: per group, the members' records summed in member order.
   for (std::size_t g = 0; g < G; ++g) {
-    const std::uint32_t* mem = w.members.data() + w.gstart[g];
+    const std::uint32_t* gm = mem + w.gstart[g];
     const std::size_t k = w.gstart[g + 1] - w.gstart[g];
-    const glm::vec3 n = m.normals[idx[mem[0]]];
-    w.scratchS.resize(k);
-    w.scratchT.resize(k);
-    w.scratchA.resize(k);
     bool screened = true;
-    int first = -1;
-    glm::vec3 sumS(0.0f), sumT(0.0f);
+    std::uint32_t first = kNone;
+    glm::vec3 sumS(0.0f), sumT(0.0f), s0(0.0f), b0(0.0f);
     float magS = 0.0f, magT = 0.0f, angles = 0.0f;
     for (std::size_t q = 0; q < k; ++q) {
-      const std::uint32_t cc = mem[q], t = cc / 3, c = cc % 3;
-      // b stays unnormalised unless needed (extras, or the per-corner member sets below).
-      const glm::vec3 s = unitIfNotZero(project(w.os[t], n)), bp = project(w.ot[t], n);
-      const glm::vec3 b = extras.empty() ? bp : unitIfNotZero(bp);
-      w.scratchS[q] = s;
-      w.scratchT[q] = bp;
-      w.scratchA[q] = 0.0f;
+      const std::uint32_t cc = gm[q], t = cc / 3;
       if (tf[t] & kAny) continue;
-      const glm::vec3 p1 = m.positions[idx[cc]];
-      const std::uint32_t prev = c == 0 ? 2 : c - 1, next = c == 2 ? 0 : c + 1;
-      const glm::vec3 v1 = project(m.positions[idx[3 * t + prev]] - p1, n);
-      const glm::vec3 v2 = project(m.positions[idx[3 * t + next]] - p1, n);
-      // cos of the corner angle between the projected edges; a zero edge (not made unit by
-      // the reference) gives cos 0.
-      const float l12 = std::sqrt(glm::dot(v1, v1)) * std::sqrt(glm::dot(v2, v2));  // no overflow below 1e19
-      const float cosine = vNotZero(v1) && vNotZero(v2) && l12 > 0.0f ? glm::dot(v1, v2) / l12 : 0.0f;
-      const float a = fault == MikkFault::kAreaWeights ? glm::length(glm::cross(m.positions[idx[3 * t + 1]] - m.positions[idx[3 * t]],
-                                                                                m.positions[idx[3 * t + 2]] - m.positions[idx[3 * t]]))
-                                                       : mikkAcos(cosine);
-      w.scratchA[q] = a;
+      const glm::vec3 s = dirS(cc), bp = dirT(cc);
+      const float a = rec[cc * kRec + 6];
       sumS += a * s;
-      sumT += a * b;
-      if (!mags.empty()) magS += a * mags[t].x, magT += a * mags[t].y;
+      if (mags) {
+        sumT += a * unitIfNotZero(bp);
+        magS += a * mags[t].x, magT += a * mags[t].y;
+      }
       angles += a;
-      if (first < 0) {
-        first = int(q);
+      if (first == kNone) {
+        first = cc;
+        s0 = s;
+        b0 = bp;
       } else if (screened) {
         // Within 89 degrees of the first member's directions: no two are antiparallel.
-        const glm::vec3 b0 = w.scratchT[std::size_t(first)];
         const float db = glm::dot(bp, b0);
-        screened = glm::dot(s, w.scratchS[std::size_t(first)]) > 0.0175f && db > 0.0f &&
-                   db * db > 0.0175f * 0.0175f * glm::dot(bp, bp) * glm::dot(b0, b0);
+        screened = glm::dot(s, s0) > 0.0175f && db > 0.0f && db * db > 0.0175f * 0.0175f * glm::dot(bp, bp) * glm::dot(b0, b0);
       }
     }
-    const float sgn = (tf[mem[0] / 3] & kOrient) ? 1.0f : -1.0f;  // the group's
+    const float sgn = (tf[gm[0] / 3] & kOrient) ? 1.0f : -1.0f;  // the group's
     // One corner's frame from its members' sums.
     const auto put = [&](std::uint32_t cc, glm::vec3 sS, glm::vec3 sT, float mS, float mT, float angleSum) {
       const bool none = !vNotZero(sS);
       out[cc] = glm::vec4(none ? glm::vec3(1.0f, 0.0f, 0.0f) : unitIfNotZero(sS), sgn);
       cf[cc] = none ? kMikkDefault : kMikkNone;
-      if (!extras.empty()) {
+      if (mags) {
         if (angleSum > 0.0f) mS /= angleSum, mT /= angleSum;
         extras[cc] = MikkExtras{unitIfNotZero(sT), mS, mT};
       }
     };
-    if (screened || first < 0) {
+    if (screened || first == kNone) {
       // Every corner's members are the whole group: one sum, shared.
-      put(mem[0], sumS, sumT, magS, magT, angles);
+      put(gm[0], sumS, sumT, magS, magT, angles);
       for (std::size_t q = 1; q < k; ++q) {
-        out[mem[q]] = out[mem[0]];
-        cf[mem[q]] = cf[mem[0]];
-        if (!extras.empty()) extras[mem[q]] = extras[mem[0]];
+        out[gm[q]] = out[gm[0]];
+        cf[gm[q]] = cf[gm[0]];
+        if (mags) extras[gm[q]] = extras[gm[0]];
       }
       continue;
     }
     ++st.pairwiseGroups;
-    for (std::size_t q = 0; q < k; ++q) w.scratchT[q] = unitIfNotZero(w.scratchT[q]);
+    w.scratchS.resize(k);
+    w.scratchT.resize(k);
+    w.scratchA.resize(k);
     for (std::size_t q = 0; q < k; ++q) {
-      const bool anyQ = tf[mem[q] / 3] & kAny;
+      const std::uint32_t cc = gm[q];
+      w.scratchS[q] = dirS(cc);
+      w.scratchT[q] = unitIfNotZero(dirT(cc));
+      w.scratchA[q] = (tf[cc / 3] & kAny) ? 0.0f : rec[cc * kRec + 6];
+    }
+    for (std::size_t q = 0; q < k; ++q) {
+      const bool anyQ = tf[gm[q] / 3] & kAny;
       glm::vec3 sS(0.0f), sT(0.0f);
       float mS = 0.0f, mT = 0.0f, angleSum = 0.0f;
       for (std::size_t r = 0; r < k; ++r) {
-        const bool in = r == q || anyQ || (tf[mem[r] / 3] & kAny) ||
+        const bool in = r == q || anyQ || (tf[gm[r] / 3] & kAny) ||
                         (glm::dot(w.scratchS[q], w.scratchS[r]) > -1.0f && glm::dot(w.scratchT[q], w.scratchT[r]) > -1.0f);
         if (!in) continue;
         const float a = w.scratchA[r];
         sS += a * w.scratchS[r];
         sT += a * w.scratchT[r];
-        if (!mags.empty()) mS += a * mags[mem[r] / 3].x, mT += a * mags[mem[r] / 3].y;
+        if (mags) mS += a * mags[gm[r] / 3].x, mT += a * mags[gm[r] / 3].y;
         angleSum += a;
       }
-      put(mem[q], sS, sT, mS, mT, angleSum);
+      put(gm[q], sS, sT, mS, mT, angleSum);
     }
   }
 
-  // Step 6: degenerate triangles inherit from the first non-degenerate corner at the vertex.
+  // Step 7: the default where no group reached a corner; then step 6: degenerate
+  // triangles inherit from the first non-degenerate corner at the vertex.
+  for (std::size_t c = 0; c < C; ++c) {
+    if (grp[c] != kNone) continue;
+    out[c] = glm::vec4(1.0f, 0.0f, 0.0f, -1.0f);
+    cf[c] = kMikkDefault;
+    if (!extras.empty()) extras[c] = MikkExtras{};
+  }
   for (std::size_t f = 0; f < T; ++f) {
     if (!(tf[f] & kDegen)) continue;
     for (int i = 0; i < 3; ++i) {
       const std::uint32_t v = cid[3 * f + i];
       if (vs[v] == vs[v + 1]) continue;
-      const std::uint32_t t = vt[vs[v]], src = 3 * t + std::uint32_t(cornerOf(t, v));
+      const std::uint32_t src = vt[vs[v]];
       out[3 * f + i] = out[src];
       cf[3 * f + i] = std::uint8_t(cf[src] | kMikkInherited);
       if (!extras.empty()) extras[3 * f + i] = extras[src];
     }
   }
-  for (std::size_t c = 0; c < C; ++c) st.defaultCorners += (cf[c] & kMikkDefault) != 0;
-  if (!flags.empty()) std::copy(cf, cf + C, flags.begin());
   for (std::size_t c = 0; c < C; ++c) st.defaultCorners += (cf[c] & kMikkDefault) != 0;
   if (!flags.empty()) std::copy(cf, cf + C, flags.begin());
   return st;

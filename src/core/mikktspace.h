@@ -104,10 +104,11 @@ struct MikkStats {
 
 // Scratch memory; keep one to reuse between calls.
 struct MikkWorkspace {
-  std::vector<float> keys;
-  std::vector<std::uint32_t> table, weld, cornerId, nb, group, vstart, vtri, gstart, gvert, members, stack;
+  std::vector<std::uint64_t> table;  // welding hash: (hash << 32 | vertex) per slot
+  std::vector<std::uint32_t> weld, cornerId, nb, group, vstart, vtri, gstart, members, stack;
   std::vector<std::uint8_t> tflags, cflags;
-  std::vector<glm::vec3> os, ot;
+  std::vector<float> rec;       // per corner: projected unit dP/ds, projected dP/dt, corner angle, 1 unused
+  std::vector<glm::vec2> mags;  // per triangle |dP/ds|, |dP/dt| (only when extras are asked for)
   std::vector<glm::vec3> scratchS, scratchT;
   std::vector<float> scratchA;
   std::size_t bytes() const;
