@@ -14,31 +14,8 @@
 #include <cstring>
 #include <limits>
 
+#include "core/simd_staging.h"
 #include "core/tangent_frame.h"
-
-#if defined(__GNUC__)
-#define GSB_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define GSB_ALWAYS_INLINE inline
-#endif
-
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#include <immintrin.h>
-#define GSB_HAVE_AVX2_CLONE 1
-#define GSB_TARGET_AVX2 __attribute__((target("avx2")))
-// The same kernels with 16-lane vectors (the staging transposes stay AVX2).
-#define GSB_TARGET_AVX512 __attribute__((target("avx2,avx512f,avx512vl,avx512dq,avx512bw,prefer-vector-width=512")))
-#else
-#define GSB_HAVE_AVX2_CLONE 0
-#endif
-
-// Scalar on purpose (data movement; the tails of blocks and the portable path): GCC's
-// vectoriser would emulate gathers and scatters lane by lane, which is slower.
-#if defined(__GNUC__) && !defined(__clang__)
-#define GSB_SCALAR_LOOP __attribute__((noinline, optimize("no-tree-vectorize", "no-tree-slp-vectorize")))
-#else
-#define GSB_SCALAR_LOOP __attribute__((noinline))
-#endif
 
 namespace gsb {
 namespace {
@@ -96,83 +73,6 @@ struct CornerStage {
   alignas(64) int ok[kBlock];
   alignas(64) float ox[3][kBlock], oy[3][kBlock], oz[3][kBlock], ow[3][kBlock];  // kernel output, per corner
 };
-
-GSB_SCALAR_LOOP void gatherCorners(const Mesh& mesh, std::size_t t0, int from, int n, CornerStage& s) {
-  const float* P = &mesh.positions[0].x;
-  const float* N = &mesh.normals[0].x;
-  const float* W = &mesh.texcoords[0].x;
-  const std::uint32_t* I = mesh.indices.data() + 3 * t0;
-  for (int i = from; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) {
-      const std::size_t k = I[3 * i + c];
-      s.px[c][i] = P[3 * k];
-      s.py[c][i] = P[3 * k + 1];
-      s.pz[c][i] = P[3 * k + 2];
-      s.nx[c][i] = N[3 * k];
-      s.ny[c][i] = N[3 * k + 1];
-      s.nz[c][i] = N[3 * k + 2];
-      s.u[c][i] = W[2 * k];
-      s.v[c][i] = W[2 * k + 1];
-    }
-  }
-}
-
-#if GSB_HAVE_AVX2_CLONE
-// 8 vertices' (x, y, z) at rows[k] -> three 8-float rows x, y, z (a 4x8 transpose).
-// The loads are masked to 3 floats, so nothing past a vertex is read.
-GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void transpose3(const float* const* p, float* x, float* y, float* z) {
-  const __m128i m3 = _mm_setr_epi32(-1, -1, -1, 0);
-  const __m256 r0 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_maskload_ps(p[0], m3)), _mm_maskload_ps(p[4], m3), 1);
-  const __m256 r1 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_maskload_ps(p[1], m3)), _mm_maskload_ps(p[5], m3), 1);
-  const __m256 r2 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_maskload_ps(p[2], m3)), _mm_maskload_ps(p[6], m3), 1);
-  const __m256 r3 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_maskload_ps(p[3], m3)), _mm_maskload_ps(p[7], m3), 1);
-  const __m256 t0 = _mm256_unpacklo_ps(r0, r1);  // x0 x1 y0 y1 | x4 x5 y4 y5
-  const __m256 t1 = _mm256_unpackhi_ps(r0, r1);  // z0 z1 0 0   | z4 z5 0 0
-  const __m256 t2 = _mm256_unpacklo_ps(r2, r3);
-  const __m256 t3 = _mm256_unpackhi_ps(r2, r3);
-  _mm256_store_ps(x, _mm256_shuffle_ps(t0, t2, 0x44));
-  _mm256_store_ps(y, _mm256_shuffle_ps(t0, t2, 0xEE));
-  _mm256_store_ps(z, _mm256_shuffle_ps(t1, t3, 0x44));
-}
-
-// 8 vertices' (u, v) -> two 8-float rows.
-GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void transpose2(const float* const* p, float* u, float* v) {
-  const auto pair = [](const float* a, const float* b) {
-    return _mm_castpd_ps(_mm_loadh_pd(_mm_load_sd(reinterpret_cast<const double*>(a)), reinterpret_cast<const double*>(b)));
-  };
-  const __m256 r0 = _mm256_insertf128_ps(_mm256_castps128_ps256(pair(p[0], p[1])), pair(p[4], p[5]), 1);  // u0 v0 u1 v1 | u4 v4 u5 v5
-  const __m256 r1 = _mm256_insertf128_ps(_mm256_castps128_ps256(pair(p[2], p[3])), pair(p[6], p[7]), 1);  // u2 v2 u3 v3 | u6 v6 u7 v7
-  _mm256_store_ps(u, _mm256_shuffle_ps(r0, r1, 0x88));
-  _mm256_store_ps(v, _mm256_shuffle_ps(r0, r1, 0xDD));
-}
-
-// The same staging as gatherCorners (the same values: data movement only), 8 triangles
-// at a time with vector transposes; the tail of the block is left to the scalar loop.
-GSB_TARGET_AVX2 int gatherCornersAvx2(const Mesh& mesh, std::size_t t0, int n, CornerStage& s, bool normals) {
-  const float* P = &mesh.positions[0].x;
-  const float* N = &mesh.normals[0].x;
-  const float* W = &mesh.texcoords[0].x;
-  const std::uint32_t* I = mesh.indices.data() + 3 * t0;
-  int i = 0;
-  for (; i + 8 <= n; i += 8) {
-    for (int c = 0; c < 3; ++c) {
-      const float* pp[8];
-      const float* np[8];
-      const float* wp[8];
-      for (int j = 0; j < 8; ++j) {
-        const std::size_t k = I[3 * (i + j) + c];
-        pp[j] = P + 3 * k;
-        np[j] = N + 3 * k;
-        wp[j] = W + 2 * k;
-      }
-      transpose3(pp, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
-      if (normals) transpose3(np, &s.nx[c][i], &s.ny[c][i], &s.nz[c][i]);
-      transpose2(wp, &s.u[c][i], &s.v[c][i]);
-    }
-  }
-  return i;
-}
-#endif
 
 // The branch-free loop: tangents of n triangles into out (12 floats per triangle), the
 // certificate into s.ok. Operation order is the one docs/cpu-tangents.md counts.
@@ -238,45 +138,6 @@ GSB_ALWAYS_INLINE void cornerKernel(CornerStage& __restrict s, int n) {
   }
 }
 
-// Staged output -> the caller's vec4 per corner (data movement only).
-GSB_SCALAR_LOOP void emitCorners(const CornerStage& s, int from, int n, glm::vec4* out) {
-  for (int i = from; i < n; ++i)
-    for (int c = 0; c < 3; ++c) out[3 * i + c] = glm::vec4(s.ox[c][i], s.oy[c][i], s.oz[c][i], s.ow[c][i]);
-}
-
-#if GSB_HAVE_AVX2_CLONE
-// The same with 4x8 transposes, 8 triangles at a time; non-temporal stores when the
-// output is large (it would only evict the input from the caches) and 16-byte aligned.
-GSB_TARGET_AVX2 int emitCornersAvx2(const CornerStage& s, int n, glm::vec4* out, bool stream) {
-  float* o = &out[0].x;
-  stream = stream && (reinterpret_cast<std::uintptr_t>(o) % 16 == 0);
-  int i = 0;
-  for (; i + 8 <= n; i += 8) {
-    __m256 q[3][4];  // q[c][j]: corner c of triangles i + j (low half) and i + j + 4 (high half)
-    for (int c = 0; c < 3; ++c) {
-      const __m256 x = _mm256_load_ps(&s.ox[c][i]), y = _mm256_load_ps(&s.oy[c][i]);
-      const __m256 z = _mm256_load_ps(&s.oz[c][i]), w = _mm256_load_ps(&s.ow[c][i]);
-      const __m256 t0 = _mm256_unpacklo_ps(x, y), t1 = _mm256_unpackhi_ps(x, y);
-      const __m256 t2 = _mm256_unpacklo_ps(z, w), t3 = _mm256_unpackhi_ps(z, w);
-      q[c][0] = _mm256_shuffle_ps(t0, t2, 0x44);
-      q[c][1] = _mm256_shuffle_ps(t0, t2, 0xEE);
-      q[c][2] = _mm256_shuffle_ps(t1, t3, 0x44);
-      q[c][3] = _mm256_shuffle_ps(t1, t3, 0xEE);
-    }
-    // In address order, so that write-combining fills whole cache lines.
-    float* d = o + 12 * i;
-    for (int j = 0; j < 8; ++j) {
-      for (int c = 0; c < 3; ++c) {
-        const __m128 v = j < 4 ? _mm256_castps256_ps128(q[c][j]) : _mm256_extractf128_ps(q[c][j - 4], 1);
-        if (stream) _mm_stream_ps(d + 4 * (3 * j + c), v);
-        else _mm_storeu_ps(d + 4 * (3 * j + c), v);
-      }
-    }
-  }
-  return i;
-}
-#endif
-
 // The reference's code for one triangle (cornerTangents, robust branch): bit-identical.
 void cornerFallback(const Mesh& mesh, std::size_t tri, glm::vec4* out, int* flags) {
   robustTriangleCorners(mesh, tri, out, nullptr, flags);
@@ -292,15 +153,15 @@ GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out
     const int n = int(std::min<std::size_t>(kBlock, tris - t0));
     int from = 0;
 #if GSB_HAVE_AVX2_CLONE
-    if constexpr (kAvx2) from = gatherCornersAvx2(mesh, t0, n, s, true);
+    if constexpr (kAvx2) from = staging::gatherCornersAvx2(mesh, t0, n, s, true);
 #endif
-    gatherCorners(mesh, t0, from, n, s);
+    staging::gatherCorners(mesh, t0, from, n, s);
     cornerKernel(s, n);
     int done = 0;
 #if GSB_HAVE_AVX2_CLONE
-    if constexpr (kAvx2) done = emitCornersAvx2(s, n, out + 3 * t0, stream);
+    if constexpr (kAvx2) done = staging::emitCornersAvx2(s, n, out + 3 * t0, stream);
 #endif
-    emitCorners(s, done, n, out + 3 * t0);
+    staging::emitCorners(s, done, n, out + 3 * t0);
     if (flags) std::memset(flags + 3 * t0, 0, sizeof(int) * 3 * std::size_t(n));
     for (int i = 0; i < n; ++i) {
       if (s.ok[i]) continue;
@@ -364,31 +225,11 @@ GSB_TARGET_AVX2 int gatherTrianglesAvx2(const Mesh& mesh, std::size_t t0, int n,
         pp[j] = P + 3 * k;
         wp[j] = W + 2 * k;
       }
-      transpose3(pp, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
-      transpose2(wp, &s.u[c][i], &s.v[c][i]);
+      staging::transpose3(pp, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
+      staging::transpose2(wp, &s.u[c][i], &s.v[c][i]);
     }
   }
   return i;
-}
-
-// 8x8 transpose of rows r[0..7] (8 floats each) into columns c[0..7].
-GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void transpose8(__m256 r[8]) {
-  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
-  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
-  const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
-  const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
-  const __m256 u0 = _mm256_shuffle_ps(t0, t2, 0x44), u1 = _mm256_shuffle_ps(t0, t2, 0xEE);
-  const __m256 u2 = _mm256_shuffle_ps(t1, t3, 0x44), u3 = _mm256_shuffle_ps(t1, t3, 0xEE);
-  const __m256 u4 = _mm256_shuffle_ps(t4, t6, 0x44), u5 = _mm256_shuffle_ps(t4, t6, 0xEE);
-  const __m256 u6 = _mm256_shuffle_ps(t5, t7, 0x44), u7 = _mm256_shuffle_ps(t5, t7, 0xEE);
-  r[0] = _mm256_permute2f128_ps(u0, u4, 0x20);
-  r[1] = _mm256_permute2f128_ps(u1, u5, 0x20);
-  r[2] = _mm256_permute2f128_ps(u2, u6, 0x20);
-  r[3] = _mm256_permute2f128_ps(u3, u7, 0x20);
-  r[4] = _mm256_permute2f128_ps(u0, u4, 0x31);
-  r[5] = _mm256_permute2f128_ps(u1, u5, 0x31);
-  r[6] = _mm256_permute2f128_ps(u2, u6, 0x31);
-  r[7] = _mm256_permute2f128_ps(u3, u7, 0x31);
 }
 
 // rec (8 rows of kBlock) -> recAos (kBlock records of 8), 8 triangles at a time.
@@ -397,7 +238,7 @@ GSB_TARGET_AVX2 int recordsToAosAvx2(VertexStage& s, int n) {
   for (; i + 8 <= n; i += 8) {
     __m256 r[8];
     for (int j = 0; j < 8; ++j) r[j] = _mm256_load_ps(&s.rec[j][i]);
-    transpose8(r);
+    staging::transpose8(r);
     for (int j = 0; j < 8; ++j) _mm256_store_ps(s.recAos[i + j], r[j]);
   }
   return i;
@@ -496,11 +337,11 @@ GSB_TARGET_AVX2 int stageSumsAvx2(const float* acc, const float* N, std::size_t 
   for (; i + 8 <= n; i += 8) {
     __m256 r[8];
     for (int j = 0; j < 8; ++j) r[j] = _mm256_loadu_ps(acc + 8 * (v0 + std::size_t(i + j)));
-    transpose8(r);
+    staging::transpose8(r);
     for (int j = 0; j < 8; ++j) _mm256_store_ps(&s.a[j][i], r[j]);
     const float* np[8];
     for (int j = 0; j < 8; ++j) np[j] = N + 3 * (v0 + std::size_t(i + j));
-    transpose3(np, &s.nx[i], &s.ny[i], &s.nz[i]);
+    staging::transpose3(np, &s.nx[i], &s.ny[i], &s.nz[i]);
   }
   return i;
 }

@@ -20,18 +20,7 @@
 #include <cmath>
 #include <cstring>
 
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#define GSB_MIKK_CLONES 1
-#define GSB_MIKK_AVX2 __attribute__((target("avx2")))
-#define GSB_MIKK_AVX512 __attribute__((target("avx2,avx512f,avx512vl,avx512dq,avx512bw,prefer-vector-width=512")))
-#else
-#define GSB_MIKK_CLONES 0
-#endif
-#if defined(__GNUC__)
-#define GSB_MIKK_INLINE inline __attribute__((always_inline))
-#else
-#define GSB_MIKK_INLINE inline
-#endif
+#include "core/simd_staging.h"
 
 namespace gsb {
 
@@ -43,7 +32,6 @@ constexpr std::uint8_t kOrient = 1;  // orientation-preserving (UV area > 0)
 constexpr std::uint8_t kAny = 2;     // UV-degenerate: groups with any neighbour
 constexpr std::uint8_t kDegen = 4;   // two corners welded to one vertex
 constexpr int kBlock = 64;           // triangles per staging block
-constexpr int kRec = 8;              // floats per corner record: unit s (3), projected t (3), angle, unused
 
 inline bool notZero(float x) { return std::fabs(x) > FLT_MIN; }
 inline bool vNotZero(glm::vec3 v) { return notZero(v.x) || notZero(v.y) || notZero(v.z); }
@@ -123,13 +111,13 @@ std::uint32_t weldVertices(const Mesh& m, MikkWorkspace& w) {
 }
 
 // c ? a : b for c in {0, 1}, with bit operations (the vectoriser takes it as a blend).
-GSB_MIKK_INLINE float pick(int c, float a, float b) {
+GSB_ALWAYS_INLINE float pick(int c, float a, float b) {
   const std::uint32_t m = 0u - std::uint32_t(c);
   return std::bit_cast<float>((std::bit_cast<std::uint32_t>(a) & m) | (std::bit_cast<std::uint32_t>(b) & ~m));
 }
 
 // Abramowitz and Stegun 4.4.46 on [0,1], reflected for negative x.
-GSB_MIKK_INLINE float acosPoly(float x) {
+GSB_ALWAYS_INLINE float acosPoly(float x) {
   const float a = std::fabs(x);
   float p = -0.0012624911f;
   p = p * a + 0.0066700901f;
@@ -143,36 +131,23 @@ GSB_MIKK_INLINE float acosPoly(float x) {
   return pick(int(x < 0.0f), 3.14159265358979f - r, r);
 }
 
-GSB_MIKK_INLINE float clampedAcos(float x) { return acosPoly(pick(int(x > 1.0f), 1.0f, pick(int(x < -1.0f), -1.0f, x))); }
+GSB_ALWAYS_INLINE float clampedAcos(float x) { return acosPoly(pick(int(x > 1.0f), 1.0f, pick(int(x < -1.0f), -1.0f, x))); }
 
 // Staging of one block of triangles: inputs per corner, outputs per triangle and corner.
 struct MikkStage {
   alignas(64) float px[3][kBlock], py[3][kBlock], pz[3][kBlock];
   alignas(64) float nx[3][kBlock], ny[3][kBlock], nz[3][kBlock];
   alignas(64) float u[3][kBlock], v[3][kBlock];
-  alignas(64) float r[3][kRec][kBlock];  // per corner record, component-major
+  alignas(64) float ox[3][kBlock], oy[3][kBlock], oz[3][kBlock], ow[3][kBlock];  // per corner: unit s, angle
+  alignas(64) float tx[kBlock], ty[kBlock], tz[kBlock];                          // per triangle: dP/dt (unit unless degenerate)
   alignas(64) float magS[kBlock], magT[kBlock];
   alignas(64) int flags[kBlock];  // kOrient | kAny
 };
 
-void gatherTriangles(const Mesh& m, std::size_t t0, int n, MikkStage& s) {
-  const std::uint32_t* I = m.indices.data() + 3 * t0;
-  for (int i = 0; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) {
-      const std::uint32_t k = I[3 * i + c];
-      const glm::vec3 p = m.positions[k], nn = m.normals[k];
-      const glm::vec2 t = m.texcoords[k];
-      s.px[c][i] = p.x, s.py[c][i] = p.y, s.pz[c][i] = p.z;
-      s.nx[c][i] = nn.x, s.ny[c][i] = nn.y, s.nz[c][i] = nn.z;
-      s.u[c][i] = t.x, s.v[c][i] = t.y;
-    }
-  }
-}
-
 // The branch-free loop of steps 2 and 5 (per corner) over one block. Every expression
 // is the scalar description's, in its order (the file is built without FMA contraction
 // and without -ffast-math, so vector lanes round as scalar code does).
-GSB_MIKK_INLINE void triangleKernel(MikkStage& __restrict s, int n, bool areaWeights) {
+GSB_ALWAYS_INLINE void triangleKernel(MikkStage& __restrict s, int n, bool areaWeights) {
   for (int i = 0; i < n; ++i) {
     const float e1x = s.px[1][i] - s.px[0][i], e1y = s.py[1][i] - s.py[0][i], e1z = s.pz[1][i] - s.pz[0][i];
     const float e2x = s.px[2][i] - s.px[0][i], e2y = s.py[2][i] - s.py[0][i], e2z = s.pz[2][i] - s.pz[0][i];
@@ -194,6 +169,7 @@ GSB_MIKK_INLINE void triangleKernel(MikkStage& __restrict s, int n, bool areaWei
     const float divS = lenS / absArea, divT = lenT / absArea;
     const float mS = pick(areaOk, divS, 0.0f), mT = pick(areaOk, divT, 0.0f);
     const int any = 1 - (areaOk & int(std::fabs(mS) > FLT_MIN) & int(std::fabs(mT) > FLT_MIN));
+    s.tx[i] = otx, s.ty[i] = oty, s.tz[i] = otz;
     s.magS[i] = mS;
     s.magT[i] = mT;
     s.flags[i] = orient * kOrient + any * kAny;
@@ -209,7 +185,6 @@ GSB_MIKK_INLINE void triangleKernel(MikkStage& __restrict s, int n, bool areaWei
       const float px = osx - nx * ds, py = osy - ny * ds, pz = osz - nz * ds;
       const int pNz = int(std::fabs(px) > FLT_MIN) | int(std::fabs(py) > FLT_MIN) | int(std::fabs(pz) > FLT_MIN);
       const float pq = 1.0f / std::sqrt(px * px + py * py + pz * pz);
-      const float dt = nx * otx + ny * oty + nz * otz;
       // The corner angle between the projected edges (cos 0 when an edge projects to zero).
       const float ax = s.px[prev][i] - s.px[c][i], ay = s.py[prev][i] - s.py[c][i], az = s.pz[prev][i] - s.pz[c][i];
       const float bx = s.px[next][i] - s.px[c][i], by = s.py[next][i] - s.py[c][i], bz = s.pz[next][i] - s.pz[c][i];
@@ -223,50 +198,50 @@ GSB_MIKK_INLINE void triangleKernel(MikkStage& __restrict s, int n, bool areaWei
       const float cosine = pick(v1Nz & v2Nz & int(l12 > 0.0f), ratio, 0.0f);
       const float arc = clampedAcos(cosine);
       const float angle = pick(int(areaWeights), faceLen, arc);
-      s.r[c][0][i] = pick(pNz, px * pq, px);
-      s.r[c][1][i] = pick(pNz, py * pq, py);
-      s.r[c][2][i] = pick(pNz, pz * pq, pz);
-      s.r[c][3][i] = otx - nx * dt;
-      s.r[c][4][i] = oty - ny * dt;
-      s.r[c][5][i] = otz - nz * dt;
-      s.r[c][6][i] = pick(any, 0.0f, angle);
-      s.r[c][7][i] = 0.0f;
+      s.ox[c][i] = pick(pNz, px * pq, px);
+      s.oy[c][i] = pick(pNz, py * pq, py);
+      s.oz[c][i] = pick(pNz, pz * pq, pz);
+      s.ow[c][i] = pick(any, 0.0f, angle);
     }
   }
 }
 
-// Staged records -> the per-corner array (8 floats per corner, in corner order).
-void emitRecords(const MikkStage& s, int n, float* __restrict rec) {
-  for (int i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c)
-      for (int j = 0; j < kRec; ++j) rec[(3 * i + c) * kRec + j] = s.r[c][j][i];
-}
-
-GSB_MIKK_INLINE void triangleDriver(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) {
+template <bool kAvx2>
+GSB_ALWAYS_INLINE void triangleDriver(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) {
   const std::size_t T = m.triangleCount();
   MikkStage s;
   for (std::size_t t0 = 0; t0 < T; t0 += kBlock) {
     const int n = int(std::min<std::size_t>(kBlock, T - t0));
-    gatherTriangles(m, t0, n, s);
+    int from = 0, done = 0;
+#if GSB_HAVE_AVX2_CLONE
+    if constexpr (kAvx2) from = staging::gatherCornersAvx2(m, t0, n, s, true);
+#endif
+    staging::gatherCorners(m, t0, from, n, s);
     triangleKernel(s, n, areaWeights);
-    emitRecords(s, n, w.rec.data() + 3 * t0 * kRec);
+#if GSB_HAVE_AVX2_CLONE
+    if constexpr (kAvx2) done = staging::emitCornersAvx2(s, n, w.rec.data() + 3 * t0, false);
+#endif
+    staging::emitCorners(s, done, n, w.rec.data() + 3 * t0);
+    for (int i = 0; i < n; ++i) w.ot[t0 + std::size_t(i)] = glm::vec3(s.tx[i], s.ty[i], s.tz[i]);
     for (int i = 0; i < n; ++i) w.tflags[t0 + std::size_t(i)] = std::uint8_t(s.flags[i]);
     if (mags)
       for (int i = 0; i < n; ++i) w.mags[t0 + std::size_t(i)] = glm::vec2(s.magS[i], s.magT[i]);
   }
 }
 
-void trianglesPortable(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) { triangleDriver(m, w, areaWeights, mags); }
-#if GSB_MIKK_CLONES
-GSB_MIKK_AVX2 void trianglesAvx2(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) { triangleDriver(m, w, areaWeights, mags); }
-GSB_MIKK_AVX512 void trianglesAvx512(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) {
-  triangleDriver(m, w, areaWeights, mags);
+void trianglesPortable(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) { triangleDriver<false>(m, w, areaWeights, mags); }
+#if GSB_HAVE_AVX2_CLONE
+GSB_TARGET_AVX2 void trianglesAvx2(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) {
+  triangleDriver<true>(m, w, areaWeights, mags);
+}
+GSB_TARGET_AVX512 void trianglesAvx512(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) {
+  triangleDriver<true>(m, w, areaWeights, mags);
 }
 #endif
 
 // Steps 2 and 5's per-corner part, with the best compilation the CPU has (all round alike).
 void perTriangle(const Mesh& m, MikkWorkspace& w, bool areaWeights, bool mags) {
-#if GSB_MIKK_CLONES
+#if GSB_HAVE_AVX2_CLONE
   static const bool avx2 = __builtin_cpu_supports("avx2");
   static const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
                              __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
@@ -284,7 +259,8 @@ std::size_t MikkWorkspace::bytes() const {
   std::size_t b = table.capacity() * sizeof(std::uint64_t) + tflags.capacity() + cflags.capacity();
   for (const auto* v : {&weld, &cornerId, &nb, &group, &vstart, &vtri, &gstart, &members, &stack})
     b += v->capacity() * sizeof(std::uint32_t);
-  b += rec.capacity() * sizeof(float) + mags.capacity() * sizeof(glm::vec2);
+  b += (rec.capacity() + gres.capacity()) * sizeof(glm::vec4) + gflag.capacity() + ot.capacity() * sizeof(glm::vec3) +
+       mags.capacity() * sizeof(glm::vec2);
   b += (scratchS.capacity() + scratchT.capacity()) * sizeof(glm::vec3) + scratchA.capacity() * sizeof(float);
   return b;
 }
@@ -308,11 +284,13 @@ MikkStats mikkTangents(const Mesh& m, std::span<glm::vec4> out, MikkWorkspace& w
 
   // Step 2 and the per-corner records of step 5.
   w.tflags.resize(T);
-  w.rec.resize(C * kRec);
+  w.rec.resize(C);
+  w.ot.resize(T);
   if (!extras.empty()) w.mags.resize(T);
   perTriangle(m, w, fault == MikkFault::kAreaWeights, !extras.empty());
   std::uint8_t* tf = w.tflags.data();
-  const float* rec = w.rec.data();
+  const glm::vec4* rec = w.rec.data();
+  const glm::vec3* ot = w.ot.data();
   for (std::size_t f = 0; f < T; ++f) {
     const std::uint32_t a = cid[3 * f], b = cid[3 * f + 1], c = cid[3 * f + 2];
     if (a == b || a == c || b == c) {
@@ -365,20 +343,40 @@ MikkStats mikkTangents(const Mesh& m, std::span<glm::vec4> out, MikkWorkspace& w
     }
   }
 
-  // Step 4: groups. members holds corner ids, contiguous per group; the stack holds
-  // corner ids at the group's vertex.
+  // Steps 4 and 5: groups, and each group's sums as its members join it (in member
+  // order). members holds corner ids, contiguous per group; the stack holds corner ids at
+  // the group's vertex. A group whose corners share one frame keeps it in gres (written to
+  // its corners in corner order below); gres[g].w == 0 where the group wrote its corners
+  // itself (the per-corner member sets, or extras).
   w.group.assign(C, kNone);
   std::uint32_t* grp = w.group.data();
   w.members.resize(C);
   w.gstart.clear();
-  w.stack.clear();
+  w.gres.clear();
+  w.gflag.clear();
   std::uint32_t* mem = w.members.data();
   std::size_t memberCount = 0;
+  w.cflags.resize(C);
+  std::uint8_t* cf = w.cflags.data();
+  const glm::vec2* mags = extras.empty() ? nullptr : w.mags.data();
+  // The stack: an assigned corner pushes at most its two neighbours at the vertex, so it
+  // never holds more than 2 + 2 (corners at the vertex).
+  std::uint32_t valence = 0;
+  for (std::size_t v = 0; v < ids; ++v) valence = std::max(valence, vs[v + 1] - vs[v]);
+  w.stack.resize(2 * std::size_t(valence) + 2);
+  std::uint32_t* const stack = w.stack.data();
+  std::uint32_t* top = stack;
+  // Pushes the corners at the same vertex across the edges arriving at and leaving cc
+  // (in that order) that no group has yet: skipping an assigned corner here is what
+  // popping it would do.
   const auto pushNeighbours = [&](std::uint32_t cc) {
     const std::uint32_t c = cc % 3, t3 = cc - c;
     const std::uint32_t r = nb[t3 + (c + 2) % 3], l = nb[cc];
-    if (r != kNone) w.stack.push_back(r);
-    if (l != kNone) w.stack.push_back(l - l % 3 + (l % 3 + 1) % 3);
+    if (r != kNone && grp[r] == kNone) *top++ = r;
+    if (l != kNone) {
+      const std::uint32_t e = l % 3, at = l - e + (e == 2 ? 0 : e + 1);
+      if (grp[at] == kNone) *top++ = at;
+    }
   };
   for (std::size_t f = 0; f < T; ++f) {
     if (tf[f] & (kDegen | kAny)) continue;
@@ -387,116 +385,118 @@ MikkStats mikkTangents(const Mesh& m, std::span<glm::vec4> out, MikkWorkspace& w
       if (grp[start] != kNone) continue;
       const std::uint32_t g = std::uint32_t(w.gstart.size());
       const bool orient = tf[f] & kOrient;
-      w.gstart.push_back(std::uint32_t(memberCount));
-      grp[start] = g;
-      mem[memberCount++] = start;
+      const std::size_t first = memberCount;
+      w.gstart.push_back(std::uint32_t(first));
+      const glm::vec3 n = m.normals[idx[start]];  // the group's normal (its vertex's)
+      const auto project = [n](glm::vec3 v) { return v - n * glm::dot(n, v); };
+      bool screened = true;
+      glm::vec3 sumS(0.0f), sumT(0.0f), s0(0.0f), b0(0.0f);
+      float magS = 0.0f, magT = 0.0f, angles = 0.0f;
+      // Joins cc to the group and adds its record (UV-degenerate triangles add nothing).
+      const auto join = [&](std::uint32_t cc, std::uint32_t t) {
+        grp[cc] = g;
+        mem[memberCount++] = cc;
+        if (tf[t] & kAny) return;
+        const glm::vec3 sd(rec[cc]), bp = project(ot[t]);
+        const float a = rec[cc].w;
+        sumS += a * sd;
+        if (mags) {
+          sumT += a * unitIfNotZero(bp);
+          magS += a * mags[t].x, magT += a * mags[t].y;
+        }
+        angles += a;
+        if (cc == start) {
+          s0 = sd, b0 = bp;
+        } else if (screened) {
+          // Within 89 degrees of the first member's directions: no two are antiparallel.
+          const float db = glm::dot(bp, b0);
+          screened = glm::dot(sd, s0) > 0.0175f && db > 0.0f && db * db > 0.0175f * 0.0175f * glm::dot(bp, bp) * glm::dot(b0, b0);
+        }
+      };
+      join(start, std::uint32_t(f));
       pushNeighbours(start);
-      while (!w.stack.empty()) {
-        const std::uint32_t cc = w.stack.back();
-        w.stack.pop_back();
+      while (top != stack) {
+        const std::uint32_t cc = *--top;
         if (grp[cc] != kNone) continue;
         const std::uint32_t t = cc / 3;
         if ((tf[t] & kAny) && grp[3 * t] == kNone && grp[3 * t + 1] == kNone && grp[3 * t + 2] == kNone)
           tf[t] = std::uint8_t((tf[t] & ~kOrient) | (orient ? kOrient : 0));
         if (bool(tf[t] & kOrient) != orient && fault != MikkFault::kNoHandednessSplit) continue;
-        grp[cc] = g;
-        mem[memberCount++] = cc;
+        join(cc, t);
         pushNeighbours(cc);
+      }
+      const float sgn = orient ? 1.0f : -1.0f;
+      const std::uint32_t* gm = mem + first;
+      const std::size_t k = memberCount - first;
+      if (screened && !mags) {
+        // Every corner's members are the whole group: one frame, shared.
+        const bool none = !vNotZero(sumS);
+        w.gres.push_back(glm::vec4(none ? glm::vec3(1.0f, 0.0f, 0.0f) : unitIfNotZero(sumS), sgn));
+        w.gflag.push_back(none ? kMikkDefault : kMikkNone);
+        continue;
+      }
+      w.gres.push_back(glm::vec4(0.0f));
+      w.gflag.push_back(kMikkNone);
+      // One corner's frame from its members' sums.
+      const auto put = [&](std::uint32_t cc, glm::vec3 sS, glm::vec3 sT, float mS, float mT, float angleSum) {
+        const bool none = !vNotZero(sS);
+        out[cc] = glm::vec4(none ? glm::vec3(1.0f, 0.0f, 0.0f) : unitIfNotZero(sS), sgn);
+        cf[cc] = none ? kMikkDefault : kMikkNone;
+        if (mags) {
+          if (angleSum > 0.0f) mS /= angleSum, mT /= angleSum;
+          extras[cc] = MikkExtras{unitIfNotZero(sT), mS, mT};
+        }
+      };
+      if (screened) {
+        put(gm[0], sumS, sumT, magS, magT, angles);
+        for (std::size_t q = 1; q < k; ++q) {
+          out[gm[q]] = out[gm[0]];
+          cf[gm[q]] = cf[gm[0]];
+          extras[gm[q]] = extras[gm[0]];
+        }
+        continue;
+      }
+      ++st.pairwiseGroups;
+      w.scratchS.resize(k);
+      w.scratchT.resize(k);
+      w.scratchA.resize(k);
+      for (std::size_t q = 0; q < k; ++q) {
+        const std::uint32_t cc = gm[q];
+        w.scratchS[q] = glm::vec3(rec[cc]);
+        w.scratchT[q] = unitIfNotZero(project(ot[cc / 3]));
+        w.scratchA[q] = (tf[cc / 3] & kAny) ? 0.0f : rec[cc].w;
+      }
+      for (std::size_t q = 0; q < k; ++q) {
+        const bool anyQ = tf[gm[q] / 3] & kAny;
+        glm::vec3 sS(0.0f), sT(0.0f);
+        float mS = 0.0f, mT = 0.0f, angleSum = 0.0f;
+        for (std::size_t r = 0; r < k; ++r) {
+          const bool in = r == q || anyQ || (tf[gm[r] / 3] & kAny) ||
+                          (glm::dot(w.scratchS[q], w.scratchS[r]) > -1.0f && glm::dot(w.scratchT[q], w.scratchT[r]) > -1.0f);
+          if (!in) continue;
+          const float a = w.scratchA[r];
+          sS += a * w.scratchS[r];
+          sT += a * w.scratchT[r];
+          if (mags) mS += a * mags[gm[r] / 3].x, mT += a * mags[gm[r] / 3].y;
+          angleSum += a;
+        }
+        put(gm[q], sS, sT, mS, mT, angleSum);
       }
     }
   }
   const std::size_t G = w.gstart.size();
   w.gstart.push_back(std::uint32_t(memberCount));
   st.groups = G;
-
-  w.cflags.resize(C);
-  std::uint8_t* cf = w.cflags.data();
-  const glm::vec2* mags = extras.empty() ? nullptr : w.mags.data();
-  const auto dirS = [&](std::uint32_t cc) { return glm::vec3(rec[cc * kRec], rec[cc * kRec + 1], rec[cc * kRec + 2]); };
-  const auto dirT = [&](std::uint32_t cc) { return glm::vec3(rec[cc * kRec + 3], rec[cc * kRec + 4], rec[cc * kRec + 5]); };
-
-  // Step 5: per group, the members' records summed in member order.
-  for (std::size_t g = 0; g < G; ++g) {
-    const std::uint32_t* gm = mem + w.gstart[g];
-    const std::size_t k = w.gstart[g + 1] - w.gstart[g];
-    bool screened = true;
-    std::uint32_t first = kNone;
-    glm::vec3 sumS(0.0f), sumT(0.0f), s0(0.0f), b0(0.0f);
-    float magS = 0.0f, magT = 0.0f, angles = 0.0f;
-    for (std::size_t q = 0; q < k; ++q) {
-      const std::uint32_t cc = gm[q], t = cc / 3;
-      if (tf[t] & kAny) continue;
-      const glm::vec3 s = dirS(cc), bp = dirT(cc);
-      const float a = rec[cc * kRec + 6];
-      sumS += a * s;
-      if (mags) {
-        sumT += a * unitIfNotZero(bp);
-        magS += a * mags[t].x, magT += a * mags[t].y;
-      }
-      angles += a;
-      if (first == kNone) {
-        first = cc;
-        s0 = s;
-        b0 = bp;
-      } else if (screened) {
-        // Within 89 degrees of the first member's directions: no two are antiparallel.
-        const float db = glm::dot(bp, b0);
-        screened = glm::dot(s, s0) > 0.0175f && db > 0.0f && db * db > 0.0175f * 0.0175f * glm::dot(bp, bp) * glm::dot(b0, b0);
-      }
-    }
-    const float sgn = (tf[gm[0] / 3] & kOrient) ? 1.0f : -1.0f;  // the group's
-    // One corner's frame from its members' sums.
-    const auto put = [&](std::uint32_t cc, glm::vec3 sS, glm::vec3 sT, float mS, float mT, float angleSum) {
-      const bool none = !vNotZero(sS);
-      out[cc] = glm::vec4(none ? glm::vec3(1.0f, 0.0f, 0.0f) : unitIfNotZero(sS), sgn);
-      cf[cc] = none ? kMikkDefault : kMikkNone;
-      if (mags) {
-        if (angleSum > 0.0f) mS /= angleSum, mT /= angleSum;
-        extras[cc] = MikkExtras{unitIfNotZero(sT), mS, mT};
-      }
-    };
-    if (screened || first == kNone) {
-      // Every corner's members are the whole group: one sum, shared.
-      put(gm[0], sumS, sumT, magS, magT, angles);
-      for (std::size_t q = 1; q < k; ++q) {
-        out[gm[q]] = out[gm[0]];
-        cf[gm[q]] = cf[gm[0]];
-        if (mags) extras[gm[q]] = extras[gm[0]];
-      }
-      continue;
-    }
-    ++st.pairwiseGroups;
-    w.scratchS.resize(k);
-    w.scratchT.resize(k);
-    w.scratchA.resize(k);
-    for (std::size_t q = 0; q < k; ++q) {
-      const std::uint32_t cc = gm[q];
-      w.scratchS[q] = dirS(cc);
-      w.scratchT[q] = unitIfNotZero(dirT(cc));
-      w.scratchA[q] = (tf[cc / 3] & kAny) ? 0.0f : rec[cc * kRec + 6];
-    }
-    for (std::size_t q = 0; q < k; ++q) {
-      const bool anyQ = tf[gm[q] / 3] & kAny;
-      glm::vec3 sS(0.0f), sT(0.0f);
-      float mS = 0.0f, mT = 0.0f, angleSum = 0.0f;
-      for (std::size_t r = 0; r < k; ++r) {
-        const bool in = r == q || anyQ || (tf[gm[r] / 3] & kAny) ||
-                        (glm::dot(w.scratchS[q], w.scratchS[r]) > -1.0f && glm::dot(w.scratchT[q], w.scratchT[r]) > -1.0f);
-        if (!in) continue;
-        const float a = w.scratchA[r];
-        sS += a * w.scratchS[r];
-        sT += a * w.scratchT[r];
-        if (mags) mS += a * mags[gm[r] / 3].x, mT += a * mags[gm[r] / 3].y;
-        angleSum += a;
-      }
-      put(gm[q], sS, sT, mS, mT, angleSum);
-    }
-  }
+  const glm::vec4* gres = w.gres.data();
 
   // Step 7: the default where no group reached a corner; then step 6: degenerate
   // triangles inherit from the first non-degenerate corner at the vertex.
   for (std::size_t c = 0; c < C; ++c) {
-    if (grp[c] != kNone) continue;
+    const std::uint32_t g = grp[c];
+    if (g != kNone) {
+      if (gres[g].w != 0.0f) out[c] = gres[g], cf[c] = w.gflag[g];
+      continue;
+    }
     out[c] = glm::vec4(1.0f, 0.0f, 0.0f, -1.0f);
     cf[c] = kMikkDefault;
     if (!extras.empty()) extras[c] = MikkExtras{};

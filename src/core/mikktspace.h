@@ -106,8 +106,10 @@ struct MikkStats {
 struct MikkWorkspace {
   std::vector<std::uint64_t> table;  // welding hash: (hash << 32 | vertex) per slot
   std::vector<std::uint32_t> weld, cornerId, nb, group, vstart, vtri, gstart, members, stack;
-  std::vector<std::uint8_t> tflags, cflags;
-  std::vector<float> rec;       // per corner: projected unit dP/ds, projected dP/dt, corner angle, 1 unused
+  std::vector<std::uint8_t> tflags, cflags, gflag;
+  std::vector<glm::vec4> gres;  // per group: its frame, when all its corners share one
+  std::vector<glm::vec4> rec;   // per corner: unit dP/ds projected on the normal, corner angle
+  std::vector<glm::vec3> ot;    // per triangle: unit dP/dt (as step 2 leaves it)
   std::vector<glm::vec2> mags;  // per triangle |dP/ds|, |dP/dt| (only when extras are asked for)
   std::vector<glm::vec3> scratchS, scratchT;
   std::vector<float> scratchA;
