@@ -152,6 +152,25 @@ void BM_FastCornerTangentsFlags(benchmark::State& state) {
   memoryCounters(state, rss, gsb::fastCornerStagingBytes());
 }
 
+// fastCornerTangentsParallel on range(1) threads, timed in wall-clock time (the rows'
+// ns_per_tri is real time per triangle here): the 1-thread row is the baseline of the
+// speedup.
+void BM_FastCornerTangentsThreads(benchmark::State& state) {
+  const gsb::Mesh& m = torusMesh(int(state.range(0)));
+  const unsigned threads = unsigned(state.range(1));
+  auto out = uninitialised(m.indices.size());
+  const std::span<glm::vec4> o(out.get(), m.indices.size());
+  gsb::fastCornerTangentsParallel(m, o, {}, threads);  // first touch of the buffer, untimed
+  for (auto _ : state) {
+    gsb::fastCornerTangentsParallel(m, o, {}, threads);
+    benchmark::DoNotOptimize(out.get());
+    benchmark::ClobberMemory();
+  }
+  counters(state, m, o.size_bytes() + threads * gsb::fastCornerStagingBytes());
+  state.counters["threads"] = double(threads);
+  state.SetLabel(gsb::fastTangentIsa());
+}
+
 // Fast per-corner returning a new std::vector per call, like the references above.
 void BM_FastCornerTangentsAlloc(benchmark::State& state) {
   run(
@@ -215,6 +234,7 @@ BENCHMARK(BM_CornerTangentsNaive)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(10000
 BENCHMARK(BM_SmoothVertexTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastCornerTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastCornerTangentsFlags)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastCornerTangentsThreads)->Args({1000000, 1})->Args({1000000, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastCornerTangentsAlloc)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastCornerTangentsPortable)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastVertexTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <thread>
 
 #include "core/simd_staging.h"
 #include "core/tangent_frame.h"
@@ -144,13 +145,12 @@ void cornerFallback(const Mesh& mesh, std::size_t tri, glm::vec4* out, int* flag
 }
 
 template <bool kAvx2>
-GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out, int* flags) {
+GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
   FastTangentStats st;
   CornerStage s;
-  const std::size_t tris = mesh.triangleCount();
-  [[maybe_unused]] const bool stream = tris * 3 * sizeof(glm::vec4) >= kStreamBytes;
-  for (std::size_t t0 = 0; t0 < tris; t0 += kBlock) {
-    const int n = int(std::min<std::size_t>(kBlock, tris - t0));
+  [[maybe_unused]] const bool stream = mesh.triangleCount() * 3 * sizeof(glm::vec4) >= kStreamBytes;
+  for (std::size_t t0 = begin; t0 < end; t0 += kBlock) {
+    const int n = int(std::min<std::size_t>(kBlock, end - t0));
     int from = 0;
 #if GSB_HAVE_AVX2_CLONE
     if constexpr (kAvx2) from = staging::gatherCornersAvx2(mesh, t0, n, s, true);
@@ -173,17 +173,32 @@ GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out
   if constexpr (kAvx2)
     if (stream) _mm_sfence();
 #endif
-  st.fastCount = tris - st.fallbackCount;
+  st.fastCount = end - begin - st.fallbackCount;
   return st;
 }
 
-FastTangentStats cornerPortable(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver<false>(mesh, out, flags); }
+// Triangles [begin, end) of the mesh.
+FastTangentStats cornerPortable(const Mesh& mesh, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
+  return cornerDriver<false>(mesh, out, flags, begin, end);
+}
 #if GSB_HAVE_AVX2_CLONE
-GSB_TARGET_AVX2 FastTangentStats cornerAvx2(const Mesh& mesh, glm::vec4* out, int* flags) { return cornerDriver<true>(mesh, out, flags); }
-GSB_TARGET_AVX512 FastTangentStats cornerAvx512(const Mesh& mesh, glm::vec4* out, int* flags) {
-  return cornerDriver<true>(mesh, out, flags);
+GSB_TARGET_AVX2 FastTangentStats cornerAvx2(const Mesh& mesh, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
+  return cornerDriver<true>(mesh, out, flags, begin, end);
+}
+GSB_TARGET_AVX512 FastTangentStats cornerAvx512(const Mesh& mesh, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
+  return cornerDriver<true>(mesh, out, flags, begin, end);
 }
 #endif
+
+FastTangentStats cornerRange(const Mesh& mesh, glm::vec4* out, int* flags, FastIsa use, std::size_t begin, std::size_t end) {
+#if GSB_HAVE_AVX2_CLONE
+  if (use == FastIsa::kAvx512) return cornerAvx512(mesh, out, flags, begin, end);
+  if (use == FastIsa::kAvx2) return cornerAvx2(mesh, out, flags, begin, end);
+#else
+  (void)use;
+#endif
+  return cornerPortable(mesh, out, flags, begin, end);
+}
 
 // ---------------------------------------------------------------- per-vertex
 
@@ -499,15 +514,31 @@ std::size_t fastVertexStagingBytes() { return sizeof(VertexStage) + sizeof(SumSt
 
 FastTangentStats fastCornerTangents(const Mesh& mesh, std::span<glm::vec4> out, std::span<int> flags, FastIsa isa) {
   if (mesh.indices.empty()) return {};
+  return cornerRange(mesh, out.data(), flags.empty() ? nullptr : flags.data(), resolveIsa(isa), 0, mesh.triangleCount());
+}
+
+FastTangentStats fastCornerTangentsParallel(const Mesh& mesh, std::span<glm::vec4> out, std::span<int> flags, unsigned threads,
+                                            FastIsa isa) {
+  const std::size_t tris = mesh.triangleCount();
+  if (tris == 0) return {};
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  // Contiguous ranges of whole blocks, at least 64 blocks each (fewer threads below that).
+  const std::size_t blocks = (tris + kBlock - 1) / kBlock;
+  const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, blocks / 64));
   int* f = flags.empty() ? nullptr : flags.data();
-#if GSB_HAVE_AVX2_CLONE
   const FastIsa use = resolveIsa(isa);
-  if (use == FastIsa::kAvx512) return cornerAvx512(mesh, out.data(), f);
-  if (use == FastIsa::kAvx2) return cornerAvx2(mesh, out.data(), f);
-#else
-  (void)isa;
-#endif
-  return cornerPortable(mesh, out.data(), f);
+  std::vector<FastTangentStats> st(parts);
+  std::vector<std::thread> pool;
+  const auto range = [&](std::size_t k) {
+    const std::size_t b = blocks * k / parts * kBlock, e = std::min(tris, blocks * (k + 1) / parts * kBlock);
+    st[k] = cornerRange(mesh, out.data(), f, use, b, e);
+  };
+  for (std::size_t k = 1; k < parts; ++k) pool.emplace_back(range, k);
+  range(0);
+  for (std::thread& t : pool) t.join();
+  FastTangentStats sum;
+  for (const FastTangentStats& s : st) sum.fastCount += s.fastCount, sum.fallbackCount += s.fallbackCount;
+  return sum;
 }
 
 std::vector<glm::vec4> fastCornerTangents(const Mesh& mesh, std::vector<int>* flags, FastIsa isa) {

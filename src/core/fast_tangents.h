@@ -72,7 +72,8 @@
 // same kernel is compiled three times, for AVX-512 and AVX2 (selected at run time by
 // what the CPU has) and for the
 // x86-64 baseline (or any other target): all produce bit-identical results (tested).
-// Single-threaded; the only global state is the CPU-feature check, made once.
+// Single-threaded (fastCornerTangentsParallel: several threads, identical results); the
+// only global state is the CPU-feature check, made once.
 #pragma once
 
 #include <cstddef>
@@ -107,6 +108,13 @@ struct FastTangentStats {
 // &flags): identical flags and w, xyz within fastCornerTangentBound.
 FastTangentStats fastCornerTangents(const Mesh& mesh, std::span<glm::vec4> out, std::span<int> flags = {}, FastIsa isa = FastIsa::kAuto);
 std::vector<glm::vec4> fastCornerTangents(const Mesh& mesh, std::vector<int>* flags = nullptr, FastIsa isa = FastIsa::kAuto);
+// The same on `threads` std::threads (0: std::thread::hardware_concurrency()), each
+// taking a contiguous range of whole 128-triangle blocks (at least 64 blocks each, so
+// small meshes use fewer threads). Determinism: every triangle's corners are computed by
+// the same code from that triangle's own input whichever thread takes it, so out, flags
+// and the counts are bit-identical to fastCornerTangents for any thread count (tested).
+FastTangentStats fastCornerTangentsParallel(const Mesh& mesh, std::span<glm::vec4> out, std::span<int> flags, unsigned threads,
+                                            FastIsa isa = FastIsa::kAuto);
 
 // Scratch memory of fastVertexTangents (per vertex: 8 floats of sums and error bounds,
 // one valence count); keep one to reuse between calls and avoid reallocating.

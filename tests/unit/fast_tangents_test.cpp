@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include "core/fast_tangents.h"
@@ -284,6 +285,27 @@ TEST(FastTangents, Avx512CompilationIsBitIdenticalToThePortableOne) {
   if (std::string(fastTangentIsa(FastIsa::kAvx512)) != "avx512")
     GTEST_SKIP() << "this CPU (or this build) lacks AVX-512 F/VL/DQ/BW: FastIsa::kAvx512 resolves to " << fastTangentIsa(FastIsa::kAvx512);
   expectBitIdenticalToPortable(FastIsa::kAvx512);
+}
+
+// fastCornerTangentsParallel against fastCornerTangents on a boundary mesh (fast path
+// and fallbacks mixed) large enough to be split: the same bits, flags and counts for 1 to
+// 7 threads. The outputs start as NaN and -1, so a triangle no thread wrote, or one
+// written from another triangle's range, shows.
+TEST(FastTangents, ParallelCornerIsBitIdenticalForAnyThreadCount) {
+  const Mesh m = boundaryMesh(11, 60000);  // 469 blocks: up to 7 ranges of at least 64 blocks
+  std::vector<glm::vec4> ref(m.indices.size());
+  std::vector<int> refFlags(m.indices.size(), -1);
+  const FastTangentStats rs = fastCornerTangents(m, ref, refFlags);
+  ASSERT_GT(rs.fallbackCount, 0u);
+  for (unsigned threads : {1u, 2u, 3u, 7u}) {
+    std::vector<glm::vec4> out(m.indices.size(), glm::vec4(std::numeric_limits<float>::quiet_NaN()));
+    std::vector<int> flags(m.indices.size(), -1);
+    const FastTangentStats st = fastCornerTangentsParallel(m, out, flags, threads);
+    EXPECT_EQ(std::memcmp(out.data(), ref.data(), out.size() * sizeof(glm::vec4)), 0) << threads << " threads";
+    EXPECT_EQ(flags, refFlags) << threads << " threads";
+    EXPECT_EQ(st.fastCount, rs.fastCount) << threads << " threads";
+    EXPECT_EQ(st.fallbackCount, rs.fallbackCount) << threads << " threads";
+  }
 }
 
 TEST(FastTangents, AgreementCheckCatchesInjectedFaults) {
