@@ -153,9 +153,9 @@ GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out
     const int n = int(std::min<std::size_t>(kBlock, end - t0));
     int from = 0;
 #if GSB_HAVE_AVX2_CLONE
-    if constexpr (kAvx2) from = staging::gatherCornersAvx2(mesh, t0, n, s, true);
+    if constexpr (kAvx2) from = staging::gatherCornersAvx2<true>(mesh, t0, n, s);
 #endif
-    staging::gatherCorners(mesh, t0, from, n, s);
+    staging::gatherCorners<true>(mesh, t0, from, n, s);
     cornerKernel(s, n);
     int done = 0;
 #if GSB_HAVE_AVX2_CLONE
@@ -209,43 +209,7 @@ struct VertexStage {
   alignas(64) float recAos[kBlock][8];
 };
 
-GSB_SCALAR_LOOP void gatherTriangles(const Mesh& mesh, std::size_t t0, int from, int n, VertexStage& s) {
-  const float* P = &mesh.positions[0].x;
-  const float* W = &mesh.texcoords[0].x;
-  const std::uint32_t* I = mesh.indices.data() + 3 * t0;
-  for (int i = from; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) {
-      const std::size_t k = I[3 * i + c];
-      s.px[c][i] = P[3 * k];
-      s.py[c][i] = P[3 * k + 1];
-      s.pz[c][i] = P[3 * k + 2];
-      s.u[c][i] = W[2 * k];
-      s.v[c][i] = W[2 * k + 1];
-    }
-  }
-}
-
 #if GSB_HAVE_AVX2_CLONE
-GSB_TARGET_AVX2 int gatherTrianglesAvx2(const Mesh& mesh, std::size_t t0, int n, VertexStage& s) {
-  const float* P = &mesh.positions[0].x;
-  const float* W = &mesh.texcoords[0].x;
-  const std::uint32_t* I = mesh.indices.data() + 3 * t0;
-  int i = 0;
-  for (; i + 8 <= n; i += 8) {
-    for (int c = 0; c < 3; ++c) {
-      const float* pp[8];
-      const float* wp[8];
-      for (int j = 0; j < 8; ++j) {
-        const std::size_t k = I[3 * (i + j) + c];
-        pp[j] = P + 3 * k;
-        wp[j] = W + 2 * k;
-      }
-      staging::transpose3(pp, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
-      staging::transpose2(wp, &s.u[c][i], &s.v[c][i]);
-    }
-  }
-  return i;
-}
 
 // rec (8 rows of kBlock) -> recAos (kBlock records of 8), 8 triangles at a time.
 GSB_TARGET_AVX2 int recordsToAosAvx2(VertexStage& s, int n) {
@@ -429,9 +393,9 @@ GSB_ALWAYS_INLINE FastTangentStats vertexDriver(const Mesh& mesh, glm::vec4* out
     const int n = int(std::min<std::size_t>(kBlock, tris - t0));
     int from = 0, done = 0;
 #if GSB_HAVE_AVX2_CLONE
-    if constexpr (kAvx2) from = gatherTrianglesAvx2(mesh, t0, n, s);
+    if constexpr (kAvx2) from = staging::gatherCornersAvx2<false>(mesh, t0, n, s);
 #endif
-    gatherTriangles(mesh, t0, from, n, s);
+    staging::gatherCorners<false>(mesh, t0, from, n, s);
     triangleKernel(s, n);
 #if GSB_HAVE_AVX2_CLONE
     if constexpr (kAvx2) done = recordsToAosAvx2(s, n);

@@ -3,15 +3,17 @@
 // Layout, for speed (the results are those of the step-by-step description, bit for bit):
 //  - welding hashes each vertex's 8 floats into an open-addressing table of 64-bit
 //    entries (hash, vertex), probed in batches with the slots prefetched;
-//  - the per-triangle quantities of step 2 and everything step 5 needs per corner (the
-//    projected unit dP/ds, the projected dP/dt, the corner angle) come from one
-//    branch-free loop over blocks of triangles in structure-of-arrays staging, which the
-//    compiler vectorises (AVX-512 or AVX2 where the CPU has it), into one 32-byte record
-//    per corner. A group's members all sit at one welded vertex, whose normal they share,
-//    so each corner's own normal is the group's;
+//  - the per-triangle quantities of step 2 and what step 5 needs per corner (the
+//    projected unit dP/ds and the corner angle) come from one branch-free loop over
+//    blocks of triangles in structure-of-arrays staging (core/simd_staging.h), which the
+//    compiler vectorises (AVX-512 or AVX2 where the CPU has it), into one 16-byte record
+//    per corner and dP/dt per triangle. A group's members all sit at one welded vertex,
+//    whose normal they share (equal floats), so each corner's own normal is the group's;
 //  - the vertex-to-corner lists are CSR arrays of corner ids, the neighbour of an edge is
-//    stored as the neighbour's edge (so its corner at a vertex is known without a search),
-//    and step 5 sums the records of a group's members in member order.
+//    stored as the neighbour's edge (so its corner at a vertex is known without a search);
+//  - a group's sums are taken as its members join it (member order), dP/dt projected on
+//    the group's normal there; a frame shared by a whole group is written to its corners
+//    in corner order at the end.
 #include "core/mikktspace.h"
 
 #include <algorithm>
@@ -214,9 +216,9 @@ GSB_ALWAYS_INLINE void triangleDriver(const Mesh& m, MikkWorkspace& w, bool area
     const int n = int(std::min<std::size_t>(kBlock, T - t0));
     int from = 0, done = 0;
 #if GSB_HAVE_AVX2_CLONE
-    if constexpr (kAvx2) from = staging::gatherCornersAvx2(m, t0, n, s, true);
+    if constexpr (kAvx2) from = staging::gatherCornersAvx2<true>(m, t0, n, s);
 #endif
-    staging::gatherCorners(m, t0, from, n, s);
+    staging::gatherCorners<true>(m, t0, from, n, s);
     triangleKernel(s, n, areaWeights);
 #if GSB_HAVE_AVX2_CLONE
     if constexpr (kAvx2) done = staging::emitCornersAvx2(s, n, w.rec.data() + 3 * t0, false);

@@ -62,11 +62,14 @@
 // indices.size(). Any values (degenerate, NaN, Inf) are accepted without a crash.
 //
 // Working memory (MikkWorkspace::bytes), for V vertices, W welded ids, G groups and T
-// triangles, besides the output: welding 36 V + 4 H (packed keys, weld ids, the hash table
-// of H = the power of two >= 2 V slots); per corner 4 bytes each of welded id, neighbour,
-// group, group member and vertex-to-triangle entry, 1 of flags (63 T); per triangle 24 of
-// unit Os and Ot, 1 of flags (25 T); 8 W (list offsets and cursors), 8 G. The 1M-triangle
-// torus (V = W = G = 0.5M) needs 123 MB, about 120 bytes per triangle.
+// triangles (3T corners), besides the output: welding 4 V + 8 H (weld ids; the hash table
+// of H = the power of two >= 2 V slots of 8 bytes); per corner 4 bytes each of welded id,
+// neighbour, group, group member and vertex-to-triangle entry, 16 of record (the unit
+// projected dP/ds and the corner angle) and 1 of flags (111 T); per triangle 12 of dP/dt
+// and 1 of flags (13 T); 8 W (list offsets and cursors); 21 G (group start, shared frame
+// and its flag); with extras 8 T more. Measured (the benchmark's `staging`): the
+// 1M-triangle torus (V = W = G = 501,501, H = 2^20) needs 149.0 MB, about 149 bytes per
+// triangle.
 #pragma once
 
 #include <cstddef>

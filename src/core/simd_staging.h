@@ -4,9 +4,10 @@
 // written back, with AVX2 transposes where the CPU has them and plain loops elsewhere.
 // Data movement only: every value arrives bit for bit.
 //
-// A Stage has float arrays px, py, pz, nx, ny, nz, u, v indexed [corner][triangle] (the
-// gather's destination) and ox, oy, oz, ow indexed the same way (the emit's source), each
-// aligned to 32 bytes; triangle i of the block is triangle t0 + i of the mesh.
+// A Stage has float arrays px, py, pz, nx, ny, nz (these only for kNormals), u, v indexed
+// [corner][triangle] (the gather's destination) and ox, oy, oz, ow indexed the same way
+// (the emit's source), each aligned to 32 bytes; triangle i of the block is triangle
+// t0 + i of the mesh.
 #pragma once
 
 #include <cstddef>
@@ -42,7 +43,9 @@
 
 namespace gsb::staging {
 
-template <class Stage>
+// Triangles from..n-1 of the block, scalar; the normals only when kNormals (a Stage
+// without normal arrays passes false).
+template <bool kNormals, class Stage>
 GSB_SCALAR_LOOP void gatherCorners(const Mesh& mesh, std::size_t t0, int from, int n, Stage& s) {
   const float* P = &mesh.positions[0].x;
   const float* N = &mesh.normals[0].x;
@@ -54,9 +57,11 @@ GSB_SCALAR_LOOP void gatherCorners(const Mesh& mesh, std::size_t t0, int from, i
       s.px[c][i] = P[3 * k];
       s.py[c][i] = P[3 * k + 1];
       s.pz[c][i] = P[3 * k + 2];
-      s.nx[c][i] = N[3 * k];
-      s.ny[c][i] = N[3 * k + 1];
-      s.nz[c][i] = N[3 * k + 2];
+      if constexpr (kNormals) {
+        s.nx[c][i] = N[3 * k];
+        s.ny[c][i] = N[3 * k + 1];
+        s.nz[c][i] = N[3 * k + 2];
+      }
       s.u[c][i] = W[2 * k];
       s.v[c][i] = W[2 * k + 1];
     }
@@ -94,8 +99,8 @@ GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void transpose2(const float* const* p, float* 
 
 // The same staging as gatherCorners (the same values: data movement only), 8 triangles
 // at a time with vector transposes; the tail of the block is left to the scalar loop.
-template <class Stage>
-GSB_TARGET_AVX2 int gatherCornersAvx2(const Mesh& mesh, std::size_t t0, int n, Stage& s, bool normals) {
+template <bool kNormals, class Stage>
+GSB_TARGET_AVX2 int gatherCornersAvx2(const Mesh& mesh, std::size_t t0, int n, Stage& s) {
   const float* P = &mesh.positions[0].x;
   const float* N = &mesh.normals[0].x;
   const float* W = &mesh.texcoords[0].x;
@@ -113,7 +118,7 @@ GSB_TARGET_AVX2 int gatherCornersAvx2(const Mesh& mesh, std::size_t t0, int n, S
         wp[j] = W + 2 * k;
       }
       transpose3(pp, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
-      if (normals) transpose3(np, &s.nx[c][i], &s.ny[c][i], &s.nz[c][i]);
+      if constexpr (kNormals) transpose3(np, &s.nx[c][i], &s.ny[c][i], &s.nz[c][i]);
       transpose2(wp, &s.u[c][i], &s.v[c][i]);
     }
   }
