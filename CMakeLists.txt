@@ -93,6 +93,7 @@ add_library(gsbump_core STATIC
   src/core/svg_plot.cpp
   src/core/displacement.cpp
   src/core/placement.cpp
+  src/core/median_interval.cpp
 )
 # Installed, the core headers live in include/gsbump/core/ and keep their "core/..."
 # includes (include/gsbump is on the interface path); <gsbump/gsbump.h> includes them all.
@@ -198,6 +199,7 @@ add_library(gsbump_check STATIC
   src/check/authored_check.cpp
   src/check/bench.cpp
   src/check/bench_displacement.cpp
+  src/check/bench_ratios.cpp
 )
 target_link_libraries(gsbump_check PUBLIC gsbump_gl gsbump_io PRIVATE gsbump_warnings)
 

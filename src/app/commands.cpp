@@ -171,21 +171,44 @@ Result<fs::path> benchDirOf(const Args& a) {
   return dir;
 }
 
-// The CSV and, for the built-in sweep, one error-against-time plot per torus image size;
-// `files` collects what was written.
-Status writeBenchFiles(const fs::path& dir, const std::vector<BenchRow>& rows, const BenchOptions& o, std::string& files) {
-  if (Status st = writeTextFile((dir / "bench.csv").string(), benchCsv(rows)); !st) return st;
-  files = (dir / "bench.csv").string();
+// bench.csv, ratios.csv and, for the built-in sweep, one error-against-time plot per torus
+// image size; `files` collects what was written.
+Status writeBenchFiles(const fs::path& dir, const BenchResult& result, const BenchOptions& o, std::string& files) {
+  if (Status st = writeTextFile((dir / "bench.csv").string(), benchCsv(result.rows)); !st) return st;
+  if (Status st = writeTextFile((dir / "ratios.csv").string(), ratiosCsv(result.ratios)); !st) return st;
+  files = (dir / "bench.csv").string() + ", " + (dir / "ratios.csv").string();
   std::vector<std::pair<int, int>> sizes;
-  for (const BenchConfig& c : benchSweep(o.quick))
+  for (const BenchConfig& c : o.headlineOnly ? headlineCases(o.quick) : benchSweep(o.quick))
     if (!o.scene && c.scene == "torus" && std::find(sizes.begin(), sizes.end(), std::make_pair(c.width, c.height)) == sizes.end())
       sizes.push_back({c.width, c.height});
   for (auto [w, h] : sizes) {
     const fs::path svg = dir / ("error-vs-time-" + std::to_string(w) + "x" + std::to_string(h) + ".svg");
-    if (Status st = writeTextFile(svg.string(), benchPlotSvg(rows, w, h)); !st) return st;
+    if (Status st = writeTextFile(svg.string(), benchPlotSvg(result.rows, w, h)); !st) return st;
     files += ", " + svg.string();
   }
   return Status::ok();
+}
+
+// The options of `bench` (command_table.cpp) into BenchOptions.
+Result<BenchOptions> benchOptionsOf(const Args& a) {
+  BenchOptions o;
+  o.quick = a.has("quick");
+  o.headlineOnly = a.has("headline");
+  if (o.headlineOnly && a.has("mesh"))
+    return makeError(ErrorCode::kUsage, "--headline: the headline cases are the torus's; it cannot be combined with --mesh");
+  if (auto r = a.get("runs")) {
+    auto v = parseCount("runs", *r, 1000);
+    if (!v.isOk()) return v.status();
+    o.runs = v.value();
+  }
+  if (auto b = a.get("ci-budget")) {
+    auto v = parseFloat("ci-budget", *b);
+    if (!v.isOk()) return v.status();
+    if (v.value() < 0 || v.value() > 3600)
+      return makeError(ErrorCode::kUsage, "--ci-budget: '" + *b + "' must be a number of seconds in 0..3600");
+    o.budgetS = v.value();
+  }
+  return o;
 }
 
 // Displacement against bump mapping (src/check/bench_displacement.h): table, CSV and plot.
@@ -206,13 +229,9 @@ Status benchDisplacement(Renderer& renderer, const BenchOptions& o, const fs::pa
 int cmdBench(const Args& a) {
   auto backend = backendOf(a);
   if (!backend.isOk()) return fail(backend.status());
-  BenchOptions o;
-  o.quick = a.has("quick");
-  if (auto r = a.get("runs")) {
-    auto v = parseCount("runs", *r, 1000);
-    if (!v.isOk()) return fail(v.status());
-    o.runs = v.value();
-  }
+  auto options = benchOptionsOf(a);
+  if (!options.isOk()) return fail(options.status());
+  BenchOptions& o = options.value();
   auto dir = benchDirOf(a);
   if (!dir.isOk()) return fail(dir.status());
   const auto start = std::chrono::steady_clock::now();
@@ -232,16 +251,21 @@ int cmdBench(const Args& a) {
   }
   auto session = openSession(backend.value(), a);
   if (!session.isOk()) return fail(session.status());
-  auto rows = runBench(*session->renderer, o);
-  if (!rows.isOk()) return fail(rows.status());
-  std::fputs(benchTable(rows.value()).c_str(), stdout);
+  auto result = runBench(*session->renderer, o);
+  if (!result.isOk()) return fail(result.status());
+  std::fputs(benchTable(result->rows).c_str(), stdout);
+  std::printf("\n%s", ratiosTable(result->ratios).c_str());
+  for (const std::string& note : result->notes) std::printf("rounds added: %s\n", note.c_str());
   std::string files;
-  if (Status st = writeBenchFiles(dir.value(), rows.value(), o, files); !st) return fail(st);
-  // A file's mesh: its table and CSV only (the plots and displacement are the torus's and the wall's).
-  if (!o.scene)
+  if (Status st = writeBenchFiles(dir.value(), result.value(), o, files); !st) return fail(st);
+  // A file's mesh and the headline cases: their tables and CSVs only (the plots and
+  // displacement are the sweep's torus and the wall's).
+  if (!o.scene && !o.headlineOnly)
     if (Status st = benchDisplacement(*session->renderer, o, dir.value(), files); !st) return fail(st);
-  std::printf("backend %s (%s); medians of %d interleaved frames; wrote %s\n", std::string(backendName(backend.value())).c_str(),
-              session->renderer->info().renderer.c_str(), rows->empty() ? 0 : rows->front().runs, files.c_str());
+  std::printf("load average (1, 5, 15 min): %s at the start, %s at the end\n", loadText(result->loadStart).c_str(),
+              loadText(result->loadEnd).c_str());
+  std::printf("backend %s (%s); medians over interleaved rounds (per case: the rounds column); wrote %s\n",
+              std::string(backendName(backend.value())).c_str(), session->renderer->info().renderer.c_str(), files.c_str());
   return 0;
 }
 

@@ -58,6 +58,8 @@ case "$group" in
     expect 2 "more than the limit of 4194304" render --scene torus --path gs --displace 0.1 --tess 4096,1025 --out a.png
     expect 2 "--detail-bump needs --displace" $R --detail-bump --out a.png
     expect 2 "is not available on the displaced scene" render --scene torus --path analytic --displace 0.1 --out a.png
+    expect 2 "--ci-budget: '-1' must be a number of seconds in 0..3600" bench --quick --ci-budget -1
+    expect 2 "--headline: the headline cases are the torus's" bench --headline --mesh m.obj
     expect 2 "is not available on the displaced scene" render --scene brick-wall --path derivative --displace 0.1 --out a.png
     no_file a.png
     ;;
@@ -160,6 +162,43 @@ assert float(torus[1]["shade_rmse"]) < float(torus[0]["shade_rmse"]), "error mus
 print("ok: bench --quick wrote", len(rows), "rows")
 PY
     grep -q "<svg" bq/error-vs-time-128x128.svg || { echo "FAIL: no plot"; failures=$((failures+1)); }
+    # ratios.csv: every ratio a median inside its interval; the headline cases carry gs
+    # against cpu and against the faster indexed per-vertex path of that case (bench.csv).
+    grep -q "^ratios of frame times" table.txt || { echo "FAIL: no ratio table"; failures=$((failures+1)); }
+    grep -q "^load average (1, 5, 15 min): [0-9]" table.txt || { echo "FAIL: no load average"; failures=$((failures+1)); }
+    /usr/bin/python3 - bq/ratios.csv bq/bench.csv <<'PY' || failures=$((failures+1))
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+bench = list(csv.DictReader(open(sys.argv[2])))
+assert {"case", "a", "b", "ratio", "ci_low", "ci_high", "rounds"} <= set(rows[0]), rows[0].keys()
+for r in rows:
+    assert int(r["rounds"]) >= 7 and float(r["ratio"]) > 0, r
+    assert r["ci_low"] and float(r["ci_low"]) <= float(r["ratio"]) <= float(r["ci_high"]), r  # 7 rounds: bounded
+    assert math.isfinite(float(r["load1_start"])), r
+def median_ms(case, method):
+    scene, tess, size = case.split("/")
+    w, h = size.split("x")
+    got = [float(b["frame_ms_median"]) for b in bench
+           if b["scene"] == scene and b["tess"] == tess and int(b["pixels"]) == int(w) * int(h) and b["method"] == method]
+    assert len(got) == 1, (case, method, got)
+    return got[0]
+for h in ("geometry-bound", "fragment-bound"):
+    gs = {r["role"]: r for r in rows if r["headline"] == h and r["a"] == "gs"}
+    assert gs["same-picture"]["b"] == "cpu", gs
+    fast = gs["fastest-precomputed"]
+    case = fast["case"]
+    assert fast["b"] == min(("cpu-smooth", "analytic"), key=lambda m: median_ms(case, m)), fast
+assert any(r["a"] == "up" and r["b"] == "cpu-up" and r["role"] == "same-picture" for r in rows)
+print("ok: ratios.csv has", len(rows), "ratios with intervals and the headline rows")
+PY
+    # Too few rounds and no budget: no interval, and the output says the intervals stay
+    # wide; with a budget, rounds are added and the output says so.
+    "$bin" bench --quick --headline --runs 3 --ci-budget 0 --quiet --out-dir b0 > t0.txt || { echo "FAIL: bench --ci-budget 0"; failures=$((failures+1)); }
+    grep -q "^rounds added: .*3 -> 3 rounds.*still wider than ±10.0%" t0.txt || { echo "FAIL: no wide-interval note: $(grep rounds t0.txt)"; failures=$((failures+1)); }
+    /usr/bin/python3 -c 'import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); assert r and all(x["rounds"]=="3" and x["ci_low"]=="" for x in r), r[:2]' b0/ratios.csv || failures=$((failures+1))
+    "$bin" bench --quick --headline --runs 3 --ci-budget 5 --quiet --out-dir b5 > t5.txt || { echo "FAIL: bench --ci-budget 5"; failures=$((failures+1)); }
+    grep -q "^rounds added: torus/128x64/64x64: 3 -> [0-9]* rounds" t5.txt && ! grep -q "3 -> 3 rounds" t5.txt || { echo "FAIL: no rounds added: $(grep rounds t5.txt)"; failures=$((failures+1)); }
+    /usr/bin/python3 -c 'import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); assert all(int(x["rounds"])>=6 and x["ci_low"] for x in r), r[:2]' b5/ratios.csv || failures=$((failures+1))
     ;;
   output_safety)
     # An existing output that is not a regular file is never replaced (src/app/png_io.h).
