@@ -171,15 +171,17 @@ Result<fs::path> benchDirOf(const Args& a) {
   return dir;
 }
 
-// bench.csv, ratios.csv and, for the built-in sweep, one error-against-time plot per torus
-// image size; `files` collects what was written.
+// bench.csv, ratios.csv and, for the built-in sweep (not --headline, whose two cases make
+// one point per curve), one error-against-time plot per torus image size; `files`
+// collects what was written.
 Status writeBenchFiles(const fs::path& dir, const BenchResult& result, const BenchOptions& o, std::string& files) {
   if (Status st = writeTextFile((dir / "bench.csv").string(), benchCsv(result.rows)); !st) return st;
   if (Status st = writeTextFile((dir / "ratios.csv").string(), ratiosCsv(result.ratios)); !st) return st;
   files = (dir / "bench.csv").string() + ", " + (dir / "ratios.csv").string();
   std::vector<std::pair<int, int>> sizes;
-  for (const BenchConfig& c : o.headlineOnly ? headlineCases(o.quick) : benchSweep(o.quick))
-    if (!o.scene && c.scene == "torus" && std::find(sizes.begin(), sizes.end(), std::make_pair(c.width, c.height)) == sizes.end())
+  for (const BenchConfig& c : benchSweep(o.quick))
+    if (!o.scene && !o.headlineOnly && c.scene == "torus" &&
+        std::find(sizes.begin(), sizes.end(), std::make_pair(c.width, c.height)) == sizes.end())
       sizes.push_back({c.width, c.height});
   for (auto [w, h] : sizes) {
     const fs::path svg = dir / ("error-vs-time-" + std::to_string(w) + "x" + std::to_string(h) + ".svg");

@@ -119,8 +119,9 @@ PY
     else
       expect 2 "--mesh and --scene are exclusive" demo --mesh m.obj --scene torus
     fi
-    # bench and stability on the file's mesh: every method one row; one more stability case.
-    expect 0 "" bench --mesh m.obj --runs 1 --quiet --out-dir bench
+    # bench and stability on the file's mesh: every method one row; one more stability case
+    # (one round and no added rounds: the smoke test of the path, not a measurement).
+    expect 0 "" bench --mesh m.obj --runs 1 --ci-budget 0 --quiet --out-dir bench
     [ "$(grep -c '^[a-z+-]*,m,' bench/bench.csv)" -ge 8 ] || fail "bench --mesh: bench.csv lacks the methods' rows: $(cat bench/bench.csv)"
     "$bin" stability --mesh m.obj --backend egl > stab.txt 2>&1 || fail "stability --mesh exit $?: $(tail -3 stab.txt)"
     grep -q "^mesh:m.obj .* robust .* pass" stab.txt || fail "stability --mesh: no passing robust row for mesh:m.obj: $(grep mesh: stab.txt)"
