@@ -3,8 +3,8 @@
 // method interleaved in one process and measuring its tangent and shaded error.
 //
 // Timing: per configuration every method is prepared, drawn once to warm up, then timed in
-// rounds; round r draws every method once, starting at method r mod m (a rotation, so
-// each method takes each position in the order equally often). Frame times and the
+// rounds; round r draws every method once, starting at method r mod m (a rotation: over
+// every m rounds each method takes each position in the order once). Frame times and the
 // ratios of check/bench_ratios.h get a 95% interval over rounds. Where a ratio's interval
 // is wider than ±maxHalfWidth, rounds are added one at a time while the configuration's
 // extra time stays within budgetS; the BenchResult's notes say where that happened and
