@@ -187,7 +187,11 @@ for h in ("geometry-bound", "fragment-bound"):
     assert gs["same-picture"]["b"] == "cpu", gs
     fast = gs["fastest-precomputed"]
     case = fast["case"]
-    assert fast["b"] == min(("cpu-smooth", "analytic"), key=lambda m: median_ms(case, m)), fast
+    assert fast["b"] in ("cpu-smooth", "analytic"), fast
+    other = "analytic" if fast["b"] == "cpu-smooth" else "cpu-smooth"
+    # the faster by median frame time; bench.csv prints 4 significant digits, so a tie
+    # there may hide which was faster (5e-4 relative)
+    assert median_ms(case, fast["b"]) <= median_ms(case, other) * (1 + 5e-4), (fast, median_ms(case, other))
 assert any(r["a"] == "up" and r["b"] == "cpu-up" and r["role"] == "same-picture" for r in rows)
 print("ok: ratios.csv has", len(rows), "ratios with intervals and the headline rows")
 PY
