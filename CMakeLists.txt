@@ -154,7 +154,8 @@ target_include_directories(gsbump_glad PUBLIC ${GLAD_DIR}/include)
 # Recursive, like cmake/embed_shaders.cmake itself: a new file in shaders/ or any folder
 # under it (shaders/lib/) reconfigures and re-embeds.
 file(GLOB_RECURSE GSBUMP_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
-     ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+     ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.comp
+     ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 add_custom_command(
   OUTPUT ${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
   COMMAND ${CMAKE_COMMAND} -DSHADER_ROOT=${PROJECT_SOURCE_DIR}/shaders
@@ -173,6 +174,7 @@ add_library(gsbump_gl STATIC
   ${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
   src/render/gl_program.cpp
   src/render/program_cache.cpp
+  src/render/compute_setup.cpp
   src/render/gl_debug.cpp
   src/render/renderer.cpp
   src/render/debug_views.cpp

@@ -4,3 +4,8 @@ add_executable(gsbump_benchmarks tangent_benchmark.cpp)
 target_link_libraries(gsbump_benchmarks PRIVATE gsbump_core benchmark::benchmark gsbump_warnings)
 # A smoke run so CI proves the benchmarks build and run; it asserts no time.
 add_test(NAME benchmark.smoke COMMAND gsbump_benchmarks --benchmark_filter=/1024$ --benchmark_min_time=0.01)
+# The compute method against cpu on llvmpipe or a GPU (docs/results.md, "compute"); the
+# smoke run proves it runs and asserts no time.
+add_executable(gsbump_compute_bench compute_setup_bench.cpp)
+target_link_libraries(gsbump_compute_bench PRIVATE gsbump_gl gsbump_warnings)
+add_test(NAME benchmark.compute_smoke COMMAND gsbump_compute_bench --tess 16,8 --size 32 --rounds 1 --frames 1)

@@ -2,7 +2,7 @@
 # from shaders/shared.defs by cmake/gen_shared_defs.py), into OUTPUT as a table of raw
 # string literals, so the binary carries its shaders and runs from any directory.
 cmake_minimum_required(VERSION 3.25)  # IN_LIST (script mode starts with no policies)
-set(patterns *.vert *.geom *.frag *.glsl)
+set(patterns *.vert *.geom *.frag *.comp *.glsl)
 set(entries "")
 foreach(root IN ITEMS ${SHADER_ROOT} ${GENERATED_ROOT})
   list(TRANSFORM patterns PREPEND ${root}/ OUTPUT_VARIABLE globs)

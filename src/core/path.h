@@ -15,7 +15,7 @@
 //   summary      one line for help texts
 //   stage        where the frame is built: attribute (CPU, uploaded per vertex or corner),
 //                geometry (per triangle in tangent_setup.geom), fragment (per pixel),
-//                compute (none yet)
+//                compute (per triangle in tangent_setup.comp, once, into a per-corner buffer)
 //   convention   which frame: Lengyel (T along dP/ds, Gram-Schmidt against N), Kilgard
 //                (gradient rows, a cotangent frame), analytic (the surface's own), derivative
 //                (screen-space dFdx/dFdy), up (Gram-Schmidt of a fixed up vector against N,
@@ -29,7 +29,7 @@
 //                kNeedsUndisplaced (not on displaced scenes, notDisplacedWhy says why); checked
 //                by pathAvailable (core/scene.h)
 //   capture      whether Renderer::captureFrames reads this method's frames (transform
-//                feedback of tangent_setup.geom, one record per corner:
+//                feedback of tangent_setup.geom, or tangent_setup.comp's record; one per corner:
 //                t, b, n, viewTs, lightTs[L], flags, position: 3 * (4 + L) + 1 + 3 floats)
 //   frameShownAs the method whose geometry-stage frame the debug views draw for it: itself,
 //                its GPU twin (cpu -> gs, cpu-up -> up: by design the same frame), or none
@@ -65,6 +65,7 @@ enum class Path : std::uint8_t {
   kUp,          // geometry shader, the lecture's 'tangent = up' rule (core/up_frame.h)
   kCpuUp,       // CPU 'tangent = up' per triangle corner (double), uploaded as attributes
   kMikktspace,  // CPU MikkTSpace per corner (core/mikktspace.h), uploaded as attributes
+  kCompute,     // compute shader, gs's frames once into a per-corner buffer, drawn as cpu draws
 };
 
 enum class SetupStage : std::uint8_t { kAttribute, kGeometry, kFragment, kCompute };
@@ -120,7 +121,7 @@ inline constexpr std::uint8_t kTexNorm = kNeedsTexcoords | kNeedsNormals;
 inline constexpr Pairing kAgainstBaker{Path::kMikktspace, PairExpectation::kReported, "the frames a MikkTSpace-baked normal map expects"};
 
 // The registry. Row i is Path(i) (checked below).
-inline constexpr std::array<Method, 9> kMethods = {{
+inline constexpr std::array<Method, 10> kMethods = {{
     {.id = Path::kGs,
      .name = "gs",
      .summary = "geometry shader, Lengyel's dP/ds, dP/dt and Gram-Schmidt per corner",
@@ -251,6 +252,20 @@ inline constexpr std::array<Method, 9> kMethods = {{
      .frameShownAs = std::nullopt,
      .pairs = {},  // the reference of gs, gs-kilgard, cpu and cpu-smooth (kReported)
      .available = kInEvery},
+    {.id = Path::kCompute,
+     .name = "compute",
+     .summary = "compute shader, gs's frames built once per corner and drawn as cpu draws (static meshes)",
+     .stage = SetupStage::kCompute,
+     .convention = FrameConvention::kLengyel,
+     .upload = Upload::kIndexedNoTangent,
+     .naive = true,
+     .faults = false,
+     .needs = kTexNorm,
+     .notDisplacedWhy = "",
+     .capture = true,
+     .frameShownAs = Path::kGs,
+     .pairs = {{{Path::kGs, PairExpectation::kEqual}, {Path::kCpu, PairExpectation::kEqual}}},
+     .available = kInRender | kInCompare | kInBench | kInTangents | kInDemo},
 }};
 
 constexpr const Method& method(Path p) { return kMethods[std::size_t(p)]; }
@@ -270,7 +285,7 @@ constexpr bool namesUnique() {
 // No method is compared with itself; a reported pair's method has corner frames (captured
 // or uploaded) and its reference is an attribute method (frames from the CPU); an attribute method
 // uploads tangents, a GPU one does not; a captured method builds its frame in the
-// geometry stage; a frame shown as another method's has that method's convention.
+// geometry or compute stage; a frame shown as another method's has that method's convention.
 constexpr bool rowsConsistent() {
   for (const Method& m : kMethods) {
     for (const Pairing& p : m.pairs)
@@ -280,7 +295,7 @@ constexpr bool rowsConsistent() {
           ((!m.capture && m.stage != SetupStage::kAttribute) || method(p.with).stage != SetupStage::kAttribute))
         return false;
     if ((m.stage == SetupStage::kAttribute) == (m.upload == Upload::kIndexedNoTangent)) return false;
-    if (m.capture && m.stage != SetupStage::kGeometry) return false;
+    if (m.capture && m.stage != SetupStage::kGeometry && m.stage != SetupStage::kCompute) return false;
     if (m.frameShownAs && method(*m.frameShownAs).convention != m.convention) return false;
     if (m.frameShownAs && method(*m.frameShownAs).stage != SetupStage::kGeometry) return false;
   }

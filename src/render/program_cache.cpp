@@ -1,6 +1,8 @@
 #include "render/program_cache.h"
 
+#include "core/shared_defs.h"
 #include "render/gl_program.h"
+#include "render/vertex_layout.h"
 
 namespace gsb {
 
@@ -14,6 +16,7 @@ const char* setupName(Setup s) {
     case Setup::kAttributePassthroughGs: return "attribute+passthrough-gs";
     case Setup::kShadowDepth: return "shadow-depth";
     case Setup::kVisibility: return "visibility";
+    case Setup::kComputeFrames: return "compute-frames";
   }
   unsupportedCombination("setupName: a Setup value outside the enum");
 }
@@ -68,7 +71,8 @@ const char* geometryPathDefine(Setup s) {
     case Setup::kVisibility:
     case Setup::kDerivative:
     case Setup::kAttributePassthroughGs:
-    case Setup::kShadowDepth: break;
+    case Setup::kShadowDepth:
+    case Setup::kComputeFrames: break;
   }
   unsupportedCombination(std::string("geometryDefines: setup '") + setupName(s) + "' has no tangent_setup.geom variant");
 }
@@ -115,6 +119,29 @@ std::vector<std::string> fragmentDefines(const VariantKey& key) {
   return d;
 }
 
+std::vector<std::string> computeDefines(const VariantKey& key) {
+  const auto def = [](const char* name, std::size_t v) { return std::string(name) + " " + std::to_string(v); };
+  std::vector<std::string> d{lightDefine(key), def("GSB_VERTEX_FLOATS", kVertexFloats), def("GSB_VERTEX_NORMAL", kVertexNormalAt),
+                             def("GSB_VERTEX_TEXCOORD", kVertexTexcoordAt), def("GSB_VERTEX_TANGENT", kVertexTangentAt)};
+  if (key.features & kFeatureDisplace) d.push_back("GSB_DISPLACE");
+  if (key.features & kFeaturePlacement) d.push_back("GSB_PLACE");
+  if (key.naive) d.push_back("GSB_NAIVE");
+  if (key.capture) {
+    const CaptureLayout c = captureLayout(std::size_t(lightCountOf(key.features)));  // shaders/shared.defs' record
+    d.push_back("GSB_CAPTURE");
+    for (const auto& [name, at] : {std::pair{"GSB_CAPTURE_T", c.t},
+                                   {"GSB_CAPTURE_B", c.b},
+                                   {"GSB_CAPTURE_N", c.n},
+                                   {"GSB_CAPTURE_VIEW_TS", c.viewTs},
+                                   {"GSB_CAPTURE_LIGHT_TS", c.lightTs},
+                                   {"GSB_CAPTURE_FLAGS", c.flags},
+                                   {"GSB_CAPTURE_POSITION", c.position},
+                                   {"GSB_CAPTURE_FLOATS", c.floats}})
+      d.push_back(def(name, at));
+  }
+  return d;
+}
+
 const char* vertexEntry(const VariantKey& key) {
   switch (key.setup) {
     case Setup::kAttribute:
@@ -137,11 +164,13 @@ const char* fragmentEntry(const VariantKey& key) {
 
 Result<const Program*> ProgramCache::get(const VariantKey& key) {
   if (auto it = programs_.find(key); it != programs_.end()) return &it->second;
-  std::vector<StageSpec> stages{{GL_VERTEX_SHADER, vertexEntry(key), vertexDefines(key)}};
-  if (geometryEntry(key))
+  std::vector<StageSpec> stages;
+  if (key.setup == Setup::kComputeFrames) stages.push_back({GL_COMPUTE_SHADER, "tangent_setup.comp", computeDefines(key)});
+  else stages.push_back({GL_VERTEX_SHADER, vertexEntry(key), vertexDefines(key)});
+  if (key.setup != Setup::kComputeFrames && geometryEntry(key))
     stages.push_back(
         {GL_GEOMETRY_SHADER, geometryEntry(key), key.setup == Setup::kAttributePassthroughGs ? vertexDefines(key) : geometryDefines(key)});
-  stages.push_back({GL_FRAGMENT_SHADER, fragmentEntry(key), fragmentDefines(key)});
+  if (key.setup != Setup::kComputeFrames) stages.push_back({GL_FRAGMENT_SHADER, fragmentEntry(key), fragmentDefines(key)});
   Result<GLuint> prog = buildProgram(stages, "variant '" + describeVariant(key) + "'");
   if (!prog.isOk()) return prog.status();
   Program p;

@@ -27,6 +27,9 @@ namespace gsb {
 // kShadowDepth is the light-0 shadow-map pass (depth only); its features carry only
 // kFeatureDisplace, set when the vertex stage displaces (the gs paths' geometry).
 // kGsUp is the 'tangent = up' geometry stage (lib/up_frame.glsl).
+// kComputeFrames is the compute method's setup program (tangent_setup.comp, a compute stage
+// alone); its features carry only kFeatureDisplace and kFeaturePlacement, and the light count
+// for the capture record. The compute method draws with kAttribute, cpu's program.
 enum class Setup : std::uint32_t {
   kGsLengyel = 1,
   kGsKilgard = 2,
@@ -35,12 +38,14 @@ enum class Setup : std::uint32_t {
   kDerivative = 5,
   kAttributePassthroughGs = 6,
   kShadowDepth = 7,
-  kGsUp = 8
+  kGsUp = 8,
+  kComputeFrames = 9
 };
 
 // The setup of a method, from its registry row (core/path.h): attribute stage -> kAttribute;
 // geometry stage -> the convention's geometry setup; fragment stage with the derivative
-// convention -> kDerivative. Any other (stage, convention) has no program: reaching it is a
+// convention -> kDerivative; compute stage with Lengyel's convention -> kAttribute (its frames are
+// built by kComputeFrames beforehand and drawn as cpu's). Any other (stage, convention) has no program: reaching it is a
 // compile-time error for every row (the static_assert below) and an abort naming it otherwise.
 constexpr Setup setupOf(Path p) {
   const Method& m = method(p);
@@ -58,7 +63,9 @@ constexpr Setup setupOf(Path p) {
     case SetupStage::kFragment:
       if (m.convention == FrameConvention::kDerivative) return Setup::kDerivative;
       break;
-    case SetupStage::kCompute: break;
+    case SetupStage::kCompute:
+      if (m.convention == FrameConvention::kLengyel) return Setup::kAttribute;
+      break;
   }
   unsupportedCombination("setupOf: no program variant for this method's (stage, convention)");
 }
@@ -106,7 +113,7 @@ static_assert(VariantKey::kNaiveShift + VariantKey::kNaiveBits <= 32, "VariantKe
 static_assert((kFeaturePlacement | lightCountBits(kMaxLights)) < (1u << VariantKey::kFeatureBits) &&
                   kFeaturePlacement < (1u << kLightCountShift),
               "VariantKey::packed: the feature bits and the light count do not fit their field");
-static_assert(std::uint32_t(Setup::kGsUp) < (1u << VariantKey::kSetupBits), "VariantKey::packed: a Setup does not fit its field");
+static_assert(std::uint32_t(Setup::kComputeFrames) < (1u << VariantKey::kSetupBits), "VariantKey::packed: a Setup does not fit its field");
 static_assert(std::uint32_t(Fault::kDisplaceNoHalfTexel) < (1u << VariantKey::kFaultBits),
               "VariantKey::packed: a Fault does not fit its field");
 
@@ -120,6 +127,8 @@ std::vector<std::string> fragmentDefines(const VariantKey& key);
 const char* vertexEntry(const VariantKey& key);    // passthrough.vert, attrib_tangent.vert, visibility.vert, shadow_depth.vert
 const char* geometryEntry(const VariantKey& key);  // tangent_setup.geom or nullptr
 const char* fragmentEntry(const VariantKey& key);  // shade.frag or visibility.frag
+// kComputeFrames: the defines of tangent_setup.comp (the vertex layout, the capture record's offsets).
+std::vector<std::string> computeDefines(const VariantKey& key);
 
 struct Program {
   GLuint id = 0;

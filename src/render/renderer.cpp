@@ -16,17 +16,12 @@
 #include "core/shared_defs.h"
 #include "core/tangent_frame.h"
 #include "core/torus.h"
+#include "render/compute_setup.h"
 #include "render/gl_program.h"
+#include "render/vertex_layout.h"
 
 namespace gsb {
 namespace {
-
-struct Vertex {
-  glm::vec3 position;
-  glm::vec3 normal;
-  glm::vec2 texcoord;
-  glm::vec4 tangent;  // unused (zero) on the gs paths, which never bind kAttribTangent
-};
 
 // One mesh as the path's vertex stage wants it.
 struct MeshUpload {
@@ -77,16 +72,24 @@ MeshUpload flatMesh(const Mesh& m) {
   return up;
 }
 
+// The scene's own mesh, indexed, without tangents: what the gs paths' vertex stage and the
+// compute method's setup read (they displace and place it themselves).
+MeshUpload ownMesh(const Scene& scene, const Draw& draw) {
+  const Mesh& own = scene.meshes[std::size_t(draw.mesh)];
+  MeshUpload up;
+  up.vertices.reserve(own.vertexCount());
+  for (std::size_t v = 0; v < own.vertexCount(); ++v)
+    up.vertices.push_back({own.positions[v], own.normals[v], own.texcoords[v], glm::vec4(0)});
+  up.indices = own.indices;
+  return up;
+}
+
+// Whether the path's setup reads the height map on the GPU (the gs paths' vertex stage, the
+// compute method's setup).
+bool displacesOnGpu(Path path) { return usesGeometryStage(path) || method(path).stage == SetupStage::kCompute; }
+
 MeshUpload meshFor(const Scene& scene, const Draw& draw, Path path, Formulation formulation) {
-  if (gpuSurface(path, draw)) {
-    const Mesh& own = scene.meshes[std::size_t(draw.mesh)];
-    MeshUpload up;
-    up.vertices.reserve(own.vertexCount());
-    for (std::size_t v = 0; v < own.vertexCount(); ++v)
-      up.vertices.push_back({own.positions[v], own.normals[v], own.texcoords[v], glm::vec4(0)});
-    up.indices = own.indices;
-    return up;
-  }
+  if (gpuSurface(path, draw)) return ownMesh(scene, draw);
   Mesh scratch;
   const Mesh& m = surfaceMesh(scene, draw, scratch);
   if (!draw.bump) return flatMesh(m);
@@ -118,12 +121,39 @@ MeshUpload meshFor(const Scene& scene, const Draw& draw, Path path, Formulation 
 class GpuMesh {
  public:
   GpuMesh(const MeshUpload& up, bool withTangent) : count_(GLsizei(up.indices.size())) {
-    glCreateVertexArrays(1, &vao_);
-    const GLuint vao = vao_;
     glCreateBuffers(1, &vbo_);
     glCreateBuffers(1, &ibo_);
     glNamedBufferStorage(vbo_, GLsizeiptr(up.vertices.size() * sizeof(Vertex)), up.vertices.data(), 0);
     glNamedBufferStorage(ibo_, GLsizeiptr(up.indices.size() * sizeof(std::uint32_t)), up.indices.data(), 0);
+    setLayout(withTangent);
+  }
+  // Draws `vbo` (Vertex records) through `ibo` (`count` indices), buffers it does not own:
+  // the compute method's, written by its setup (render/compute_setup.h).
+  GpuMesh(GLuint vbo, GLuint ibo, std::size_t count, bool withTangent) : vbo_(vbo), ibo_(ibo), count_(GLsizei(count)), owns_(false) {
+    setLayout(withTangent);
+  }
+  ~GpuMesh() {
+    glDeleteVertexArrays(1, &vao_);
+    if (owns_) {
+      glDeleteBuffers(1, &vbo_);
+      glDeleteBuffers(1, &ibo_);
+    }
+  }
+  GpuMesh(const GpuMesh&) = delete;
+  GpuMesh& operator=(const GpuMesh&) = delete;
+  void draw() const {
+    glBindVertexArray(vao_);
+    glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
+  }
+  void drawTriangles(std::size_t first, std::size_t count) const {
+    glBindVertexArray(vao_);
+    glDrawElements(GL_TRIANGLES, GLsizei(3 * count), GL_UNSIGNED_INT, reinterpret_cast<const void*>(3 * first * sizeof(std::uint32_t)));
+  }
+
+ private:
+  void setLayout(bool withTangent) {
+    glCreateVertexArrays(1, &vao_);
+    const GLuint vao = vao_;
     glVertexArrayVertexBuffer(vao, 0, vbo_, 0, sizeof(Vertex));
     glVertexArrayElementBuffer(vao, ibo_);
     const auto attrib = [&](GLuint loc, GLint n, std::size_t offset, bool on) {
@@ -140,25 +170,9 @@ class GpuMesh {
     attrib(kAttribTexcoord, 2, offsetof(Vertex, texcoord), true);
     attrib(kAttribTangent, 4, offsetof(Vertex, tangent), withTangent);
   }
-  ~GpuMesh() {
-    glDeleteVertexArrays(1, &vao_);
-    glDeleteBuffers(1, &vbo_);
-    glDeleteBuffers(1, &ibo_);
-  }
-  GpuMesh(const GpuMesh&) = delete;
-  GpuMesh& operator=(const GpuMesh&) = delete;
-  void draw() const {
-    glBindVertexArray(vao_);
-    glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
-  }
-  void drawTriangles(std::size_t first, std::size_t count) const {
-    glBindVertexArray(vao_);
-    glDrawElements(GL_TRIANGLES, GLsizei(3 * count), GL_UNSIGNED_INT, reinterpret_cast<const void*>(3 * first * sizeof(std::uint32_t)));
-  }
-
- private:
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
   GLsizei count_;
+  bool owns_ = true;
 };
 
 class GpuTexture {
@@ -344,6 +358,64 @@ void beginPass(const FloatTarget& target, int width, int height, const Program& 
   glUseProgram(p.id);
 }
 
+// The geometry a compute setup depends on beyond the mesh: the scene's displacement and
+// the draw's placement.
+struct GeometryKey {
+  float amount = 0;
+  const ImageF* height = nullptr;
+  glm::mat4 placement{1.0f};
+  GeometryKey(const Scene& scene, const Draw& d)
+      : amount(scene.displacement ? scene.displacement->amount : 0.0f),
+        height(scene.displacement ? scene.displacement->height.get() : nullptr),
+        placement(d.placement) {}
+  bool operator==(const GeometryKey&) const = default;
+};
+
+// One draw of the compute method: its setup, the mesh that draws the setup's buffers as the
+// cpu path's, and the geometry the setup last ran with.
+struct ComputedDraw {
+  ComputeSetup setup;
+  GpuMesh mesh;
+  GeometryKey ranWith;
+  std::size_t runs = 0;
+  ComputedDraw(const MeshUpload& own, const Scene& scene, const Draw& d)
+      : setup(own.vertices, own.indices),
+        mesh(setup.cornerVertices(), setup.cornerIndices(), setup.cornerCount(), true),
+        ranWith(scene, d) {}
+  // Runs `p` (kComputeFrames) for the draw; the height map, where displaced, is bound by the caller.
+  void run(const Program& p, const Scene& scene, const Draw& d, GLuint capture = 0) {
+    glUseProgram(p.id);
+    setSurfaceUniforms(p, scene, d, true);
+    const ObjectSpacePoints pts = objectSpacePoints(scene, d);  // for the capture record's view and light vectors
+    setVec3(p.uniform("u_eyePosObj"), pts.eye);
+    if (GLint loc = p.uniform("u_lightPosObj"); loc >= 0) glUniform3fv(loc, GLsizei(scene.lights.size()), glm::value_ptr(pts.lights[0]));
+    setup.run(p, capture);
+    ranWith = GeometryKey(scene, d);
+    ++runs;
+  }
+};
+
+// The compute method's setup program for `scene`: the surface bits and the light count.
+VariantKey computeKey(const Scene& scene, const SetupOptions& setup, bool capture) {
+  const std::uint32_t bits = scene.features & (kFeatureDisplace | kFeaturePlacement | (7u << kLightCountShift));
+  return {Setup::kComputeFrames, bits, capture, Fault::kNone, setup.formulation == Formulation::kNaive};
+}
+
+// A capture record per corner (shaders/shared.defs' layout) as CapturedCorner.
+std::vector<CapturedCorner> decodeCapture(const std::vector<float>& raw, std::size_t corners, int lights) {
+  const CaptureLayout layout = captureLayout(std::size_t(lights));
+  std::vector<CapturedCorner> draw(corners);
+  for (std::size_t c = 0; c < corners; ++c) {
+    const float* f = raw.data() + c * layout.floats;
+    const auto v3 = [&](std::size_t at) { return glm::vec3(f[at], f[at + 1], f[at + 2]); };
+    draw[c].t = v3(layout.t), draw[c].b = v3(layout.b), draw[c].n = v3(layout.n), draw[c].viewTs = v3(layout.viewTs);
+    for (int k = 0; k < lights; ++k) draw[c].lightTs[std::size_t(k)] = v3(layout.lightTs + 3 * std::size_t(k));
+    draw[c].flags = int(f[layout.flags]);
+    draw[c].position = v3(layout.position);
+  }
+  return draw;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<Renderer>> Renderer::create(GetProcAddressFn getProc, bool debugOutput) {
@@ -385,8 +457,25 @@ struct PreparedPass::Impl {
   glm::mat4 viewProj{1.0f};
   const Program* shadowProgram = nullptr;  // set when the scene asks for shadows
   std::unique_ptr<ShadowMap> shadow;
+  const Program* computeProgram = nullptr;              // the compute method's setup (kComputeFrames)
+  std::vector<std::unique_ptr<ComputedDraw>> computed;  // compute: per draw, null for a draw without bump mapping
+  bool computeOnce = false;                             // SetupOptions::computeOnce
   void drawShadowPass() const;
+  void rerunChangedSetups() const;
 };
+
+// The compute method's setups whose geometry changed since they ran: run again, with the
+// height map uploaded again where the scene now holds another.
+void PreparedPass::Impl::rerunChangedSetups() const {
+  for (std::size_t d = 0; d < computed.size(); ++d) {
+    const Draw& draw = scene->draws[d];
+    if (!computed[d] || computed[d]->ranWith == GeometryKey(*scene, draw)) continue;
+    if (scene->displacement && computed[d]->ranWith.height != scene->displacement->height.get())
+      textures->height = std::make_unique<HeightTexture>(*scene->displacement->height);
+    if (textures->height) textures->height->bind();
+    computed[d]->run(*computeProgram, *scene, draw);
+  }
+}
 
 // Light 0's depth from the same surface the pass shades (the same GpuMesh objects).
 void PreparedPass::Impl::drawShadowPass() const {
@@ -420,6 +509,7 @@ PreparedPass::~PreparedPass() = default;
 
 void PreparedPass::draw() const {
   const Impl& i = *impl_;
+  if (i.computeProgram && !i.computeOnce) i.rerunChangedSetups();
   if (i.shadowProgram) i.drawShadowPass();
   beginPass(*i.target, i.width, i.height, *i.program);
   if (i.shadow) i.shadow->bind();
@@ -445,6 +535,17 @@ double PreparedPass::timedDraw() const {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+std::size_t PreparedPass::computeRuns() const {
+  std::size_t n = 0;
+  for (const auto& c : impl_->computed) n += c ? c->runs : 0;
+  return n;
+}
+
+std::vector<ComputedCorner> PreparedPass::computedCorners(std::size_t draw) const {
+  if (draw >= impl_->computed.size() || !impl_->computed[draw]) return {};
+  return impl_->computed[draw]->setup.corners();
+}
+
 ImageF PreparedPass::read() const {
   ImageF out(impl_->width, impl_->height, 4);
   glBindFramebuffer(GL_FRAMEBUFFER, impl_->target->fbo());
@@ -467,7 +568,14 @@ Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path
   if (!i.target->complete()) return makeError(ErrorCode::kGlError, "RGBA32F framebuffer is incomplete");
   glFinish();
   const auto start = std::chrono::steady_clock::now();
-  i.textures = std::make_unique<SceneTextures>(scene, usesGeometryStage(path));
+  i.textures = std::make_unique<SceneTextures>(scene, displacesOnGpu(path));
+  const bool compute = method(path).stage == SetupStage::kCompute;
+  if (compute) {
+    Result<const Program*> cp = programs_.get(computeKey(scene, setup, false));
+    if (!cp.isOk()) return cp.status();
+    i.computeProgram = cp.value();
+    i.computeOnce = setup.computeOnce;
+  }
   if (scene.features & kFeatureShadow) {
     const std::uint32_t surface = usesGeometryStage(path) ? (scene.features & (kFeatureDisplace | kFeaturePlacement)) : 0u;
     Result<const Program*> sp = programs_.get({Setup::kShadowDepth, surface});
@@ -484,6 +592,12 @@ Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path
       if (!fp.isOk()) return fp.status();
       i.flatProgram = fp.value();
     }
+    if (compute && d.bump) {  // its setup runs below, once every draw's buffers exist
+      i.computed.push_back(std::make_unique<ComputedDraw>(ownMesh(scene, d), scene, d));
+      i.meshes.push_back(&i.computed.back()->mesh);
+      continue;
+    }
+    if (compute) i.computed.emplace_back();
     if (i.onGpu.back())
       if (auto it = shared.find(d.mesh); it != shared.end()) {
         i.meshes.push_back(it->second);
@@ -492,6 +606,19 @@ Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path
     i.owned.push_back(std::make_unique<GpuMesh>(meshFor(scene, d, path, setup.formulation), usesTangentAttribute(path) || !d.bump));
     i.meshes.push_back(i.owned.back().get());
     if (i.onGpu.back()) shared[d.mesh] = i.meshes.back();
+  }
+  if (compute) {
+    GLuint query = 0;
+    glCreateQueries(GL_TIME_ELAPSED, 1, &query);
+    glBeginQuery(GL_TIME_ELAPSED, query);
+    if (i.textures->height) i.textures->height->bind();
+    for (std::size_t d = 0; d < scene.draws.size(); ++d)
+      if (i.computed[d]) i.computed[d]->run(*i.computeProgram, scene, scene.draws[d]);
+    glEndQuery(GL_TIME_ELAPSED);
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+    glDeleteQueries(1, &query);
+    pass->computeMs = double(ns) * 1e-6;
   }
   glFinish();
   pass->setupMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -552,6 +679,7 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
     return makeError(ErrorCode::kUsage,
                      "frame capture reads the geometry stage: " + captured + " only, not '" + std::string(pathName(path)) + "'");
   }
+  if (method(path).stage == SetupStage::kCompute) return captureComputed(scene, setup);
   VariantKey key = variantFor(scene, path, setup);
   key.capture = true;
   Result<const Program*> prog = programs_.get(key);
@@ -614,20 +742,42 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
       return makeError(ErrorCode::kGlError,
                        "frame capture wrote " + std::to_string(written) + " triangles, expected " + std::to_string(m.triangleCount()));
     }
-    std::vector<CapturedCorner> draw(corners);
-    for (std::size_t c = 0; c < corners; ++c) {
-      const float* f = raw.data() + c * floatsPerCorner;
-      const auto v3 = [&](std::size_t at) { return glm::vec3(f[at], f[at + 1], f[at + 2]); };
-      draw[c].t = v3(layout.t), draw[c].b = v3(layout.b), draw[c].n = v3(layout.n), draw[c].viewTs = v3(layout.viewTs);
-      for (int k = 0; k < lights; ++k) draw[c].lightTs[std::size_t(k)] = v3(layout.lightTs + 3 * std::size_t(k));
-      draw[c].flags = int(f[layout.flags]);
-      draw[c].position = v3(layout.position);
-    }
-    out.push_back(std::move(draw));
+    out.push_back(decodeCapture(raw, corners, lights));
   }
   glDeleteQueries(1, &query);
   glDisable(GL_RASTERIZER_DISCARD);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glUseProgram(0);
+  if (Status st = debug_.take("frame capture"); !st) return st;
+  return out;
+}
+
+// The compute method's frames: its setup program with the capture record (GSB_CAPTURE), one
+// record per corner written beside the corner buffers by the same invocation.
+Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureComputed(const Scene& scene, const SetupOptions& setup) {
+  Result<const Program*> prog = programs_.get(computeKey(scene, setup, true));
+  if (!prog.isOk()) return prog.status();
+  const int lights = int(scene.lights.size());
+  const std::size_t floats = captureLayout(std::size_t(lights)).floats;
+  const SceneTextures textures(scene, true);  // the height map, when the setup displaces
+  std::vector<std::vector<CapturedCorner>> out;
+  for (const Draw& d : scene.draws) {
+    if (!d.bump) {  // no setup for it: nothing to capture
+      out.emplace_back();
+      continue;
+    }
+    ComputedDraw cd(ownMesh(scene, d), scene, d);
+    const std::size_t corners = cd.setup.cornerCount();
+    GLuint buffer = 0;
+    glCreateBuffers(1, &buffer);
+    glNamedBufferStorage(buffer, GLsizeiptr(std::max<std::size_t>(corners, 1) * floats * sizeof(float)), nullptr, 0);
+    textures.bind(d.material);
+    cd.run(*prog.value(), scene, d, buffer);
+    std::vector<float> raw(corners * floats);
+    if (corners) glGetNamedBufferSubData(buffer, 0, GLsizeiptr(raw.size() * sizeof(float)), raw.data());
+    glDeleteBuffers(1, &buffer);
+    out.push_back(decodeCapture(raw, corners, lights));
+  }
   glUseProgram(0);
   if (Status st = debug_.take("frame capture"); !st) return st;
   return out;

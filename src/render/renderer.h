@@ -8,6 +8,8 @@
 //   cpu            : per-corner P,N,uv,tangent (cornerTangents) -> attrib_tangent.vert -> shade.frag
 //   cpu-smooth     : indexed P,N,uv,tangent (smoothVertexTangents) -> same
 //   analytic       : indexed P,N,uv,tangent (torusAnalyticTangents) -> same
+//   compute        : indexed P,N,uv -> tangent_setup.comp (once; again when the displacement or
+//                    placement changes) -> per-corner P,N,uv,tangent buffer -> attrib_tangent.vert -> same
 #pragma once
 
 #include <memory>
@@ -20,6 +22,7 @@
 #include "core/scene.h"
 #include "core/status.h"
 #include "platform/context.h"
+#include "render/compute_setup.h"
 #include "render/gl_debug.h"
 #include "render/program_cache.h"
 
@@ -36,6 +39,7 @@ struct SetupOptions {
   Fault fault = Fault::kNone;
   Formulation formulation = Formulation::kRobust;
   bool passthroughGs = false;  // cpu only: add a geometry stage that only re-emits (benchmark diagnostic)
+  bool computeOnce = false;    // compute, tests only: never rerun the setup when the geometry changes (a stale buffer)
 };
 
 class GpuMesh;
@@ -54,6 +58,12 @@ class PreparedPass {
   double timedDraw() const;  // glFinish, draw, glFinish: wall milliseconds of one frame
   ImageF read() const;       // the target's pixels, row 0 = bottom
   double setupMs = 0;        // CPU frame work (tangents for the attribute paths) + upload, glFinish to glFinish
+  double computeMs = 0;      // compute: GPU time of its setup's first run over every draw (GL_TIME_ELAPSED)
+  // compute: how often its setup has run, over all draws (one per draw after prepare;
+  // draw() runs a draw's again when the scene's displacement or the draw's placement changed).
+  std::size_t computeRuns() const;
+  // compute: draw `draw`'s per-corner buffers as drawn, read back (tests); empty for other paths.
+  std::vector<ComputedCorner> computedCorners(std::size_t draw) const;
 
  private:
   friend class Renderer;
@@ -87,7 +97,8 @@ class Renderer {
   // Frame capture: what the geometry stage of `path` (a method whose row has capture: gs,
   // gs-kilgard, up) emits for every
   // triangle corner, by transform feedback with rasterisation off; one vector per draw,
-  // 3 corners per triangle in index order.
+  // 3 corners per triangle in index order. For compute, the record its setup writes for
+  // every corner beside the buffers it draws (tangent_setup.comp under GSB_CAPTURE).
   Result<std::vector<std::vector<CapturedCorner>>> captureFrames(const Scene& scene, Path path, const SetupOptions& setup = {});
 
   // The variant a (scene, path) pair uses.
@@ -99,6 +110,7 @@ class Renderer {
  private:
   Renderer() = default;
   Status checkSize(int width, int height) const;
+  Result<std::vector<std::vector<CapturedCorner>>> captureComputed(const Scene& scene, const SetupOptions& setup);
   GlInfo info_;
   GlDebugLog debug_;
   ProgramCache programs_;

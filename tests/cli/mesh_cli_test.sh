@@ -127,7 +127,7 @@ PY
     grep -q "^mesh:m.obj .* robust .* pass" stab.txt || fail "stability --mesh: no passing robust row for mesh:m.obj: $(grep mesh: stab.txt)"
     ;;
   mesh_tangents)
-    for m in cpu cpu-smooth gs gs-kilgard up cpu-up mikktspace; do
+    for m in cpu cpu-smooth gs gs-kilgard up cpu-up mikktspace compute; do
       expect 0 "" tangents m.obj --method "$m" --out "t-$m"
       /usr/bin/python3 - "t-$m.csv" "t-$m.gltf" "$m" <<'PY' || failures=$((failures+1))
 # Round trip: the glTF copy's TANGENT accessor holds exactly the CSV's values.
@@ -175,7 +175,7 @@ PY
     expect 0 "" tangents t-cpu-smooth.gltf --method cpu-smooth --out again
     cmp <(cut -d, -f5-9 t-cpu-smooth.csv) <(cut -d, -f5-9 again.csv) || fail "re-export differs"
     expect 2 "unknown method 'fast'" tangents m.obj --method fast --out z
-    expect 2 "known: gs, gs-kilgard, cpu, cpu-smooth, up, cpu-up, mikktspace)" tangents m.obj --method fast --out z
+    expect 2 "known: gs, gs-kilgard, cpu, cpu-smooth, up, cpu-up, mikktspace, compute)" tangents m.obj --method fast --out z
     expect 2 "method 'analytic' is not offered by this command" tangents m.obj --method analytic --out z
     expect 2 "tangents needs a mesh file" tangents --method cpu --out z
     expect 2 "output directory 'nodir' does not exist" tangents m.obj --method cpu --out nodir/z

@@ -11,6 +11,7 @@ add_executable(gsbump_gpu_tests
   gltf_scene_test.cpp
   up_method_test.cpp
   twin_test.cpp
+  compute_method_test.cpp
   shared_defs_test.cpp
 )
 target_link_libraries(gsbump_gpu_tests PRIVATE gsbump_check PkgConfig::STB GTest::gtest_main gsbump_warnings)

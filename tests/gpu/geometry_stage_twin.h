@@ -12,7 +12,35 @@
 #include "core/frame_check.h"
 #include "core/tangent_frame.h"
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <xmmintrin.h>
+#define GSB_TWIN_CAN_FLUSH 1
+#endif
+
 namespace gsb {
+
+// The naive formulation normalises vectors whose squared components may be subnormal,
+// which llvmpipe's graphics stages flush to zero (their JIT code runs with FTZ and DAZ
+// set; its compute stage keeps subnormals, compute_method_test.cpp); its twin is
+// evaluated in the same mode, the SSE control bits FTZ (0x8000) and DAZ (0x0040). The
+// robust formulation is written so that flushing changes nothing (safeNormalize's
+// scaling), and its twin runs in the CPU's default IEEE mode, keeping subnormals.
+class FlushDenormals {
+ public:
+#ifdef GSB_TWIN_CAN_FLUSH
+  explicit FlushDenormals(bool on) : saved_(_mm_getcsr()) {
+    if (on) _mm_setcsr(saved_ | 0x8040u);
+  }
+  ~FlushDenormals() { _mm_setcsr(saved_); }
+  static constexpr bool kAvailable = true;
+
+ private:
+  unsigned saved_;
+#else
+  explicit FlushDenormals(bool) {}
+  static constexpr bool kAvailable = false;
+#endif
+};
 
 struct TwinCorner {
   glm::vec3 t, b, n, viewTs;

@@ -1,0 +1,125 @@
+// The compute method against cpu on one torus: setup and frame time, in interleaved rounds.
+//
+//   gsbump_compute_bench [--tess S,T] [--size N] [--rounds R] [--frames F] [--backend egl|osmesa]
+//
+// Each round prepares cpu and then compute (in alternating order), reads each pass's
+// setup time (Renderer::prepare's setupMs: CPU work and upload, glFinish to glFinish;
+// compute's also as GPU time of the dispatch alone, computeMs, GL_TIME_ELAPSED), then
+// draws F frames of each, interleaved, and keeps each method's median frame. Printed:
+// the median over rounds of every figure and of the per-round ratio compute / cpu, with
+// a distribution-free 95% interval for the median (order statistics of the rounds).
+// Bad arguments: one line on stderr, exit 2.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+#include "platform/context.h"
+#include "render/renderer.h"
+
+namespace {
+
+using gsb::Path;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The rank interval [x_(k), x_(n+1-k)] that covers the median with probability >= 95%
+// (binomial(n, 1/2) tails); the whole range where n is too small for that.
+struct Interval {
+  double low, high;
+};
+Interval medianInterval(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const int n = int(v.size());
+  int k = 0;  // largest k with P(B < k) <= 0.025, B ~ binomial(n, 1/2)
+  double tail = 0, term = std::pow(0.5, n);
+  for (int j = 0; j < n; ++j) {
+    if (tail + term > 0.025) break;
+    tail += term;
+    k = j + 1;
+    term *= double(n - j) / double(j + 1);
+  }
+  if (k < 1) return {v.front(), v.back()};
+  return {v[std::size_t(k - 1)], v[std::size_t(n - k)]};
+}
+
+[[noreturn]] void usage(const std::string& what) {
+  std::fprintf(stderr, "gsbump_compute_bench: %s\n", what.c_str());
+  std::exit(2);
+}
+
+int intArg(const char* s, int lo, int hi, const char* name) {
+  char* end = nullptr;
+  const long v = std::strtol(s, &end, 10);
+  if (!*s || (*end && *end != ',') || v < lo || v > hi)
+    usage(std::string(name) + ": expected an integer " + std::to_string(lo) + ".." + std::to_string(hi));
+  return int(v);
+}
+
+void print(const char* what, const std::vector<double>& v, const char* unit) {
+  const Interval i = medianInterval(v);
+  std::printf("%-28s median %9.3f %s  95%% [%9.3f, %9.3f]  (%zu rounds)\n", what, median(v), unit, i.low, i.high, v.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int tessS = 1024, tessT = 512, size = 256, rounds = 9, frames = 5;
+  gsb::Backend backend = gsb::Backend::kEgl;
+  for (int a = 1; a < argc; ++a) {
+    const std::string o = argv[a];
+    if (a + 1 >= argc) usage("'" + o + "' needs a value");
+    const char* v = argv[++a];
+    if (o == "--tess") {
+      tessS = intArg(v, 3, 4096, "--tess S");
+      const char* comma = std::strchr(v, ',');
+      if (!comma) usage("--tess: expected S,T");
+      tessT = intArg(comma + 1, 3, 4096, "--tess T");
+    } else if (o == "--size") size = intArg(v, 1, 4096, "--size");
+    else if (o == "--rounds") rounds = intArg(v, 1, 1000, "--rounds");
+    else if (o == "--frames") frames = intArg(v, 1, 1000, "--frames");
+    else if (o == "--backend") {
+      if (std::string(v) == "osmesa") backend = gsb::Backend::kOsmesa;
+      else if (std::string(v) != "egl") usage("--backend: expected egl or osmesa");
+    } else usage("unknown option '" + o + "'");
+  }
+  auto ctx = gsb::createContext({backend, false});
+  if (!ctx.isOk()) usage(ctx.status().message);
+  auto renderer = gsb::Renderer::create(ctx.value()->getProcAddress(), false);
+  if (!renderer.isOk()) usage(renderer.status().message);
+  gsb::SceneOptions so;
+  so.tess = glm::ivec2(tessS, tessT);
+  auto scene = gsb::buildScene("torus", so);
+  if (!scene.isOk()) usage(scene.status().message);
+  std::printf("%s; torus %dx%d: %zu triangles at %dx%d, %d rounds of %d frames\n", renderer.value()->info().renderer.c_str(), tessS, tessT,
+              scene->meshes[0].triangleCount(), size, size, rounds, frames);
+  std::vector<double> cpuSetup, computeSetup, computeGpu, cpuFrame, computeFrame, frameRatio;
+  for (int r = 0; r < rounds; ++r) {
+    std::unique_ptr<gsb::PreparedPass> cpu, compute;
+    for (int k = 0; k < 2; ++k) {  // alternate which is prepared first
+      const bool cpuNow = (k == 0) == (r % 2 == 0);
+      auto p = renderer.value()->prepare(scene.value(), cpuNow ? Path::kCpu : Path::kCompute, size, size);
+      if (!p.isOk()) usage(p.status().message);
+      (cpuNow ? cpu : compute) = std::move(p.value());
+    }
+    cpuSetup.push_back(cpu->setupMs), computeSetup.push_back(compute->setupMs), computeGpu.push_back(compute->computeMs);
+    cpu->timedDraw(), compute->timedDraw();  // warm-up
+    std::vector<double> a, b;
+    for (int f = 0; f < frames; ++f) a.push_back(cpu->timedDraw()), b.push_back(compute->timedDraw());
+    cpuFrame.push_back(median(a)), computeFrame.push_back(median(b)), frameRatio.push_back(median(b) / median(a));
+  }
+  print("cpu setup (prepare)", cpuSetup, "ms");
+  print("compute setup (prepare)", computeSetup, "ms");
+  print("compute dispatch (GPU time)", computeGpu, "ms");
+  print("cpu frame", cpuFrame, "ms");
+  print("compute frame", computeFrame, "ms");
+  print("compute / cpu frame", frameRatio, "x");
+  return 0;
+}
