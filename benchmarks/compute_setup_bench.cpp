@@ -4,8 +4,8 @@
 //
 // Each round prepares cpu and then compute (in alternating order), reads each pass's
 // setup time (Renderer::prepare's setupMs: CPU work and upload, glFinish to glFinish;
-// compute's also as GPU time of the dispatch alone, computeMs, GL_TIME_ELAPSED), then
-// draws F frames of each, interleaved, and keeps each method's median frame. Printed:
+// compute's also the dispatches alone, computeMs, glFinish to glFinish), then
+// draws F frames of each, interleaved (alternating which is first), and keeps each method's median frame. Printed:
 // the median over rounds of every figure and of the per-round ratio compute / cpu, with
 // a distribution-free 95% interval for the median (order statistics of the rounds).
 // Bad arguments: one line on stderr, exit 2.
@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
   if (!scene.isOk()) usage(scene.status().message);
   std::printf("%s; torus %dx%d: %zu triangles at %dx%d, %d rounds of %d frames\n", renderer.value()->info().renderer.c_str(), tessS, tessT,
               scene->meshes[0].triangleCount(), size, size, rounds, frames);
-  std::vector<double> cpuSetup, computeSetup, computeGpu, cpuFrame, computeFrame, frameRatio;
+  std::vector<double> cpuSetup, computeSetup, computeDispatch, cpuFrame, computeFrame, frameRatio;
   for (int r = 0; r < rounds; ++r) {
     std::unique_ptr<gsb::PreparedPass> cpu, compute;
     for (int k = 0; k < 2; ++k) {  // alternate which is prepared first
@@ -109,15 +110,18 @@ int main(int argc, char** argv) {
       if (!p.isOk()) usage(p.status().message);
       (cpuNow ? cpu : compute) = std::move(p.value());
     }
-    cpuSetup.push_back(cpu->setupMs), computeSetup.push_back(compute->setupMs), computeGpu.push_back(compute->computeMs);
+    cpuSetup.push_back(cpu->setupMs), computeSetup.push_back(compute->setupMs), computeDispatch.push_back(compute->computeMs);
     cpu->timedDraw(), compute->timedDraw();  // warm-up
     std::vector<double> a, b;
-    for (int f = 0; f < frames; ++f) a.push_back(cpu->timedDraw()), b.push_back(compute->timedDraw());
+    for (int f = 0; f < frames; ++f) {  // alternate which is drawn first
+      if (f % 2) b.push_back(compute->timedDraw()), a.push_back(cpu->timedDraw());
+      else a.push_back(cpu->timedDraw()), b.push_back(compute->timedDraw());
+    }
     cpuFrame.push_back(median(a)), computeFrame.push_back(median(b)), frameRatio.push_back(median(b) / median(a));
   }
   print("cpu setup (prepare)", cpuSetup, "ms");
   print("compute setup (prepare)", computeSetup, "ms");
-  print("compute dispatch (GPU time)", computeGpu, "ms");
+  print("compute dispatch (finish)", computeDispatch, "ms");
   print("cpu frame", cpuFrame, "ms");
   print("compute frame", computeFrame, "ms");
   print("compute / cpu frame", frameRatio, "x");

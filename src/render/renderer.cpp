@@ -607,18 +607,14 @@ Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path
     i.meshes.push_back(i.owned.back().get());
     if (i.onGpu.back()) shared[d.mesh] = i.meshes.back();
   }
-  if (compute) {
-    GLuint query = 0;
-    glCreateQueries(GL_TIME_ELAPSED, 1, &query);
-    glBeginQuery(GL_TIME_ELAPSED, query);
+  if (compute) {  // glFinish-bounded: llvmpipe's GL_TIME_ELAPSED reports 0 for compute dispatches
+    glFinish();
+    const auto t0 = std::chrono::steady_clock::now();
     if (i.textures->height) i.textures->height->bind();
     for (std::size_t d = 0; d < scene.draws.size(); ++d)
       if (i.computed[d]) i.computed[d]->run(*i.computeProgram, scene, scene.draws[d]);
-    glEndQuery(GL_TIME_ELAPSED);
-    GLuint64 ns = 0;
-    glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
-    glDeleteQueries(1, &query);
-    pass->computeMs = double(ns) * 1e-6;
+    glFinish();
+    pass->computeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   glFinish();
   pass->setupMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -676,8 +672,8 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
     std::string captured;
     for (const Method& m : kMethods)
       if (m.capture) captured += (captured.empty() ? "" : ", ") + std::string(m.name);
-    return makeError(ErrorCode::kUsage,
-                     "frame capture reads the geometry stage: " + captured + " only, not '" + std::string(pathName(path)) + "'");
+    return makeError(ErrorCode::kUsage, "frame capture reads the geometry stage or the compute setup: " + captured + " only, not '" +
+                                            std::string(pathName(path)) + "'");
   }
   if (method(path).stage == SetupStage::kCompute) return captureComputed(scene, setup);
   VariantKey key = variantFor(scene, path, setup);

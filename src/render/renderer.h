@@ -58,7 +58,7 @@ class PreparedPass {
   double timedDraw() const;  // glFinish, draw, glFinish: wall milliseconds of one frame
   ImageF read() const;       // the target's pixels, row 0 = bottom
   double setupMs = 0;        // CPU frame work (tangents for the attribute paths) + upload, glFinish to glFinish
-  double computeMs = 0;      // compute: GPU time of its setup's first run over every draw (GL_TIME_ELAPSED)
+  double computeMs = 0;      // compute: its setup's first run over every draw, glFinish to glFinish (within setupMs)
   // compute: how often its setup has run, over all draws (one per draw after prepare;
   // draw() runs a draw's again when the scene's displacement or the draw's placement changed).
   std::size_t computeRuns() const;

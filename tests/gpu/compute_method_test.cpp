@@ -126,7 +126,7 @@ void compareWithGs(Renderer& r, const Scene& s, Formulation f, FrameDiff& diff) 
 const char* formulationName(Formulation f) { return f == Formulation::kNaive ? "naive" : "robust"; }
 
 void report(const char* what, Formulation f, const FrameDiff& d) {
-  std::printf("compute vs gs, %s, %s: %zu corners, %zu differing; naive, flush-sensitive: %zu (%zu of them differing)\n", what,
+  std::printf("compute vs gs, %s, %s: %zu corners, %zu differing; flush-sensitive: %zu (%zu of them differing)\n", what,
               formulationName(f), d.corners, d.differing, d.flushSensitive, d.flushSensitiveDiffering);
 }
 

@@ -88,8 +88,8 @@ TEST_F(GpuTest, DisplacedScenesWithShadowsKeepGsEqualToCpu) {
   EXPECT_TRUE(c->pass()) << c->maxErrorOverBudget();
   EXPECT_EQ(findCheck(r.value(), "pixels:gs:reference"), nullptr);
   EXPECT_EQ(findCheck(r.value(), "pixels:up:reference"), nullptr);
-  // One reference check per captured method (gs, gs-kilgard, up), each said, not silently dropped.
-  EXPECT_EQ(r->skippedChecks.size(), 3u);
+  // One reference check per captured method (gs, gs-kilgard, up, compute), each said, not silently dropped.
+  EXPECT_EQ(r->skippedChecks.size(), 4u);
 }
 
 // Pixels darker with the shadow map than without it, among those the surface covers.

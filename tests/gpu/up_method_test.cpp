@@ -89,7 +89,7 @@ TEST_F(GpuTest, RegistryRefusalsNameTheMethod) {
   const Scene s = scene("brick-wall");
   auto cap = renderer_->captureFrames(s, Path::kCpuUp);
   ASSERT_FALSE(cap.isOk());
-  EXPECT_NE(cap.status().message.find("gs, gs-kilgard, up only, not 'cpu-up'"), std::string::npos) << cap.status().message;
+  EXPECT_NE(cap.status().message.find("gs, gs-kilgard, up, compute only, not 'cpu-up'"), std::string::npos) << cap.status().message;
   auto naive = renderer_->render(s, Path::kUp, 16, 16, {Fault::kNone, Formulation::kNaive});
   ASSERT_FALSE(naive.isOk());
   EXPECT_NE(naive.status().message.find("'up' has no naive formulation"), std::string::npos) << naive.status().message;
