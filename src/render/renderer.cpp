@@ -460,6 +460,7 @@ struct PreparedPass::Impl {
   const Program* computeProgram = nullptr;              // the compute method's setup (kComputeFrames)
   std::vector<std::unique_ptr<ComputedDraw>> computed;  // compute: per draw, null for a draw without bump mapping
   bool computeOnce = false;                             // SetupOptions::computeOnce
+  mutable const ImageF* heightUploaded = nullptr;       // the height map `textures` holds (compute)
   void drawShadowPass() const;
   void rerunChangedSetups() const;
 };
@@ -470,8 +471,10 @@ void PreparedPass::Impl::rerunChangedSetups() const {
   for (std::size_t d = 0; d < computed.size(); ++d) {
     const Draw& draw = scene->draws[d];
     if (!computed[d] || computed[d]->ranWith == GeometryKey(*scene, draw)) continue;
-    if (scene->displacement && computed[d]->ranWith.height != scene->displacement->height.get())
+    if (scene->displacement && heightUploaded != scene->displacement->height.get()) {
       textures->height = std::make_unique<HeightTexture>(*scene->displacement->height);
+      heightUploaded = scene->displacement->height.get();
+    }
     if (textures->height) textures->height->bind();
     computed[d]->run(*computeProgram, *scene, draw);
   }
@@ -575,6 +578,7 @@ Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path
     if (!cp.isOk()) return cp.status();
     i.computeProgram = cp.value();
     i.computeOnce = setup.computeOnce;
+    i.heightUploaded = scene.displacement ? scene.displacement->height.get() : nullptr;
   }
   if (scene.features & kFeatureShadow) {
     const std::uint32_t surface = usesGeometryStage(path) ? (scene.features & (kFeatureDisplace | kFeaturePlacement)) : 0u;

@@ -126,8 +126,8 @@ void compareWithGs(Renderer& r, const Scene& s, Formulation f, FrameDiff& diff) 
 const char* formulationName(Formulation f) { return f == Formulation::kNaive ? "naive" : "robust"; }
 
 void report(const char* what, Formulation f, const FrameDiff& d) {
-  std::printf("compute vs gs, %s, %s: %zu corners, %zu differing; flush-sensitive: %zu (%zu of them differing)\n", what,
-              formulationName(f), d.corners, d.differing, d.flushSensitive, d.flushSensitiveDiffering);
+  std::printf("compute vs gs, %s, %s: %zu corners, %zu differing; flush-sensitive: %zu (%zu of them differing)\n", what, formulationName(f),
+              d.corners, d.differing, d.flushSensitive, d.flushSensitiveDiffering);
 }
 
 // Whether the naive formulation can run here: its flush-sensitive corners need the twin
@@ -254,8 +254,9 @@ std::size_t differingFloats(const ImageF& a, const ImageF& b) {
 }
 
 // Once per draw when prepared, never again while nothing changes, again after the
-// displacement amount changes: the frame then equals a fresh prepare's to the bit. With
-// the rerun suppressed (the stale-buffer fault) the same check fails.
+// displacement amount or its height map changes: the frame then equals a fresh
+// prepare's to the bit. With the rerun suppressed (the stale-buffer fault) the same
+// check fails.
 TEST_F(GpuTest, ComputeSetupRerunsExactlyWhenTheDisplacementChanges) {
   for (bool stale : {false, true}) {
     Scene s = scene("brick-wall", displaced(0.05f));
@@ -286,10 +287,21 @@ TEST_F(GpuTest, ComputeSetupRerunsExactlyWhenTheDisplacementChanges) {
     if (stale) {  // the fault: the stale buffer is drawn, and both checks see it
       EXPECT_GT(differingFloats(after, expected), 100u);
       EXPECT_FALSE(buffersEqual);
-    } else {
-      EXPECT_EQ(differingFloats(after, expected), 0u);
-      EXPECT_TRUE(buffersEqual);
+      continue;
     }
+    EXPECT_EQ(differingFloats(after, expected), 0u);
+    EXPECT_TRUE(buffersEqual);
+    // Another height map: the setup reruns with it uploaded.
+    auto flipped = std::make_shared<ImageF>(*s.displacement->height);
+    for (float& h : flipped->data) h = 1.0f - h;
+    s.displacement->height = flipped;
+    p.draw();
+    EXPECT_EQ(p.computeRuns(), 3 * draws);
+    auto fresh2 = renderer_->prepare(s, Path::kCompute, 96, 96);
+    ASSERT_TRUE(fresh2.isOk()) << fresh2.status().message;
+    fresh2.value()->draw();
+    EXPECT_GT(differingFloats(after, fresh2.value()->read()), 100u) << "the new height map must show";
+    EXPECT_EQ(differingFloats(p.read(), fresh2.value()->read()), 0u);
   }
 }
 
