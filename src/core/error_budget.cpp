@@ -5,6 +5,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "core/fast_tangents.h"
 #include "core/tangent_frame.h"
 #include "core/up_frame.h"
 
@@ -94,7 +95,18 @@ TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri, FrameConvention
     }
     if (b.detRelError < 1.0) b.frameAngle = kUnitRoundoff * (kUpNormalUlps / b.sinUp + kUpFrameOps + kCpuFrameUlps);
   }
+  if (convention == FrameConvention::kLengyel) {
+    glm::vec4 tangents[3];
+    int flags[3];
+    robustTriangleCorners(mesh, tri, tangents, nullptr, flags);
+    if ((flags[0] | flags[1] | flags[2]) == kFlagNone)
+      for (int k = 0; k < 3; ++k) b.cpuGenerator = std::max(b.cpuGenerator, fastCornerTangentBound(mesh, tri, k));
+  }
   return b;
+}
+
+double pairFrameAngle(const TriangleBudget& tb) {
+  return tb.frameAngle >= 3.14159265358979323846 ? tb.frameAngle : tb.frameAngle + tb.cpuGenerator;
 }
 
 double cornerFrameBudget(const TriangleBudget& tb, int flags, FrameConvention convention) {
@@ -119,7 +131,7 @@ TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw
   b.gainLight = 1.0 + spec + spec * p;
   b.gainView = spec * p;
   const CornerD c[3] = {cornerOf(mesh, tri, 0), cornerOf(mesh, tri, 1), cornerOf(mesh, tri, 2)};
-  const double base = b.frame.frameAngle + (kDotUlps + kInterpUlps) * kUnitRoundoff;
+  const double base = pairFrameAngle(b.frame) + (kDotUlps + kInterpUlps) * kUnitRoundoff;
   b.vectorError = base;
   const glm::dvec3 eye = glm::dvec3(toObject * glm::dvec4(glm::dvec3(scene.camera.eye), 1.0));
   b.epsView = base * lengthRatio(c, eye);

@@ -64,7 +64,24 @@ struct TriangleBudget {
   double frameAngle = 0;      // dtheta_gs + dtheta_cpu, radians (pi when det's sign is unreliable)
   double condition = 1;       // condition number of Lengyel's M_ST = [s1 t1; s2 t2] (reported)
   double sinUp = 1;           // min over corners of |cross(axis, N)|, the up rule's axis (kUp only)
+  double cpuGenerator = 0;    // what the cpu path's float32 generator may add (Lengyel only; below)
 };
+
+// The cpu path computes its corner tangents with fastCornerTangents (core/fast_tangents.h,
+// through attributeTangents), not with the double cornerTangents that kCpuFrameUlps
+// describes. Its tangent differs from cornerTangents' float output by at most
+// fastCornerTangentBound = u * ((3*alpha + 10) / sinS + 7) (a vector difference) on a
+// triangle it certifies, and not at all on the triangles it hands to the reference's own
+// code, which include every triangle with a corner that takes a fallback (flags != 0).
+// The vertex shader rebuilds B = w cross(N, T) from it around the same N, so the
+// tangent-space vector (T.x, B.x, N.x) moves by at most that difference times |x|: it adds
+// to the frame term like an angle (docs/equivalence.md, "The cpu path's generator").
+// cpuGenerator is therefore 0 when a corner of the triangle takes a fallback and else the
+// largest fastCornerTangentBound of its three corners. It enters only the budgets whose
+// one side is the cpu path (TriangleShadingBudget::channelTolerance, hence sceneBudget,
+// and pairFrameAngle); the frame check and the reference check compare the geometry stage
+// with the double twins and keep frameAngle.
+double pairFrameAngle(const TriangleBudget& tb);  // frameAngle + cpuGenerator (pi stays pi)
 
 // `convention` picks the frame whose float32 error frameAngle bounds: Lengyel's and
 // Kilgard's share dtheta_gs; kUp takes dtheta_up (above).
@@ -87,7 +104,7 @@ struct TriangleShadingBudget {
   std::array<double, kMaxLights> epsLight{};  // same, per light
   double gainLight = 0;                       // max d(shade)/dl = 1 + s + s*p (base <= 1)
   double gainView = 0;                        // max d(shade)/dv = s*p
-  double channelTolerance = 0;                // gs vs cpu, per channel, for this triangle's pixels
+  double channelTolerance = 0;                // gs vs cpu, per channel, for this triangle's pixels (pairFrameAngle)
 };
 TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw, std::size_t tri,
                                             FrameConvention convention = FrameConvention::kLengyel);

@@ -21,11 +21,26 @@ struct MethodTangents {
   std::vector<int> flags;           // FrameFlag bits, one per tangent (empty for the analytic frame)
 };
 
-// kCornerTangents: cornerTangents (formulation as given); kVertexTangents:
-// smoothVertexTangents; kAnalyticTangents: torusAnalyticTangents (torus required);
-// kCornerUpTangents: cornerUpTangents; kCornerMikkTangents: mikkTangents (around the
-// stored vertex normals, no flags). kIndexedNoTangent, or kAnalyticTangents without a
-// torus, is kUsage naming the method.
-Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh, Formulation formulation, const TorusParams* torus);
+// Whether a per-corner generator also fills MethodTangents::normals (the renderer needs
+// them; the tangent export writes the mesh's own normals and skips them).
+enum class CornerNormals { kWanted, kSkipped };
+
+// kCornerTangents, robust: fastCornerTangents (core/fast_tangents.h: float32, the same
+// flags and w as cornerTangents, xyz within fastCornerTangentBound of it, the bound the
+// error budget adds for the cpu side, core/error_budget.h), normals exactly cornerTangents'
+// (cornerNormalsOf); naive: cornerTangents (double, Lengyel as published, no normals).
+// kVertexTangents: smoothVertexTangents; kAnalyticTangents: torusAnalyticTangents (torus
+// required); kCornerUpTangents: cornerUpTangents; kCornerMikkTangents: mikkTangents
+// (around the stored vertex normals, no normals; flags kFlagMikkDefault where it gave the
+// reference's default frame). kIndexedNoTangent, or kAnalyticTangents without a torus, is
+// kUsage naming the method.
+Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh, Formulation formulation, const TorusParams* torus,
+                                         CornerNormals cornerNormals = CornerNormals::kWanted);
+
+// The unit normal each corner's robust Lengyel frame is built around, bit-equal to the
+// `normals` of cornerTangents(mesh, kRobust): the vertex normal made unit in double and
+// rounded to float, and for the triangles whose `flags` (cornerTangents' per corner) say
+// face-normal or unperturbed, the reference's own per-triangle result.
+void cornerNormalsOf(const Mesh& mesh, const std::vector<int>& flags, std::vector<glm::vec3>& normals);
 
 }  // namespace gsb

@@ -153,11 +153,16 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
     // Each corner's vector is off by at most vectorError * |x_i|, so the interpolated one
     // by at most vectorError * max |x_i|; relative to the interpolated length (known here
     // exactly), and doubled by the normalisation.
+    // The pair's cpu side adds its generator's bound (pairFrameAngle, core/error_budget.h).
     const double vectorError = tb.frame.frameAngle + kDotUlps * u + interp;
-    ref.v = pair.v = 2.0 * vectorError * viewLongest / glm::length(viewTs);
-    for (int k = 0; k < lights; ++k)
-      ref.l[std::size_t(k)] = pair.l[std::size_t(k)] = 2.0 * vectorError * lightLongest[std::size_t(k)] /
-                                                       glm::length(lightTs[std::size_t(k)]);
+    const double pairVectorError = pairFrameAngle(tb.frame) + kDotUlps * u + interp;
+    ref.v = 2.0 * vectorError * viewLongest / glm::length(viewTs);
+    pair.v = 2.0 * pairVectorError * viewLongest / glm::length(viewTs);
+    for (int k = 0; k < lights; ++k) {
+      const double len = glm::length(lightTs[std::size_t(k)]);
+      ref.l[std::size_t(k)] = 2.0 * vectorError * lightLongest[std::size_t(k)] / len;
+      pair.l[std::size_t(k)] = 2.0 * pairVectorError * lightLongest[std::size_t(k)] / len;
+    }
     in.powEvaluations = 1;
     out.tolerance[p] = pixelShadingBound(in, ref) + kShadeUlps * u;
     in.powEvaluations = 2;

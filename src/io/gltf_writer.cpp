@@ -26,39 +26,69 @@ std::string quoted(const std::string& s) {
   return o + "\"";
 }
 
+// The binary buffer as a list of pieces laid out first (offsets and the JSON need only
+// their sizes) and copied once, straight into the output: no staging copy of the
+// vertex data, whose size dominates a million-triangle export.
+struct Piece {
+  const void* data;
+  std::size_t bytes, offset;
+  bool flipV;  // vec2 texcoords written as (u, 1 - v)
+};
+
 struct Builder {
-  std::string bin, views, accessors;
+  std::vector<Piece> pieces;
+  std::size_t size = 0;  // bytes of the buffer so far (unpadded at the end)
+  std::string views, accessors;
   int viewCount = 0, accessorCount = 0;
 
   // A buffer view of `bytes` at a 4-byte aligned offset (every component type gsbump
   // writes is at most 4 bytes). target: 34962 ARRAY_BUFFER, 34963 ELEMENT_ARRAY_BUFFER,
   // 0 none (images). Tightly packed, one accessor per view, so no byteStride.
-  int view(const void* data, std::size_t bytes, int target) {
-    while (bin.size() % 4) bin += '\0';
-    const std::size_t offset = bin.size();
-    bin.append(static_cast<const char*>(data), bytes);
+  int view(const void* data, std::size_t bytes, int target, bool flipV = false) {
+    const std::size_t offset = (size + 3) / 4 * 4;
+    pieces.push_back({data, bytes, offset, flipV});
+    size = offset + bytes;
     views += std::string(viewCount ? "," : "") + "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) +
              ",\"byteLength\":" + std::to_string(bytes) + (target ? ",\"target\":" + std::to_string(target) : std::string()) + "}";
     return viewCount++;
   }
 
   int add(const void* data, std::size_t bytes, int componentType, const char* type, std::size_t count, int target,
-          const std::string& extra = "") {
-    const int v = view(data, bytes, target);
+          const std::string& extra = "", bool flipV = false) {
+    const int v = view(data, bytes, target, flipV);
     accessors += std::string(accessorCount ? "," : "") + "{\"bufferView\":" + std::to_string(v) +
                  ",\"componentType\":" + std::to_string(componentType) + ",\"count\":" + std::to_string(count) + ",\"type\":\"" + type +
                  "\"" + extra + "}";
     return accessorCount++;
   }
+
+  // The buffer's bytes (zero padding between pieces) into out[0, size).
+  void copyTo(char* out) const {
+    std::size_t at = 0;
+    for (const Piece& p : pieces) {
+      std::memset(out + at, 0, p.offset - at);
+      if (p.flipV) {
+        const glm::vec2* uv = static_cast<const glm::vec2*>(p.data);
+        for (std::size_t i = 0; i < p.bytes / sizeof(glm::vec2); ++i) {
+          const glm::vec2 t(uv[i].x, 1.0f - uv[i].y);
+          std::memcpy(out + p.offset + i * sizeof t, &t, sizeof t);
+        }
+      } else if (p.bytes) {
+        std::memcpy(out + p.offset, p.data, p.bytes);
+      }
+      at = p.offset + p.bytes;
+    }
+  }
 };
 
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
 
-// The JSON (without the buffer's uri) and the binary buffer; `embedImages` puts the
-// images into the buffer as buffer views (GLB) instead of data URIs (.gltf).
+// The JSON (without the buffer's uri) and the binary buffer's layout, pointing into the
+// asset (which must outlive it); `embedImages` puts the images into the buffer as buffer
+// views (GLB) instead of data URIs (.gltf).
 struct Document {
   std::string json;  // ends with "\"buffers\":[{\"byteLength\":N" still open: the caller closes it
-  std::string bin;
+  Builder bin;
 };
 
 Document build(const LoadedAsset& a, const std::vector<std::optional<std::vector<glm::vec4>>>& tangents, bool embedImages) {
@@ -81,11 +111,9 @@ Document build(const LoadedAsset& a, const std::vector<std::optional<std::vector
     const int pos = b.add(m.positions.data(), m.positions.size() * 12, 5126, "VEC3", m.positions.size(), kArrayBuffer, minmax);
     const int nor = b.add(m.normals.data(), m.normals.size() * 12, 5126, "VEC3", m.normals.size(), kArrayBuffer);
     std::string attrs = "\"POSITION\":" + std::to_string(pos) + ",\"NORMAL\":" + std::to_string(nor);
-    if (p.hasTexcoords) {
-      std::vector<glm::vec2> uv(m.texcoords);
-      for (glm::vec2& t : uv) t.y = 1.0f - t.y;
-      attrs += ",\"TEXCOORD_0\":" + std::to_string(b.add(uv.data(), uv.size() * 8, 5126, "VEC2", uv.size(), kArrayBuffer));
-    }
+    if (p.hasTexcoords)
+      attrs += ",\"TEXCOORD_0\":" +
+               std::to_string(b.add(m.texcoords.data(), m.texcoords.size() * 8, 5126, "VEC2", m.texcoords.size(), kArrayBuffer, "", true));
     if (i < tangents.size() && tangents[i]) {
       const std::vector<glm::vec4>& t = *tangents[i];
       attrs += ",\"TANGENT\":" + std::to_string(b.add(t.data(), t.size() * 16, 5126, "VEC4", t.size(), kArrayBuffer));
@@ -131,8 +159,8 @@ Document build(const LoadedAsset& a, const std::vector<std::optional<std::vector
   if (!materials.empty()) j += "\"materials\":[" + materials + "],";
   if (texCount) j += "\"textures\":[" + textures + "],\"images\":[" + images + "],";
   j += "\"bufferViews\":[" + b.views + "],\"accessors\":[" + b.accessors + "],";
-  j += "\"buffers\":[{\"byteLength\":" + std::to_string(b.bin.size());
-  return {std::move(j), std::move(b.bin)};
+  j += "\"buffers\":[{\"byteLength\":" + std::to_string(b.size);
+  return {std::move(j), std::move(b)};
 }
 
 void appendU32(std::string& s, std::uint32_t v) {
@@ -162,28 +190,33 @@ std::string base64(const std::string& in) {
 }
 
 std::string gltfText(const LoadedAsset& a, const std::vector<std::optional<std::vector<glm::vec4>>>& tangents) {
-  Document d = build(a, tangents, false);
-  return d.json + ",\"uri\":\"data:application/octet-stream;base64," + base64(d.bin) + "\"}]}\n";
+  const Document d = build(a, tangents, false);
+  std::string bin(d.bin.size, '\0');
+  d.bin.copyTo(bin.data());
+  return d.json + ",\"uri\":\"data:application/octet-stream;base64," + base64(bin) + "\"}]}\n";
 }
 
 Result<std::string> glbBytes(const LoadedAsset& a, const std::vector<std::optional<std::vector<glm::vec4>>>& tangents) {
-  Document d = build(a, tangents, true);
+  const Document d = build(a, tangents, true);
   std::string json = d.json + "}]}";
-  while (json.size() % 4) json += ' ';     // the JSON chunk is padded with spaces
-  while (d.bin.size() % 4) d.bin += '\0';  // the BIN chunk with zeros (byteLength above stays unpadded)
-  if (12 + 8 + json.size() + 8 + d.bin.size() > std::numeric_limits<std::uint32_t>::max())
+  while (json.size() % 4) json += ' ';                    // the JSON chunk is padded with spaces
+  const std::size_t binChunk = (d.bin.size + 3) / 4 * 4;  // the BIN chunk with zeros (byteLength above stays unpadded)
+  const std::size_t total = 12 + 8 + json.size() + 8 + binChunk;
+  if (total > std::numeric_limits<std::uint32_t>::max())
     return makeError(ErrorCode::kUsage, "the GLB would be larger than 4 GiB, the container's limit; write a .gltf instead");
   std::string out;
-  out.reserve(12 + 8 + json.size() + 8 + d.bin.size());
+  out.reserve(total);
   out += "glTF";
   appendU32(out, 2);
-  appendU32(out, std::uint32_t(12 + 8 + json.size() + 8 + d.bin.size()));
+  appendU32(out, std::uint32_t(total));
   appendU32(out, std::uint32_t(json.size()));
   out += "JSON";
   out += json;
-  appendU32(out, std::uint32_t(d.bin.size()));
+  appendU32(out, std::uint32_t(binChunk));
   out += std::string("BIN\0", 4);
-  out += d.bin;
+  const std::size_t at = out.size();
+  out.resize(total, '\0');  // the zero padding stays
+  d.bin.copyTo(out.data() + at);
   return out;
 }
 

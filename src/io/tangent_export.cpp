@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <map>
 #include <sstream>
 
 namespace gsb::io {
@@ -32,7 +31,7 @@ Result<TangentSet> cpuTangents(const FlatAsset& flat, const Method& method) {
     std::vector<glm::vec4> t;
     std::vector<int> f;
     if (flat.asset.parts[p].hasTexcoords) {
-      Result<MethodTangents> mt = attributeTangents(method, flat.placed[p], Formulation::kRobust, nullptr);
+      Result<MethodTangents> mt = attributeTangents(method, flat.placed[p], Formulation::kRobust, nullptr, CornerNormals::kSkipped);
       if (!mt.isOk()) return makeError(ErrorCode::kUsage, "tangents: " + mt.status().message);
       t = std::move(mt->tangents);
       f = std::move(mt->flags);
@@ -136,30 +135,38 @@ LoadedAsset assetWithTangents(const LoadedAsset& a, const TangentSet& set, std::
     part.hasTexcoords = src.hasTexcoords;
     std::vector<glm::vec4> t;
     if (set.perCorner && set.weldEqual && p < set.tangents.size()) {
-      // One vertex per (input vertex, exported tangent): equal bits merge.
+      // One vertex per (input vertex, exported tangent): equal bits merge. The copies of
+      // one input vertex form a list (first[v], then next[]), a few entries long.
       const Mesh& m = src.mesh;
-      std::map<std::pair<std::uint32_t, std::array<std::uint32_t, 4>>, std::uint32_t> seen;
+      constexpr std::uint32_t kNone = 0xffffffffu;
+      std::vector<std::uint32_t> first(m.positions.size(), kNone), next;
+      part.mesh.indices.reserve(m.indices.size());
       for (std::size_t c = 0; c < m.indices.size(); ++c) {
         const std::uint32_t v = m.indices[c];
         const glm::vec4 tc = tangentForExport(set.tangents[p][c]);
-        std::array<std::uint32_t, 4> bits{};
-        std::memcpy(bits.data(), &tc, sizeof bits);
-        const auto [it, fresh] = seen.emplace(std::make_pair(v, bits), std::uint32_t(part.mesh.positions.size()));
-        if (fresh) {
+        std::uint32_t at = first[v], last = kNone;
+        while (at != kNone && std::memcmp(&t[at], &tc, sizeof tc) != 0) last = at, at = next[at];
+        if (at == kNone) {
+          at = std::uint32_t(part.mesh.positions.size());
+          (last == kNone ? first[v] : next[last]) = at;
+          next.push_back(kNone);
           part.mesh.positions.push_back(m.positions[v]);
           part.mesh.normals.push_back(m.normals[v]);
           part.mesh.texcoords.push_back(m.texcoords[v]);
           t.push_back(tc);
         }
-        part.mesh.indices.push_back(it->second);
+        part.mesh.indices.push_back(at);
       }
-      part.tangents = t;
       tangents->push_back(std::move(t));
       out.parts.push_back(std::move(part));
       continue;
     }
     if (set.perCorner) {
       const Mesh& m = src.mesh;
+      part.mesh.positions.reserve(m.indices.size());
+      part.mesh.normals.reserve(m.indices.size());
+      part.mesh.texcoords.reserve(m.indices.size());
+      part.mesh.indices.reserve(m.indices.size());
       for (std::size_t c = 0; c < m.indices.size(); ++c) {
         const std::uint32_t v = m.indices[c];
         part.mesh.positions.push_back(m.positions[v]);
@@ -170,9 +177,10 @@ LoadedAsset assetWithTangents(const LoadedAsset& a, const TangentSet& set, std::
     } else {
       part.mesh = src.mesh;
     }
-    if (p < set.tangents.size())
+    if (p < set.tangents.size()) {
+      t.reserve(set.tangents[p].size());
       for (const glm::vec4& v : set.tangents[p]) t.push_back(tangentForExport(v));
-    part.tangents = t;
+    }
     tangents->push_back(std::move(t));
     out.parts.push_back(std::move(part));
   }

@@ -68,9 +68,12 @@ struct TangentRow {
 // Strict parse of tangentCsv's output (kInvalidInput naming the line on any deviation).
 Result<std::vector<TangentRow>> parseTangentCsv(const std::string& text);
 
-// The asset with TANGENT: per-vertex methods keep the vertices; per-corner ones unweld
-// every triangle into three vertices (indices 0, 1, 2, ...), since a corner tangent
-// differs between the triangles that share a vertex.
+// The asset to write with TANGENT: per-vertex methods keep the vertices; per-corner ones
+// unweld every triangle into three vertices (indices 0, 1, 2, ...), since a corner tangent
+// differs between the triangles that share a vertex; weldEqual ones keep one vertex per
+// (input vertex, exported tangent bits), in order of first use. The tangents, one per
+// vertex of each part of the copy, go to `tangents` (what gltf_writer writes as TANGENT),
+// and only there: the copy's LoadedPart::tangents stay empty, so they are held once.
 LoadedAsset assetWithTangents(const LoadedAsset& asset, const TangentSet& set,
                               std::vector<std::optional<std::vector<glm::vec4>>>* tangents);
 

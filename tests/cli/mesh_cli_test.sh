@@ -128,7 +128,7 @@ PY
     ;;
   mesh_tangents)
     for m in cpu cpu-smooth gs gs-kilgard up cpu-up mikktspace compute; do
-      expect 0 "" tangents m.obj --method "$m" --out "t-$m"
+      expect 0 "" tangents m.obj --method "$m" --out "t-$m" --csv "t-$m.csv"
       /usr/bin/python3 - "t-$m.csv" "t-$m.gltf" "$m" <<'PY' || failures=$((failures+1))
 # Round trip: the glTF copy's TANGENT accessor holds exactly the CSV's values.
 import base64, csv, json, struct, sys
@@ -172,7 +172,7 @@ PY
     node "$(dirname "$0")/../export/validate.mjs" t-mikktspace.gltf > validate.txt 2>&1 || fail "validate.mjs on t-mikktspace.gltf: $(cat validate.txt)"
     grep -q "t-mikktspace.gltf: 0 errors" validate.txt || fail "t-mikktspace.gltf does not validate: $(cat validate.txt)"
     # The exported glTF loads back with its tangents and exports the same ones again.
-    expect 0 "" tangents t-cpu-smooth.gltf --method cpu-smooth --out again
+    expect 0 "" tangents t-cpu-smooth.gltf --method cpu-smooth --out again --csv again.csv
     cmp <(cut -d, -f5-9 t-cpu-smooth.csv) <(cut -d, -f5-9 again.csv) || fail "re-export differs"
     expect 2 "unknown method 'fast'" tangents m.obj --method fast --out z
     expect 2 "known: gs, gs-kilgard, cpu, cpu-smooth, up, cpu-up, mikktspace, compute)" tangents m.obj --method fast --out z
@@ -249,7 +249,7 @@ PY
     warns 0 "" $R --mesh m.obj --strict --out w6.png
     is_png w6.png
     # The tangents command loads the mesh itself: the same warning, the same --strict.
-    warns 1 "gsbump: warning: nomtl.obj: mtllib 'gone.mtl' does not exist" tangents nomtl.obj --method cpu --out tw
+    warns 1 "gsbump: warning: nomtl.obj: mtllib 'gone.mtl' does not exist" tangents nomtl.obj --method cpu --out tw --csv tw.csv
     [ -f tw.csv ] && [ -f tw.gltf ] || fail "tangents nomtl.obj wrote no tw.csv/tw.gltf"
     expect 2 "gsbump: error: nomtl.obj: missing-file: mtllib 'gone.mtl'" tangents nomtl.obj --method cpu --out ts --strict
     no_file ts.

@@ -27,10 +27,9 @@ holding four separate grids would get: sharing may only save memory.
 """
 import os, resource, struct, subprocess, sys, tempfile
 
-def main():
-    gsbump, backend, path = sys.argv[1:4]
-    layout = sys.argv[4] if len(sys.argv) > 4 else "grid"
-    n = 708 if layout == "grid" else 354
+def grid_glb(n, layout="grid"):
+    """The GLB of an n x n quad grid (2 n^2 triangles) and the bytes of its vertex and
+    index arrays; `nodes` places it by the four nodes described above."""
     verts = (n + 1) * (n + 1)
     pos = bytearray(); nor = bytearray(); uv = bytearray(); idx = bytearray()
     for j in range(n + 1):
@@ -62,16 +61,25 @@ def main():
     js = json.encode() + b" " * ((4 - len(json) % 4) % 4)
     glb = b"glTF" + struct.pack("<II", 2, 12 + 8 + len(js) + 8 + len(binary)) + struct.pack("<I", len(js)) + b"JSON" + js + \
           struct.pack("<I", len(binary)) + b"BIN\0" + binary
+    return glb, len(binary), len(tri) // 3
+
+
+def peak(args):
+    """(exit code, peak RSS in bytes) of one run: each in its own child of a fresh python
+    child, so RUSAGE_CHILDREN is that run's."""
+    code = ("import resource, subprocess, sys; r = subprocess.run(sys.argv[1:]); "
+            "print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+    out = subprocess.run([sys.executable, "-c", code] + args, capture_output=True, text=True, check=True).stdout.split()
+    return int(out[0]), int(out[1]) * 1024
+
+
+def main():
+    gsbump, backend, path = sys.argv[1:4]
+    layout = sys.argv[4] if len(sys.argv) > 4 else "grid"
+    glb, bin_bytes, triangles = grid_glb(708 if layout == "grid" else 354, layout)
     work = tempfile.mkdtemp()
     mesh = os.path.join(work, "grid.glb")
     open(mesh, "wb").write(glb)
-
-    def peak(args):
-        # Each run in its own child of a fresh python child, so RUSAGE_CHILDREN is that run's.
-        code = ("import resource, subprocess, sys; r = subprocess.run(sys.argv[1:]); "
-                "print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
-        out = subprocess.run([sys.executable, "-c", code] + args, capture_output=True, text=True, check=True).stdout.split()
-        return int(out[0]), int(out[1]) * 1024
 
     common = ["--backend", backend, "--size", "256x256"]
     rc, base = peak([gsbump, "render", "--scene", "brick-wall", "--path", path, "--out", os.path.join(work, "b.png")] + common)
@@ -79,10 +87,10 @@ def main():
     rc, rss = peak([gsbump, "render", "--mesh", mesh, "--path", path, "--out", os.path.join(work, "m.png")] + common)
     assert rc == 0, "1M-triangle render failed"
     instances = 4 if layout == "nodes" else 1
-    mesh_bytes = instances * len(binary)
+    mesh_bytes = instances * bin_bytes
     limit = base + (16 if path == "cpu" else 8) * mesh_bytes
     print("%s %s %s: %d triangles drawn, mesh as drawn %.1f MB, baseline %.1f MB, peak RSS %.1f MB (%.1fx the mesh over the baseline), limit %.1f MB" % (
-        backend, path, layout, instances * len(tri) // 3, mesh_bytes / 1e6, base / 1e6, rss / 1e6, (rss - base) / mesh_bytes, limit / 1e6))
+        backend, path, layout, instances * triangles, mesh_bytes / 1e6, base / 1e6, rss / 1e6, (rss - base) / mesh_bytes, limit / 1e6))
     if rss > limit:
         print("FAIL: peak RSS over the limit")
         return 1

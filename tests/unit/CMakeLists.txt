@@ -14,6 +14,7 @@ add_executable(gsbump_unit_tests
   up_frame_test.cpp
   mikktspace_test.cpp
   median_interval_test.cpp
+  method_tangents_test.cpp
 )
 target_link_libraries(gsbump_unit_tests PRIVATE gsbump_core GTest::gtest_main gsbump_warnings)
 gtest_discover_tests(gsbump_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
