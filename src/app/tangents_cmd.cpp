@@ -40,13 +40,31 @@ class Progress {
 // time, and only the tangent, sign and flags are kept.
 constexpr std::size_t kCaptureChunk = 131072;
 
+constexpr std::uint32_t kNoSlot = 0xffffffffu;
+
+// Triangles [first, first + count) of `src` as a mesh of their own vertices only (in
+// order of first use), so that each chunk uploads what it draws. `slot` (vertexCount()
+// entries of kNoSlot) is scratch, left as it was found.
+void chunkMesh(const Mesh& src, std::size_t first, std::size_t count, std::vector<std::uint32_t>& slot, Mesh& out) {
+  out.positions.clear(), out.normals.clear(), out.texcoords.clear(), out.indices.clear();
+  for (std::size_t k = 3 * first; k < 3 * (first + count); ++k) {
+    const std::uint32_t v = src.indices[k];
+    if (slot[v] == kNoSlot) {
+      slot[v] = std::uint32_t(out.positions.size());
+      out.positions.push_back(src.positions[v]), out.normals.push_back(src.normals[v]), out.texcoords.push_back(src.texcoords[v]);
+    }
+    out.indices.push_back(slot[v]);
+  }
+  for (std::size_t k = 3 * first; k < 3 * (first + count); ++k) slot[src.indices[k]] = kNoSlot;
+}
+
 // A geometry-stage method (gs, gs-kilgard, up): what the geometry stage emits for the file's scene (one draw per
 // instance, in instancesOf order, placed on the GPU as every path places it), one corner
 // list per draw; a draw without texcoords (no bump mapping) has an empty list and gets
 // the fallback frame in finalizeTangents. Each draw is captured alone, in chunks of
-// kCaptureChunk triangles (a one-draw scene whose mesh holds the chunk's indices): the
-// geometry stage builds each triangle's frame from its own three corners, so the chunks
-// give the corners the whole draw would.
+// kCaptureChunk triangles (a one-draw scene whose mesh holds the chunk's triangles,
+// chunkMesh): the geometry stage builds each triangle's frame from its own three corners'
+// attributes, so the chunks give the corners the whole draw would, bit for bit.
 Result<io::TangentSet> gpuTangents(const io::LoadedAsset& asset, const io::FlatAsset& flat, Path path, const Args& a, Progress& progress) {
   auto backend = backendOf(a);
   if (!backend.isOk()) return backend.status();
@@ -73,12 +91,12 @@ Result<io::TangentSet> gpuTangents(const io::LoadedAsset& asset, const io::FlatA
     if (ms->drawPart[d] != flat.sourcePart[d] || (draws[d].bump ? src.indices.size() : 0) != want)
       return makeError(ErrorCode::kInternal, "frame capture: draw " + std::to_string(d) + " does not match instance " + std::to_string(d));
     Mesh& m = scene.meshes[0];
-    m.positions = src.positions, m.normals = src.normals, m.texcoords = src.texcoords;
     scene.draws.assign(1, draws[d]);
     scene.draws[0].mesh = 0;
+    std::vector<std::uint32_t> slot(draws[d].bump ? src.vertexCount() : 0, kNoSlot);
     for (std::size_t first = 0; draws[d].bump && first < src.triangleCount(); first += kCaptureChunk) {
       const std::size_t count = std::min(kCaptureChunk, src.triangleCount() - first);
-      m.indices.assign(src.indices.begin() + std::ptrdiff_t(3 * first), src.indices.begin() + std::ptrdiff_t(3 * (first + count)));
+      chunkMesh(src, first, count, slot, m);
       auto captured = session->renderer->captureFrames(scene, path);
       if (!captured.isOk()) return captured.status();
       if (captured->size() != 1 || captured.value()[0].size() != 3 * count)

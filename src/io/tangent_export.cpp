@@ -31,7 +31,10 @@ Result<TangentSet> cpuTangents(const FlatAsset& flat, const Method& method) {
     std::vector<glm::vec4> t;
     std::vector<int> f;
     if (flat.asset.parts[p].hasTexcoords) {
-      Result<MethodTangents> mt = attributeTangents(method, flat.placed[p], Formulation::kRobust, nullptr, CornerNormals::kSkipped);
+      // MikkTSpace uses the normals as stored, so it runs on the mesh as written (unit
+      // normals), which is what a reader that runs it on the file sees.
+      const Mesh& mesh = method.upload == Upload::kCornerMikkTangents ? flat.asset.parts[p].mesh : flat.placed[p];
+      Result<MethodTangents> mt = attributeTangents(method, mesh, Formulation::kRobust, nullptr, CornerNormals::kSkipped);
       if (!mt.isOk()) return makeError(ErrorCode::kUsage, "tangents: " + mt.status().message);
       t = std::move(mt->tangents);
       f = std::move(mt->flags);

@@ -42,7 +42,9 @@ constexpr int kNoTexcoordFlags = kFlagUvDegenerate | kFlagBasisFromNormal;
 
 // An attribute method's tangents (attributeTangents, core/method_tangents.h, robust): cpu
 // per corner, cpu-smooth per vertex with its flags, cpu-up per corner, on the flat asset's
-// placed meshes, the very meshes the attribute paths shade. Parts without texcoords are
+// placed meshes, the very meshes the attribute paths shade; mikktspace per corner on the
+// meshes as written (normals normalised: MikkTSpace uses normals as stored, so these are the
+// tangents a reader computes from the file). Parts without texcoords are
 // left empty (finalizeTangents fills them). A method with no CPU generator for a file
 // (a GPU method, analytic) is kUsage.
 Result<TangentSet> cpuTangents(const FlatAsset& flat, const Method& method);

@@ -39,7 +39,7 @@ Then `gsbump compare --mesh FIXTURE` exits 0 on each backend.
 import base64, json, math, os, shutil, struct, subprocess, sys, tempfile, zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-METHODS = ["cpu", "cpu-smooth", "gs", "gs-kilgard"]
+METHODS = ["cpu", "cpu-smooth", "gs", "gs-kilgard", "mikktspace"]
 
 # Unit length tolerance. gsbump normalises in double and rounds each component once to
 # float32, so each component carries a relative error of at most 2^-24 (half an ulp) and
@@ -49,7 +49,7 @@ METHODS = ["cpu", "cpu-smooth", "gs", "gs-kilgard"]
 # below any real defect (a normal placed by a scale of 2 and not renormalised is 1 off).
 UNIT_TOL = 1e-5
 # Flag bits of core/tangent_frame.h (FrameFlag).
-UV_DEGENERATE, FACE_NORMAL, BASIS_FROM_NORMAL = 1, 4, 16
+UV_DEGENERATE, FACE_NORMAL, BASIS_FROM_NORMAL, MIKK_DEFAULT = 1, 4, 16, 256
 NO_TEXCOORD_FLAGS = UV_DEGENERATE | BASIS_FROM_NORMAL
 
 failures = []
@@ -442,6 +442,8 @@ def fx_uv_degenerate(d):
         degenerate.append((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]) == 0)  # exact: dyadic texcoords
     assert sum(degenerate) >= len(degenerate) // 2
     def run(ctx):
+        if ctx["method"] == "mikktspace":  # its own flags, checked against the reference (check_export)
+            return
         if ctx["per_corner"]:
             for r in ctx["rows"]:
                 dg = degenerate[int(r["index"]) // 3]
@@ -472,9 +474,10 @@ def fx_uv_constant(d):
     path = os.path.join(d, "uv_constant.gltf")
     g.write_gltf(path)
     def run(ctx):
+        # No UV direction anywhere: the robust fallback (17), or MikkTSpace's default frame (256).
+        want = MIKK_DEFAULT if ctx["method"] == "mikktspace" else NO_TEXCOORD_FLAGS
         for r in ctx["rows"]:
-            if not check(int(r["flags"]) & NO_TEXCOORD_FLAGS == NO_TEXCOORD_FLAGS, "%s: row %s flags %s, expected uv-degenerate+basis-from-normal"
-                         % (ctx["label"], r["index"], r["flags"])):
+            if not check(int(r["flags"]) & want == want, "%s: row %s flags %s, expected %d" % (ctx["label"], r["index"], r["flags"], want)):
                 return
     return dict(file=path, expect=[dict(tris=32, verts=25, tex=True)], input_verts=25, valid_input=True, extra=run)
 
@@ -507,10 +510,11 @@ def fx_obj_partial(d):
         f.write("\n".join(lines) + "\n")
     zero_pos = {(i * 0.5, j * 0.5) for j in range(ny + 1) for i in range(nx + 1) if j * (nx + 1) + i in zero}
     def run(ctx):
-        # By position: the exported vertex i is CSV row i of its mesh.
+        # By position: CSV row i of a mesh is its exported vertex i (mikktspace, welded: the vertex of corner i).
         for mesh in ctx["meshes"]:
-            for k, p in enumerate(mesh["POSITION"]):
-                f = int(mesh["rows"][k]["flags"])
+            for i, r in enumerate(mesh["rows"]):
+                k = mesh["indices"][i] if ctx["method"] == "mikktspace" else i
+                p, f = mesh["POSITION"][k], int(r["flags"])
                 z = (round(p[0], 6), round(p[1], 6)) in zero_pos
                 if not check(bool(f & FACE_NORMAL) == z, "%s: mesh %s vertex %d at %s flags %d: face-normal bit should be %s" % (ctx["label"], mesh["name"], k, p, f, z)):
                     return
@@ -614,7 +618,60 @@ def validate(node, files):
     return reports
 
 
-def check_export(fx, method, fmt, backend, out, stdout):
+def mikk_reference(node, corners, work):
+    """The reference MikkTSpace (npm mikktspace, mikk_reference.mjs) on de-indexed corners
+    [(P, N, uv)], uv in gsbump's v-up convention; returns 4 floats per corner."""
+    src, dst = os.path.join(work, "mikk-in.bin"), os.path.join(work, "mikk-out.bin")
+    with open(src, "wb") as f:
+        f.write(struct.pack("<I", len(corners)))
+        for k, n in ((0, 3), (1, 3), (2, 2)):
+            f.write(b"".join(struct.pack("<%df" % n, *c[k]) for c in corners))
+    p = run([node, os.path.join(HERE, "mikk_reference.mjs"), src, dst])
+    if not check(p.returncode == 0, "mikk_reference.mjs -> exit %d: %s" % (p.returncode, p.stderr[-2000:])):
+        return None
+    data = open(dst, "rb").read()
+    return [struct.unpack_from("<4f", data, 16 * i) for i in range(len(corners))]
+
+
+def check_mikk_splits(label, m, node, work):
+    """Vertices split only where MikkTSpace splits them: the corners of one source vertex
+    share a written vertex exactly when the reference gives them the same tangent (bit for
+    bit: it computes one per vertex and orientation group), and every written tangent is
+    within 0.01 degrees of the reference's with its sign (the reference's default, no
+    direction, excepted)."""
+    corners = []
+    for r, v in zip(m["rows"], m["indices"]):
+        p, n, uv = m["POSITION"][v], m["NORMAL"][v], m["TEXCOORD_0"][v]
+        corners.append((p, n, (uv[0], 1.0 - uv[1])))  # the copy's v is glTF's 1 - v
+    ref = mikk_reference(node, corners, work)
+    if ref is None:
+        return
+    by_vertex = {}
+    for c, r in enumerate(m["rows"]):
+        by_vertex.setdefault(int(r["vertex"]), []).append(c)
+    wrong_split = worst = 0
+    for v, cs in by_vertex.items():
+        ours = {}
+        theirs = {}
+        for c in cs:
+            ours.setdefault(m["indices"][c], set()).add(c)
+            theirs.setdefault(tuple(f32(x) for x in ref[c]), set()).add(c)
+        if sorted(map(sorted, ours.values())) != sorted(map(sorted, theirs.values())):
+            wrong_split += 1
+    for c, r in enumerate(m["rows"]):
+        t, rt = m["TANGENT"][m["indices"][c]], ref[c]
+        if norm(rt[:3]) < 0.5 or (tuple(rt[:3]) == (1.0, 0.0, 0.0) and rt[3] == -1.0):
+            continue  # the reference gives no direction here
+        ang = math.degrees(math.atan2(norm(cross(t[:3], rt[:3])), dot(t[:3], rt[:3])))
+        worst = max(worst, ang)
+        if not check(ang <= 0.01 and t[3] == rt[3], "%s: corner %d tangent %s, the reference's %s (%.4g deg)" % (label, c, t, rt, ang)):
+            break
+    check(wrong_split == 0, "%s: %d source vertices split otherwise than MikkTSpace splits them" % (label, wrong_split))
+    print("ok: %s: %d corners, %d written vertices for %d source vertices, split as MikkTSpace splits; largest angle to the reference %.3g deg"
+          % (label, len(corners), len(m["POSITION"]), len(by_vertex), worst))
+
+
+def check_export(fx, method, fmt, backend, out, stdout, node=None):
     label = "%s %s %s%s" % (os.path.basename(fx["file"]), method, fmt, " " + backend if backend else "")
     model_path, csv_path = out + "." + fmt, out + ".csv"
     other = out + (".gltf" if fmt == "glb" else ".glb")
@@ -622,6 +679,7 @@ def check_export(fx, method, fmt, backend, out, stdout):
     rows = read_csv(csv_path)
     g, buf = read_model(model_path)
     per_corner = method != "cpu-smooth"
+    welded = method == "mikktspace"  # per corner, the copy merges a vertex's corners with equal tangents
     check(all(r["kind"] == ("corner" if per_corner else "vertex") for r in rows), "%s: CSV kinds" % label)
     for r in rows:
         t = [float(r[k]) for k in ("tx", "ty", "tz")]
@@ -658,7 +716,7 @@ def check_export(fx, method, fmt, backend, out, stdout):
         nv, tris = len(m["POSITION"]), len(m["indices"]) // 3
         total_verts += nv
         check(len(m["indices"]) % 3 == 0 and all(0 <= i < nv for i in m["indices"]), "%s: mesh %d indices" % (label, mi))
-        if per_corner:
+        if per_corner and not welded:
             check(m["indices"] == list(range(nv)), "%s: mesh %d is not unwelded (one vertex per corner)" % (label, mi))
         # Per corner, the vertex count is 3 per triangle (checked above); per vertex, the source's.
         got.append((tris, None if per_corner else nv, "TEXCOORD_0" in at))
@@ -666,10 +724,25 @@ def check_export(fx, method, fmt, backend, out, stdout):
             bad = [i for i, v in enumerate(m[k]) if not is_unit(v[:3])]
             check(not bad, "%s: mesh %d %s not unit and finite at %s: %s" % (label, mi, k, bad[:5], [m[k][i] for i in bad[:3]]))
         check(all(t[3] in (1.0, -1.0) for t in m["TANGENT"]), "%s: mesh %d TANGENT w not +-1" % (label, mi))
-        # The CSV is the TANGENT accessor, bit for bit.
+        # The CSV is the TANGENT accessor, bit for bit (welded: row c is the tangent of corner c's vertex).
         want = [tuple(f32(float(r[k])) for k in ("tx", "ty", "tz", "w")) for r in m["rows"]]
-        check(want == [tuple(t) for t in m["TANGENT"]], "%s: mesh %d CSV and TANGENT differ" % (label, mi))
-        check([int(r["index"]) for r in m["rows"]] == list(range(nv)), "%s: mesh %d CSV index column" % (label, mi))
+        written = [tuple(m["TANGENT"][i]) for i in m["indices"]] if welded else [tuple(t) for t in m["TANGENT"]]
+        check(want == written, "%s: mesh %d CSV and TANGENT differ" % (label, mi))
+        check([int(r["index"]) for r in m["rows"]] == list(range(len(m["indices"]) if welded else nv)), "%s: mesh %d CSV index column" % (label, mi))
+        if welded:
+            # One written vertex per (source vertex, tangent): no more, no fewer.
+            pairs = {(int(r["vertex"]), want[c]) for c, r in enumerate(m["rows"])}
+            check(len(pairs) == nv, "%s: mesh %d has %d vertices for %d distinct (vertex, tangent) pairs" % (label, mi, nv, len(pairs)))
+            check(all(int(r["flags"]) & ~(MIKK_DEFAULT | FACE_NORMAL | NO_TEXCOORD_FLAGS) == 0 for r in m["rows"]),
+                  "%s: mesh %d: mikktspace rows with flags other than mikk-default (256), face-normal, no-texcoords" % (label, mi))
+            for c, r in enumerate(m["rows"]):
+                default = want[c] == (1.0, 0.0, 0.0, -1.0)
+                if "TEXCOORD_0" in at and not check(bool(int(r["flags"]) & MIKK_DEFAULT) == default,
+                                                    "%s: mesh %d corner %d: tangent %s with flags %s (256 marks the default frame, and only it)"
+                                                    % (label, mi, c, want[c], r["flags"])):
+                    break
+            if node and "TEXCOORD_0" in at:
+                check_mikk_splits("%s mesh %d" % (label, mi), m, node, os.path.dirname(out))
         # Counter-clockwise: every triangle's face normal on the side of its normals.
         for t in range(tris):
             p = [m["POSITION"][m["indices"][3 * t + c]] for c in range(3)]
@@ -724,13 +797,14 @@ def fixture_group(gsbump, name, backends, node, work):
         for be in (backends if method.startswith("gs") else [None]):
             for fmt in ("glb", "gltf"):
                 out = os.path.join(work, "out-%s-%s%s" % (method, fmt, "-" + be if be else ""))
-                cmd = [gsbump, "tangents", fx["file"], "--method", method, "--out", out + "." + fmt] + (["--backend", be] if be else [])
+                cmd = [gsbump, "tangents", fx["file"], "--method", method, "--out", out + "." + fmt, "--csv", out + ".csv"] + (
+                    ["--backend", be] if be else [])
                 p = run(cmd)
                 if not check(p.returncode == 0, "%s -> exit %d: %s" % (" ".join(cmd), p.returncode, (p.stderr + p.stdout).strip()[-3000:])):
                     continue
                 print("ok: %s\n    %s" % (" ".join(cmd[1:]), p.stdout.strip().replace("\n", "\n    ")))
                 try:
-                    check_export(fx, method, fmt, be, out, p.stdout)
+                    check_export(fx, method, fmt, be, out, p.stdout, node)
                 except Exception as e:  # a missing or unreadable output is one failure, not the end of the run
                     fail("%s: reading the output failed: %r" % (" ".join(cmd[1:]), e))
                 if os.path.exists(out + "." + fmt):
@@ -782,16 +856,24 @@ def small_obj(work):
 
 def out_names_group(gsbump, work):
     src = small_obj(work)
-    for arg, files in [("a.glb", ["a.glb", "a.csv"]), ("b.gltf", ["b.gltf", "b.csv"]), ("c.csv", ["c.csv", "c.gltf"]), ("d", ["d.csv", "d.gltf"])]:
-        p = run([gsbump, "tangents", src, "--method", "cpu", "--out", os.path.join(work, arg)])
-        check(p.returncode == 0, "--out %s -> exit %d: %s" % (arg, p.returncode, p.stderr))
-        left = sorted(f for f in os.listdir(work) if f.startswith(arg.split(".")[0] + "."))
-        if check(left == sorted(files), "--out %s wrote %s, expected %s" % (arg, left, sorted(files))):
-            print("ok: --out %s -> %s" % (arg, " ".join(sorted(files))))
-    # Both or neither: an unwritable second file leaves no first one.
+    # --out names the model; the CSV only with --csv.
+    for args, files in [(["a.glb"], ["a.glb"]), (["b.gltf"], ["b.gltf"]), (["d"], ["d.gltf"]), (["f.glb", "--csv", "f.csv"], ["f.csv", "f.glb"])]:
+        cmd = [gsbump, "tangents", src, "--method", "cpu", "--out", os.path.join(work, args[0])] + [os.path.join(work, a) if a.endswith(".csv") else a for a in args[1:]]
+        p = run(cmd)
+        check(p.returncode == 0, "%s -> exit %d: %s" % (" ".join(args), p.returncode, p.stderr))
+        left = sorted(f for f in os.listdir(work) if f.startswith(args[0].split(".")[0] + "."))
+        if check(left == sorted(files), "--out %s wrote %s, expected %s" % (" ".join(args), left, sorted(files))):
+            print("ok: --out %s -> %s" % (" ".join(args), " ".join(sorted(files))))
+    # --out FILE.csv is refused, naming --csv; so is --csv naming the model file.
+    p = run([gsbump, "tangents", src, "--method", "cpu", "--out", os.path.join(work, "c.csv")])
+    check(p.returncode == 2 and "--csv" in p.stderr and not any(f.startswith("c.") for f in os.listdir(work)),
+          "--out c.csv -> exit %d: %s" % (p.returncode, p.stderr))
+    p = run([gsbump, "tangents", src, "--method", "cpu", "--out", os.path.join(work, "g.glb"), "--csv", os.path.join(work, "g.glb")])
+    check(p.returncode == 2 and "same file" in p.stderr, "--csv naming the --out file -> exit %d: %s" % (p.returncode, p.stderr))
+    # Both or neither: an unwritable CSV leaves no model.
     os.mkdir(os.path.join(work, "e.csv"))
-    p = run([gsbump, "tangents", src, "--method", "cpu", "--out", os.path.join(work, "e.glb")])
-    check(p.returncode == 2 and not os.path.exists(os.path.join(work, "e.glb")), "--out e.glb with e.csv a directory -> exit %d, e.glb %s"
+    p = run([gsbump, "tangents", src, "--method", "cpu", "--out", os.path.join(work, "e.glb"), "--csv", os.path.join(work, "e.csv")])
+    check(p.returncode == 2 and not os.path.exists(os.path.join(work, "e.glb")), "--out e.glb --csv e.csv (a directory) -> exit %d, e.glb %s"
           % (p.returncode, os.path.exists(os.path.join(work, "e.glb"))))
 
 

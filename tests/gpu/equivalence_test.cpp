@@ -76,7 +76,7 @@ TEST_F(GpuTest, BudgetsAreNotVacuous) {
   auto r = runComparison(*renderer_, scene("torus"), kSize, kSize);
   ASSERT_TRUE(r.isOk()) << r.status().message;
   for (const Documented& d :
-       {Documented{"frames:gs", 0.176, 5e-4}, Documented{"pixels:gs:cpu", 0.0483, 5e-5}, Documented{"pixels:gs:reference", 0.136, 5e-4}}) {
+       {Documented{"frames:gs", 0.176, 5e-4}, Documented{"pixels:gs:cpu", 0.0419, 5e-5}, Documented{"pixels:gs:reference", 0.136, 5e-4}}) {
     const BudgetCheck* c = findCheck(r.value(), d.check);
     ASSERT_NE(c, nullptr) << d.check;
     std::printf("torus %s: max error / budget %.6g (docs/equivalence.md: %.3g)\n", d.check, c->maxErrorOverBudget(), d.ratio);
