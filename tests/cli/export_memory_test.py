@@ -8,20 +8,21 @@ Writes the grid GLB of mesh_memory_test.py (N x N quads, 2 N^2 triangles; N = 30
 default, 180,000 triangles, CI-sized; N = 708 gives the 1,002,528 triangles of the goal),
 exports it through METHOD to a GLB without a CSV, and reads the child's peak resident set
 size (getrusage ru_maxrss) and its wall, user and system time. The limit is derived from
-the input's vertex and index bytes B and the written GLB's size G:
+the input's vertex and index bytes B, its corner count C and the written GLB's size G:
 
-    limit = baseline + 5 * B + 3 * G  (+ 3 * kCaptureChunk * 200 bytes for gs, gs-kilgard, up)
+    limit = baseline + 5 * B + 20 * C + W + 2.6 * G
 
 `baseline` is the peak RSS of the same export of a one-quad grid (the program, and for the
-geometry-stage methods the GL driver). What is held at once, in copies: the input at most
-5 times (the loaded asset, the flattened asset and its placed meshes; for the
-geometry-stage methods also the scene built for the capture and its meshes), the method's
-tangents and flags (20 bytes a corner: 0.4 G for a per-corner export), the copy being
-written (its vertex arrays and tangents: 1 G) and the GLB itself (1 G): 2.4 G, so 3 G
-leaves 0.6 G for allocator slack. The geometry-stage methods hold one capture chunk
-besides (tangents_cmd.cpp, kCaptureChunk = 131072 triangles: the capture record and
-CapturedCorner, under 200 bytes a corner). The time is printed, not asserted (it depends on
-the machine's load, printed with it).
+geometry-stage methods the GL driver). What is held at once: the input at most 5 times (the
+loaded asset, the flattened asset and its placed meshes; for the geometry-stage methods
+also the scene built for the capture and its meshes), the method's tangents and flags (20
+bytes a corner), the method's working memory W, the copy being written (its vertex arrays
+and tangents, at most G) and the GLB itself (G); 0.6 G is left for allocator slack. W is
+mikktspace's workspace for mikktspace (core/mikktspace.h: about 120 bytes a triangle), one
+capture chunk for gs, gs-kilgard and up (tangents_cmd.cpp, kCaptureChunk = 131072
+triangles: the capture record and CapturedCorner, under 200 bytes a corner), 0 for the
+others. The time is printed, not asserted (it depends on the machine's load, printed with
+it).
 
 --gltf-transform CLI also runs `node CLI tangents IN OUT` (npm @gltf-transform/cli,
 tests/package.json: MikkTSpace in WebAssembly) on the same file in the same run, for the
@@ -69,7 +70,8 @@ def main():
         print("FAIL: a CSV was written without --csv")
         return 1
     g = os.path.getsize(out)
-    limit = base + 5 * in_bytes + 3 * g + (3 * CAPTURE_CHUNK * 200 if method in GEOMETRY_STAGE else 0)
+    work_bytes = 3 * CAPTURE_CHUNK * 200 if method in GEOMETRY_STAGE else 120 * triangles if method == "mikktspace" else 0
+    limit = base + 5 * in_bytes + 20 * 3 * triangles + work_bytes + 2.6 * g
     load = os.getloadavg()
     print("%s %s: %d triangles, input %.1f MB, GLB %.1f MB: wall %.2f s (user %.2f s, sys %.2f s), peak RSS %.1f MB, baseline %.1f MB, "
           "limit %.1f MB; load average %.2f %.2f %.2f" % (method, backend if extra else "cpu", triangles, in_bytes / 1e6, g / 1e6, wall, user,
