@@ -176,7 +176,7 @@ std::vector<CommandSpec> buildTable() {
                runStudy});
   t.push_back({"tangents",
                "MESH --method M --out FILE.glb|FILE.gltf [--csv FILE.csv] [--strict]",
-               "export tangents with handedness: a glTF or GLB copy with TANGENT, the CSV when asked (docs/formats.md)",
+               "export tangents with handedness: a glTF or GLB with TANGENT, the CSV when asked (docs/formats.md)",
                {{"method", "M", keep(methodList(kInTangents))},
                 {"out", "FILE", "the copy: FILE.glb a GLB, FILE.gltf (or FILE without extension) a .gltf"},
                 {"csv", "FILE", "also write one CSV row per corner or vertex (tangent, w, flags) to FILE"},

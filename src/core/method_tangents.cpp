@@ -1,23 +1,44 @@
 #include "core/method_tangents.h"
 
+#include <algorithm>
+
 #include "core/fast_tangents.h"
 #include "core/mikktspace.h"
 #include "core/tangent_frame.h"
 #include "core/up_frame.h"
 
+#ifdef __linux__
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 namespace gsb {
+
+void adviseHugePages(const void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::size_t kHuge = std::size_t(2) << 20;
+  if (!data || bytes < kHuge) return;
+  const std::size_t page = std::size_t(sysconf(_SC_PAGESIZE));
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) / page * page;
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) / page * page;
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // advice only: a refusal changes nothing
+#else
+  (void)data, (void)bytes;
+#endif
+}
 
 void cornerNormalsOf(const Mesh& mesh, const std::vector<int>& flags, std::vector<glm::vec3>& normals) {
   // The normal robustTangent builds around: the vertex normal made unit by safeNormalize
   // in double (once per vertex, the same call the reference makes per corner), rounded to
   // float; the reference's own per-triangle code where a corner took the face normal or
   // no normal at all.
-  std::vector<glm::vec3> unit(mesh.vertexCount(), glm::vec3(0));
+  std::vector<glm::vec3> unit;
+  resizeFresh(unit, mesh.vertexCount());
   for (std::size_t v = 0; v < unit.size(); ++v) {
     glm::dvec3 n;
     if (safeNormalize<double>(glm::dvec3(mesh.normals[v]), n)) unit[v] = glm::vec3(n);
   }
-  normals.resize(mesh.indices.size());
+  resizeFresh(normals, mesh.indices.size());
   for (std::size_t k = 0; k < mesh.indices.size(); ++k) normals[k] = unit[mesh.indices[k]];
   for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
     const std::size_t k = 3 * tri;
@@ -37,10 +58,15 @@ Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh,
         t.tangents = cornerTangents(mesh, formulation, nullptr, &t.flags);
         return t;  // built around the vertex normal as stored
       }
-      t.tangents.resize(mesh.indices.size());
-      t.flags.resize(mesh.indices.size());
+      resizeFresh(t.tangents, mesh.indices.size());
+      resizeFresh(t.flags, mesh.indices.size());
       fastCornerTangents(mesh, t.tangents, t.flags);
-      if (cornerNormals == CornerNormals::kWanted) cornerNormalsOf(mesh, t.flags, t.normals);
+      // Normals only where a frame is built around another normal than the vertex's (the
+      // face normal, or none): elsewhere the vertex shader's normalize of the stored normal
+      // is the normal the frame was built around (docs/equivalence.md, kCpuFrameUlps).
+      if (cornerNormals == CornerNormals::kWanted &&
+          std::any_of(t.flags.begin(), t.flags.end(), [](int f) { return (f & (kFlagFaceNormal | kFlagUnperturbed)) != 0; }))
+        cornerNormalsOf(mesh, t.flags, t.normals);
       return t;
     case Upload::kCornerUpTangents:
       t.perCorner = true;
@@ -48,11 +74,11 @@ Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh,
       return t;
     case Upload::kCornerMikkTangents: {
       t.perCorner = true;
-      t.tangents.resize(mesh.indices.size());
+      resizeFresh(t.tangents, mesh.indices.size());
       std::vector<std::uint8_t> mikk(mesh.indices.size());
       MikkWorkspace work;
       mikkTangents(mesh, t.tangents, work, mikk);
-      t.flags.resize(mikk.size());
+      resizeFresh(t.flags, mikk.size());
       for (std::size_t k = 0; k < mikk.size(); ++k) t.flags[k] = (mikk[k] & kMikkDefault) ? kFlagMikkDefault : kFlagNone;
       return t;
     }

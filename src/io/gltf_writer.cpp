@@ -4,6 +4,8 @@
 #include <cstring>
 #include <limits>
 
+#include "core/method_tangents.h"  // adviseHugePages
+
 namespace gsb::io {
 namespace {
 
@@ -206,6 +208,7 @@ Result<std::string> glbBytes(const LoadedAsset& a, const std::vector<std::option
     return makeError(ErrorCode::kUsage, "the GLB would be larger than 4 GiB, the container's limit; write a .gltf instead");
   std::string out;
   out.reserve(total);
+  adviseHugePages(out.data(), total);
   out += "glTF";
   appendU32(out, 2);
   appendU32(out, std::uint32_t(total));

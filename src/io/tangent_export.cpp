@@ -170,6 +170,10 @@ LoadedAsset assetWithTangents(const LoadedAsset& a, const TangentSet& set, std::
       part.mesh.normals.reserve(m.indices.size());
       part.mesh.texcoords.reserve(m.indices.size());
       part.mesh.indices.reserve(m.indices.size());
+      adviseHugePages(part.mesh.positions.data(), m.indices.size() * sizeof(glm::vec3));
+      adviseHugePages(part.mesh.normals.data(), m.indices.size() * sizeof(glm::vec3));
+      adviseHugePages(part.mesh.texcoords.data(), m.indices.size() * sizeof(glm::vec2));
+      adviseHugePages(part.mesh.indices.data(), m.indices.size() * sizeof(std::uint32_t));
       for (std::size_t c = 0; c < m.indices.size(); ++c) {
         const std::uint32_t v = m.indices[c];
         part.mesh.positions.push_back(m.positions[v]);
@@ -182,6 +186,7 @@ LoadedAsset assetWithTangents(const LoadedAsset& a, const TangentSet& set, std::
     }
     if (p < set.tangents.size()) {
       t.reserve(set.tangents[p].size());
+      adviseHugePages(t.data(), set.tangents[p].size() * sizeof(glm::vec4));
       for (const glm::vec4& v : set.tangents[p]) t.push_back(tangentForExport(v));
     }
     tangents->push_back(std::move(t));

@@ -7,6 +7,7 @@
 // check catches a tangent moved past that bound.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -65,8 +66,18 @@ TEST(MethodTangents, CpuTakesTheReferencesDecisionsAndNormals) {
     ASSERT_TRUE(t->perCorner);
     ASSERT_EQ(t->tangents.size(), ref.size()) << name;
     EXPECT_EQ(t->flags, refFlags) << name << ": the cpu path's fallback flags must be the reference's (and so gs's)";
-    ASSERT_EQ(t->normals.size(), refNormals.size()) << name;
-    EXPECT_TRUE(sameBits(t->normals.data(), refNormals.data(), refNormals.size() * sizeof(glm::vec3))) << name;
+    // Normals: none where every frame is built around its own vertex normal, else the reference's.
+    const bool otherNormal = std::any_of(refFlags.begin(), refFlags.end(),
+                                         [](int f) { return (f & (kFlagFaceNormal | kFlagUnperturbed)) != 0; });
+    if (!otherNormal) {
+      EXPECT_TRUE(t->normals.empty()) << name;
+    } else {
+      ASSERT_EQ(t->normals.size(), refNormals.size()) << name;
+      EXPECT_TRUE(sameBits(t->normals.data(), refNormals.data(), refNormals.size() * sizeof(glm::vec3))) << name;
+    }
+    std::vector<glm::vec3> all;
+    cornerNormalsOf(m, refFlags, all);
+    EXPECT_TRUE(sameBits(all.data(), refNormals.data(), refNormals.size() * sizeof(glm::vec3))) << name << ": cornerNormalsOf";
     for (std::size_t k = 0; k < ref.size(); ++k) ASSERT_EQ(t->tangents[k].w, ref[k].w) << name << " corner " << k;
     // The export asks for no normals and gets the same tangents.
     auto skipped = attributeTangents(method(Path::kCpu), m, Formulation::kRobust, nullptr, CornerNormals::kSkipped);
@@ -98,7 +109,7 @@ TEST(MethodTangents, ATangentMovedPastTheCpuTermIsCaught) {
   const std::size_t tri = 777, k = 3 * tri + 1;
   const double turn = 2.0 * triangleBudget(m, tri).cpuGenerator;
   ASSERT_GT(turn, 0.0);
-  const glm::dvec3 n = glm::normalize(glm::dvec3(t->normals[k])), x(t->tangents[k]);
+  const glm::dvec3 n = glm::normalize(glm::dvec3(m.normals[m.indices[k]])), x(t->tangents[k]);
   const glm::dvec3 turned = x * std::cos(turn) + glm::cross(n, x) * std::sin(turn);
   t->tangents[k] = glm::vec4(glm::vec3(turned), t->tangents[k].w);
   EXPECT_EQ(overBudget(m, t->tangents, ref, worst), 1u) << "the check must see the one corner moved past the bound";
