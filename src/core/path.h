@@ -72,7 +72,7 @@ enum class SetupStage : std::uint8_t { kAttribute, kGeometry, kFragment, kComput
 enum class FrameConvention : std::uint8_t { kLengyel, kKilgard, kAnalytic, kDerivative, kUp };
 enum class Upload : std::uint8_t {
   kIndexedNoTangent,    // indexed P, N, uv: the frame is built on the GPU
-  kCornerTangents,      // de-indexed, cornerTangents (core/tangent_frame.h)
+  kCornerTangents,      // de-indexed, fastCornerTangents (core/fast_tangents.h; naive: cornerTangents)
   kVertexTangents,      // indexed, smoothVertexTangents
   kAnalyticTangents,    // indexed, torusAnalyticTangents
   kCornerUpTangents,    // de-indexed, cornerUpTangents (core/up_frame.h)
