@@ -111,8 +111,7 @@ Result<CompareRun> runOne(Renderer& renderer, const io::MeshScene& ms, Backend b
   }
   for (std::size_t d = 0; d < ms.scene.draws.size(); ++d)
     if (!ms.scene.draws[d].bump) run.bumpLeftOut.push_back(d);
-  const ConventionDifference& c = run.report.convention;
-  run.conventionCause = conventionCause(surfaceScene(ms.scene), std::max(c.maxTangentDeg, c.maxBitangentDeg));
+  run.conventionCause = conventionCause(surfaceScene(ms.scene), run.report.convention);
   const fs::path dir = s.outDir / (ms.scene.name + "-" + std::string(backendName(b)));
   if (Status st = writeComparisonImages(run.report, dir); !st) return st;
   // The images and per-pixel references are written; the report keeps only its numbers.

@@ -67,7 +67,9 @@ std::string runLine(const CompareRun& run, std::size_t sceneWidth, int checkWidt
                            pairsFailed == 1 ? "" : "s") +
                     (pairsFailed ? " (" + pairName(*firstPair) + ": " + pairOver(*firstPair) + ")" : ""));
   if (const PairResult* k = findPair(r, Path::kGsKilgard, Path::kGs); k && !k->expectEqual)
-    notes.push_back(format("gs-kilgard vs gs: %.1f°", std::max(r.convention.maxTangentDeg, r.convention.maxBitangentDeg)) +
+    notes.push_back((run.conventionCause == "smooth normals"
+                         ? format("gs-kilgard vs gs: rows %.2g apart", r.convention.maxRowDifference)
+                         : format("gs-kilgard vs gs: %.1f°", std::max(r.convention.maxTangentDeg, r.convention.maxBitangentDeg))) +
                     (run.conventionCause.empty() ? "" : " on " + run.conventionCause) + ", expected");
   if (!r.skippedChecks.empty()) notes.push_back(std::to_string(r.skippedChecks.size()) + " skipped");
   std::string tail;
@@ -122,7 +124,8 @@ int sceneWidth(const std::vector<CompareRun>& runs) {
   return int(w);
 }
 
-std::string conventionCause(const Scene& surface, double differenceDeg) {
+std::string conventionCause(const Scene& surface, const ConventionDifference& d) {
+  const double differenceDeg = std::max(d.maxTangentDeg, d.maxBitangentDeg);
   double shearDeg = 0;  // largest over the bump-mapped triangles
   for (const Draw& d : surface.draws) {
     if (!d.bump) continue;
@@ -135,7 +138,8 @@ std::string conventionCause(const Scene& surface, double differenceDeg) {
       if (const double a = angleDegrees(t.sdir, t.tdir); std::isfinite(a)) shearDeg = std::max(shearDeg, std::abs(90.0 - a));
     }
   }
-  return shearDeg >= 0.5 * differenceDeg ? "sheared UVs" : "";
+  if (differenceDeg > 0 && shearDeg >= 0.5 * differenceDeg) return "sheared UVs";
+  return d.maxRowDifference > 0 && differenceDeg < 0.5 * d.maxRowDifference * 180.0 / 3.14159265358979 ? "smooth normals" : "";
 }
 
 void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir) {
@@ -230,9 +234,10 @@ void printRunNotes(const CompareRun& run, bool firstBackend, int w) {
   const ComparisonReport& r = run.report;
   const std::string head = sceneText(run) + " " + backendText(run.backend) + ": ";
   if (firstBackend) {
-    const std::string text = format("frame budget %.3g rad; kilgard vs lengyel (double): T max %.3f° mean %.3f°, B max %.3f° mean %.3f°",
-                                    r.budget.maxFrameAngle, r.convention.maxTangentDeg, r.convention.meanTangentDeg,
-                                    r.convention.maxBitangentDeg, r.convention.meanBitangentDeg);
+    const std::string text =
+        format("frame budget %.3g rad; kilgard vs lengyel (double): T max %.3f° mean %.3f°, B max %.3f° mean %.3f°, rows |k - l| max %.3g",
+               r.budget.maxFrameAngle, r.convention.maxTangentDeg, r.convention.meanTangentDeg, r.convention.maxBitangentDeg,
+               r.convention.meanBitangentDeg, r.convention.maxRowDifference);
     const std::string scene = sceneText(run) +
                               std::string(std::size_t(w) > columns(sceneText(run)) ? std::size_t(w) - columns(sceneText(run)) : 0, ' ');
     for (const std::string& l : wrap(text, scene + " ", "    ")) std::printf("%s\n", l.c_str());

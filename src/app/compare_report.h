@@ -24,16 +24,18 @@ struct CompareRun {
   ComparisonReport report;                   // images, references and budgets cleared
   std::vector<AuthoredComparison> authored;  // a mesh file's TANGENTs against gs and cpu
   std::vector<std::size_t> bumpLeftOut;      // draws drawn without bump mapping
-  std::string conventionCause;               // "sheared UVs" or ""
+  std::string conventionCause;               // "sheared UVs", "smooth normals" or ""
 };
 
 // Why Kilgard's frame is not Lengyel's on `surface` (the scene as drawn), where they
-// differ by `differenceDeg`: "sheared UVs" where dP/ds and dP/dt of a bump-mapped
-// triangle are half of that or more from orthogonal, else "". (Both frames are
-// orthogonalised against the same corner normal, so smooth normals alone do not part
-// them: a cylinder with a rectangular chart gives 0°. The torus's flat triangles are
-// trapezoid halves, 2.80° from orthogonal; the frames differ there by 2.87°.)
-std::string conventionCause(const Scene& surface, double differenceDeg);
+// differ by `d`: "sheared UVs" where the directions differ and dP/ds and dP/dt of a
+// bump-mapped triangle are half of that angle or more from orthogonal (the torus's flat
+// triangles are trapezoid halves, 2.80° from orthogonal; the frames differ there by
+// 2.87°); "smooth normals" where the directions agree but the rows do not, because
+// Kilgard's D x N and C x N are shorter than 1 wherever the vertex normal leaves the
+// face's plane of gradients (a smooth cylinder with a rectangular chart: 0° apart, rows
+// |k - l| up to 1 - cos of the normal's tilt); else "".
+std::string conventionCause(const Scene& surface, const ConventionDifference& d);
 
 // A run's scene name as printed (one line, at most 20 columns) and the scene column's
 // width over the runs.

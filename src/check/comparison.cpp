@@ -160,6 +160,7 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
     r.convention.maxBitangentDeg = std::max(r.convention.maxBitangentDeg, c.maxBitangentDeg);
     r.convention.meanTangentDeg = std::max(r.convention.meanTangentDeg, c.meanTangentDeg);
     r.convention.meanBitangentDeg = std::max(r.convention.meanBitangentDeg, c.meanBitangentDeg);
+    r.convention.maxRowDifference = std::max(r.convention.maxRowDifference, c.maxRowDifference);
   }
   for (const Method& m : kMethods) {
     if (!(m.available & kInCompare) || !pathAvailable(scene, m.id)) continue;
@@ -167,8 +168,11 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
     if (!img.isOk()) return img.status();
     r.images.emplace(m.id, std::move(img.value()));
   }
-  const double budgetDeg = r.budget.maxFrameAngle * 180.0 / 3.14159265358979;
-  const bool kilgardIsLengyel = std::max(r.convention.maxTangentDeg, r.convention.maxBitangentDeg) <= budgetDeg;
+  // Kilgard's rows equal Lengyel's as vectors, not only in direction (ConventionDifference):
+  // for near-unit rows |k - l| is, to first order, the hypotenuse of the angle between them
+  // (radians) and their length difference, each of which moves a tangent-space vector by
+  // that fraction, so the frame budget in radians bounds it as it bounds an angle.
+  const bool kilgardIsLengyel = r.convention.maxRowDifference <= r.budget.maxFrameAngle;
   const bool smoothIsCorner = smoothVersusCorner(surface) <= r.budget.maxFrameAngle;
   // Whether a pair that is equal only under its row's condition meets it here, decided
   // from the CPU frames; a condition with no test here is an error, never a guess.

@@ -248,6 +248,7 @@ ConventionDifference kilgardVersusLengyel(const Mesh& mesh) {
       const FrameRows<double> l = lengyelFrame<double>(rc.normal, rc.tangent);
       const FrameRows<double> kf = robustKilgardFrame<double>(nIn, rt).rows;
       const double at = angleDegrees(l.t, kf.t), ab = angleDegrees(l.b, kf.b);
+      r.maxRowDifference = std::max({r.maxRowDifference, glm::length(kf.t - l.t), glm::length(kf.b - l.b), glm::length(kf.n - l.n)});
       r.maxTangentDeg = std::max(r.maxTangentDeg, at);
       r.maxBitangentDeg = std::max(r.maxBitangentDeg, ab);
       r.meanTangentDeg += at / double(corners);

@@ -501,9 +501,15 @@ double uvJacobianCondition(const Mesh& mesh, std::size_t tri);
 // Angle in degrees between Lengyel's tangent and Kilgard's T_i at every corner, and
 // between the bitangents: how far the two conventions disagree on this mesh (robust
 // formulation of both, so a fallback corner, where both take the same frame, adds 0).
+// maxRowDifference is the largest |k - l| of the three rows as vectors: Kilgard's T_i =
+// D x N and B_i = C x N are unit only where the UV gradient is perpendicular to the vertex
+// normal, so on a smooth-shaded curved mesh the directions can agree exactly while the
+// lengths do not, and the tangent-space vectors (hence the picture) differ. Equal frames
+// need both: this is the measure the "expected equal" test of gs-kilgard:gs uses.
 struct ConventionDifference {
   double maxTangentDeg = 0, meanTangentDeg = 0;
   double maxBitangentDeg = 0, meanBitangentDeg = 0;
+  double maxRowDifference = 0;  // max over corners and rows of |kilgard row - lengyel row|
 };
 ConventionDifference kilgardVersusLengyel(const Mesh& mesh);
 

@@ -117,6 +117,12 @@ def meshes(tmp):
     check(s["max_deg"] <= budget_deg(d) and s["other_sign"] == 0, f"split mirror seam: cpu-smooth is MikkTSpace's frame {s}")
 
     rc, d, pairs = reported(tmp, *mesh("seam-cylinder.obj"))
+    # Smooth normals on a rectangular chart: Kilgard's and Lengyel's directions agree (0°)
+    # but Kilgard's rows are shorter than 1, so gs-kilgard:gs is a convention difference,
+    # not an expected equality, and the comparison passes.
+    kg = [p for p in d["pairs"] if p["a"] == "gs-kilgard" and p["b"] == "gs"]
+    check(rc == 0 and len(kg) == 1 and not kg[0]["expect_equal"] and d["convention"]["row_max_difference"] > d["frame_budget_rad"],
+          f"seam cylinder: compare passes with gs-kilgard:gs a convention difference (rc {rc}, {kg}, {d.get('convention')})")
     for m in ("gs", "cpu", "cpu-smooth"):
         c = pairs[m]["corners"]
         check(c["compared"] == c["corners"] and c["max_deg"] <= budget_deg(d) and c["other_sign"] == 0,

@@ -39,6 +39,30 @@ TEST(Kilgard, ShearedUvsGiveTheGradientDirection) {
   EXPECT_NEAR(c.maxBitangentDeg, 0.0, 1e-5);
 }
 
+TEST(Kilgard, SmoothNormalsPartTheRowsButNotTheirDirections) {
+  // One quad of a 32-sided cylinder, u around (a rectangular chart) and v along the axis,
+  // with the cylinder's smooth normals: the vertex normal is tilted by half the 11.25°
+  // sector from the face's, so Kilgard's B = C x N has length cos(5.625°) while its
+  // direction is still the axis, as Lengyel's is. The directions agree (0°); the rows
+  // do not (1 - cos 5.625° = 4.8e-3), and the row difference is what tells them apart.
+  const double half = 3.14159265358979323846 / 32;
+  Mesh m;
+  for (int a = 0; a < 2; ++a)
+    for (int k = 0; k < 2; ++k) {
+      const double phi = (a - 0.5) * 2 * half;
+      m.positions.push_back(glm::vec3(float(std::cos(phi)), float(k), float(-std::sin(phi))));
+      m.normals.push_back(glm::vec3(float(std::cos(phi)), 0.0f, float(-std::sin(phi))));
+      m.texcoords.push_back(glm::vec2(float(a), float(k)));
+    }
+  m.indices = {0, 2, 3, 0, 3, 1};
+  const ConventionDifference c = kilgardVersusLengyel(m);
+  EXPECT_LT(std::max(c.maxTangentDeg, c.maxBitangentDeg), 1e-4);
+  EXPECT_NEAR(c.maxRowDifference, 1 - std::cos(half), 1e-6);
+  // A flat quad with the face's normals: equal rows as well as directions.
+  const Mesh flat = makeGrid(1, 1, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, [](float a, float b) { return glm::vec2(a, b); });
+  EXPECT_LT(kilgardVersusLengyel(flat).maxRowDifference, 1e-6);
+}
+
 TEST(Kilgard, EdgeDifferenceFormEqualsTheAbsoluteSumForm) {
   // Kilgard's C = t0(P1-P2) + t1(P2-P0) + t2(P0-P1) is the edge form -(t2'*e1 - t1'*e2).
   const glm::dvec3 p0(0.3, -1.2, 0.7), p1(1.9, 0.4, -0.2), p2(-0.5, 2.2, 1.1);
