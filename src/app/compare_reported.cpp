@@ -9,8 +9,6 @@
 namespace gsb {
 namespace {
 
-std::string pairText(const PairResult& p) { return std::string(pathName(p.a)) + " vs " + std::string(pathName(p.b)); }
-
 std::string ratio(double x) { return std::isinf(x) ? "inf" : std::isnan(x) ? "nan" : x >= 10 ? format("%.3g", x) : format("%.3f", x); }
 
 // One pair's worst figures over the runs.

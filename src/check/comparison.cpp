@@ -189,8 +189,9 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
       const bool expectEqual = pairing.expect == PairExpectation::kEqual ||
                                (pairing.expect == PairExpectation::kEqualUnderCondition && conditionHolds(m, b));
       if (!budgets.count(m.convention)) budgets[m.convention] = sceneBudget(surface, m.convention);
-      PairResult pr{m.id, b.id, expectEqual, compareImages(r.images.at(m.id), r.images.at(b.id), budgets.at(m.convention).channelTolerance),
-                    pairing.condition};
+      PairResult pr;
+      pr.a = m.id, pr.b = b.id, pr.expectEqual = expectEqual, pr.condition = pairing.condition;
+      pr.diff = compareImages(r.images.at(m.id), r.images.at(b.id), budgets.at(m.convention).channelTolerance);
       pr.reported = pairing.expect == PairExpectation::kReported;
       r.pairs.push_back(pr);
     }
