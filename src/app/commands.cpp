@@ -100,24 +100,44 @@ Result<Mesh> stabilityMeshOf(const Args& a) {
   return extra;
 }
 
-void printStabilityHeader() {
-  std::printf("%-22s %-7s %-10s %-6s %9s %-31s %-31s %-31s %9s %9s %9s %8s %-15s %s\n", "case", "backend", "path", "form", "cond",
-              "expected fallback", "gs fallback", "cpu fallback", "gs_err", "cpu_err", "input_err", "err/bud", "nan gs,cpu f/p", "verdict");
-}
+// The stability table. The gs and cpu fallback columns print "=" where they took the
+// case's expected fallback (most rows), the flag names where they did not; the flag
+// columns are as wide as their widest entry.
+struct StabilityLine {
+  StabilityRow row;
+  Backend backend;
+};
 
-void printStabilityRow(StabilityRow& r, Backend b) {
-  const std::string nans = format("%zu/%zu,%zu/%zu", r.nanFramesGs, r.nanPixelsGs, r.nanFramesCpu, r.nanPixelsCpu);
-  if (r.formulation == Formulation::kNaive && (r.changedPixelsGs || r.changedPixelsCpu) && r.note.empty())
-    r.note = std::to_string(r.changedPixelsGs) + "/" + std::to_string(r.changedPixelsCpu) + " pixels (gs/cpu) visibly wrong";
-  const bool rejected = r.verdict == "rejected" || (r.gsFlags < 0 && r.cpuFlags < 0);
-  std::printf("%-22s %-7s %-10s %-6s %9.3g %-31s %-31s %-31s %9s %9s %9s %8.3g %-15s %s%s%s\n", r.caseName.c_str(),
-              std::string(backendName(b)).c_str(), rejected ? "-" : std::string(pathName(r.path)).c_str(),
-              rejected                                ? "-"
-              : r.formulation == Formulation::kRobust ? "robust"
-                                                      : "naive",
-              r.condition, rejected ? "-" : flagsText(r.expectedFlags).c_str(), flagsText(r.gsFlags).c_str(), flagsText(r.cpuFlags).c_str(),
-              fmtDeg(r.gsErrorDeg).c_str(), fmtDeg(r.cpuErrorDeg).c_str(), fmtDeg(r.inputErrorDeg).c_str(), r.maxErrorOverBudget,
-              nans.c_str(), r.verdict.c_str(), r.note.empty() ? "" : ": ", r.note.c_str());
+void printStabilityTable(std::vector<StabilityLine>& lines) {
+  const auto rejected = [](const StabilityRow& r) { return r.verdict == "rejected" || (r.gsFlags < 0 && r.cpuFlags < 0); };
+  const auto expected = [&](const StabilityRow& r) { return rejected(r) ? std::string("-") : flagsText(r.expectedFlags); };
+  const auto took = [&](const StabilityRow& r, int flags) {
+    return !rejected(r) && flags == r.expectedFlags ? std::string("=") : flagsText(flags);
+  };
+  int we = int(std::string("expected fallback").size()), wg = int(std::string("gs fallback").size()),
+      wc = int(std::string("cpu fallback").size());
+  for (const StabilityLine& l : lines) {
+    we = std::max(we, int(expected(l.row).size()));
+    wg = std::max(wg, int(took(l.row, l.row.gsFlags).size()));
+    wc = std::max(wc, int(took(l.row, l.row.cpuFlags).size()));
+  }
+  std::printf("%-22s %-7s %-10s %-6s %9s %-*s %-*s %-*s %9s %9s %9s %8s %-15s %s\n", "case", "backend", "path", "form", "cond", we,
+              "expected fallback", wg, "gs fallback", wc, "cpu fallback", "gs_err", "cpu_err", "input_err", "err/bud", "nan gs,cpu f/p",
+              "verdict");
+  for (StabilityLine& l : lines) {
+    StabilityRow& r = l.row;
+    const std::string nans = format("%zu/%zu,%zu/%zu", r.nanFramesGs, r.nanPixelsGs, r.nanFramesCpu, r.nanPixelsCpu);
+    if (r.formulation == Formulation::kNaive && (r.changedPixelsGs || r.changedPixelsCpu) && r.note.empty())
+      r.note = std::to_string(r.changedPixelsGs) + "/" + std::to_string(r.changedPixelsCpu) + " pixels (gs/cpu) visibly wrong";
+    std::printf("%-22s %-7s %-10s %-6s %9.3g %-*s %-*s %-*s %9s %9s %9s %8.3g %-15s %s%s%s\n", r.caseName.c_str(),
+                std::string(backendName(l.backend)).c_str(), rejected(r) ? "-" : std::string(pathName(r.path)).c_str(),
+                rejected(r)                             ? "-"
+                : r.formulation == Formulation::kRobust ? "robust"
+                                                        : "naive",
+                r.condition, we, expected(r).c_str(), wg, took(r, r.gsFlags).c_str(), wc, took(r, r.cpuFlags).c_str(),
+                fmtDeg(r.gsErrorDeg).c_str(), fmtDeg(r.cpuErrorDeg).c_str(), fmtDeg(r.inputErrorDeg).c_str(), r.maxErrorOverBudget,
+                nans.c_str(), r.verdict.c_str(), r.note.empty() ? "" : ": ", r.note.c_str());
+  }
 }
 
 }  // namespace
@@ -136,7 +156,7 @@ int cmdStability(const Args& a) {
   }
   bool allPass = true;
   nlohmann::json rowsJson = nlohmann::json::array();
-  if (!json) printStabilityHeader();
+  std::vector<StabilityLine> lines;
   for (Backend b : backends.value()) {
     auto session = openSession(b, a);
     if (!session.isOk()) return fail(session.status());
@@ -145,9 +165,10 @@ int cmdStability(const Args& a) {
     for (StabilityRow& r : rows.value()) {
       allPass = allPass && r.pass;
       if (json) rowsJson.push_back(stabilityJson(r, b));
-      else printStabilityRow(r, b);
+      else lines.push_back({r, b});
     }
   }
+  if (!json) printStabilityTable(lines);
   if (json) {
     const nlohmann::json all = {{"rows", rowsJson}, {"pass", allPass}};
     std::printf("%s\n", all.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
