@@ -4,13 +4,17 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
+
 #include "app/args.h"
 #include "app/png_io.h"
 #include "app/session.h"
+#include "core/method_tangents.h"
 #include "core/tangent_frame.h"
 #include "io/errors.h"
 #include "io/flatten.h"
@@ -24,47 +28,51 @@ namespace {
 
 // Progress on stderr, for an export that runs long enough to need it: each finished step
 // is printed once the command has run for over a second (a small file prints nothing).
+// With GSBUMP_TANGENTS_TIMES set in the environment every step is printed, with the wall,
+// user and system seconds it took (the profile in docs/results.md, "Export at scale").
 class Progress {
  public:
   void step(const std::string& what) {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (s > 1.0) std::fprintf(stderr, "gsbump: tangents: %s (%.1f s)\n", what.c_str(), s);
+    const Clock::time_point now = Clock::now();
+    const double s = std::chrono::duration<double>(now - start_).count();
+    if (times_) {
+      const Cpu cpu = cpuNow();
+      std::fprintf(stderr, "gsbump: tangents: %s (%.1f s; this step: wall %.3f s, user %.3f s, sys %.3f s)\n", what.c_str(), s,
+                   std::chrono::duration<double>(now - last_).count(), cpu.user - cpu_.user, cpu.sys - cpu_.sys);
+      cpu_ = cpu;
+    } else if (s > 1.0) {
+      std::fprintf(stderr, "gsbump: tangents: %s (%.1f s)\n", what.c_str(), s);
+    }
+    last_ = now;
   }
+  bool timed() const { return times_; }
 
  private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  struct Cpu {
+    double user = 0, sys = 0;
+  };
+  static Cpu cpuNow() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    const auto sec = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+    return {sec(u.ru_utime), sec(u.ru_stime)};
+  }
+  bool times_ = std::getenv("GSBUMP_TANGENTS_TIMES") != nullptr;
+  Clock::time_point start_ = Clock::now(), last_ = start_;
+  Cpu cpu_ = times_ ? cpuNow() : Cpu{};
 };
 
-// Triangles captured per call of captureFrames: its record (all the capture's outputs,
-// CapturedCorner and the raw floats, about 200 bytes a corner) is held for one chunk at a
-// time, and only the tangent, sign and flags are kept.
-constexpr std::size_t kCaptureChunk = 131072;
+// Corners between two progress lines of a long capture.
+constexpr std::size_t kProgressCorners = 3 * 131072;
 
-constexpr std::uint32_t kNoSlot = 0xffffffffu;
-
-// Triangles [first, first + count) of `src` as a mesh of their own vertices only (in
-// order of first use), so that each chunk uploads what it draws. `slot` (vertexCount()
-// entries of kNoSlot) is scratch, left as it was found.
-void chunkMesh(const Mesh& src, std::size_t first, std::size_t count, std::vector<std::uint32_t>& slot, Mesh& out) {
-  out.positions.clear(), out.normals.clear(), out.texcoords.clear(), out.indices.clear();
-  for (std::size_t k = 3 * first; k < 3 * (first + count); ++k) {
-    const std::uint32_t v = src.indices[k];
-    if (slot[v] == kNoSlot) {
-      slot[v] = std::uint32_t(out.positions.size());
-      out.positions.push_back(src.positions[v]), out.normals.push_back(src.normals[v]), out.texcoords.push_back(src.texcoords[v]);
-    }
-    out.indices.push_back(slot[v]);
-  }
-  for (std::size_t k = 3 * first; k < 3 * (first + count); ++k) slot[src.indices[k]] = kNoSlot;
-}
-
-// A geometry-stage method (gs, gs-kilgard, up): what the geometry stage emits for the file's scene (one draw per
-// instance, in instancesOf order, placed on the GPU as every path places it), one corner
-// list per draw; a draw without texcoords (no bump mapping) has an empty list and gets
-// the fallback frame in finalizeTangents. Each draw is captured alone, in chunks of
-// kCaptureChunk triangles (a one-draw scene whose mesh holds the chunk's triangles,
-// chunkMesh): the geometry stage builds each triangle's frame from its own three corners'
-// attributes, so the chunks give the corners the whole draw would, bit for bit.
+// A geometry-stage method (gs, gs-kilgard, up) or compute: what the geometry stage (the
+// compute setup) emits for the file's scene (one draw per instance, in instancesOf order,
+// placed on the GPU as every path places it), one corner list per draw; a draw without
+// texcoords (no bump mapping) has an empty list and gets the fallback frame in
+// finalizeTangents. The capture is streamed (Renderer::streamCapture) and each record
+// reduced as it arrives to what the export writes: the tangent, its glTF sign and the
+// flags, 20 bytes a corner; the records themselves are never held.
 Result<io::TangentSet> gpuTangents(const io::LoadedAsset& asset, const io::FlatAsset& flat, Path path, const Args& a, Progress& progress) {
   auto backend = backendOf(a);
   if (!backend.isOk()) return backend.status();
@@ -73,46 +81,49 @@ Result<io::TangentSet> gpuTangents(const io::LoadedAsset& asset, const io::FlatA
   auto session = openSession(backend.value(), a);
   if (!session.isOk()) return session.status();
   const std::size_t parts = flat.asset.parts.size();
-  if (ms->scene.draws.size() != parts || ms->drawPart.size() != parts)
+  const Scene& scene = ms->scene;
+  if (scene.draws.size() != parts || ms->drawPart.size() != parts)
     return makeError(ErrorCode::kInternal,
-                     "the scene has " + std::to_string(ms->scene.draws.size()) + " draws for " + std::to_string(parts) + " instances");
-  Scene& scene = ms->scene;
-  const std::vector<Mesh> meshes = std::move(scene.meshes);
-  const std::vector<Draw> draws = std::move(scene.draws);
-  scene.meshes.assign(1, Mesh{});
+                     "the scene has " + std::to_string(scene.draws.size()) + " draws for " + std::to_string(parts) + " instances");
   io::TangentSet set;
+  set.tangents.resize(parts), set.flags.resize(parts);
+  std::vector<std::size_t> want(parts);
   for (std::size_t d = 0; d < parts; ++d) {
     const io::LoadedPart& part = flat.asset.parts[d];
-    const std::size_t want = part.hasTexcoords ? part.mesh.indices.size() : 0;
-    std::vector<glm::vec4> t;
-    std::vector<int> f;
-    t.reserve(want), f.reserve(want);
-    const Mesh& src = meshes[std::size_t(draws[d].mesh)];
-    if (ms->drawPart[d] != flat.sourcePart[d] || (draws[d].bump ? src.indices.size() : 0) != want)
+    want[d] = part.hasTexcoords ? part.mesh.indices.size() : 0;
+    const Draw& draw = scene.draws[d];
+    if (ms->drawPart[d] != flat.sourcePart[d] || (draw.bump ? scene.meshes[std::size_t(draw.mesh)].indices.size() : 0) != want[d])
       return makeError(ErrorCode::kInternal, "frame capture: draw " + std::to_string(d) + " does not match instance " + std::to_string(d));
-    Mesh& m = scene.meshes[0];
-    scene.draws.assign(1, draws[d]);
-    scene.draws[0].mesh = 0;
-    std::vector<std::uint32_t> slot(draws[d].bump ? src.vertexCount() : 0, kNoSlot);
-    for (std::size_t first = 0; draws[d].bump && first < src.triangleCount(); first += kCaptureChunk) {
-      const std::size_t count = std::min(kCaptureChunk, src.triangleCount() - first);
-      chunkMesh(src, first, count, slot, m);
-      auto captured = session->renderer->captureFrames(scene, path);
-      if (!captured.isOk()) return captured.status();
-      if (captured->size() != 1 || captured.value()[0].size() != 3 * count)
-        return makeError(ErrorCode::kInternal, "frame capture: draw " + std::to_string(d) + " returned a wrong number of corners");
-      for (const CapturedCorner& c : captured.value()[0]) {
-        // Handedness as glTF defines it: bitangent = cross(normal, tangent) * w.
-        t.emplace_back(c.t, glm::dot(glm::cross(c.n, c.t), c.b) < 0 ? -1.0f : 1.0f);
-        f.push_back(c.flags);
-      }
-      if (src.triangleCount() > kCaptureChunk)
-        progress.step("captured " + std::to_string(first + count) + " of " + std::to_string(src.triangleCount()) + " triangles of mesh " +
-                      std::to_string(d));
-    }
-    set.tangents.push_back(std::move(t));
-    set.flags.push_back(std::move(f));
+    set.tangents[d].reserve(want[d]), set.flags[d].reserve(want[d]);
+    adviseHugePages(set.tangents[d].data(), want[d] * sizeof(glm::vec4));
+    adviseHugePages(set.flags[d].data(), want[d] * sizeof(int));
   }
+  progress.step("opened the " + std::string(pathName(path)) + " capture");
+  const CaptureLayout layout = captureLayout(scene.lights.size());  // lib/capture_record.glsl, from shaders/shared.defs
+  double reducing = 0;                                              // seconds in the sink, for GSBUMP_TANGENTS_TIMES
+  const auto keep = [&](std::size_t d, std::size_t first, const float* records, std::size_t count) -> Status {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (d >= parts || first != set.tangents[d].size() || count > want[d] - first)
+      return makeError(ErrorCode::kInternal, "frame capture: draw " + std::to_string(d) + " returned corners out of order or too many");
+    std::vector<glm::vec4>& t = set.tangents[d];
+    std::vector<int>& f = set.flags[d];
+    for (const float* r = records; r != records + count * layout.floats; r += layout.floats) {
+      const io::ExportedCorner c = io::exportedCorner(r, layout);
+      t.push_back(c.tangent);
+      f.push_back(c.flags);
+    }
+    reducing += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::size_t done = first + count;
+    if (want[d] > kProgressCorners && (done / kProgressCorners != first / kProgressCorners || done == want[d]))
+      progress.step("captured " + std::to_string(done / 3) + " of " + std::to_string(want[d] / 3) + " triangles of mesh " +
+                    std::to_string(d));
+    return Status::ok();
+  };
+  if (Status st = session->renderer->streamCapture(scene, path, keep); !st) return st;
+  for (std::size_t d = 0; d < parts; ++d)
+    if (set.tangents[d].size() != want[d])
+      return makeError(ErrorCode::kInternal, "frame capture: draw " + std::to_string(d) + " returned a wrong number of corners");
+  if (progress.timed()) std::fprintf(stderr, "gsbump: tangents: of the capture, reducing the records took %.3f s (wall)\n", reducing);
   return set;
 }
 
@@ -164,6 +175,7 @@ int runTangents(const Args& a) {
   // The scene flattened to world space: one exported mesh per instance (io/flatten.h).
   auto flat = io::flattenAsset(asset.value());
   if (!flat.isOk()) return fail(flat.status());
+  progress.step("flattened the scene");
   io::TangentSet set;
   if (usesTangentAttribute(*path)) {  // the attribute method's own CPU generator (core/method_tangents.h)
     auto cpu = io::cpuTangents(flat.value(), gsb::method(*path));
@@ -179,13 +191,16 @@ int runTangents(const Args& a) {
   progress.step("computed the " + set.method + " tangents");
   // Every tangent unit and finite, the fallback frame flagged where there was none.
   if (Status st = io::finalizeTangents(flat.value(), set); !st) return fail(st);
+  progress.step("checked the tangents");
   std::size_t written = 0;
   {
     std::vector<std::optional<std::vector<glm::vec4>>> tangents;
     const io::LoadedAsset copy = io::assetWithTangents(flat->asset, set, &tangents);
     written = vertexCount(copy);
+    progress.step("assembled the copy");
     Result<std::string> model = glb ? io::glbBytes(copy, tangents) : Result<std::string>(io::gltfText(copy, tangents));
     if (!model.isOk()) return fail(model.status());
+    progress.step(std::string("laid out the ") + (glb ? "GLB" : "glTF"));
     if (Status st = writeTextFile(gltfPath, model.value()); !st) return fail(st);
   }
   progress.step("wrote " + gltfPath);

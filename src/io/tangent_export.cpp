@@ -24,6 +24,12 @@ glm::vec4 fallbackTangent(glm::vec3 n) {
   return tangentForExport(glm::vec4(b1, 1.0f));
 }
 
+ExportedCorner exportedCorner(const float* r, const CaptureLayout& layout) {
+  const auto v3 = [r](std::size_t at) { return glm::vec3(r[at], r[at + 1], r[at + 2]); };
+  const glm::vec3 t = v3(layout.t), b = v3(layout.b), n = v3(layout.n);
+  return {glm::vec4(t, glm::dot(glm::cross(n, t), b) < 0 ? -1.0f : 1.0f), int(r[layout.flags])};
+}
+
 Result<TangentSet> cpuTangents(const FlatAsset& flat, const Method& method) {
   TangentSet set;
   set.method = std::string(method.name);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/path.h"
+#include "core/shared_defs.h"
 #include "core/status.h"
 #include "core/tangent_frame.h"
 #include "io/asset.h"
@@ -39,6 +40,16 @@ glm::vec4 tangentForExport(glm::vec4 t);
 glm::vec4 fallbackTangent(glm::vec3 n);
 // The flags of the rows of a part without texcoords: uv-degenerate + basis-from-normal.
 constexpr int kNoTexcoordFlags = kFlagUvDegenerate | kFlagBasisFromNormal;
+
+// One corner of a frame capture (a record of captureLayout(lights), shaders/shared.defs, as
+// Renderer::streamCapture hands it over) as the export keeps it: the captured tangent, w
+// its handedness as glTF defines it (bitangent = cross(normal, tangent) * w: -1 where the
+// captured bitangent points against cross(n, t), else +1), and the FrameFlag bits.
+struct ExportedCorner {
+  glm::vec4 tangent{0.0f};
+  int flags = 0;
+};
+ExportedCorner exportedCorner(const float* record, const CaptureLayout& layout);
 
 // An attribute method's tangents (attributeTangents, core/method_tangents.h, robust): cpu
 // per corner, cpu-smooth per vertex with its flags, cpu-up per corner, on the flat asset's

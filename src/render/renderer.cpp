@@ -401,19 +401,18 @@ VariantKey computeKey(const Scene& scene, const SetupOptions& setup, bool captur
   return {Setup::kComputeFrames, bits, capture, Fault::kNone, setup.formulation == Formulation::kNaive};
 }
 
-// A capture record per corner (shaders/shared.defs' layout) as CapturedCorner.
-std::vector<CapturedCorner> decodeCapture(const std::vector<float>& raw, std::size_t corners, int lights) {
+// `corners` capture records (shaders/shared.defs' layout) as CapturedCorner, appended to `draw`.
+void decodeCapture(const float* raw, std::size_t corners, int lights, std::vector<CapturedCorner>& draw) {
   const CaptureLayout layout = captureLayout(std::size_t(lights));
-  std::vector<CapturedCorner> draw(corners);
   for (std::size_t c = 0; c < corners; ++c) {
-    const float* f = raw.data() + c * layout.floats;
+    const float* f = raw + c * layout.floats;
     const auto v3 = [&](std::size_t at) { return glm::vec3(f[at], f[at + 1], f[at + 2]); };
-    draw[c].t = v3(layout.t), draw[c].b = v3(layout.b), draw[c].n = v3(layout.n), draw[c].viewTs = v3(layout.viewTs);
-    for (int k = 0; k < lights; ++k) draw[c].lightTs[std::size_t(k)] = v3(layout.lightTs + 3 * std::size_t(k));
-    draw[c].flags = int(f[layout.flags]);
-    draw[c].position = v3(layout.position);
+    CapturedCorner& out = draw.emplace_back();
+    out.t = v3(layout.t), out.b = v3(layout.b), out.n = v3(layout.n), out.viewTs = v3(layout.viewTs);
+    for (int k = 0; k < lights; ++k) out.lightTs[std::size_t(k)] = v3(layout.lightTs + 3 * std::size_t(k));
+    out.flags = int(f[layout.flags]);
+    out.position = v3(layout.position);
   }
-  return draw;
 }
 
 }  // namespace
@@ -671,6 +670,18 @@ Result<VisibilityBuffer> Renderer::renderVisibility(const Scene& scene, int widt
 }
 
 Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const Scene& scene, Path path, const SetupOptions& setup) {
+  const int lights = int(scene.lights.size());
+  std::vector<std::vector<CapturedCorner>> out(scene.draws.size());
+  const auto decode = [&](std::size_t d, std::size_t first, const float* records, std::size_t count) {
+    if (first == 0) out[d].reserve(scene.meshes[std::size_t(scene.draws[d].mesh)].indices.size());
+    decodeCapture(records, count, lights, out[d]);
+    return Status::ok();
+  };
+  if (Status st = streamCapture(scene, path, decode, setup); !st) return st;
+  return out;
+}
+
+Status Renderer::streamCapture(const Scene& scene, Path path, const CaptureSink& sink, const SetupOptions& setup) {
   if (Status st = setupAllowed(path, setup); !st) return st;
   if (!method(path).capture) {
     std::string captured;
@@ -679,7 +690,7 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
     return makeError(ErrorCode::kUsage, "frame capture reads the geometry stage or the compute setup: " + captured + " only, not '" +
                                             std::string(pathName(path)) + "'");
   }
-  if (method(path).stage == SetupStage::kCompute) return captureComputed(scene, setup);
+  if (method(path).stage == SetupStage::kCompute) return streamComputed(scene, setup, sink);
   VariantKey key = variantFor(scene, path, setup);
   key.capture = true;
   Result<const Program*> prog = programs_.get(key);
@@ -696,30 +707,27 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
   glEnable(GL_RASTERIZER_DISCARD);
   const glm::mat4 viewProj = viewProjection(scene, 1, 1);
   setSceneUniforms(p, scene);
-  std::vector<std::vector<CapturedCorner>> out;
   GLuint query = 0;
   glCreateQueries(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, 1, &query);
-  for (const Draw& d : scene.draws) {
-    if (!d.bump) {  // no geometry stage for it on any path: nothing to capture
-      out.emplace_back();
-      continue;
-    }
+  Status status = Status::ok();
+  for (std::size_t di = 0; di < scene.draws.size() && status; ++di) {
+    const Draw& d = scene.draws[di];
+    if (!d.bump) continue;  // no geometry stage for it on any path: nothing to capture
     const Mesh& m = scene.meshes[std::size_t(d.mesh)];
     setDrawUniforms(p, scene, d, viewProj, true);
     textures.bind(d.material);
-    const std::size_t corners = m.indices.size();
-    // Captured in chunks, so that the feedback buffer stays small on million-triangle meshes.
+    // Captured in chunks, so that the feedback buffer stays small on million-triangle
+    // meshes; each chunk is handed to the sink from a mapping of the buffer, not a copy.
     constexpr std::size_t kChunk = 65536;
     const std::size_t chunkTris = std::min(kChunk, m.triangleCount());
     GLuint buffer = 0;
     glCreateBuffers(1, &buffer);
-    glNamedBufferStorage(buffer, GLsizeiptr(3 * chunkTris * floatsPerCorner * sizeof(float)), nullptr, GL_MAP_READ_BIT);
+    glNamedBufferStorage(buffer, GLsizeiptr(std::max<std::size_t>(3 * chunkTris * floatsPerCorner, 1) * sizeof(float)), nullptr,
+                         GL_MAP_READ_BIT);
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, kBindingCaptureBuffer, buffer);
-    std::vector<float> raw(corners * floatsPerCorner);
-    std::size_t written = 0;
     {
       const GpuMesh mesh(meshFor(scene, d, path, setup.formulation), false);
-      for (std::size_t first = 0; first < m.triangleCount(); first += kChunk) {
+      for (std::size_t first = 0; first < m.triangleCount() && status; first += kChunk) {
         const std::size_t count = std::min(kChunk, m.triangleCount() - first);
         glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query);
         glBeginTransformFeedback(GL_TRIANGLES);
@@ -728,59 +736,64 @@ Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureFrames(const S
         glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
         GLuint n = 0;
         glGetQueryObjectuiv(query, GL_QUERY_RESULT, &n);
-        written += n;
-        glGetNamedBufferSubData(buffer, 0, GLsizeiptr(3 * count * floatsPerCorner * sizeof(float)),
-                                raw.data() + 3 * first * floatsPerCorner);
+        if (n != count) {
+          status = makeError(ErrorCode::kGlError, "frame capture wrote " + std::to_string(first + n) + " triangles, expected " +
+                                                      std::to_string(m.triangleCount()));
+          break;
+        }
+        const GLsizeiptr bytes = GLsizeiptr(3 * count * floatsPerCorner * sizeof(float));
+        const auto* records = static_cast<const float*>(glMapNamedBufferRange(buffer, 0, bytes, GL_MAP_READ_BIT));
+        if (!records) {
+          status = makeError(ErrorCode::kGlError, "frame capture: the feedback buffer could not be mapped");
+          break;
+        }
+        status = sink(di, 3 * first, records, 3 * count);
+        glUnmapNamedBuffer(buffer);
       }
     }
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, kBindingCaptureBuffer, 0);
     glDeleteBuffers(1, &buffer);
-    if (written != m.triangleCount()) {
-      glDeleteQueries(1, &query);
-      glDisable(GL_RASTERIZER_DISCARD);
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      return makeError(ErrorCode::kGlError,
-                       "frame capture wrote " + std::to_string(written) + " triangles, expected " + std::to_string(m.triangleCount()));
-    }
-    out.push_back(decodeCapture(raw, corners, lights));
   }
   glDeleteQueries(1, &query);
   glDisable(GL_RASTERIZER_DISCARD);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glUseProgram(0);
   if (Status st = debug_.take("frame capture"); !st) return st;
-  return out;
+  return status;
 }
 
 // The compute method's frames: its setup program with the capture record (GSB_CAPTURE), one
-// record per corner written beside the corner buffers by the same invocation.
-Result<std::vector<std::vector<CapturedCorner>>> Renderer::captureComputed(const Scene& scene, const SetupOptions& setup) {
+// record per corner written beside the corner buffers by the same invocation, handed to the
+// sink whole from a mapping of its buffer.
+Status Renderer::streamComputed(const Scene& scene, const SetupOptions& setup, const CaptureSink& sink) {
   Result<const Program*> prog = programs_.get(computeKey(scene, setup, true));
   if (!prog.isOk()) return prog.status();
   const int lights = int(scene.lights.size());
   const std::size_t floats = captureLayout(std::size_t(lights)).floats;
   const SceneTextures textures(scene, true);  // the height map, when the setup displaces
-  std::vector<std::vector<CapturedCorner>> out;
-  for (const Draw& d : scene.draws) {
-    if (!d.bump) {  // no setup for it: nothing to capture
-      out.emplace_back();
-      continue;
-    }
+  Status status = Status::ok();
+  for (std::size_t di = 0; di < scene.draws.size() && status; ++di) {
+    const Draw& d = scene.draws[di];
+    if (!d.bump) continue;  // no setup for it: nothing to capture
     ComputedDraw cd(ownMesh(scene, d), scene, d);
     const std::size_t corners = cd.setup.cornerCount();
     GLuint buffer = 0;
     glCreateBuffers(1, &buffer);
-    glNamedBufferStorage(buffer, GLsizeiptr(std::max<std::size_t>(corners, 1) * floats * sizeof(float)), nullptr, 0);
+    glNamedBufferStorage(buffer, GLsizeiptr(std::max<std::size_t>(corners, 1) * floats * sizeof(float)), nullptr, GL_MAP_READ_BIT);
     textures.bind(d.material);
     cd.run(*prog.value(), scene, d, buffer);
-    std::vector<float> raw(corners * floats);
-    if (corners) glGetNamedBufferSubData(buffer, 0, GLsizeiptr(raw.size() * sizeof(float)), raw.data());
+    if (corners) {
+      const auto* records = static_cast<const float*>(
+          glMapNamedBufferRange(buffer, 0, GLsizeiptr(corners * floats * sizeof(float)), GL_MAP_READ_BIT));
+      status = records ? sink(di, 0, records, corners)
+                       : makeError(ErrorCode::kGlError, "frame capture: the record buffer could not be mapped");
+      if (records) glUnmapNamedBuffer(buffer);
+    }
     glDeleteBuffers(1, &buffer);
-    out.push_back(decodeCapture(raw, corners, lights));
   }
   glUseProgram(0);
   if (Status st = debug_.take("frame capture"); !st) return st;
-  return out;
+  return status;
 }
 
 }  // namespace gsb

@@ -12,6 +12,7 @@
 //                    placement changes) -> per-corner P,N,uv,tangent buffer -> attrib_tangent.vert -> same
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -101,6 +102,16 @@ class Renderer {
   // every corner beside the buffers it draws (tangent_setup.comp under GSB_CAPTURE).
   Result<std::vector<std::vector<CapturedCorner>>> captureFrames(const Scene& scene, Path path, const SetupOptions& setup = {});
 
+  // The same capture, streamed: for each draw with bump mapping, in scene order, `sink`
+  // gets its corners in order, a run [first, first + count) at a time, as the raw records
+  // of captureLayout(scene.lights.size()) (shaders/shared.defs), read through a mapping of
+  // the feedback buffer that is valid only during the call; a draw without bump mapping
+  // gets no call. A sink's error stops the capture and is returned. Nothing is held on the
+  // CPU side but what the sink keeps (captureFrames decodes every record; `gsbump
+  // tangents` keeps only the tangent, its sign and the flags).
+  using CaptureSink = std::function<Status(std::size_t draw, std::size_t first, const float* records, std::size_t count)>;
+  Status streamCapture(const Scene& scene, Path path, const CaptureSink& sink, const SetupOptions& setup = {});
+
   // The variant a (scene, path) pair uses.
   static VariantKey variantFor(const Scene& scene, Path path, const SetupOptions& setup = {}) {
     const Setup s = setup.passthroughGs && path == Path::kCpu ? Setup::kAttributePassthroughGs : setupOf(path);
@@ -110,7 +121,7 @@ class Renderer {
  private:
   Renderer() = default;
   Status checkSize(int width, int height) const;
-  Result<std::vector<std::vector<CapturedCorner>>> captureComputed(const Scene& scene, const SetupOptions& setup);
+  Status streamComputed(const Scene& scene, const SetupOptions& setup, const CaptureSink& sink);
   GlInfo info_;
   GlDebugLog debug_;
   ProgramCache programs_;

@@ -18,10 +18,12 @@ loaded asset, the flattened asset and its placed meshes; for the geometry-stage 
 also the scene built for the capture and its meshes), the method's tangents and flags (20
 bytes a corner), the method's working memory W, the copy being written (its vertex arrays
 and tangents, at most G) and the GLB itself (G); 0.6 G is left for allocator slack. W is
-mikktspace's workspace for mikktspace (core/mikktspace.h: about 120 bytes a triangle), one
-capture chunk for gs, gs-kilgard and up (tangents_cmd.cpp, kCaptureChunk = 131072
-triangles: the capture record and CapturedCorner, under 200 bytes a corner), 0 for the
-others. The time is printed, not asserted (it depends on the machine's load, printed with
+mikktspace's workspace for mikktspace (core/mikktspace.h: about 120 bytes a triangle); for
+gs, gs-kilgard and up, which stream the capture (Renderer::streamCapture) and keep only
+the tangent, sign and flags, the draw's upload (the renderer's vertex and index arrays and
+the driver's copy of them, at most 2 * B) and the one feedback buffer of the renderer's
+capture chunk (65,536 triangles, 3 corners each, a record of at most 28 floats: the
+layout of shaders/shared.defs with kMaxLights = 4, core/scene.h); 0 for the others. The time is printed, not asserted (it depends on the machine's load, printed with
 it).
 
 --gltf-transform CLI also runs `node CLI tangents IN OUT` (npm @gltf-transform/cli,
@@ -33,7 +35,8 @@ import os, resource, subprocess, sys, tempfile, time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mesh_memory_test import grid_glb  # noqa: E402
 
-CAPTURE_CHUNK = 131072
+CAPTURE_CHUNK = 65536  # triangles (Renderer::streamCapture)
+RECORD_BYTES = 28 * 4  # the capture record with kMaxLights = 4 lights (shaders/shared.defs)
 GEOMETRY_STAGE = ("gs", "gs-kilgard", "up")
 
 
@@ -70,7 +73,7 @@ def main():
         print("FAIL: a CSV was written without --csv")
         return 1
     g = os.path.getsize(out)
-    work_bytes = 3 * CAPTURE_CHUNK * 200 if method in GEOMETRY_STAGE else 120 * triangles if method == "mikktspace" else 0
+    work_bytes = 2 * in_bytes + 3 * CAPTURE_CHUNK * RECORD_BYTES if method in GEOMETRY_STAGE else 120 * triangles if method == "mikktspace" else 0
     limit = base + 5 * in_bytes + 20 * 3 * triangles + work_bytes + 2.6 * g
     load = os.getloadavg()
     print("%s %s: %d triangles, input %.1f MB, GLB %.1f MB: wall %.2f s (user %.2f s, sys %.2f s), peak RSS %.1f MB, baseline %.1f MB, "
