@@ -23,8 +23,8 @@ gs, gs-kilgard and up, which stream the capture (Renderer::streamCapture) and ke
 the tangent, sign and flags, the draw's upload (the renderer's vertex and index arrays and
 the driver's copy of them, at most 2 * B) and the one feedback buffer of the renderer's
 capture chunk (65,536 triangles, 3 corners each, a record of at most 28 floats: the
-layout of shaders/shared.defs with kMaxLights = 4, core/scene.h); 0 for the others. The time is printed, not asserted (it depends on the machine's load, printed with
-it).
+layout of shaders/shared.defs with kMaxLights = 4, core/scene.h); 0 for the others.
+The time is printed, not asserted (it depends on the machine's load, printed with it).
 
 --gltf-transform CLI also runs `node CLI tangents IN OUT` (npm @gltf-transform/cli,
 tests/package.json: MikkTSpace in WebAssembly) on the same file in the same run, for the
