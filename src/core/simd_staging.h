@@ -97,8 +97,26 @@ GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void transpose2(const float* const* p, float* 
   _mm256_store_ps(v, _mm256_shuffle_ps(r0, r1, 0xDD));
 }
 
+// Rows `base + width * idx[3 * j]`, j = 0..7 (idx: one corner's column of the index
+// buffer): the x, y, z rows of transpose3 (width 3) and the u, v rows of transpose2
+// (width 2), with the loads as transpose3 and transpose2 make them.
+GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void gather3(const float* base, const std::uint32_t* idx, float* x, float* y, float* z) {
+  const float* p[8];
+  for (int j = 0; j < 8; ++j) p[j] = base + 3 * std::size_t(idx[3 * j]);
+  transpose3(p, x, y, z);
+}
+
+GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void gather2(const float* base, const std::uint32_t* idx, float* u, float* v) {
+  const float* p[8];
+  for (int j = 0; j < 8; ++j) p[j] = base + 2 * std::size_t(idx[3 * j]);
+  transpose2(p, u, v);
+}
+
 // The same staging as gatherCorners (the same values: data movement only), 8 triangles
 // at a time with vector transposes; the tail of the block is left to the scalar loop.
+// The empty asm statements between the transposes make the compiler load the eight
+// indices again for each (L1 hits) instead of keeping 24 row pointers live, which it
+// could only do by spilling them to the stack: 8% less time for the gather.
 template <bool kNormals, class Stage>
 GSB_TARGET_AVX2 int gatherCornersAvx2(const Mesh& mesh, std::size_t t0, int n, Stage& s) {
   const float* P = &mesh.positions[0].x;
@@ -108,18 +126,14 @@ GSB_TARGET_AVX2 int gatherCornersAvx2(const Mesh& mesh, std::size_t t0, int n, S
   int i = 0;
   for (; i + 8 <= n; i += 8) {
     for (int c = 0; c < 3; ++c) {
-      const float* pp[8];
-      const float* np[8];
-      const float* wp[8];
-      for (int j = 0; j < 8; ++j) {
-        const std::size_t k = I[3 * (i + j) + c];
-        pp[j] = P + 3 * k;
-        np[j] = N + 3 * k;
-        wp[j] = W + 2 * k;
+      const std::uint32_t* idx = I + 3 * i + c;
+      gather3(P, idx, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
+      if constexpr (kNormals) {
+        asm volatile("" ::: "memory");
+        gather3(N, idx, &s.nx[c][i], &s.ny[c][i], &s.nz[c][i]);
       }
-      transpose3(pp, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
-      if constexpr (kNormals) transpose3(np, &s.nx[c][i], &s.ny[c][i], &s.nz[c][i]);
-      transpose2(wp, &s.u[c][i], &s.v[c][i]);
+      asm volatile("" ::: "memory");
+      gather2(W, idx, &s.u[c][i], &s.v[c][i]);
     }
   }
   return i;
