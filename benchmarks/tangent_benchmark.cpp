@@ -234,7 +234,15 @@ BENCHMARK(BM_CornerTangentsNaive)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(10000
 BENCHMARK(BM_SmoothVertexTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastCornerTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastCornerTangentsFlags)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FastCornerTangentsThreads)->Args({1000000, 1})->Args({1000000, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
+// 16,384 triangles (128 blocks) is the smallest torus that fastCornerTangentsParallel
+// splits into two ranges: the smoke test runs those rows.
+BENCHMARK(BM_FastCornerTangentsThreads)
+    ->Args({16384, 1})
+    ->Args({16384, 2})
+    ->Args({1000000, 1})
+    ->Args({1000000, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastCornerTangentsAlloc)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastCornerTangentsPortable)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastVertexTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
