@@ -275,9 +275,11 @@ GSB_ALWAYS_INLINE void triangleKernel(VertexStage& __restrict s, int n) {
   }
 }
 
-// acc[v] += record of each triangle at v (8 floats: one 256-bit add where available).
-GSB_ALWAYS_INLINE void scatterTriangles(const Mesh& mesh, std::size_t t0, int n, const VertexStage& s, float* __restrict acc,
-                                        std::uint32_t* __restrict count) {
+// acc[v] += record of each triangle at v, in triangle and corner order (the order of the
+// reference's sums). Scalar: the portable compilation, and the reference the vector
+// version is tested against (GCC does not vectorise this loop: 8 scalar adds and stores).
+GSB_SCALAR_LOOP void scatterTriangles(const Mesh& mesh, std::size_t t0, int n, const VertexStage& s, float* __restrict acc,
+                                      std::uint32_t* __restrict count) {
   const std::uint32_t* I = mesh.indices.data() + 3 * t0;
   for (int i = 0; i < n; ++i) {
     for (int c = 0; c < 3; ++c) {
@@ -288,6 +290,24 @@ GSB_ALWAYS_INLINE void scatterTriangles(const Mesh& mesh, std::size_t t0, int n,
     }
   }
 }
+
+#if GSB_HAVE_AVX2_CLONE
+// The same sums with one 256-bit add per corner: each lane is the same IEEE float
+// addition in the same order, so the sums are bit-identical to scatterTriangles'.
+GSB_TARGET_AVX2 void scatterTrianglesAvx2(const Mesh& mesh, std::size_t t0, int n, const VertexStage& s, float* __restrict acc,
+                                          std::uint32_t* __restrict count) {
+  const std::uint32_t* I = mesh.indices.data() + 3 * t0;
+  for (int i = 0; i < n; ++i) {
+    const __m256 r = _mm256_load_ps(s.recAos[i]);
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t k = I[3 * i + c];
+      float* a = acc + 8 * k;
+      _mm256_storeu_ps(a, _mm256_add_ps(_mm256_loadu_ps(a), r));
+      ++count[k];
+    }
+  }
+}
+#endif
 
 struct SumStage {
   alignas(64) float a[8][kBlock];  // acc transposed: one row per component
@@ -385,9 +405,10 @@ GSB_ALWAYS_INLINE void vertexKernel(SumStage& __restrict s, const std::uint32_t*
 template <bool kAvx2>
 GSB_ALWAYS_INLINE FastTangentStats vertexDriver(const Mesh& mesh, glm::vec4* out, float* acc, std::uint32_t* count,
                                                 std::vector<std::uint32_t>& redo) {
+  // acc and count arrive zero (fastVertexTangents sees to it) and are left zero: each
+  // block of sums is cleared as soon as it has been read, while it is in the cache, which
+  // costs less than clearing the whole workspace in a pass of its own.
   const std::size_t tris = mesh.triangleCount(), verts = mesh.vertexCount();
-  std::memset(acc, 0, sizeof(float) * 8 * verts);
-  std::memset(count, 0, sizeof(std::uint32_t) * verts);
   VertexStage s;
   for (std::size_t t0 = 0; t0 < tris; t0 += kBlock) {
     const int n = int(std::min<std::size_t>(kBlock, tris - t0));
@@ -401,6 +422,12 @@ GSB_ALWAYS_INLINE FastTangentStats vertexDriver(const Mesh& mesh, glm::vec4* out
     if constexpr (kAvx2) done = recordsToAosAvx2(s, n);
 #endif
     recordsToAos(s, done, n);
+#if GSB_HAVE_AVX2_CLONE
+    if constexpr (kAvx2) {
+      scatterTrianglesAvx2(mesh, t0, n, s, acc, count);
+      continue;
+    }
+#endif
     scatterTriangles(mesh, t0, n, s, acc, count);
   }
   SumStage q;
@@ -413,6 +440,8 @@ GSB_ALWAYS_INLINE FastTangentStats vertexDriver(const Mesh& mesh, glm::vec4* out
 #endif
     stageSums(acc, N, v0, from, n, q);
     vertexKernel(q, count + v0, n);
+    std::memset(acc + 8 * v0, 0, sizeof(float) * 8 * std::size_t(n));
+    std::memset(count + v0, 0, sizeof(std::uint32_t) * std::size_t(n));
 #if GSB_HAVE_AVX2_CLONE
     if constexpr (kAvx2) done = emitVerticesAvx2(q, n, out + v0);
 #endif
@@ -517,8 +546,15 @@ FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, 
   if (verts == 0) return {};
   // 16 floats of slack so that the 32-byte records can start on a 64-byte boundary (a
   // record split across two cache lines forwards stores to the next load slowly).
+  // Elements added by resize are zero, and so is everything a previous call left
+  // (work.zero); only a workspace in any other state is cleared here.
   work.acc.resize(8 * verts + 16);
   work.count.resize(verts);
+  if (!work.zero) {
+    std::fill(work.acc.begin(), work.acc.end(), 0.0f);
+    std::fill(work.count.begin(), work.count.end(), 0u);
+  }
+  work.zero = false;
   float* acc = work.acc.data();
   acc += (64 - reinterpret_cast<std::uintptr_t>(acc) % 64) % 64 / sizeof(float);
   std::vector<std::uint32_t> redo;
@@ -532,7 +568,11 @@ FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, 
   (void)isa;
 #endif
     st = vertexPortable(mesh, out.data(), acc, work.count.data(), redo);
-  if (!redo.empty()) vertexFallback(mesh, redo, out.data(), work.count.data());
+  if (!redo.empty()) {
+    vertexFallback(mesh, redo, out.data(), work.count.data());
+    std::fill(work.count.begin(), work.count.end(), 0u);  // the fallback's scratch
+  }
+  work.zero = true;
   return st;
 }
 

@@ -117,10 +117,13 @@ FastTangentStats fastCornerTangentsParallel(const Mesh& mesh, std::span<glm::vec
                                             FastIsa isa = FastIsa::kAuto);
 
 // Scratch memory of fastVertexTangents (per vertex: 8 floats of sums and error bounds,
-// one valence count); keep one to reuse between calls and avoid reallocating.
+// one valence count); keep one to reuse between calls and avoid reallocating. Each call
+// leaves acc and count all zero and sets `zero`, so that the next call need not clear
+// them; a workspace whose arrays were changed in between must have `zero` reset.
 struct FastVertexWorkspace {
   std::vector<float> acc;
   std::vector<std::uint32_t> count;
+  bool zero = false;  // acc and count hold only zeros
   std::size_t bytes() const { return acc.capacity() * sizeof(float) + count.capacity() * sizeof(std::uint32_t); }
 };
 

@@ -4,6 +4,8 @@
 // agreement check catches a wrong result. No test here measures time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -249,8 +251,20 @@ TEST(FastTangents, DecisionsAreIdenticalNearEveryBoundary) {
   EXPECT_EQ(va.failures, 0u) << "seed " << seed << " (per-vertex): " << va.first;
 }
 
-// The compilation `isa` against the portable one on a torus and a boundary mesh: the same
-// bits in every tangent and the same flags, per corner and per vertex.
+// A boundary mesh whose corners are re-pointed at random to an eighth of its vertices:
+// about 24 triangles at each vertex in no particular order, so each per-vertex sum
+// depends on its summation order, with fast and redone vertices side by side.
+Mesh sharedBoundaryMesh(std::uint32_t seed, int triangles) {
+  Mesh m = boundaryMesh(seed, triangles);
+  std::mt19937 rng(seed + 1);
+  std::uniform_int_distribution<std::uint32_t> pick(0, std::uint32_t(m.vertexCount() / 8 - 1));
+  for (std::uint32_t& i : m.indices) i = pick(rng);
+  return m;
+}
+
+// The compilation `isa` against the portable one (the scalar loops: the reference of the
+// vector data movement, scatter included) on a torus, a boundary mesh and a shared one:
+// the same bits in every tangent and the same flags, per corner and per vertex.
 void expectBitIdenticalToPortable(FastIsa isa) {
   std::vector<Mesh> meshes;
   TorusParams p;
@@ -258,7 +272,9 @@ void expectBitIdenticalToPortable(FastIsa isa) {
   p.tessS = 100;
   meshes.push_back(makeTorus(p));
   meshes.push_back(boundaryMesh(7, 20000));
-  for (const Mesh& m : meshes) {
+  meshes.push_back(sharedBoundaryMesh(8, 20000));
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    const Mesh& m = meshes[k];
     std::vector<int> fa, fb;
     const std::vector<glm::vec4> a = fastCornerTangents(m, &fa, isa);
     const std::vector<glm::vec4> b = fastCornerTangents(m, &fb, FastIsa::kPortable);
@@ -267,7 +283,7 @@ void expectBitIdenticalToPortable(FastIsa isa) {
     EXPECT_EQ(fa, fb) << fastTangentIsa(isa);
     const std::vector<glm::vec4> va = fastVertexTangents(m, isa);
     const std::vector<glm::vec4> vb = fastVertexTangents(m, FastIsa::kPortable);
-    EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(glm::vec4)), 0) << fastTangentIsa(isa);
+    EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(glm::vec4)), 0) << fastTangentIsa(isa) << ", mesh " << k;
   }
 }
 
@@ -285,6 +301,48 @@ TEST(FastTangents, Avx512CompilationIsBitIdenticalToThePortableOne) {
   if (std::string(fastTangentIsa(FastIsa::kAvx512)) != "avx512")
     GTEST_SKIP() << "this CPU (or this build) lacks AVX-512 F/VL/DQ/BW: FastIsa::kAvx512 resolves to " << fastTangentIsa(FastIsa::kAvx512);
   expectBitIdenticalToPortable(FastIsa::kAvx512);
+}
+
+// One workspace through meshes of different sizes, with and without fallbacks, in both
+// compilations: every result is bit-identical to one made with a fresh workspace, and the
+// workspace is left all zero (each call clears the sums it has read instead of clearing
+// the whole workspace first, so a sum or a valence left behind would show here). A
+// workspace filled with garbage and marked so is cleared first.
+TEST(FastTangents, ReusedWorkspaceGivesTheFreshResult) {
+  std::vector<Mesh> meshes;
+  TorusParams p;
+  p.tessT = 50;
+  p.tessS = 100;
+  meshes.push_back(makeTorus(p));
+  meshes.push_back(sharedBoundaryMesh(9, 20000));
+  p.tessT = 20;
+  p.tessS = 40;
+  meshes.push_back(makeTorus(p));
+  meshes.push_back(boundaryMesh(7, 3000));
+  meshes.push_back(meshes[0]);
+  for (FastIsa isa : {FastIsa::kAuto, FastIsa::kPortable}) {
+    FastVertexWorkspace work;
+    for (std::size_t k = 0; k < meshes.size(); ++k) {
+      const Mesh& m = meshes[k];
+      std::vector<glm::vec4> out(m.vertexCount());
+      const FastTangentStats st = fastVertexTangents(m, out, work, isa);
+      const std::vector<glm::vec4> fresh = fastVertexTangents(m, isa);
+      EXPECT_EQ(std::memcmp(out.data(), fresh.data(), out.size() * sizeof(glm::vec4)), 0) << "mesh " << k << ", " << fastTangentIsa(isa);
+      EXPECT_TRUE(work.zero);
+      EXPECT_TRUE(std::all_of(work.acc.begin(), work.acc.end(), [](float x) { return std::bit_cast<std::uint32_t>(x) == 0; }));
+      EXPECT_TRUE(std::all_of(work.count.begin(), work.count.end(), [](std::uint32_t c) { return c == 0; }));
+      if (k == 1) {
+        EXPECT_GT(st.fallbackCount, 0u);  // the fallback's scratch is cleared too
+      }
+    }
+    std::fill(work.acc.begin(), work.acc.end(), 1.0f);
+    std::fill(work.count.begin(), work.count.end(), 7u);
+    work.zero = false;
+    std::vector<glm::vec4> out(meshes[0].vertexCount());
+    fastVertexTangents(meshes[0], out, work, isa);
+    const std::vector<glm::vec4> fresh = fastVertexTangents(meshes[0], isa);
+    EXPECT_EQ(std::memcmp(out.data(), fresh.data(), out.size() * sizeof(glm::vec4)), 0) << "garbage workspace, " << fastTangentIsa(isa);
+  }
 }
 
 // fastCornerTangentsParallel against fastCornerTangents on a boundary mesh (fast path
