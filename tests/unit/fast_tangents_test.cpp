@@ -262,17 +262,19 @@ Mesh sharedBoundaryMesh(std::uint32_t seed, int triangles) {
   return m;
 }
 
+// A torus of tess x 2 tess quads.
+Mesh torusOf(int tess) {
+  TorusParams p;
+  p.tessT = tess;
+  p.tessS = 2 * tess;
+  return makeTorus(p);
+}
+
 // The compilation `isa` against the portable one (the scalar loops: the reference of the
 // vector data movement, scatter included) on a torus, a boundary mesh and a shared one:
 // the same bits in every tangent and the same flags, per corner and per vertex.
 void expectBitIdenticalToPortable(FastIsa isa) {
-  std::vector<Mesh> meshes;
-  TorusParams p;
-  p.tessT = 50;
-  p.tessS = 100;
-  meshes.push_back(makeTorus(p));
-  meshes.push_back(boundaryMesh(7, 20000));
-  meshes.push_back(sharedBoundaryMesh(8, 20000));
+  const std::vector<Mesh> meshes = {torusOf(50), boundaryMesh(7, 20000), sharedBoundaryMesh(8, 20000)};
   for (std::size_t k = 0; k < meshes.size(); ++k) {
     const Mesh& m = meshes[k];
     std::vector<int> fa, fb;
@@ -309,17 +311,7 @@ TEST(FastTangents, Avx512CompilationIsBitIdenticalToThePortableOne) {
 // the whole workspace first, so a sum or a valence left behind would show here). A
 // workspace filled with garbage and marked so is cleared first.
 TEST(FastTangents, ReusedWorkspaceGivesTheFreshResult) {
-  std::vector<Mesh> meshes;
-  TorusParams p;
-  p.tessT = 50;
-  p.tessS = 100;
-  meshes.push_back(makeTorus(p));
-  meshes.push_back(sharedBoundaryMesh(9, 20000));
-  p.tessT = 20;
-  p.tessS = 40;
-  meshes.push_back(makeTorus(p));
-  meshes.push_back(boundaryMesh(7, 3000));
-  meshes.push_back(meshes[0]);
+  const std::vector<Mesh> meshes = {torusOf(50), sharedBoundaryMesh(9, 20000), torusOf(20), boundaryMesh(7, 3000), torusOf(50)};
   for (FastIsa isa : {FastIsa::kAuto, FastIsa::kPortable}) {
     FastVertexWorkspace work;
     for (std::size_t k = 0; k < meshes.size(); ++k) {
