@@ -5,6 +5,8 @@
 //   GSB_DISPLACE  move the vertex along its normal by the height map first
 //                 (lib/displace.glsl); the geometry stage then builds the frame and the
 //                 normal of the displaced triangle.
+//   GSB_PACKED_INPUTS  hand position and normal on with uv in two vec4 slots (SetupInPacked)
+//   GSB_CLIP_IN_GS     write no gl_Position: tangent_setup.geom computes it from the position
 #include "lib/shared_defs.glsl"  // texture units, attribute locations (shaders/shared.defs)
 #ifdef GSB_DISPLACE
 #include "lib/displace.glsl"
@@ -18,13 +20,22 @@ layout(location = kAttribTexcoord) in vec2 a_texcoord;
 
 uniform mat4 u_mvp;
 
+#ifdef GSB_PACKED_INPUTS
+out SetupInPacked {
+  vec4 positionU;  // position, uv.x
+  vec4 normalV;    // normal, uv.y
+} vs_packed;
+#else
 out SetupIn {
   vec3 position;
   vec3 normal;
   vec2 uv;
 } vs_out;
+#endif
 
+#ifndef GSB_CLIP_IN_GS
 invariant gl_Position;
+#endif
 
 void main() {
 #ifdef GSB_DISPLACE
@@ -35,12 +46,20 @@ void main() {
 #ifdef GSB_PLACE
   p = placedPosition(p);
 #endif
-  vs_out.position = p;
 #ifdef GSB_PLACE
-  vs_out.normal = placedNormal(a_normal);
+  vec3 n = placedNormal(a_normal);
 #else
-  vs_out.normal = a_normal;
+  vec3 n = a_normal;
 #endif
+#ifdef GSB_PACKED_INPUTS
+  vs_packed.positionU = vec4(p, a_texcoord.x);
+  vs_packed.normalV = vec4(n, a_texcoord.y);
+#else
+  vs_out.position = p;
+  vs_out.normal = n;
   vs_out.uv = a_texcoord;
+#endif
+#ifndef GSB_CLIP_IN_GS
   gl_Position = u_mvp * vec4(p, 1.0);
+#endif
 }

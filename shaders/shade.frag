@@ -13,6 +13,14 @@ in SetupIn {
 } fs_in;
 uniform vec3 u_eyePosObj;
 uniform vec3 u_lightPosObj[GSB_LIGHT_COUNT];
+#elif defined(GSB_PACKED_OUTPUTS)
+#include "lib/packed_shade_in.glsl"
+in ShadeInPacked {
+  vec4 slots[GSB_SHADE_SLOTS];
+#ifdef GSB_SHADOW
+  vec4 shadowCoord;
+#endif
+} fs_in;
 #else
 in ShadeIn {
   vec2 uv;
@@ -56,17 +64,24 @@ void main() {
   vec3 viewTs = toTangentSpace(frame, toEye);
   vec3 lightTs[GSB_LIGHT_COUNT];
   for (int k = 0; k < GSB_LIGHT_COUNT; ++k) lightTs[k] = toTangentSpace(frame, u_lightPosObj[k] - fs_in.position);
+  vec2 uv = fs_in.uv;
+#elif defined(GSB_PACKED_OUTPUTS)
+  vec2 uv;
+  vec3 viewTs;
+  vec3 lightTs[GSB_LIGHT_COUNT];
+  unpackShadeIn(fs_in.slots, uv, viewTs, lightTs);
 #else
+  vec2 uv = fs_in.uv;
   vec3 viewTs = fs_in.viewTs;
   vec3 lightTs[GSB_LIGHT_COUNT] = fs_in.lightTs;
 #endif
 #ifdef GSB_NORMAL_MAP
-  vec3 n = decodeNormal(texture(u_normalMap, fs_in.uv));
+  vec3 n = decodeNormal(texture(u_normalMap, uv));
 #else
   vec3 n = vec3(0.0, 0.0, 1.0);
 #endif
 #ifdef GSB_BASE_TEXTURE
-  vec3 base = texture(u_baseColor, fs_in.uv).rgb * u_baseTint;
+  vec3 base = texture(u_baseColor, uv).rgb * u_baseTint;
 #else
   vec3 base = u_baseTint;
 #endif

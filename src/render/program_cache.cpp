@@ -33,6 +33,14 @@ const char* faultName(Fault f) {
   return "?";
 }
 
+std::string gsStageName(std::uint32_t bits) {
+  std::string s;
+  for (const auto& [bit, name] :
+       {std::pair{kGsPackedOutputs, "packed-outputs"}, {kGsPackedInputs, "packed-inputs"}, {kGsClipInGs, "clip-in-gs"}})
+    if (bits & bit) s += (s.empty() ? "" : ",") + std::string(name);
+  return s;
+}
+
 std::string describeVariant(const VariantKey& key) {
   std::string s = setupName(key.setup);
   std::string f;
@@ -50,6 +58,7 @@ std::string describeVariant(const VariantKey& key) {
   add("lights=" + std::to_string(lightCountOf(key.features)));
   if (key.capture) add("capture");
   if (key.naive) add("naive");
+  if (key.gsStage) add(gsStageName(key.gsStage));
   if (key.fault != Fault::kNone) add(std::string("fault=") + faultName(key.fault));
   return s + " + " + f;
 }
@@ -87,6 +96,8 @@ std::vector<std::string> vertexDefines(const VariantKey& key) {
   if ((key.features & kFeaturePlacement) && (isGsSetup(key.setup) || key.setup == Setup::kShadowDepth)) d.push_back("GSB_PLACE");
   if (key.fault == Fault::kDisplaceNoHalfTexel) d.push_back("GSB_FAULT_DISPLACE_NO_HALF_TEXEL");
   if ((key.features & kFeatureShadow) && isAttributeSetup(key.setup)) d.push_back("GSB_SHADOW");
+  if (key.gsStage & kGsPackedInputs) d.push_back("GSB_PACKED_INPUTS");
+  if (key.gsStage & kGsClipInGs) d.push_back("GSB_CLIP_IN_GS");
   return d;
 }
 
@@ -96,6 +107,9 @@ std::vector<std::string> geometryDefines(const VariantKey& key) {
   if (key.features & kFeatureShadow) d.push_back("GSB_SHADOW");
   if (key.capture) d.push_back("GSB_CAPTURE");
   if (key.naive) d.push_back("GSB_NAIVE");
+  if (key.gsStage & kGsPackedOutputs) d.push_back("GSB_PACKED_OUTPUTS");
+  if (key.gsStage & kGsPackedInputs) d.push_back("GSB_PACKED_INPUTS");
+  if (key.gsStage & kGsClipInGs) d.push_back("GSB_CLIP_IN_GS");
   switch (key.fault) {
     case Fault::kNone: break;
     case Fault::kFlipBitangent: d.push_back("GSB_FAULT_FLIP_BITANGENT"); break;
@@ -116,6 +130,7 @@ std::vector<std::string> fragmentDefines(const VariantKey& key) {
   if (key.features & kFeatureShadow) d.push_back("GSB_SHADOW");
   if (key.setup == Setup::kDerivative) d.push_back("GSB_DERIVATIVE_FRAME");  // the frame is built in this stage
   if (key.naive) d.push_back("GSB_NAIVE");
+  if (key.gsStage & kGsPackedOutputs) d.push_back("GSB_PACKED_OUTPUTS");
   return d;
 }
 
@@ -164,6 +179,9 @@ const char* fragmentEntry(const VariantKey& key) {
 
 Result<const Program*> ProgramCache::get(const VariantKey& key) {
   if (auto it = programs_.find(key); it != programs_.end()) return &it->second;
+  if (key.gsStage && (!isGsSetup(key.setup) || (key.gsStage & ~std::uint32_t(kGsStageAll))))
+    return makeError(ErrorCode::kUsage,
+                     "variant '" + describeVariant(key) + "': geometry-stage interface bits on a setup without that stage");
   std::vector<StageSpec> stages;
   if (key.setup == Setup::kComputeFrames) stages.push_back({GL_COMPUTE_SHADER, "tangent_setup.comp", computeDefines(key)});
   else stages.push_back({GL_VERTEX_SHADER, vertexEntry(key), vertexDefines(key)});

@@ -88,7 +88,20 @@ enum class Fault : std::uint32_t {
   kDisplaceNoHalfTexel,  // displaced scenes: the height map sampled without GL's half-texel offset
 };
 const char* faultName(Fault f);
-const char* setupName(Setup s);  // "gs", "gs-kilgard", "up", "attribute", ...
+
+// Interface variants of the geometry-stage setups (gs, gs-kilgard, up), as bits of
+// VariantKey::gsStage: the same frames and the same pixels through a narrower interface
+// (benchmarks/gs_stage_bench.cpp measures them; docs/results.md, "The geometry stage's
+// variants"). Every other setup has gsStage 0.
+//   kGsPackedOutputs  ShadeIn's uv, viewTs and lightTs packed into the fewest vec4 slots
+//                     (lib/packed_shade_in.glsl): GSB_PACKED_OUTPUTS, geometry and fragment stages
+//   kGsPackedInputs   SetupIn's position, normal and uv as two vec4 slots: GSB_PACKED_INPUTS,
+//                     vertex and geometry stages
+//   kGsClipInGs       the geometry stage computes gl_Position from the position; the vertex
+//                     stage writes none: GSB_CLIP_IN_GS, vertex and geometry stages
+enum GsStageBits : std::uint32_t { kGsPackedOutputs = 1, kGsPackedInputs = 2, kGsClipInGs = 4, kGsStageAll = 7 };
+std::string gsStageName(std::uint32_t bits);  // "packed-outputs,packed-inputs", "" for none
+const char* setupName(Setup s);               // "gs", "gs-kilgard", "up", "attribute", ...
 // The define a geometry-stage setup's frame is built under (GSB_PATH_GS, GSB_PATH_GS_KILGARD,
 // GSB_PATH_UP: tangent_setup.geom and the debug views' geometry stages); any other setup aborts naming it.
 const char* geometryPathDefine(Setup s);
@@ -98,18 +111,20 @@ struct VariantKey {
   std::uint32_t features;  // kFeature* | lightCountBits(n)
   bool capture = false;    // geometry stage also writes its frames to transform feedback
   Fault fault = Fault::kNone;
-  bool naive = false;  // gs, gs-kilgard, cpu: the published text as written instead of the robust formulation
+  bool naive = false;         // gs, gs-kilgard, cpu: the published text as written instead of the robust formulation
+  std::uint32_t gsStage = 0;  // GsStageBits; geometry-stage setups only
   // Bit fields of packed(), low to high; each value is checked to fit its field below.
-  static constexpr int kFeatureBits = 16, kSetupBits = 4, kCaptureBits = 1, kFaultBits = 3, kNaiveBits = 1;
+  static constexpr int kFeatureBits = 16, kSetupBits = 4, kCaptureBits = 1, kFaultBits = 3, kNaiveBits = 1, kGsStageBits = 3;
   static constexpr int kSetupShift = kFeatureBits, kCaptureShift = kSetupShift + kSetupBits, kFaultShift = kCaptureShift + kCaptureBits,
-                       kNaiveShift = kFaultShift + kFaultBits;
+                       kNaiveShift = kFaultShift + kFaultBits, kGsStageShift = kNaiveShift + kNaiveBits;
   std::uint32_t packed() const {
     return features | (std::uint32_t(setup) << kSetupShift) | (std::uint32_t(capture) << kCaptureShift) |
-           (std::uint32_t(fault) << kFaultShift) | (std::uint32_t(naive) << kNaiveShift);
+           (std::uint32_t(fault) << kFaultShift) | (std::uint32_t(naive) << kNaiveShift) | (gsStage << kGsStageShift);
   }
   bool operator<(const VariantKey& o) const { return packed() < o.packed(); }
 };
-static_assert(VariantKey::kNaiveShift + VariantKey::kNaiveBits <= 32, "VariantKey::packed: fields exceed 32 bits");
+static_assert(VariantKey::kGsStageShift + VariantKey::kGsStageBits <= 32, "VariantKey::packed: fields exceed 32 bits");
+static_assert(kGsStageAll < (1u << VariantKey::kGsStageBits), "VariantKey::packed: the geometry-stage bits do not fit their field");
 static_assert((kFeaturePlacement | lightCountBits(kMaxLights)) < (1u << VariantKey::kFeatureBits) &&
                   kFeaturePlacement < (1u << kLightCountShift),
               "VariantKey::packed: the feature bits and the light count do not fit their field");

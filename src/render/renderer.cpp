@@ -53,6 +53,9 @@ Status setupAllowed(Path path, const SetupOptions& setup) {
     return makeError(ErrorCode::kUsage, "faults are injected into the gs path only, not '" + std::string(m.name) + "'");
   if (setup.formulation == Formulation::kNaive && !m.naive)
     return makeError(ErrorCode::kUsage, "method '" + std::string(m.name) + "' has no naive formulation (robust only)");
+  if (setup.gsStage && (m.stage != SetupStage::kGeometry || (setup.gsStage & ~std::uint32_t(kGsStageAll))))
+    return makeError(ErrorCode::kUsage,
+                     "geometry-stage interface variants apply to the geometry-stage methods only, not '" + std::string(m.name) + "'");
   return Status::ok();
 }
 

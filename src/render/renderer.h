@@ -41,6 +41,7 @@ struct SetupOptions {
   Formulation formulation = Formulation::kRobust;
   bool passthroughGs = false;  // cpu only: add a geometry stage that only re-emits (benchmark diagnostic)
   bool computeOnce = false;    // compute, tests only: never rerun the setup when the geometry changes (a stale buffer)
+  std::uint32_t gsStage = 0;   // geometry-stage paths only: interface variants (GsStageBits, render/program_cache.h)
 };
 
 class GpuMesh;
@@ -115,7 +116,7 @@ class Renderer {
   // The variant a (scene, path) pair uses.
   static VariantKey variantFor(const Scene& scene, Path path, const SetupOptions& setup = {}) {
     const Setup s = setup.passthroughGs && path == Path::kCpu ? Setup::kAttributePassthroughGs : setupOf(path);
-    return {s, scene.features, false, setup.fault, setup.formulation == Formulation::kNaive && method(path).naive};
+    return {s, scene.features, false, setup.fault, setup.formulation == Formulation::kNaive && method(path).naive, setup.gsStage};
   }
 
  private:

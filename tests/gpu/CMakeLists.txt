@@ -12,6 +12,7 @@ add_executable(gsbump_gpu_tests
   up_method_test.cpp
   twin_test.cpp
   compute_method_test.cpp
+  gs_stage_variant_test.cpp
   shared_defs_test.cpp
   export_capture_test.cpp
 )
