@@ -10,3 +10,9 @@ add_test(NAME benchmark.smoke COMMAND gsbump_benchmarks "--benchmark_filter=/102
 add_executable(gsbump_compute_bench compute_setup_bench.cpp)
 target_link_libraries(gsbump_compute_bench PRIVATE gsbump_gl gsbump_warnings)
 add_test(NAME benchmark.compute_smoke COMMAND gsbump_compute_bench --tess 16,8 --size 32 --rounds 1 --frames 1)
+# The geometry stage's interface variants and vertex order against gs, cpu and cpu-smooth
+# (docs/results.md, "The geometry stage's variants"); the smoke run proves it runs, that
+# every variant's pixels are gs's bit for bit (it exits 1 otherwise), and asserts no time.
+add_executable(gsbump_gs_stage_bench gs_stage_bench.cpp)
+target_link_libraries(gsbump_gs_stage_bench PRIVATE gsbump_gl gsbump_warnings)
+add_test(NAME benchmark.gs_stage_smoke COMMAND gsbump_gs_stage_bench --tess 16,8 --size 32 --rounds 1 --frames 1)
