@@ -103,13 +103,14 @@ bool appearsOnce(const std::string& text, const std::string& needle) {
 TEST(ShaderLibrary, IncludesAreExpandedOnceAndNumbered) {
   auto s = assembleStage("tangent_setup.geom", {"GSB_LIGHT_COUNT 1", "GSB_PATH_GS"});
   ASSERT_TRUE(s.isOk());
-  ASSERT_EQ(s->files.size(), 7u);
+  ASSERT_EQ(s->files.size(), 8u);
   EXPECT_EQ(s->files[0], "tangent_setup.geom");
   EXPECT_EQ(s->files[1], "lib/tangent_frame.glsl");
-  EXPECT_EQ(s->files[2], "lib/safe_math.glsl");       // included by tangent_frame.glsl
-  EXPECT_EQ(s->files[3], "lib/shared_defs.glsl");     // generated from shaders/shared.defs, included by safe_math.glsl
-  EXPECT_EQ(s->files[4], "lib/up_frame.glsl");        // its own include of tangent_frame.glsl is not expanded again
-  EXPECT_EQ(s->files[6], "lib/capture_record.glsl");  // generated too; also includes shared_defs.glsl
+  EXPECT_EQ(s->files[2], "lib/safe_math.glsl");        // included by tangent_frame.glsl
+  EXPECT_EQ(s->files[3], "lib/shared_defs.glsl");      // generated from shaders/shared.defs, included by safe_math.glsl
+  EXPECT_EQ(s->files[4], "lib/up_frame.glsl");         // its own include of tangent_frame.glsl is not expanded again
+  EXPECT_EQ(s->files[6], "lib/packed_shade_in.glsl");  // expanded under its #ifdef too; the GLSL preprocessor drops it
+  EXPECT_EQ(s->files[7], "lib/capture_record.glsl");   // generated too; also includes shared_defs.glsl
   EXPECT_TRUE(appearsOnce(s->joined(), "bool safeNormalize("));
   EXPECT_TRUE(appearsOnce(s->joined(), "const float kDegenerateEps ="));
   const std::string all = s->joined();
