@@ -175,6 +175,7 @@ add_library(gsbump_gl STATIC
   src/render/gl_program.cpp
   src/render/program_cache.cpp
   src/render/compute_setup.cpp
+  src/render/filled_buffer.cpp
   src/render/gl_debug.cpp
   src/render/renderer.cpp
   src/render/debug_views.cpp

@@ -30,7 +30,6 @@ layout(std430, binding = kBindingSetupVertices) readonly buffer SetupVertices { 
 layout(std430, binding = kBindingSetupIndices) readonly buffer SetupIndices { uint setupIndex[]; };
 layout(std430, binding = kBindingCornerVertices) writeonly buffer CornerVertices { float cornerVertex[]; };
 layout(std430, binding = kBindingCornerFlags) writeonly buffer CornerFlags { int cornerFlags[]; };
-layout(std430, binding = kBindingCornerIndices) writeonly buffer CornerIndices { uint cornerIndex[]; };
 #ifdef GSB_CAPTURE
 layout(std430, binding = kBindingComputeCapture) writeonly buffer ComputeCapture { float capture[]; };
 #endif
@@ -114,7 +113,6 @@ void main() {
     putVec3(at + uint(GSB_VERTEX_TANGENT), tangent.xyz);
     cornerVertex[at + uint(GSB_VERTEX_TANGENT) + 3u] = tangent.w;
     cornerFlags[k] = flags;
-    cornerIndex[k] = k;
 #ifdef GSB_CAPTURE
     FrameRows f = lengyelFrame(n, tangent);
     TangentSpaceOutputs o = tangentSpaceOutputs(f, p[i]);

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <map>
+#include <memory>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -17,28 +21,44 @@
 #include "core/tangent_frame.h"
 #include "core/torus.h"
 #include "render/compute_setup.h"
+#include "render/filled_buffer.h"
 #include "render/gl_program.h"
 #include "render/vertex_layout.h"
 
 namespace gsb {
 namespace {
 
-// One mesh as the path's vertex stage wants it.
+// One mesh as the path's vertex stage wants it: `vertexCount` records that `write` puts
+// straight into the vertex buffer (FilledBuffer), and the triangle indices, or none where
+// the mesh is de-indexed (corner k is vertex k, drawn as arrays). `held` keeps alive what
+// `write` and `indices` read beyond the scene: a CPU-displaced or placed surface, the
+// method's tangents.
 struct MeshUpload {
-  std::vector<Vertex> vertices;
-  std::vector<std::uint32_t> indices;
+  std::size_t vertexCount = 0;
+  std::function<void(Vertex* out, std::size_t begin, std::size_t end)> write;
+  std::span<const std::uint32_t> indices;
+  bool deindexed = false;
+  std::shared_ptr<const void> held;
+};
+
+// What an upload reads: the surface (the scene's own mesh or `scratch`) and its tangents.
+struct UploadSource {
+  Mesh scratch;
+  MethodTangents tangents;
 };
 
 // Visibility pass: de-indexed, the tangent slot carries (one-hot barycentric, triangle).
 MeshUpload visibilityMesh(const Mesh& m) {
   MeshUpload up;
-  for (std::size_t c = 0; c < m.indices.size(); ++c) {
-    const std::uint32_t v = m.indices[c];
-    glm::vec4 corner(0.0f, 0.0f, 0.0f, float(c / 3));
-    corner[int(c % 3)] = 1.0f;
-    up.vertices.push_back({m.positions[v], m.normals[v], m.texcoords[v], corner});
-    up.indices.push_back(std::uint32_t(c));
-  }
+  up.vertexCount = m.indices.size(), up.deindexed = true;
+  up.write = [&m](Vertex* out, std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c) {
+      const std::uint32_t v = m.indices[c];
+      glm::vec4 corner(0.0f, 0.0f, 0.0f, float(c / 3));
+      corner[int(c % 3)] = 1.0f;
+      out[c] = {m.positions[v], m.normals[v], m.texcoords[v], corner};
+    }
+  };
   return up;
 }
 
@@ -64,28 +84,31 @@ Status setupAllowed(Path path, const SetupOptions& setup) {
 // basis is a fixed rule.
 MeshUpload flatMesh(const Mesh& m) {
   MeshUpload up;
-  up.vertices.reserve(m.vertexCount());
-  for (std::size_t v = 0; v < m.vertexCount(); ++v) {
-    glm::vec3 n, b1, b2;
-    if (!safeNormalize(m.normals[v], n)) n = glm::vec3(0, 0, 1);
-    duffBasis(n, b1, b2);
-    up.vertices.push_back({m.positions[v], n, m.texcoords[v], glm::vec4(b1, 1.0f)});
-  }
-  up.indices = m.indices;
+  up.vertexCount = m.vertexCount(), up.indices = m.indices;
+  up.write = [&m](Vertex* out, std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v) {
+      glm::vec3 n, b1, b2;
+      if (!safeNormalize(m.normals[v], n)) n = glm::vec3(0, 0, 1);
+      duffBasis(n, b1, b2);
+      out[v] = {m.positions[v], n, m.texcoords[v], glm::vec4(b1, 1.0f)};
+    }
+  };
+  return up;
+}
+
+// The mesh's vertices without tangents (the slot zero), indexed.
+MeshUpload untangentedMesh(const Mesh& m) {
+  MeshUpload up;
+  up.vertexCount = m.vertexCount(), up.indices = m.indices;
+  up.write = [&m](Vertex* out, std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v) out[v] = {m.positions[v], m.normals[v], m.texcoords[v], glm::vec4(0)};
+  };
   return up;
 }
 
 // The scene's own mesh, indexed, without tangents: what the gs paths' vertex stage and the
 // compute method's setup read (they displace and place it themselves).
-MeshUpload ownMesh(const Scene& scene, const Draw& draw) {
-  const Mesh& own = scene.meshes[std::size_t(draw.mesh)];
-  MeshUpload up;
-  up.vertices.reserve(own.vertexCount());
-  for (std::size_t v = 0; v < own.vertexCount(); ++v)
-    up.vertices.push_back({own.positions[v], own.normals[v], own.texcoords[v], glm::vec4(0)});
-  up.indices = own.indices;
-  return up;
-}
+MeshUpload ownMesh(const Scene& scene, const Draw& draw) { return untangentedMesh(scene.meshes[std::size_t(draw.mesh)]); }
 
 // Whether the path's setup reads the height map on the GPU (the gs paths' vertex stage, the
 // compute method's setup).
@@ -93,72 +116,72 @@ bool displacesOnGpu(Path path) { return usesGeometryStage(path) || method(path).
 
 MeshUpload meshFor(const Scene& scene, const Draw& draw, Path path, Formulation formulation) {
   if (gpuSurface(path, draw)) return ownMesh(scene, draw);
-  Mesh scratch;
-  const Mesh& m = surfaceMesh(scene, draw, scratch);
-  if (!draw.bump) return flatMesh(m);
-  MeshUpload up;
-  if (method(path).upload == Upload::kIndexedNoTangent) {  // the derivative path: the frame is built per pixel
-    for (std::size_t v = 0; v < m.vertexCount(); ++v) up.vertices.push_back({m.positions[v], m.normals[v], m.texcoords[v], glm::vec4(0)});
-    up.indices = m.indices;
-    return up;
-  }
+  auto source = std::make_shared<UploadSource>();
+  const Mesh& m = surfaceMesh(scene, draw, source->scratch);
+  MeshUpload up = !draw.bump ? flatMesh(m) : untangentedMesh(m);
+  up.held = source;
+  if (!draw.bump || method(path).upload == Upload::kIndexedNoTangent) return up;  // the derivative path: the frame is built per pixel
   // The method's CPU generator (its row's upload). Per corner: de-indexed, every triangle
   // corner carries its own triangle's frame and the normal that frame was built around.
   Result<MethodTangents> t = attributeTangents(method(path), m, formulation, scene.torus ? &*scene.torus : nullptr);
   if (!t.isOk()) unsupportedCombination("meshFor: " + t.status().message + " (pathAvailable admits no such scene)");
-  const MethodTangents& mt = t.value();
-  const std::size_t count = mt.perCorner ? m.indices.size() : m.vertexCount();
-  up.vertices.reserve(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::uint32_t v = mt.perCorner ? m.indices[k] : std::uint32_t(k);
-    up.vertices.push_back({m.positions[v], mt.normals.empty() ? m.normals[v] : mt.normals[k], m.texcoords[v], mt.tangents[k]});
-  }
-  if (mt.perCorner)
-    for (std::size_t c = 0; c < count; ++c) up.indices.push_back(std::uint32_t(c));
-  else up.indices = m.indices;
+  source->tangents = std::move(t.value());
+  const MethodTangents& mt = source->tangents;
+  up.deindexed = mt.perCorner;
+  up.vertexCount = mt.perCorner ? m.indices.size() : m.vertexCount();
+  if (mt.perCorner) up.indices = {};
+  up.write = [&m, &mt](Vertex* out, std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::uint32_t v = mt.perCorner ? m.indices[k] : std::uint32_t(k);
+      out[k] = {m.positions[v], mt.normals.empty() ? m.normals[v] : mt.normals[k], m.texcoords[v], mt.tangents[k]};
+    }
+  };
   return up;
+}
+
+// The mesh's vertex buffer, written in place.
+FilledBuffer vertexBuffer(const MeshUpload& up, BufferStore store) {
+  return FilledBuffer(
+      up.vertexCount, sizeof(Vertex),
+      [&up](void* out, std::size_t begin, std::size_t end) { up.write(static_cast<Vertex*>(out), begin, end); }, store);
+}
+
+FilledBuffer indexBuffer(std::span<const std::uint32_t> indices, BufferStore store) {
+  return filledBuffer<std::uint32_t>(
+      indices.size(), [indices](std::size_t k) { return indices[k]; }, store);
 }
 
 }  // namespace
 
 class GpuMesh {
  public:
-  GpuMesh(const MeshUpload& up, bool withTangent) : count_(GLsizei(up.indices.size())) {
-    glCreateBuffers(1, &vbo_);
-    glCreateBuffers(1, &ibo_);
-    glNamedBufferStorage(vbo_, GLsizeiptr(up.vertices.size() * sizeof(Vertex)), up.vertices.data(), 0);
-    glNamedBufferStorage(ibo_, GLsizeiptr(up.indices.size() * sizeof(std::uint32_t)), up.indices.data(), 0);
-    setLayout(withTangent);
+  // Indexed where `up` has indices, else drawn as arrays (corner k is vertex k).
+  GpuMesh(const MeshUpload& up, bool withTangent)
+      : count_(GLsizei(up.deindexed ? up.vertexCount : up.indices.size())), store_(contextBufferStore()), vbo_(vertexBuffer(up, store_)) {
+    if (!up.deindexed) ibo_.emplace(indexBuffer(up.indices, store_));
+    setLayout(vbo_->id(), ibo_ ? ibo_->id() : 0, withTangent);
   }
-  // Draws `vbo` (Vertex records) through `ibo` (`count` indices), buffers it does not own:
-  // the compute method's, written by its setup (render/compute_setup.h).
-  GpuMesh(GLuint vbo, GLuint ibo, std::size_t count, bool withTangent) : vbo_(vbo), ibo_(ibo), count_(GLsizei(count)), owns_(false) {
-    setLayout(withTangent);
-  }
-  ~GpuMesh() {
-    glDeleteVertexArrays(1, &vao_);
-    if (owns_) {
-      glDeleteBuffers(1, &vbo_);
-      glDeleteBuffers(1, &ibo_);
-    }
-  }
+  // Draws `vbo` (Vertex records, `count` of them, as arrays), a buffer it does not own: the
+  // compute method's, written by its setup (render/compute_setup.h).
+  GpuMesh(GLuint vbo, std::size_t count, bool withTangent) : count_(GLsizei(count)) { setLayout(vbo, 0, withTangent); }
+  ~GpuMesh() { glDeleteVertexArrays(1, &vao_); }
   GpuMesh(const GpuMesh&) = delete;
   GpuMesh& operator=(const GpuMesh&) = delete;
-  void draw() const {
-    glBindVertexArray(vao_);
-    glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
-  }
+  void draw() const { drawTriangles(0, std::size_t(count_) / 3); }
   void drawTriangles(std::size_t first, std::size_t count) const {
     glBindVertexArray(vao_);
-    glDrawElements(GL_TRIANGLES, GLsizei(3 * count), GL_UNSIGNED_INT, reinterpret_cast<const void*>(3 * first * sizeof(std::uint32_t)));
+    if (indexed_)
+      glDrawElements(GL_TRIANGLES, GLsizei(3 * count), GL_UNSIGNED_INT, reinterpret_cast<const void*>(3 * first * sizeof(std::uint32_t)));
+    else glDrawArrays(GL_TRIANGLES, GLint(3 * first), GLsizei(3 * count));
   }
 
  private:
-  void setLayout(bool withTangent) {
+  void setLayout(GLuint vbo, GLuint ibo, bool withTangent) {
     glCreateVertexArrays(1, &vao_);
     const GLuint vao = vao_;
-    glVertexArrayVertexBuffer(vao, 0, vbo_, 0, sizeof(Vertex));
-    glVertexArrayElementBuffer(vao, ibo_);
+    glVertexArrayVertexBuffer(vao, 0, vbo, 0, sizeof(Vertex));
+    indexed_ = ibo != 0;
+    if (indexed_) glVertexArrayElementBuffer(vao, ibo);
     const auto attrib = [&](GLuint loc, GLint n, std::size_t offset, bool on) {
       if (on) {
         glEnableVertexArrayAttrib(vao, loc);
@@ -173,9 +196,11 @@ class GpuMesh {
     attrib(kAttribTexcoord, 2, offsetof(Vertex, texcoord), true);
     attrib(kAttribTangent, 4, offsetof(Vertex, tangent), withTangent);
   }
-  GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
   GLsizei count_;
-  bool owns_ = true;
+  BufferStore store_ = BufferStore::kMapped;
+  std::optional<FilledBuffer> vbo_, ibo_;  // none where the buffers are another's (compute)
+  GLuint vao_ = 0;
+  bool indexed_ = false;
 };
 
 class GpuTexture {
@@ -382,8 +407,9 @@ struct ComputedDraw {
   GeometryKey ranWith;
   std::size_t runs = 0;
   ComputedDraw(const MeshUpload& own, const Scene& scene, const Draw& d)
-      : setup(own.vertices, own.indices),
-        mesh(setup.cornerVertices(), setup.cornerIndices(), setup.cornerCount(), true),
+      : setup(vertexBuffer(own, contextBufferStore()), indexBuffer(own.indices, contextBufferStore()), own.indices.size(),
+              contextBufferStore()),
+        mesh(setup.cornerVertices(), setup.cornerCount(), true),
         ranWith(scene, d) {}
   // Runs `p` (kComputeFrames) for the draw; the height map, where displaced, is bound by the caller.
   void run(const Program& p, const Scene& scene, const Draw& d, GLuint capture = 0) {
@@ -574,6 +600,8 @@ Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path
   glFinish();
   const auto start = std::chrono::steady_clock::now();
   i.textures = std::make_unique<SceneTextures>(scene, displacesOnGpu(path));
+  glFinish();
+  pass->sharedMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const bool compute = method(path).stage == SetupStage::kCompute;
   if (compute) {
     Result<const Program*> cp = programs_.get(computeKey(scene, setup, false));

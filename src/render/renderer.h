@@ -5,11 +5,12 @@
 //
 // Data flow per path (docs/architecture.md):
 //   gs, gs-kilgard : indexed P,N,uv -> passthrough.vert -> tangent_setup.geom -> shade.frag
-//   cpu            : per-corner P,N,uv,tangent (cornerTangents) -> attrib_tangent.vert -> shade.frag
+//   cpu            : per-corner P,N,uv,tangent (fastCornerTangents), drawn as arrays -> attrib_tangent.vert -> shade.frag
 //   cpu-smooth     : indexed P,N,uv,tangent (smoothVertexTangents) -> same
 //   analytic       : indexed P,N,uv,tangent (torusAnalyticTangents) -> same
 //   compute        : indexed P,N,uv -> tangent_setup.comp (once; again when the displacement or
-//                    placement changes) -> per-corner P,N,uv,tangent buffer -> attrib_tangent.vert -> same
+//                    placement changes) -> per-corner P,N,uv,tangent buffer, drawn as arrays -> attrib_tangent.vert -> same
+// Every vertex and index buffer the CPU fills is written in place (render/filled_buffer.h).
 #pragma once
 
 #include <functional>
@@ -60,6 +61,7 @@ class PreparedPass {
   double timedDraw() const;  // glFinish, draw, glFinish: wall milliseconds of one frame
   ImageF read() const;       // the target's pixels, row 0 = bottom
   double setupMs = 0;        // CPU frame work (tangents for the attribute paths) + upload, glFinish to glFinish
+  double sharedMs = 0;       // within setupMs: what every method's prepare does alike (the scene's textures), glFinish to glFinish
   double computeMs = 0;      // compute: its setup's first run over every draw, glFinish to glFinish (within setupMs)
   // compute: how often its setup has run, over all draws (one per draw after prepare;
   // draw() runs a draw's again when the scene's displacement or the draw's placement changed).
