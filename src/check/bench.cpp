@@ -214,7 +214,7 @@ Result<BenchResult> runBench(Renderer& renderer, const BenchOptions& o) {
       for (const Mesh& mesh : plain.meshes) row.triangles += mesh.triangleCount() * 1;
       row.triangles *= plain.draws.size();
       row.pixels = std::size_t(cfg.width) * std::size_t(cfg.height);
-      row.setupMs = passes[i]->setupMs;
+      row.setupMs = passes[i]->setupMs, row.sharedSetupMs = passes[i]->sharedMs;
       const MedianInterval frame = medianInterval(t.ms[i]);
       row.frameMsMedian = frame.median, row.frameMsCiLow = frame.low, row.frameMsCiHigh = frame.high;
       row.frameMsMin = *std::min_element(t.ms[i].begin(), t.ms[i].end());
@@ -250,25 +250,27 @@ std::string num(double v, const char* fmt = "%.4g") {
 std::string benchCsv(const std::vector<BenchRow>& rows) {
   std::string s =
       "method,scene,tess,triangles,pixels,setup_ms,frame_ms_median,frame_ms_min,frame_ms_max,runs,"
-      "tangent_err_mean_deg,tangent_err_max_deg,shade_rmse,shade_max,reference,frame_ms_ci_low,frame_ms_ci_high,load1\n";
+      "tangent_err_mean_deg,tangent_err_max_deg,shade_rmse,shade_max,reference,frame_ms_ci_low,frame_ms_ci_high,load1,shared_setup_ms\n";
   for (const BenchRow& r : rows)
     s += r.method + "," + r.scene + "," + tessText(r.tess) + "," + std::to_string(r.triangles) + "," + std::to_string(r.pixels) + "," +
          num(r.setupMs) + "," + num(r.frameMsMedian) + "," + num(r.frameMsMin) + "," + num(r.frameMsMax) + "," + std::to_string(r.runs) +
          "," + num(r.tangentErrMeanDeg) + "," + num(r.tangentErrMaxDeg) + "," + num(r.shadeRmse) + "," + num(r.shadeMax) + "," +
-         r.reference + "," + num(r.frameMsCiLow) + "," + num(r.frameMsCiHigh) + "," + num(r.load1, "%.2f") + "\n";
+         r.reference + "," + num(r.frameMsCiLow) + "," + num(r.frameMsCiHigh) + "," + num(r.load1, "%.2f") + "," + num(r.sharedSetupMs) +
+         "\n";
   return s;
 }
 
 std::string benchTable(const std::vector<BenchRow>& rows) {
   char line[400];
-  std::snprintf(line, sizeof line, "%-12s %-11s %-9s %9s %9s %10s %10s %21s %6s %11s %11s %10s %10s\n", "method", "scene", "tess",
-                "triangles", "pixels", "setup_ms", "frame_ms", "frame_ms 95%", "rounds", "tan_mean°", "tan_max°", "rmse", "max_err");
+  std::snprintf(line, sizeof line, "%-12s %-11s %-9s %9s %9s %10s %10s %10s %21s %6s %11s %11s %10s %10s\n", "method", "scene", "tess",
+                "triangles", "pixels", "setup_ms", "shared_ms", "frame_ms", "frame_ms 95%", "rounds", "tan_mean°", "tan_max°", "rmse",
+                "max_err");
   std::string s = line;
   for (const BenchRow& r : rows) {
     char ci[64] = "-";
     if (!std::isnan(r.frameMsCiLow)) std::snprintf(ci, sizeof ci, "[%.3f, %.3f]", r.frameMsCiLow, r.frameMsCiHigh);
-    std::snprintf(line, sizeof line, "%-12s %-11s %-9s %9zu %9zu %10.3f %10.3f %21s %6d %11s %11s %10.3e %10.3e\n", r.method.c_str(),
-                  r.scene.c_str(), tessText(r.tess).c_str(), r.triangles, r.pixels, r.setupMs, r.frameMsMedian, ci, r.runs,
+    std::snprintf(line, sizeof line, "%-12s %-11s %-9s %9zu %9zu %10.3f %10.3f %10.3f %21s %6d %11s %11s %10.3e %10.3e\n", r.method.c_str(),
+                  r.scene.c_str(), tessText(r.tess).c_str(), r.triangles, r.pixels, r.setupMs, r.sharedSetupMs, r.frameMsMedian, ci, r.runs,
                   std::isnan(r.tangentErrMeanDeg) ? "-" : num(r.tangentErrMeanDeg, "%.3e").c_str(),
                   std::isnan(r.tangentErrMaxDeg) ? "-" : num(r.tangentErrMaxDeg, "%.3e").c_str(), r.shadeRmse, r.shadeMax);
     s += line;

@@ -45,7 +45,8 @@ struct BenchRow {
   std::string method, scene, reference;  // reference: "analytic" (torus) or "lengyel-double"
   glm::ivec2 tess{0, 0};
   std::size_t triangles = 0, pixels = 0;
-  double setupMs = 0;
+  double setupMs = 0;        // PreparedPass::setupMs
+  double sharedSetupMs = 0;  // the part of it every method does alike (PreparedPass::sharedMs); the method's own is the rest
   double frameMsMedian = 0, frameMsMin = 0, frameMsMax = 0;
   double frameMsCiLow = NAN, frameMsCiHigh = NAN;          // 95% interval of the median (NaN: under 6 rounds)
   int runs = 0;                                            // rounds timed
