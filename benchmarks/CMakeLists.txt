@@ -16,3 +16,8 @@ add_test(NAME benchmark.compute_smoke COMMAND gsbump_compute_bench --tess 16,8 -
 add_executable(gsbump_gs_stage_bench gs_stage_bench.cpp)
 target_link_libraries(gsbump_gs_stage_bench PRIVATE gsbump_gl gsbump_warnings)
 add_test(NAME benchmark.gs_stage_smoke COMMAND gsbump_gs_stage_bench --tess 16,8 --size 32 --rounds 1 --frames 1)
+# Where a pass's setup goes (docs/results.md, "Setup at 1M triangles, where the time goes");
+# the smoke run proves it runs and asserts no time.
+add_executable(gsbump_setup_bench setup_cost_bench.cpp)
+target_link_libraries(gsbump_setup_bench PRIVATE gsbump_gl gsbump_warnings)
+add_test(NAME benchmark.setup_smoke COMMAND gsbump_setup_bench --tess 16,8 --size 32 --rounds 1)

@@ -20,6 +20,7 @@
 #include "core/scene.h"
 #include "platform/context.h"
 #include "render/renderer.h"
+#include "torus_bench_args.h"
 
 namespace {
 
@@ -51,18 +52,7 @@ Interval medianInterval(std::vector<double> v) {
   return {v[std::size_t(k - 1)], v[std::size_t(n - k)]};
 }
 
-[[noreturn]] void usage(const std::string& what) {
-  std::fprintf(stderr, "gsbump_compute_bench: %s\n", what.c_str());
-  std::exit(2);
-}
-
-int intArg(const char* s, int lo, int hi, const char* name) {
-  char* end = nullptr;
-  const long v = std::strtol(s, &end, 10);
-  if (!*s || (*end && *end != ',') || v < lo || v > hi)
-    usage(std::string(name) + ": expected an integer " + std::to_string(lo) + ".." + std::to_string(hi));
-  return int(v);
-}
+[[noreturn]] void usage(const std::string& what) { gsb::benchUsage("gsbump_compute_bench", what); }
 
 void print(const char* what, const std::vector<double>& v, const char* unit) {
   const Interval i = medianInterval(v);
@@ -72,26 +62,9 @@ void print(const char* what, const std::vector<double>& v, const char* unit) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int tessS = 1024, tessT = 512, size = 256, rounds = 9, frames = 5;
-  gsb::Backend backend = gsb::Backend::kEgl;
-  for (int a = 1; a < argc; ++a) {
-    const std::string o = argv[a];
-    if (a + 1 >= argc) usage("'" + o + "' needs a value");
-    const char* v = argv[++a];
-    if (o == "--tess") {
-      tessS = intArg(v, 3, 4096, "--tess S");
-      const char* comma = std::strchr(v, ',');
-      if (!comma) usage("--tess: expected S,T");
-      tessT = intArg(comma + 1, 3, 4096, "--tess T");
-    } else if (o == "--size") size = intArg(v, 1, 4096, "--size");
-    else if (o == "--rounds") rounds = intArg(v, 1, 1000, "--rounds");
-    else if (o == "--frames") frames = intArg(v, 1, 1000, "--frames");
-    else if (o == "--backend") {
-      if (std::string(v) == "osmesa") backend = gsb::Backend::kOsmesa;
-      else if (std::string(v) != "egl") usage("--backend: expected egl or osmesa");
-    } else usage("unknown option '" + o + "'");
-  }
-  auto ctx = gsb::createContext({backend, false});
+  const gsb::TorusBenchArgs args = gsb::parseTorusBenchArgs(argc, argv, "gsbump_compute_bench", {}, true);
+  const int tessS = args.tessS, tessT = args.tessT, size = args.size, rounds = args.rounds, frames = args.frames;
+  auto ctx = gsb::createContext({args.backend, false});
   if (!ctx.isOk()) usage(ctx.status().message);
   auto renderer = gsb::Renderer::create(ctx.value()->getProcAddress(), false);
   if (!renderer.isOk()) usage(renderer.status().message);
