@@ -53,7 +53,9 @@ TEST_F(FilledBufferTest, HoldsTheCornerRecordsInEveryStoreAndOnEitherThreadCount
     const Mesh& m = s.meshes[0];
     const MethodTangents mt = attributeTangents(method(Path::kCpu), m, Formulation::kRobust, nullptr).value();
     const std::vector<Vertex> expected = cornerRecords(m, mt);
-    if (tess.x == 256) ASSERT_GE(expected.size() * sizeof(Vertex), FilledBuffer::kThreadedBytes) << "the large mesh must be split";
+    if (tess.x == 256) {
+      ASSERT_GE(expected.size() * sizeof(Vertex), FilledBuffer::kThreadedBytes) << "the large mesh must be split";
+    }
     for (BufferStore store : {BufferStore::kMapped, contextBufferStore()})
       for (unsigned threads : {1u, 2u}) {
         const FilledBuffer b = filledBuffer<Vertex>(
