@@ -32,10 +32,11 @@ layout(std430, binding = kBindingCornerVertices) writeonly buffer CornerVertices
 layout(std430, binding = kBindingCornerFlags) writeonly buffer CornerFlags { int cornerFlags[]; };
 #ifdef GSB_CAPTURE
 layout(std430, binding = kBindingComputeCapture) writeonly buffer ComputeCapture { float capture[]; };
+uniform uint u_captureFirstTriangle;  // the capture buffer holds the records from this triangle on
 #endif
 
 uniform uint u_firstTriangle;  // of this dispatch
-uniform uint u_triangleCount;  // of the draw
+uniform uint u_triangleCount;  // one past the last triangle of this run (the draw's count for a whole run)
 
 vec3 vertexVec3(uint v, int at) {
   uint i = v * uint(GSB_VERTEX_FLOATS) + uint(at);
@@ -116,7 +117,7 @@ void main() {
 #ifdef GSB_CAPTURE
     FrameRows f = lengyelFrame(n, tangent);
     TangentSpaceOutputs o = tangentSpaceOutputs(f, p[i]);
-    uint r = k * uint(GSB_CAPTURE_FLOATS);
+    uint r = (k - 3u * u_captureFirstTriangle) * uint(GSB_CAPTURE_FLOATS);
     captureVec3(r + uint(GSB_CAPTURE_T), f.t);
     captureVec3(r + uint(GSB_CAPTURE_B), f.b);
     captureVec3(r + uint(GSB_CAPTURE_N), f.n);

@@ -14,7 +14,8 @@ ComputeSetup::ComputeSetup(FilledBuffer vertices, FilledBuffer indices, std::siz
       cornerVertices_(cornerCount(), sizeof(Vertex), nullptr, store),
       cornerFlags_(cornerCount(), sizeof(std::int32_t), nullptr, store) {}
 
-void ComputeSetup::run(const Program& p, GLuint capture) const {
+void ComputeSetup::run(const Program& p, GLuint capture, std::size_t first, std::size_t count) const {
+  const std::size_t begin = std::min(first, triangles_), end = begin + std::min(count, triangles_ - begin);
   const std::pair<GLuint, GLuint> bound[] = {{kBindingSetupVertices, vertices_.id()},
                                              {kBindingSetupIndices, indices_.id()},
                                              {kBindingCornerVertices, cornerVertices_.id()},
@@ -22,12 +23,13 @@ void ComputeSetup::run(const Program& p, GLuint capture) const {
                                              {kBindingComputeCapture, capture}};
   for (const auto& [binding, buffer] : bound)
     if (buffer) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, buffer);
-  glUniform1ui(p.uniform("u_triangleCount"), GLuint(triangles_));
+  glUniform1ui(p.uniform("u_triangleCount"), GLuint(end));
+  if (GLint loc = p.uniform("u_captureFirstTriangle"); loc >= 0) glUniform1ui(loc, GLuint(begin));
   const std::size_t perDispatch = std::size_t(kGroupSize) * kMaxGroups;
-  for (std::size_t first = 0; first < triangles_; first += perDispatch) {
-    const std::size_t count = std::min(perDispatch, triangles_ - first);
-    glUniform1ui(p.uniform("u_firstTriangle"), GLuint(first));
-    glDispatchCompute(GLuint((count + kGroupSize - 1) / kGroupSize), 1, 1);
+  for (std::size_t at = begin; at < end; at += perDispatch) {
+    const std::size_t n = std::min(perDispatch, end - at);
+    glUniform1ui(p.uniform("u_firstTriangle"), GLuint(at));
+    glDispatchCompute(GLuint((n + kGroupSize - 1) / kGroupSize), 1, 1);
   }
   glMemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
   for (const auto& [binding, buffer] : bound)

@@ -33,10 +33,12 @@ class ComputeSetup {
   ComputeSetup& operator=(const ComputeSetup&) = delete;
 
   // Runs `p` (a kComputeFrames program, current, its surface and capture uniforms set by
-  // the caller) over every triangle, in dispatches of at most kMaxGroups groups, and
-  // orders the writes before vertex and buffer reads. `capture`: a buffer of
-  // corners() * the capture record's floats, bound when the program captures.
-  void run(const Program& p, GLuint capture = 0) const;
+  // the caller) over the triangles [first, first + count) (clamped to the mesh; by default
+  // every one), in dispatches of at most kMaxGroups groups, and orders the writes before
+  // vertex and buffer reads. `capture`: when the program captures, a buffer of at least
+  // 3 * count * the capture record's floats, whose first record is triangle `first`'s
+  // first corner (so a capture can be taken in chunks of a small buffer).
+  void run(const Program& p, GLuint capture = 0, std::size_t first = 0, std::size_t count = SIZE_MAX) const;
   std::size_t triangles() const { return triangles_; }
   std::size_t cornerCount() const { return 3 * triangles_; }
   GLuint cornerVertices() const { return cornerVertices_.id(); }

@@ -401,6 +401,10 @@ struct GeometryKey {
 
 // One draw of the compute method: its setup, the mesh that draws the setup's buffers as the
 // cpu path's, and the geometry the setup last ran with.
+// Triangles per chunk of a frame capture (streamCapture, streamComputed): the record
+// buffer stays small on million-triangle meshes (65,536 * 3 corners * the record's floats).
+constexpr std::size_t kCaptureChunk = 65536;
+
 struct ComputedDraw {
   ComputeSetup setup;
   GpuMesh mesh;
@@ -412,13 +416,14 @@ struct ComputedDraw {
         mesh(setup.cornerVertices(), setup.cornerCount(), true),
         ranWith(scene, d) {}
   // Runs `p` (kComputeFrames) for the draw; the height map, where displaced, is bound by the caller.
-  void run(const Program& p, const Scene& scene, const Draw& d, GLuint capture = 0) {
+  // `capture`, `first`, `count`: ComputeSetup::run's.
+  void run(const Program& p, const Scene& scene, const Draw& d, GLuint capture = 0, std::size_t first = 0, std::size_t count = SIZE_MAX) {
     glUseProgram(p.id);
     setSurfaceUniforms(p, scene, d, true);
     const ObjectSpacePoints pts = objectSpacePoints(scene, d);  // for the capture record's view and light vectors
     setVec3(p.uniform("u_eyePosObj"), pts.eye);
     if (GLint loc = p.uniform("u_lightPosObj"); loc >= 0) glUniform3fv(loc, GLsizei(scene.lights.size()), glm::value_ptr(pts.lights[0]));
-    setup.run(p, capture);
+    setup.run(p, capture, first, count);
     ranWith = GeometryKey(scene, d);
     ++runs;
   }
@@ -749,7 +754,7 @@ Status Renderer::streamCapture(const Scene& scene, Path path, const CaptureSink&
     textures.bind(d.material);
     // Captured in chunks, so that the feedback buffer stays small on million-triangle
     // meshes; each chunk is handed to the sink from a mapping of the buffer, not a copy.
-    constexpr std::size_t kChunk = 65536;
+    constexpr std::size_t kChunk = kCaptureChunk;
     const std::size_t chunkTris = std::min(kChunk, m.triangleCount());
     GLuint buffer = 0;
     glCreateBuffers(1, &buffer);
@@ -807,16 +812,20 @@ Status Renderer::streamComputed(const Scene& scene, const SetupOptions& setup, c
     const Draw& d = scene.draws[di];
     if (!d.bump) continue;  // no setup for it: nothing to capture
     ComputedDraw cd(ownMesh(scene, d), scene, d);
-    const std::size_t corners = cd.setup.cornerCount();
+    // In chunks of kCaptureChunk triangles, as the geometry stage's capture: one small
+    // record buffer, each chunk handed to the sink from a mapping of it.
+    const std::size_t triangles = cd.setup.triangles();
+    const std::size_t chunkTris = std::min(kCaptureChunk, triangles);
     GLuint buffer = 0;
     glCreateBuffers(1, &buffer);
-    glNamedBufferStorage(buffer, GLsizeiptr(std::max<std::size_t>(corners, 1) * floats * sizeof(float)), nullptr, GL_MAP_READ_BIT);
+    glNamedBufferStorage(buffer, GLsizeiptr(std::max<std::size_t>(3 * chunkTris, 1) * floats * sizeof(float)), nullptr, GL_MAP_READ_BIT);
     textures.bind(d.material);
-    cd.run(*prog.value(), scene, d, buffer);
-    if (corners) {
+    for (std::size_t first = 0; first < triangles && status; first += kCaptureChunk) {
+      const std::size_t count = std::min(kCaptureChunk, triangles - first);
+      cd.run(*prog.value(), scene, d, buffer, first, count);
       const auto* records = static_cast<const float*>(
-          glMapNamedBufferRange(buffer, 0, GLsizeiptr(corners * floats * sizeof(float)), GL_MAP_READ_BIT));
-      status = records ? sink(di, 0, records, corners)
+          glMapNamedBufferRange(buffer, 0, GLsizeiptr(3 * count * floats * sizeof(float)), GL_MAP_READ_BIT));
+      status = records ? sink(di, 3 * first, records, 3 * count)
                        : makeError(ErrorCode::kGlError, "frame capture: the record buffer could not be mapped");
       if (records) glUnmapNamedBuffer(buffer);
     }

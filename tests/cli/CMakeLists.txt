@@ -13,7 +13,7 @@ if(NOT GSBUMP_SANITIZE)
     add_test(NAME cli.mesh_memory_nodes_${path} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mesh_memory_test.py $<TARGET_FILE:gsbump> osmesa ${path} nodes)
   endforeach()
   # Peak RSS of `tangents` writing a GLB of a 180,000-triangle grid (limit derived in the script).
-  foreach(method cpu cpu-smooth gs mikktspace)
+  foreach(method cpu cpu-smooth gs mikktspace compute)
     add_test(NAME cli.export_memory_${method} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/export_memory_test.py $<TARGET_FILE:gsbump> osmesa ${method})
   endforeach()
 endif()

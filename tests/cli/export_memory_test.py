@@ -13,7 +13,7 @@ the input's vertex and index bytes B, its corner count C and the written GLB's s
     limit = baseline + 5 * B + 20 * C + W + 2.6 * G
 
 `baseline` is the peak RSS of the same export of a one-quad grid (the program, and for the
-geometry-stage methods the GL driver). What is held at once: the input at most 5 times (the
+methods set up in GL the driver). What is held at once: the input at most 5 times (the
 loaded asset, the flattened asset and its placed meshes; for the geometry-stage methods
 also the scene built for the capture and its meshes), the method's tangents and flags (20
 bytes a corner), the method's working memory W, the copy being written (its vertex arrays
@@ -23,7 +23,9 @@ gs, gs-kilgard and up, which stream the capture (Renderer::streamCapture) and ke
 the tangent, sign and flags, the draw's upload (the renderer's vertex and index arrays and
 the driver's copy of them, at most 2 * B) and the one feedback buffer of the renderer's
 capture chunk (65,536 triangles, 3 corners each, a record of at most 28 floats: the
-layout of shaders/shared.defs with kMaxLights = 4, core/scene.h); 0 for the others.
+layout of shaders/shared.defs with kMaxLights = 4, core/scene.h); for compute, which streams
+its capture in the same chunks, the same plus the per-corner buffers its setup writes (a
+48-byte vertex record and a 4-byte flag a corner); 0 for the others.
 The time is printed, not asserted (it depends on the machine's load, printed with it).
 
 --gltf-transform CLI also runs `node CLI tangents IN OUT` (npm @gltf-transform/cli,
@@ -38,6 +40,8 @@ from mesh_memory_test import grid_glb  # noqa: E402
 CAPTURE_CHUNK = 65536  # triangles (Renderer::streamCapture)
 RECORD_BYTES = 28 * 4  # the capture record with kMaxLights = 4 lights (shaders/shared.defs)
 GEOMETRY_STAGE = ("gs", "gs-kilgard", "up")
+GPU_SETUP = GEOMETRY_STAGE + ("compute",)  # the methods whose frames come from a GL context
+CORNER_RECORD_BYTES = 48 + 4  # compute's per-corner vertex record and flags (render/vertex_layout.h)
 
 
 def measure(args):
@@ -61,7 +65,7 @@ def main():
     open(mesh, "wb").write(glb)
     tiny = os.path.join(work, "tiny.glb")
     open(tiny, "wb").write(grid_glb(1)[0])
-    extra = ["--backend", backend] if method in GEOMETRY_STAGE else []
+    extra = ["--backend", backend] if method in GPU_SETUP else []
     rc, base, *_ = measure([gsbump, "tangents", tiny, "--method", method, "--out", os.path.join(work, "tiny-out.glb")] + extra)
     assert rc == 0, "the one-quad export failed"
     out = os.path.join(work, "out.glb")
@@ -73,7 +77,8 @@ def main():
         print("FAIL: a CSV was written without --csv")
         return 1
     g = os.path.getsize(out)
-    work_bytes = 2 * in_bytes + 3 * CAPTURE_CHUNK * RECORD_BYTES if method in GEOMETRY_STAGE else 120 * triangles if method == "mikktspace" else 0
+    work_bytes = (2 * in_bytes + 3 * CAPTURE_CHUNK * RECORD_BYTES + (CORNER_RECORD_BYTES * 3 * triangles if method == "compute" else 0)
+                  if method in GPU_SETUP else 120 * triangles if method == "mikktspace" else 0)
     limit = base + 5 * in_bytes + 20 * 3 * triangles + work_bytes + 2.6 * g
     load = os.getloadavg()
     print("%s %s: %d triangles, input %.1f MB, GLB %.1f MB: wall %.2f s (user %.2f s, sys %.2f s), peak RSS %.1f MB, baseline %.1f MB, "

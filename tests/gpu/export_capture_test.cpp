@@ -47,6 +47,7 @@ TEST_F(ExportCapture, StreamedCornersEqualTheWholeCapture) {
   ASSERT_EQ(s.draws.size(), 1u);
   const std::size_t corners = s.meshes[std::size_t(s.draws[0].mesh)].indices.size();
   ASSERT_EQ(corners, 3u * 81920u);
+  std::vector<CapturedCorner> gsFrames;
   for (Path path : {Path::kGs, Path::kGsKilgard, Path::kUp, Path::kCompute}) {
     auto whole = renderer_->captureFrames(s, path);
     ASSERT_TRUE(whole.isOk()) << whole.status().message;
@@ -58,9 +59,8 @@ TEST_F(ExportCapture, StreamedCornersEqualTheWholeCapture) {
     const std::vector<io::ExportedCorner>& k = kept.value()[0];
     ASSERT_EQ(full.size(), corners);
     ASSERT_EQ(k.size(), corners);
-    // The geometry stage's capture comes in two runs (65,536 triangles, then the rest); the compute setup's in one.
-    if (path == Path::kCompute) EXPECT_EQ(runs, std::vector<std::size_t>{0});
-    else EXPECT_EQ(runs, (std::vector<std::size_t>{0, 3 * 65536}));
+    // Both captures come in two runs (65,536 triangles, then the rest).
+    EXPECT_EQ(runs, (std::vector<std::size_t>{0, 3 * 65536})) << pathName(path);
     std::size_t tangents = 0, signs = 0, flags = 0, negative = 0;
     for (std::size_t c = 0; c < corners; ++c) {
       tangents += std::memcmp(&k[c].tangent, &full[c].t, sizeof full[c].t) != 0;
@@ -73,6 +73,14 @@ TEST_F(ExportCapture, StreamedCornersEqualTheWholeCapture) {
     EXPECT_EQ(flags, 0u) << pathName(path);
     // The torus's chart is mirrored (w = -1, scenes' catalogue): every sign must be -1, so a sign read as +1 fails.
     EXPECT_EQ(negative, corners) << pathName(path);
+    // compute's frames are gs's bit for bit (docs/equivalence.md), in the second chunk too: a
+    // record written at the wrong offset of the chunk buffer would show here.
+    if (path == Path::kGs) gsFrames = full;
+    if (path == Path::kCompute) {
+      std::size_t differ = 0;
+      for (std::size_t c = 0; c < corners; ++c) differ += std::memcmp(&k[c].tangent, &gsFrames[c].t, sizeof gsFrames[c].t) != 0;
+      EXPECT_EQ(differ, 0u);
+    }
   }
 }
 
