@@ -30,6 +30,7 @@
 #include "core/scene.h"
 #include "platform/context.h"
 #include "render/renderer.h"
+#include "torus_bench_args.h"
 
 namespace {
 
@@ -40,18 +41,7 @@ using gsb::Path;
 constexpr GLenum kVertexShaderInvocations = 0x82F0, kGeometryShaderInvocations = 0x887F, kGeometryShaderPrimitivesEmitted = 0x82F3,
                  kClippingInputPrimitives = 0x82F6, kFragmentShaderInvocations = 0x82F4;
 
-[[noreturn]] void usage(const std::string& what) {
-  std::fprintf(stderr, "gsbump_gs_stage_bench: %s\n", what.c_str());
-  std::exit(2);
-}
-
-int intArg(const char* s, int lo, int hi, const char* name) {
-  char* end = nullptr;
-  const long v = std::strtol(s, &end, 10);
-  if (!*s || (*end && *end != ',') || v < lo || v > hi)
-    usage(std::string(name) + ": expected an integer " + std::to_string(lo) + ".." + std::to_string(hi));
-  return int(v);
-}
+[[noreturn]] void usage(const std::string& what) { gsb::benchUsage("gsbump_gs_stage_bench", what); }
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -163,25 +153,11 @@ struct PassSpec {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int tessS = 1024, tessT = 512, size = 256, rounds = 9, frames = 3;
-  gsb::Backend backend = gsb::Backend::kEgl;
-  for (int a = 1; a < argc; ++a) {
-    const std::string o = argv[a];
-    if (a + 1 >= argc) usage("'" + o + "' needs a value");
-    const char* v = argv[++a];
-    if (o == "--tess") {
-      tessS = intArg(v, 3, 4096, "--tess S");
-      const char* comma = std::strchr(v, ',');
-      if (!comma) usage("--tess: expected S,T");
-      tessT = intArg(comma + 1, 3, 4096, "--tess T");
-    } else if (o == "--size") size = intArg(v, 1, 4096, "--size");
-    else if (o == "--rounds") rounds = intArg(v, 1, 1000, "--rounds");
-    else if (o == "--frames") frames = intArg(v, 1, 1000, "--frames");
-    else if (o == "--backend") {
-      if (std::string(v) == "osmesa") backend = gsb::Backend::kOsmesa;
-      else if (std::string(v) != "egl") usage("--backend: expected egl or osmesa");
-    } else usage("unknown option '" + o + "'");
-  }
+  gsb::TorusBenchArgs defaults;
+  defaults.frames = 3;
+  const gsb::TorusBenchArgs args = gsb::parseTorusBenchArgs(argc, argv, "gsbump_gs_stage_bench", defaults, true);
+  const int tessS = args.tessS, tessT = args.tessT, size = args.size, rounds = args.rounds, frames = args.frames;
+  const gsb::Backend backend = args.backend;
   auto ctx = gsb::createContext({backend, false});
   if (!ctx.isOk()) usage(ctx.status().message);
   auto renderer = gsb::Renderer::create(ctx.value()->getProcAddress(), false);
