@@ -64,22 +64,17 @@ void print(const char* what, const std::vector<double>& v, const char* unit) {
 int main(int argc, char** argv) {
   const gsb::TorusBenchArgs args = gsb::parseTorusBenchArgs(argc, argv, "gsbump_compute_bench", {}, true);
   const int tessS = args.tessS, tessT = args.tessT, size = args.size, rounds = args.rounds, frames = args.frames;
-  auto ctx = gsb::createContext({args.backend, false});
-  if (!ctx.isOk()) usage(ctx.status().message);
-  auto renderer = gsb::Renderer::create(ctx.value()->getProcAddress(), false);
-  if (!renderer.isOk()) usage(renderer.status().message);
-  gsb::SceneOptions so;
-  so.tess = glm::ivec2(tessS, tessT);
-  auto scene = gsb::buildScene("torus", so);
-  if (!scene.isOk()) usage(scene.status().message);
-  std::printf("%s; torus %dx%d: %zu triangles at %dx%d, %d rounds of %d frames\n", renderer.value()->info().renderer.c_str(), tessS, tessT,
-              scene->meshes[0].triangleCount(), size, size, rounds, frames);
+  const gsb::TorusBench bench = gsb::openTorusBench(args, "gsbump_compute_bench");
+  gsb::Renderer* const renderer = bench.renderer.get();
+  const gsb::Scene& scene = bench.scene;
+  std::printf("%s; torus %dx%d: %zu triangles at %dx%d, %d rounds of %d frames\n", renderer->info().renderer.c_str(), tessS, tessT,
+              scene.meshes[0].triangleCount(), size, size, rounds, frames);
   std::vector<double> cpuSetup, computeSetup, computeDispatch, cpuFrame, computeFrame, frameRatio;
   for (int r = 0; r < rounds; ++r) {
     std::unique_ptr<gsb::PreparedPass> cpu, compute;
     for (int k = 0; k < 2; ++k) {  // alternate which is prepared first
       const bool cpuNow = (k == 0) == (r % 2 == 0);
-      auto p = renderer.value()->prepare(scene.value(), cpuNow ? Path::kCpu : Path::kCompute, size, size);
+      auto p = renderer->prepare(scene, cpuNow ? Path::kCpu : Path::kCompute, size, size);
       if (!p.isOk()) usage(p.status().message);
       (cpuNow ? cpu : compute) = std::move(p.value());
     }

@@ -157,21 +157,15 @@ int main(int argc, char** argv) {
   defaults.frames = 3;
   const gsb::TorusBenchArgs args = gsb::parseTorusBenchArgs(argc, argv, "gsbump_gs_stage_bench", defaults, true);
   const int tessS = args.tessS, tessT = args.tessT, size = args.size, rounds = args.rounds, frames = args.frames;
-  const gsb::Backend backend = args.backend;
-  auto ctx = gsb::createContext({backend, false});
-  if (!ctx.isOk()) usage(ctx.status().message);
-  auto renderer = gsb::Renderer::create(ctx.value()->getProcAddress(), false);
-  if (!renderer.isOk()) usage(renderer.status().message);
-  gsb::SceneOptions so;
-  so.tess = glm::ivec2(tessS, tessT);
-  auto scene = gsb::buildScene("torus", so);
-  if (!scene.isOk()) usage(scene.status().message);
-  gsb::Scene renumbered = scene.value(), morton = scene.value();
-  renumbered.meshes[0] = firstUseOrder(scene->meshes[0]);
-  morton.meshes[0] = mortonOrder(scene->meshes[0]);
-  const gsb::Mesh& mesh = scene->meshes[0];
-  std::printf("%s; torus %dx%d: %zu triangles, %zu vertices at %dx%d, %d rounds of %d frames\n", renderer.value()->info().renderer.c_str(),
-              tessS, tessT, mesh.triangleCount(), mesh.vertexCount(), size, size, rounds, frames);
+  const gsb::TorusBench bench = gsb::openTorusBench(args, "gsbump_gs_stage_bench");
+  gsb::Renderer* const renderer = bench.renderer.get();
+  const gsb::Scene& scene = bench.scene;
+  gsb::Scene renumbered = scene, morton = scene;
+  renumbered.meshes[0] = firstUseOrder(scene.meshes[0]);
+  morton.meshes[0] = mortonOrder(scene.meshes[0]);
+  const gsb::Mesh& mesh = scene.meshes[0];
+  std::printf("%s; torus %dx%d: %zu triangles, %zu vertices at %dx%d, %d rounds of %d frames\n", renderer->info().renderer.c_str(), tessS,
+              tessT, mesh.triangleCount(), mesh.vertexCount(), size, size, rounds, frames);
 
   using namespace gsb;
   const std::vector<PassSpec> specs = {
@@ -189,13 +183,13 @@ int main(int argc, char** argv) {
       {"cpu-smooth first-use vertex order", Path::kCpuSmooth, 0, 1},
       {"cpu-smooth morton order", Path::kCpuSmooth, 0, 2},
   };
-  const gsb::Scene* sceneOf[] = {&scene.value(), &renumbered, &morton};
+  const gsb::Scene* sceneOf[] = {&scene, &renumbered, &morton};
   const std::size_t kGs = 0, kCpuPass = 8, kCpuSmoothPass = 10;
   std::vector<std::unique_ptr<PreparedPass>> passes;
   for (const PassSpec& s : specs) {
     SetupOptions o;
     o.gsStage = s.gsStage;
-    auto p = renderer.value()->prepare(*sceneOf[s.order], s.path, size, size, o);
+    auto p = renderer->prepare(*sceneOf[s.order], s.path, size, size, o);
     if (!p.isOk()) usage(s.name + ": " + p.status().message);
     passes.push_back(std::move(p.value()));
   }

@@ -1,4 +1,5 @@
-// The options the torus benchmarks on a GL context share, and their one way of failing:
+// The options the torus benchmarks on a GL context share, their one way of failing, and
+// the context, renderer and torus they all open (openTorusBench):
 //
 //   --tess S,T  --size N  --rounds R  --frames F  --backend egl|osmesa
 //
@@ -6,12 +7,16 @@
 // program reports through benchUsage: one line "PROGRAM: what" on stderr, exit 2.
 #pragma once
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 
+#include "core/scene.h"
 #include "platform/context.h"
+#include "render/renderer.h"
 
 namespace gsb {
 
@@ -53,6 +58,34 @@ inline TorusBenchArgs parseTorusBenchArgs(int argc, char** argv, const char* pro
     } else benchUsage(program, "unknown option '" + o + "'");
   }
   return a;
+}
+
+// What every torus bench opens first: a context of the chosen backend, a renderer on it
+// and the torus of --tess, built in host memory before any prepare (sceneMs: how long
+// that took). Any failure goes through benchUsage.
+struct TorusBench {
+  std::unique_ptr<GlContext> context;
+  std::unique_ptr<Renderer> renderer;
+  Scene scene;
+  double sceneMs = 0;
+};
+
+inline TorusBench openTorusBench(const TorusBenchArgs& a, const char* program) {
+  TorusBench b;
+  auto ctx = createContext({a.backend, false});
+  if (!ctx.isOk()) benchUsage(program, ctx.status().message);
+  b.context = std::move(ctx.value());
+  auto renderer = Renderer::create(b.context->getProcAddress(), false);
+  if (!renderer.isOk()) benchUsage(program, renderer.status().message);
+  b.renderer = std::move(renderer.value());
+  SceneOptions so;
+  so.tess = glm::ivec2(a.tessS, a.tessT);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto scene = buildScene("torus", so);
+  if (!scene.isOk()) benchUsage(program, scene.status().message);
+  b.sceneMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  b.scene = std::move(scene.value());
+  return b;
 }
 
 }  // namespace gsb
