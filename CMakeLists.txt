@@ -197,6 +197,8 @@ endif()
 # the app (tests/gpu checks that they carry no GLFW).
 add_library(gsbump_check STATIC
   src/check/comparison.cpp
+  src/check/frame_conditions.cpp
+  src/check/pair_verdict.cpp
   src/check/comparison_reference.cpp
   src/check/stability.cpp
   src/check/authored_check.cpp

@@ -11,6 +11,8 @@
 namespace gsb {
 namespace {
 
+std::string percent(double share) { return format(share >= 0.1 ? "%.0f%%" : "%.1f%%", 100.0 * share); }
+
 std::string backendText(Backend b) { return std::string(backendName(b)); }
 
 std::string pairName(const PairResult& p, const char* sep = ":") { return std::string(pathName(p.a)) + sep + std::string(pathName(p.b)); }
@@ -43,11 +45,22 @@ int checkWidth(const std::vector<CompareRun>& runs) {
   return int(w);
 }
 
-// How a pair expected equal failed: its pixels over the tolerance, or no finite tolerance.
-std::string pairOver(const PairResult& p) {
-  if (!std::isfinite(p.diff.tolerance)) return "no finite tolerance";
-  return std::to_string(p.diff.pixelsOverTolerance + p.diff.nonFinite) + " px";
+// The share of covered pixels whose budget is blind to one 8-bit level: the worst of the
+// run's pairs expected equal (the GPU-against-GPU equivalence) and the worst of its
+// reference checks, each "" when at most 1%.
+std::string blindNote(const ComparisonReport& r) {
+  std::pair<double, std::string> pair{0.0, ""}, ref{0.0, ""};
+  for (const PairResult& p : r.pairs)
+    if (p.expectEqual && !p.reported && p.judged.blindShare() > pair.first) pair = {p.judged.blindShare(), pairName(p)};
+  for (const BudgetCheck& c : r.checks)
+    if (!c.isFrames && !c.isPositions && c.name.ends_with(":reference") && c.pixels.blindShare() > ref.first)
+      ref = {c.pixels.blindShare(), c.name.substr(std::string("pixels:").size())};
+  std::string s;
+  for (const auto& [share, where] : {pair, ref})
+    if (share > 0.01) s += (s.empty() ? "" : ", ") + percent(share) + " " + where;
+  return s.empty() ? s : "blind " + s;
 }
+
 
 std::string runLine(const CompareRun& run, std::size_t sceneWidth, int checkWidth) {
   const ComparisonReport& r = run.report;
@@ -65,13 +78,21 @@ std::string runLine(const CompareRun& run, std::size_t sceneWidth, int checkWidt
   if (othersFailed || pairsFailed)
     notes.push_back(format("%+d check%s, %d pair%s over", int(othersFailed), othersFailed == 1 ? "" : "s", int(pairsFailed),
                            pairsFailed == 1 ? "" : "s") +
-                    (pairsFailed ? " (" + pairName(*firstPair) + ": " + pairOver(*firstPair) + ")" : ""));
+                    (pairsFailed ? " (" + pairName(*firstPair) + ": " + firstPair->judged.why() + ")" : ""));
+  if (const std::vector<std::string> nc = r.notChecked(); !nc.empty())
+    notes.push_back(std::to_string(nc.size()) + " not checked (" + nc.front() + ")");
+  // A conditional pair whose condition fails on some draws and holds on others.
+  for (const PairResult& p : r.pairs)
+    if (p.expectEqual && !p.conditionFails.empty())
+      notes.push_back(format("%s differ on %zu of %zu draws (%s), expected", pairName(p, " vs ").c_str(), p.conditionFails.size(),
+                             p.conditionDraws, p.conditionFails.front().c_str()));
   if (const PairResult* k = findPair(r, Path::kGsKilgard, Path::kGs); k && !k->expectEqual)
     notes.push_back((run.conventionCause == "smooth normals"
                          ? format("gs-kilgard vs gs: rows %.2g apart", r.convention.maxRowDifference)
                          : format("gs-kilgard vs gs: %.1f°", std::max(r.convention.maxTangentDeg, r.convention.maxBitangentDeg))) +
                     (run.conventionCause.empty() ? "" : " on " + run.conventionCause) + ", expected");
   if (!r.skippedChecks.empty()) notes.push_back(std::to_string(r.skippedChecks.size()) + " skipped");
+  if (const std::string b = blindNote(r); !b.empty()) notes.push_back(b);
   std::string tail;
   for (const std::string& n : notes) tail += (tail.empty() ? " " : "; ") + n;
   while (line.size() > 1 && line.back() == ' ' && tail.empty()) line.pop_back();
@@ -83,7 +104,7 @@ std::string byDesign(const std::vector<CompareRun>& runs) {
   bool analytic = false, derivative = false, smooth = false;
   for (const CompareRun& run : runs)
     for (const PairResult& p : run.report.pairs) {
-      if (p.expectEqual || p.reported || p.diff.pixelsOverTolerance == 0) continue;
+      if (p.expectEqual || p.reported || p.judged.differing == 0) continue;
       analytic |= p.a == Path::kAnalytic, derivative |= p.a == Path::kDerivative, smooth |= p.a == Path::kCpuSmooth;
     }
   std::string s;
@@ -99,7 +120,7 @@ std::string byDesign(const std::vector<CompareRun>& runs) {
       if (q.expect != PairExpectation::kDiffersByDesign || m.id == Path::kAnalytic || m.id == Path::kDerivative) continue;
       bool differed = false;
       for (const CompareRun& run : runs)
-        if (const PairResult* p = findPair(run.report, m.id, q.with)) differed |= p->diff.pixelsOverTolerance > 0;
+        if (const PairResult* p = findPair(run.report, m.id, q.with)) differed |= p->judged.differing > 0;
       add(differed, (std::string(m.name) + " vs " + std::string(pathName(q.with)) + " (" + std::string(q.condition) + ")").c_str());
     }
   return s;
@@ -111,11 +132,6 @@ constexpr std::size_t kSceneColumns = 20;  // a longer scene name (a mesh file's
 
 std::string sceneText(const CompareRun& run) { return fit(printable(run.scene), kSceneColumns); }
 
-std::string pairBudget(const PairResult& p) {
-  if (!p.perPixelBudget) return "image";
-  if (p.perPixelOnly) return "per-pixel";
-  return p.perPixelRaised ? "image|pixel" : "image";
-}
 
 // As wide as the longest name printed.
 int sceneWidth(const std::vector<CompareRun>& runs) {
@@ -145,8 +161,12 @@ std::string conventionCause(const Scene& surface, const ConventionDifference& d)
 void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir) {
   std::size_t failed = 0;
   double worst = 0;
-  std::string worstWhere, failedNames;
+  std::string worstWhere, failedNames, firstNotChecked;
+  std::size_t notChecked = 0;
   for (const CompareRun& run : runs) {
+    const std::vector<std::string> nc = run.report.notChecked();
+    if (!nc.empty() && firstNotChecked.empty()) firstNotChecked = nc.front() + ", " + printable(run.scene) + " " + backendText(run.backend);
+    notChecked += nc.size();
     if (!run.report.pass())
       failed++, failedNames += (failedNames.empty() ? "" : ", ") + printable(run.scene) + " " + backendText(run.backend);
     if (const BudgetCheck* w = worstCheck(run.report); w && !(w->maxErrorOverBudget() <= worst))
@@ -159,7 +179,11 @@ void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir
                             ? named.c_str()
                             : format("FAIL: %zu of %s over budget (the FAIL lines)", failed, count.c_str()).c_str());
   } else {
-    std::printf("%s\n", fit("PASS: " + count + ", every check within budget; worst " + fraction(worst) + " of budget (" + worstWhere + ")")
+    // What had no finite budget is named before the worst of the rest: it is what the
+    // verdict could not see.
+    const std::string unseen = notChecked ? format("; %zu not checked (%s)", notChecked, firstNotChecked.c_str()) : "";
+    std::printf("%s\n", fit("PASS: " + count + ", every check within budget" + unseen + "; worst " + fraction(worst) + " of budget (" +
+                            worstWhere + ")")
                             .c_str());
   }
   for (const CompareRun& run : runs) std::printf("%s\n", runLine(run, std::size_t(sceneWidth(runs)), checkWidth(runs)).c_str());
@@ -175,26 +199,37 @@ namespace {
 
 void printPairTable(const std::vector<CompareRun>& runs) {
   const int w = sceneWidth(runs);
-  std::printf("\n%-*s %-7s %-15s %-7s %-26s %-8s %8s %s\n", w, "scene", "backend", "pair", "verdict", "max_abs(r,g,b)", "mean_abs",
-              "over_tol", "tolerance (budget)");
+  std::printf("\n%-*s %-7s %-15s %-7s %-26s %-8s %8s %6s %s\n", w, "scene", "backend", "pair", "verdict", "max_abs(r,g,b)", "mean_abs",
+              "over_tol", "blind", "tolerance (budget)");
   for (const CompareRun& run : runs)
     for (const PairResult& p : run.report.pairs) {
       if (p.reported) continue;  // in the reported-pairs table (app/compare_reported.h)
       const DiffStats& d = p.diff;
       const double mean = std::max({d.meanAbs[0], d.meanAbs[1], d.meanAbs[2]});
-      const char* verdict = !p.expectEqual ? "differs" : p.pass() ? "equal" : "FAIL";
-      std::printf("%s\n", fit(format("%-*s %-7s %-15s %-7s %.2e,%.2e,%.2e %.2e %8lld %.2e (%s)", w, sceneText(run).c_str(),
+      const char* verdict = !p.expectEqual                        ? "differs"
+                            : p.verdict() == Verdict::kNotChecked ? "n/check"
+                            : p.pass()                            ? "equal"
+                                                                  : "FAIL";
+      std::printf("%s\n", fit(format("%-*s %-7s %-15s %-7s %.2e,%.2e,%.2e %.2e %8lld %6s %.2e (%s)", w, sceneText(run).c_str(),
                                      backendText(run.backend).c_str(), pairName(p).c_str(), verdict, d.maxAbs[0], d.maxAbs[1], d.maxAbs[2],
-                                     mean, static_cast<long long>(d.pixelsOverTolerance), d.tolerance, pairBudget(p).c_str()))
+                                     mean, static_cast<long long>(p.judged.over), percent(p.judged.blindShare()).c_str(),
+                                     p.judged.largestBudget, p.budgetName))
                               .c_str());
+      if (p.verdict() == Verdict::kNotChecked)
+        for (const std::string& l : wrap("not checked: " + p.judged.why(), "    ", "    ")) std::printf("%s\n", l.c_str());
+      for (const std::string& f : p.conditionFails)
+        for (const std::string& l : wrap("condition does not hold on " + f + ": " + std::string(p.condition), "    ", "    "))
+          std::printf("%s\n", l.c_str());
     }
 }
 
 std::string checkDetail(const BudgetCheck& c) {
   if (!c.isFrames)
     return c.isPositions ? format("corners not bit-equal to the CPU displacement: %zu; worst corner %d (draw %d)",
-                                  c.pixels.pixelsOverBudget, c.pixels.worstX, c.pixels.worstY)
-                         : format("worst pixel (%d,%d)", c.pixels.worstX, c.pixels.worstY);
+                                  std::size_t(c.pixels.over), c.pixels.worstX, c.pixels.worstY)
+                         : format("worst pixel (%d,%d); blind %s (budget over 1/255)%s", c.pixels.worstX, c.pixels.worstY,
+                                  percent(c.pixels.blindShare()).c_str(),
+                                  c.verdict() == Verdict::kNotChecked ? ("; not checked: " + c.notCheckedWhy()).c_str() : "");
   const FrameCheckReport& f = c.frames;
   const WorstTriangle* w = f.worst.empty() ? nullptr : &f.worst[0];
   std::string fallbacks;
@@ -205,6 +240,7 @@ std::string checkDetail(const BudgetCheck& c) {
                          w ? w->condition : 0.0, w ? w->alpha : 0.0);
   s += "fallbacks: " + (fallbacks.empty() ? std::string("none") : fallbacks);
   if (!c.pass() && !f.firstFailure.empty()) s += "; first failure: " + f.firstFailure;
+  if (f.unbudgeted) s += "; not checked: " + c.notCheckedWhy();
   return s;
 }
 
@@ -218,11 +254,11 @@ void printCheck(const CompareRun& run, const BudgetCheck& c, int w) {
     over = f.cornersOverBudget, total = f.corners;
   } else {
     max = format("%.2e", c.pixels.maxAbs), mean = format("%.2e", c.pixels.meanAbs);
-    over = c.pixels.pixelsOverBudget, total = c.pixels.covered;
+    over = std::size_t(c.pixels.over), total = std::size_t(c.pixels.covered);
   }
   std::printf("%s\n",
               fit(format("%-*s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s", w, sceneText(run).c_str(), backendText(run.backend).c_str(),
-                         c.name.c_str(), c.pass() ? "pass" : "FAIL", max.c_str(), mean.c_str(), fraction(c.maxErrorOverBudget()).c_str(),
+                         c.name.c_str(), c.verdict() == Verdict::kNotChecked ? "n/c" : c.pass() ? "pass" : "FAIL", max.c_str(), mean.c_str(), fraction(c.maxErrorOverBudget()).c_str(),
                          (std::to_string(over) + "/" + std::to_string(total)).c_str(), budgetOf(c)))
                   .c_str());
   for (const std::string& l : wrap(checkDetail(c), "    ", "    ")) std::printf("%s\n", l.c_str());

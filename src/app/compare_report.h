@@ -42,10 +42,6 @@ std::string conventionCause(const Scene& surface, const ConventionDifference& d)
 std::string sceneText(const CompareRun& run);
 int sceneWidth(const std::vector<CompareRun>& runs);
 
-// Which budget decided a pair: "image" (the whole image's channel tolerance), "image|pixel"
-// (raised to the per-pixel pair budget where larger) or "per-pixel" (that alone, where the
-// whole-image bound is unbounded).
-std::string pairBudget(const PairResult& p);
 
 void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir);
 void printTables(const std::vector<CompareRun>& runs);

@@ -10,6 +10,7 @@
 #include "app/png_io.h"
 #include "app/scene_options.h"
 #include "app/session.h"
+#include "check/comparison.h"
 #include "core/error_budget.h"
 #include "core/height_map.h"
 #include "core/image_compare.h"
@@ -601,7 +602,7 @@ struct DemoLoop {
   Scene scene, baseScene;
   std::string baseKey, builtKey, liveKey;
   double liveMax = 0, liveTol = 0;
-  PixelCheck livePixels;
+  PairJudgement livePixels;
   ImageF viewImage, previous;
   std::size_t previousOverlayLines = 0;
   std::chrono::steady_clock::time_point lastPrint = std::chrono::steady_clock::now() -
@@ -672,13 +673,11 @@ Status updateLiveDifference(DemoLoop& l, glm::ivec2 fb) {
   l.liveTol = sceneBudget(l.scene).channelTolerance;
   const DiffStats d = compareImages(g.value(), c.value(), l.liveTol);
   l.liveMax = std::max({d.maxAbs[0], d.maxAbs[1], d.maxAbs[2]});
-  // The per-pixel pair budget of `gsbump compare` (docs/equivalence.md), which also
-  // allows for the two paths' texcoords landing on either side of a filter weight's
-  // rounding boundary; the whole-image tolerance does not.
-  auto vis = l.r.renderVisibility(l.scene, fb.x, fb.y);
-  if (!vis.isOk()) return vis.status();
-  const ReferenceImage ref = shadeReference(l.scene, FrameConvention::kLengyel, vis.value());
-  l.livePixels = checkPixels(g.value(), toDouble(c.value()), ref.pairTolerance);
+  // The per-pixel pair budget and the verdict of `gsbump compare` (check/pair_verdict.h),
+  // computed the same way, so the live line and compare never disagree on the same pixels.
+  auto budget = pairBudgetFor(l.r, l.scene, Path::kGs, fb.x, fb.y);
+  if (!budget.isOk()) return budget.status();
+  l.livePixels = judgePair(g.value(), c.value(), budget.value());
   l.liveKey = lk;
   return Status::ok();
 }
@@ -691,9 +690,10 @@ std::vector<std::string> statusLines(DemoLoop& l, const std::string& note, doubl
                 std::string(demoViewName(st.view)).c_str(), std::string(bumpName(st.bump)).c_str(),
                 st.strength ? (" x" + sci(*st.strength)).c_str() : "", frameMs);
   char ratio[32];
-  std::snprintf(ratio, sizeof ratio, "%.3f", l.livePixels.maxErrorOverBudget);
-  const std::string live = "gs vs cpu max " + sci(l.liveMax) + ": " + std::to_string(l.livePixels.pixelsOverBudget) +
-                           " px over the pair budget (max " + ratio + " of it)";
+  std::snprintf(ratio, sizeof ratio, "%.3f", l.livePixels.maxOverBudget);
+  const std::string live = "gs vs cpu max " + sci(l.liveMax) + ": " + verdictName(l.livePixels.verdict()) + ", " +
+                           std::to_string(l.livePixels.over) + " px over the pair budget (max " + ratio + " of it)" +
+                           (l.livePixels.unbudgeted ? ", " + std::to_string(l.livePixels.unbudgeted) + " px not checked" : "");
   l.lastStatus = status, l.lastLive = live;
   std::vector<std::string> lines = {status, live};
   if (!note.empty()) lines.push_back(note);

@@ -9,11 +9,35 @@ using nlohmann::json;
 
 json angles(const AngleStats& a) { return {{"max_deg", a.maxDeg}, {"mean_deg", a.meanDeg}, {"p99_deg", a.p99Deg}}; }
 
+// What judgePair counted (check/pair_verdict.h), in a pair's or a pixel check's object.
+void judgementJson(json& j, const PairJudgement& p) {
+  j["covered_pixels"] = p.covered;
+  j["pixels_over_budget"] = p.over;
+  j["non_finite"] = p.nonFinite;
+  j["not_checked_pixels"] = p.unbudgeted;  // differ where no finite budget exists
+  j["blind_pixels"] = p.blind;             // budget over 1/255
+  j["blind_share"] = p.blindShare();
+  j["max_error_over_budget"] = p.maxOverBudget;
+  j["largest_budget"] = p.largestBudget;
+}
+
 json pairJson(const PairResult& p) {
   const auto rgba = [](const std::array<double, 4>& a) { return json::array({a[0], a[1], a[2], a[3]}); };
-  return {{"a", std::string(pathName(p.a))}, {"b", std::string(pathName(p.b))},  {"expect_equal", p.expectEqual},
-          {"max_abs", rgba(p.diff.maxAbs)},  {"mean_abs", rgba(p.diff.meanAbs)}, {"pixels_over_tolerance", p.diff.pixelsOverTolerance},
-          {"non_finite", p.diff.nonFinite},  {"tolerance", p.diff.tolerance}};
+  json j = {{"a", std::string(pathName(p.a))},
+            {"b", std::string(pathName(p.b))},
+            {"expect_equal", p.expectEqual},
+            {"verdict", verdictName(p.verdict())},
+            {"max_abs", rgba(p.diff.maxAbs)},
+            {"mean_abs", rgba(p.diff.meanAbs)},
+            {"tolerance", p.judged.largestBudget},
+            {"budget", p.budgetName}};
+  judgementJson(j, p.judged);
+  j["excluded_pixels"] = p.judged.excluded;
+  if (p.conditionDraws) {
+    j["condition_draws"] = p.conditionDraws;
+    j["condition_fails"] = p.conditionFails;
+  }
+  return j;
 }
 
 // A pair the registry reports against a reference (gs vs mikktspace): the pair's fields,
@@ -27,7 +51,6 @@ json reportedPairJson(const PairResult& p) {
                   {"max_deg", c.maxDeg}};
   j["budget_fraction"] = p.budgetFraction;
   j["pixels_over_budget"] = p.pixelsOverBudget;
-  j["budget"] = pairBudget(p);
   return j;
 }
 
@@ -45,7 +68,9 @@ json frameCheckJson(const BudgetCheck& c) {
     fallbacks.push_back({{"draw", t.draw}, {"triangle", t.triangle}, {"fallback", frameFlagNames(t.flags)}});
   return {{"name", c.name},
           {"pass", c.pass()},
+          {"verdict", verdictName(c.verdict())},
           {"corners", f.corners},
+          {"not_checked_corners", f.unbudgeted},
           {"corners_over_budget", f.cornersOverBudget},
           {"max_error_over_budget", f.maxErrorOverBudget},
           {"handedness_mismatches", f.handednessMismatches},
@@ -61,16 +86,15 @@ json frameCheckJson(const BudgetCheck& c) {
 }
 
 json pixelCheckJson(const BudgetCheck& c) {
-  const PixelCheck& p = c.pixels;
-  return {{"name", c.name},
-          {"pass", c.pass()},
-          {"covered_pixels", p.covered},
-          {"pixels_over_budget", p.pixelsOverBudget},
-          {"non_finite", p.nonFinite},
-          {"max_abs", p.maxAbs},
-          {"mean_abs", p.meanAbs},
-          {"max_error_over_budget", p.maxErrorOverBudget},
-          {"worst_pixel", json::array({p.worstX, p.worstY})}};
+  const PairJudgement& p = c.pixels;
+  json j = {{"name", c.name},
+            {"pass", c.pass()},
+            {"verdict", verdictName(c.verdict())},
+            {"max_abs", p.maxAbs},
+            {"mean_abs", p.meanAbs},
+            {"worst_pixel", json::array({p.worstX, p.worstY})}};
+  judgementJson(j, p);
+  return j;
 }
 
 json authoredJson(const AuthoredComparison& c) {
@@ -99,6 +123,7 @@ json comparisonJson(const CompareRun& run) {
               {"bitangent_mean_deg", r.convention.meanBitangentDeg},
               {"row_max_difference", r.convention.maxRowDifference}}},
             {"pass", r.pass()},
+            {"not_checked", r.notChecked()},
             {"pairs", json::array()},
             {"checks", json::array()},
             {"skipped_checks", r.skippedChecks},

@@ -11,6 +11,7 @@
 #include "app/png_io.h"
 #include "app/scene_options.h"
 #include "app/session.h"
+#include "check/comparison.h"
 #include "core/error_budget.h"
 #include "core/height_map.h"
 #include "core/image_compare.h"
@@ -102,7 +103,8 @@ std::string htmlEscape(const std::string& s) {
 // The images of the study and the differences measured while making them.
 struct StudyImages {
   std::map<std::string, ImageF> images;          // file name -> image
-  double tolerance = 0;                          // the scene's channel tolerance
+  double tolerance = 0;                          // the scene's channel tolerance (the heat maps' scale)
+  PairJudgement gsCpuVerdict;                    // gs vs cpu judged as compare judges it (check/pair_verdict.h)
   double gsCpu = 0, kilgardGs = 0, cubeErr = 0;  // largest rgb difference of each heat map's pair
 };
 
@@ -135,6 +137,9 @@ Status renderStudyImages(Renderer& r, const Scene& scene, int w, int h, StudyIma
   }
   const double tol = out.tolerance = sceneBudget(scene).channelTolerance;
   images["heat-gs-vs-cpu.png"] = heat(images["shaded-gs.png"], images["shaded-cpu.png"], tol, &out.gsCpu);
+  auto budget = pairBudgetFor(r, scene, Path::kGs, w, h);
+  if (!budget.isOk()) return budget.status();
+  out.gsCpuVerdict = judgePair(images["shaded-gs.png"], images["shaded-cpu.png"], budget.value());
   images["heat-gs-kilgard-vs-gs.png"] = heat(images["shaded-gs-kilgard.png"], images["shaded-gs.png"], tol, &out.kilgardGs);
   // The normalization cube map (kFeatureCubeNormalize), 32x32 per face as in bench.
   Scene cube = scene;
@@ -187,8 +192,9 @@ Result<FrameTable> frameTable(Renderer& r, const Scene& scene) {
 
 std::string studySummary(const Scene& scene, int w, int h, const StudyImages& im, const FrameTable& f) {
   return "scene " + scene.name + ", " + std::to_string(w) + "x" + std::to_string(h) + ", " + std::to_string(f.triangles) + " triangles (" +
-         std::to_string(f.mirrored) + " mirrored, " + std::to_string(f.flagged) + " with a fallback); gs vs cpu max " + sci(im.gsCpu) +
-         " (tolerance " + sci(im.tolerance) + "); gs-kilgard vs gs max " + sci(im.kilgardGs) + ", Kilgard's T off Lengyel's by up to " +
+         std::to_string(f.mirrored) + " mirrored, " + std::to_string(f.flagged) + " with a fallback); gs vs cpu max " + sci(im.gsCpu) + ": " +
+         verdictName(im.gsCpuVerdict.verdict()) + ", " + std::to_string(im.gsCpuVerdict.over) + " px over the pair budget (max " +
+         sci(im.gsCpuVerdict.maxOverBudget) + " of it); gs-kilgard vs gs max " + sci(im.kilgardGs) + ", Kilgard's T off Lengyel's by up to " +
          sci(f.kilgardMaxDeg) + " deg (mean " + sci(f.triangles ? f.kilgardSumDeg / double(f.triangles) : 0.0) +
          "); cube map vs normalize() max " + sci(im.cubeErr);
 }

@@ -1,31 +1,31 @@
 #include "check/comparison.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <functional>
+#include <optional>
+
+#include "check/frame_conditions.h"
 
 namespace gsb {
-namespace {
-
-// Largest angle (radians) between the smooth per-vertex tangent and the per-corner one.
-double smoothVersusCorner(const Scene& scene) {
-  double worst = 0;
-  for (const Draw& d : scene.draws) {
-    if (!d.bump) continue;
-    const Mesh& m = scene.meshes[std::size_t(d.mesh)];
-    const std::vector<glm::vec4> corner = cornerTangents(m), smooth = smoothVertexTangents(m);
-    for (std::size_t c = 0; c < m.indices.size(); ++c) {
-      const glm::vec4 a = corner[c], b = smooth[m.indices[c]];
-      worst = std::max(worst, a.w != b.w ? 3.14159 : angleDegrees(glm::dvec3(a), glm::dvec3(b)) * 3.14159265358979 / 180.0);
-    }
-  }
-  return worst;
-}
-
-}  // namespace
-
 bool ComparisonReport::pass() const {
   return std::all_of(pairs.begin(), pairs.end(), [](const PairResult& p) { return p.pass(); }) &&
          std::all_of(checks.begin(), checks.end(), [](const BudgetCheck& c) { return c.pass(); });
+}
+
+std::string BudgetCheck::notCheckedWhy() const {
+  if (isFrames) return std::to_string(frames.unbudgeted) + " corners without a finite budget (UV determinant's sign unreliable)";
+  return pixels.why();
+}
+
+std::vector<std::string> ComparisonReport::notChecked() const {
+  std::vector<std::string> out;
+  for (const PairResult& p : pairs)
+    if (p.verdict() == Verdict::kNotChecked)
+      out.push_back(std::string(pathName(p.a)) + ":" + std::string(pathName(p.b)) + ": " + p.judged.why());
+  for (const BudgetCheck& c : checks)
+    if (c.verdict() == Verdict::kNotChecked) out.push_back(c.name + ": " + c.notCheckedWhy());
+  return out;
 }
 
 const BudgetCheck* findCheck(const ComparisonReport& r, const std::string& name) {
@@ -42,7 +42,7 @@ BudgetCheck positionCheck(const std::vector<std::vector<CapturedCorner>>& captur
   BudgetCheck c;
   c.name = "positions:gs";
   c.isPositions = true;
-  PixelCheck& p = c.pixels;
+  PairJudgement& p = c.pixels;
   for (std::size_t d = 0; d < captured.size(); ++d) {
     const Mesh& m = surface.meshes[std::size_t(surface.draws[d].mesh)];
     for (std::size_t k = 0; k < captured[d].size() && k < m.positions.size(); ++k) {
@@ -50,13 +50,13 @@ BudgetCheck positionCheck(const std::vector<std::vector<CapturedCorner>>& captur
       const double err = glm::length(glm::dvec3(a) - glm::dvec3(b));
       ++p.covered;
       p.meanAbs += err;
-      if (!(a == b)) ++p.pixelsOverBudget;
+      if (!(a == b)) ++p.over, ++p.differing;
       if (!std::isfinite(err)) ++p.nonFinite;
       if (err > p.maxAbs || !std::isfinite(err)) p.maxAbs = err, p.worstX = int(k), p.worstY = int(d);
     }
   }
   if (p.covered) p.meanAbs /= double(p.covered);
-  p.maxErrorOverBudget = p.pixelsOverBudget ? INFINITY : 0.0;
+  p.maxOverBudget = p.over ? INFINITY : 0.0;
   return c;
 }
 
@@ -67,11 +67,25 @@ SetupOptions setupFor(const Method& m, const ComparisonOptions& o) {
 
 using Captured = std::vector<std::vector<CapturedCorner>>;
 
+std::string formatNumber(const char* fmt, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, x);
+  return b;
+}
+
+const Pairing& pairingOf(Path a, Path b) {
+  for (const Pairing& p : method(a).pairs)
+    if (p.with == b && p.expect != PairExpectation::kNone) return p;
+  unsupportedCombination("compare: no registry pairing " + std::string(pathName(a)) + ":" + std::string(pathName(b)));
+}
+
 // What addBudgetChecks hands on: each captured method's frames (once, as soon as they are
 // read) and the per-pixel pair budget of each convention it shaded a reference for.
 struct BudgetOutputs {
   std::function<void(const Method&, const Captured&)> captured;
   std::map<FrameConvention, std::vector<double>> pairBudget;
+  std::map<Path, PixelBudget> gpuPair;  // each captured method's pair budget (pairBudgetOf kGpuPair)
+  std::optional<PixelBudget> equalFrames;  // from gs's reference (Lengyel, with the cpu generator's term)
 };
 
 Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surface, int width, int height, const ComparisonOptions& o,
@@ -99,12 +113,15 @@ Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surf
     const ImageF& img = r.images.at(m.id);
     ReferenceImage ref = shadeReference(surface, m.convention, vis.value(), setup.formulation);
     if (!out.pairBudget.count(m.convention)) out.pairBudget[m.convention] = ref.pairTolerance;
+    const PixelBudget pairBudget = pairBudgetOf(ref, BudgetKind::kGpuPair);
+    out.gpuPair[m.id] = pairBudget;
+    if (m.id == Path::kGs) out.equalFrames = pairBudgetOf(ref, BudgetKind::kEqualFrames);
     // Its attribute twin (the pair expected equal): the per-pixel pair budget.
     for (const Pairing& pairing : m.pairs) {
       if (pairing.expect != PairExpectation::kEqual || !r.images.count(pairing.with)) continue;
       BudgetCheck pc;
       pc.name = "pixels:" + name + ":" + std::string(pathName(pairing.with));
-      pc.pixels = checkPixels(img, r.images.at(pairing.with), ref.pairTolerance);
+      pc.pixels = judgePair(img, r.images.at(pairing.with), pairBudget);
       r.checkReference[pc.name] = toDouble(r.images.at(pairing.with));
       r.checkBudget[pc.name] = ref.pairTolerance;
       r.checkImage[pc.name] = m.id;
@@ -118,7 +135,7 @@ Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surf
     }
     BudgetCheck rc;
     rc.name = "pixels:" + name + ":reference";
-    rc.pixels = checkPixels(img, ref.color, ref.tolerance);
+    rc.pixels = judgeAgainst(img, ref.color, pairBudgetOf(ref, BudgetKind::kReference));
     r.checkReference[rc.name] = std::move(ref.color);
     r.checkBudget[rc.name] = std::move(ref.tolerance);
     r.checkImage[rc.name] = m.id;
@@ -132,7 +149,6 @@ Status addBudgetChecks(Renderer& renderer, const Scene& scene, const Scene& surf
 // which bounds an equal pair on its own), else the whole image's channel tolerance. A pixel
 // that differs where the budget is zero or not finite makes the fraction infinite.
 void measureAgainstBudget(PairResult& p, const ImageF& a, const ImageF& b, const std::vector<double>* pixel) {
-  p.perPixelBudget = p.perPixelOnly = pixel != nullptr;
   const std::size_t n = a.data.size() / 4;
   for (std::size_t px = 0; px < n; ++px) {
     const double tol = pixel ? (px < pixel->size() ? (*pixel)[px] : 0.0) : p.diff.tolerance;
@@ -146,6 +162,15 @@ void measureAgainstBudget(PairResult& p, const ImageF& a, const ImageF& b, const
 }
 
 }  // namespace
+
+Result<PixelBudget> pairBudgetFor(Renderer& renderer, const Scene& scene, Path path, int width, int height, Formulation formulation) {
+  const Method& m = method(path);
+  if (!m.capture) unsupportedCombination("pairBudgetFor: " + std::string(m.name) + " has no geometry-stage frame to budget");
+  const Scene surface = surfaceScene(scene);
+  Result<VisibilityBuffer> vis = renderer.renderVisibility(surface, width, height);
+  if (!vis.isOk()) return vis.status();
+  return pairBudgetOf(shadeReference(surface, m.convention, vis.value(), m.naive ? formulation : Formulation::kRobust), BudgetKind::kGpuPair);
+}
 
 Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, int width, int height, const ComparisonOptions& options) {
   ComparisonReport r;
@@ -168,32 +193,46 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
     if (!img.isOk()) return img.status();
     r.images.emplace(m.id, std::move(img.value()));
   }
-  // Kilgard's rows equal Lengyel's as vectors, not only in direction (ConventionDifference):
-  // for near-unit rows |k - l| is, to first order, the hypotenuse of the angle between them
-  // (radians) and their length difference, each of which moves a tangent-space vector by
-  // that fraction, so the frame budget in radians bounds it as it bounds an angle.
-  const bool kilgardIsLengyel = r.convention.maxRowDifference <= r.budget.maxFrameAngle;
-  const bool smoothIsCorner = smoothVersusCorner(surface) <= r.budget.maxFrameAngle;
-  // Whether a pair that is equal only under its row's condition meets it here, decided
-  // from the CPU frames; a condition with no test here is an error, never a guess.
-  const auto conditionHolds = [&](const Method& a, const Method& b) {
-    if (a.convention == FrameConvention::kKilgard && b.convention == FrameConvention::kLengyel) return kilgardIsLengyel;
-    if (a.upload == Upload::kVertexTangents && b.upload == Upload::kCornerTangents) return smoothIsCorner;
+  // Whether a pair that is equal only under its row's condition meets it, decided per draw
+  // from the CPU frames (check/frame_conditions.h); a condition with no test here is an
+  // error, never a guess.
+  const std::vector<DrawCondition> kilgard = kilgardIsLengyel(surface), smooth = smoothIsCorner(surface);
+  const auto conditionOf = [&](const Method& a, const Method& b) -> const std::vector<DrawCondition>& {
+    if (a.convention == FrameConvention::kKilgard && b.convention == FrameConvention::kLengyel) return kilgard;
+    if (a.upload == Upload::kVertexTangents && b.upload == Upload::kCornerTangents) return smooth;
     unsupportedCombination("compare: no test for the condition of pair " + std::string(a.name) + ":" + std::string(b.name));
   };
-  std::map<FrameConvention, SceneBudget> budgets;  // the pair budget of each convention (gs:cpu's derivation)
+  std::map<FrameConvention, SceneBudget> budgets;  // the whole-image tolerance of each convention (statistics only)
+  std::vector<std::vector<bool>> expectedDraws;    // per pair: the draws expected equal (empty: every draw)
   for (const Method& m : kMethods)
     for (const Pairing& pairing : m.pairs) {
       if (pairing.expect == PairExpectation::kNone || !r.images.count(m.id) || !r.images.count(pairing.with)) continue;
       const Method& b = method(pairing.with);
-      const bool expectEqual = pairing.expect == PairExpectation::kEqual ||
-                               (pairing.expect == PairExpectation::kEqualUnderCondition && conditionHolds(m, b));
-      if (!budgets.count(m.convention)) budgets[m.convention] = sceneBudget(surface, m.convention);
       PairResult pr;
-      pr.a = m.id, pr.b = b.id, pr.expectEqual = expectEqual, pr.condition = pairing.condition;
-      pr.diff = compareImages(r.images.at(m.id), r.images.at(b.id), budgets.at(m.convention).channelTolerance);
+      pr.a = m.id, pr.b = b.id, pr.condition = pairing.condition;
       pr.reported = pairing.expect == PairExpectation::kReported;
+      pr.expectEqual = pairing.expect == PairExpectation::kEqual;
+      std::vector<bool> expected;
+      if (pairing.expect == PairExpectation::kEqualUnderCondition) {
+        const std::vector<DrawCondition>& cond = conditionOf(m, b);
+        const bool rows = &cond == &kilgard;
+        expected.assign(surface.draws.size(), true);
+        for (std::size_t d = 0; d < surface.draws.size(); ++d) {
+          if (!surface.draws[d].bump) continue;
+          ++pr.conditionDraws;
+          if (cond[d].holds) continue;
+          expected[d] = false;
+          pr.conditionFails.push_back(drawLabel(surface, d) + " (" +
+                                      (rows ? formatNumber("rows %.2g apart", cond[d].worst)
+                                            : formatNumber("tangents %.2g deg apart", cond[d].worst * 180.0 / 3.14159265358979323846)) +
+                                      ", triangle " + std::to_string(cond[d].worstTriangle) + ")");
+        }
+        pr.expectEqual = pr.conditionDraws == 0 || pr.conditionFails.size() < pr.conditionDraws;
+      }
+      if (!budgets.count(m.convention)) budgets[m.convention] = sceneBudget(surface, m.convention);
+      pr.diff = compareImages(r.images.at(m.id), r.images.at(b.id), budgets.at(m.convention).channelTolerance);
       r.pairs.push_back(pr);
+      expectedDraws.push_back(std::move(expected));
     }
   // The reported pairs' corner frames: each reference's once, a captured method's from the
   // capture the budget checks make (or one of its own without them).
@@ -208,43 +247,30 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
       agreement[{p.a, p.b}] = compareCorners(methodCorners(m, surface, setupFor(m, options).formulation, captured), references.at(ref.id));
     }
   };
-  BudgetOutputs outputs{[&](const Method& m, const Captured& c) { agree(m, &c); }, {}};
-  if (options.budgetChecks) {
+  BudgetOutputs outputs{[&](const Method& m, const Captured& c) { agree(m, &c); }, {}, {}, std::nullopt};
+  if (options.budgetChecks)
     if (Status st = addBudgetChecks(renderer, scene, surface, width, height, options, r, outputs); !st) return st;
-    // The whole-image gs:cpu (and up:cpu-up) tolerance assumes both paths sample the textures at the same
-    // texcoords; llvmpipe interpolates the geometry stage's outputs and the vertex stage's
-    // differently at some sizes (1e-6 apart at 384x384 on the sheared plane), which can
-    // move a quantised filter weight by one step. Where the per-pixel pair budget allows
-    // that (TexelSample::pairError), it is the pixel's tolerance.
-    for (PairResult& p : r.pairs) {
-      const auto budget = r.checkBudget.find("pixels:" + std::string(pathName(p.a)) + ":" + std::string(pathName(p.b)));
-      if (budget == r.checkBudget.end()) continue;
-      const ImageF &a = r.images.at(p.a), &b = r.images.at(p.b);
-      // Where the whole-image bound is unbounded (lengthRatio: a coarse mesh whose corner
-      // normals spread so far that the light may vanish between them), the per-pixel
-      // budget alone decides; the reported tolerance is then its largest value.
-      const bool wholeImage = std::isfinite(p.diff.tolerance);
-      std::int64_t over = 0;
-      double largest = 0;
-      for (std::size_t px = 0; px < budget->second.size(); ++px) {
-        const double tol = wholeImage ? std::max(p.diff.tolerance, budget->second[px]) : budget->second[px];
-        if (!wholeImage && !std::isfinite(tol)) {  // no bound at all: cannot be vouched for
-          ++over;
-          continue;
-        }
-        largest = std::max(largest, budget->second[px]);
-        if (wholeImage && budget->second[px] > p.diff.tolerance) p.perPixelRaised = true;
-        for (int c = 0; c < 3; ++c)
-          if (std::abs(double(a.data[4 * px + std::size_t(c)]) - double(b.data[4 * px + std::size_t(c)])) > tol) {
-            ++over;
-            break;
-          }
-      }
-      p.diff.pixelsOverTolerance = over;
-      p.perPixelBudget = true;
-      p.perPixelOnly = !wholeImage;
-      if (!wholeImage) p.diff.tolerance = largest;
+  // Every pair judged by the one rule of check/pair_verdict.h against the per-pixel budget
+  // its expectation calls for: the geometry stage against its twin (the pair budget of the
+  // captured side), two conventions under their condition (equal frames), and a pair that
+  // differs by design against gs's pair budget (reported as differing where it does).
+  for (std::size_t i = 0; i < r.pairs.size(); ++i) {
+    PairResult& p = r.pairs[i];
+    if (p.reported) continue;
+    const PixelBudget* budget = nullptr;
+    const auto pair = [&](Path path) { return outputs.gpuPair.count(path) ? &outputs.gpuPair.at(path) : nullptr; };
+    const PairExpectation expect = pairingOf(p.a, p.b).expect;
+    if (expect == PairExpectation::kEqual) budget = pair(p.a) ? pair(p.a) : pair(p.b), p.budgetName = "pixel pair";
+    else if (expect == PairExpectation::kEqualUnderCondition && outputs.equalFrames) budget = &*outputs.equalFrames, p.budgetName = "equal frames";
+    else budget = pair(Path::kGs), p.budgetName = "pixel pair";
+    PixelBudget whole;
+    if (!budget) {  // no visibility buffer: the whole image's channel tolerance at every pixel, every pixel covered
+      whole.width = width, whole.height = height;
+      whole.budget.assign(std::size_t(width) * std::size_t(height), p.diff.tolerance);
+      whole.draw.assign(whole.budget.size(), 0);
+      budget = &whole, p.budgetName = "image";
     }
+    p.judged = judgePair(r.images.at(p.a), r.images.at(p.b), *budget, budget == &whole ? std::vector<bool>{} : expectedDraws[i]);
   }
   for (PairResult& p : r.pairs) {
     if (!p.reported) continue;

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "check/comparison_reference.h"
+#include "check/pair_verdict.h"
 #include "core/error_budget.h"
 #include "core/frame_check.h"
 #include "core/image_compare.h"
@@ -53,32 +54,41 @@ namespace gsb {
 
 struct PairResult {
   Path a, b;
+  // Expected equal on at least one draw: always for kEqual; for kEqualUnderCondition where
+  // the condition holds on some bump-mapped draw (or the scene has none).
   bool expectEqual = true;
-  DiffStats diff;
-  std::string_view condition;  // the registry row's: where equal, or why they differ by design
-  // Which budget decided: the whole image's channel tolerance alone, or with a per-pixel pair
-  // budget (pixels:a:b) beside it: raising it where larger, or alone where the whole-image
-  // bound is unbounded.
-  bool perPixelBudget = false;  // a per-pixel pair budget was applied
-  bool perPixelRaised = false;  // it exceeds the whole image's tolerance somewhere
-  bool perPixelOnly = false;    // the whole-image tolerance is unbounded: the per-pixel budget alone
+  DiffStats diff;         // whole-image statistics per channel (the tolerance column: judged.largestBudget)
+  PairJudgement judged;   // the verdict's pixels (check/pair_verdict.h), on the draws expected equal
+  const char* budgetName = "";  // "pixel pair", "equal frames" (per-pixel budgets), or "image" without a visibility buffer
+  std::string_view condition;   // the registry row's: where equal, or why they differ by design
+  // A conditional pair: the bump-mapped draws it was decided on, and those where it does
+  // not hold ("draw 2 'roof' (rows 0.11 apart, triangle 7)"), whose pixels are left out.
+  std::size_t conditionDraws = 0;
+  std::vector<std::string> conditionFails;
   // kReported pairs (b the reference): never a failure.
   bool reported = false;
   CornerAgreement corners;            // a's corner frames against b's
   double budgetFraction = 0;          // max over pixels and channels of |a - b| / the pixel's pair budget (inf: none finite)
   std::int64_t pixelsOverBudget = 0;  // pixels where that exceeds 1
-  bool pass() const { return !expectEqual || (std::isfinite(diff.tolerance) && diff.pixelsOverTolerance == 0 && diff.nonFinite == 0); }
+  Verdict verdict() const { return expectEqual && !reported ? judged.verdict() : Verdict::kPass; }
+  bool pass() const { return verdict() != Verdict::kFail; }
 };
 
 // One of the budgeted checks.
 struct BudgetCheck {
   std::string name;  // "frames:gs", "pixels:gs:cpu", "pixels:gs:reference", ...
   bool isFrames = false;
-  bool isPositions = false;  // "positions:gs": displaced corners, in `pixels` (covered = corners, over budget = not bit-equal)
+  bool isPositions = false;  // "positions:gs": displaced corners, in `pixels` (covered = corners, over = not bit-equal)
   FrameCheckReport frames;
-  PixelCheck pixels;
-  bool pass() const { return isFrames ? frames.pass() : pixels.pass(); }
-  double maxErrorOverBudget() const { return isFrames ? frames.maxErrorOverBudget : pixels.maxErrorOverBudget; }
+  PairJudgement pixels;
+  Verdict verdict() const {
+    if (isFrames) return !frames.pass() ? Verdict::kFail : frames.unbudgeted ? Verdict::kNotChecked : Verdict::kPass;
+    return pixels.verdict();
+  }
+  bool pass() const { return verdict() != Verdict::kFail; }
+  double maxErrorOverBudget() const { return isFrames ? frames.maxErrorOverBudget : pixels.maxOverBudget; }
+  // Why it is not checked: "12 corners without a finite budget", "3 px without a finite budget".
+  std::string notCheckedWhy() const;
 };
 
 struct ComparisonOptions {
@@ -100,11 +110,21 @@ struct ComparisonReport {
   std::map<std::string, std::vector<double>> checkBudget;
   std::map<std::string, Path> checkImage;
   std::vector<std::string> skippedChecks;  // named, with the reason
-  bool pass() const;
+  bool pass() const;  // no pair and no check FAIL
+  // The pairs and checks that are "not checked" (no finite budget where the images
+  // differ), each as "NAME: why"; never a failure, always named on the verdict line.
+  std::vector<std::string> notChecked() const;
 };
 
 Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, int width, int height,
                                        const ComparisonOptions& options = {});
+
+// The per-pixel pair budget of `path` (a captured method: gs, gs-kilgard, up, compute)
+// against its attribute twin on `scene` at width x height, computed as runComparison
+// computes it (the visibility buffer and the reference shading of surfaceScene): what the
+// demo's live line and study judge gs against cpu with, so they agree with compare.
+Result<PixelBudget> pairBudgetFor(Renderer& renderer, const Scene& scene, Path path, int width, int height,
+                                  Formulation formulation = Formulation::kRobust);
 
 const BudgetCheck* findCheck(const ComparisonReport& r, const std::string& name);
 

@@ -28,7 +28,10 @@ std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& dr
       ReferenceCorner& r = out[3 * tri + std::size_t(i)];
       glm::dvec3 n = c[i].n;
       FrameRows<double> f;
-      if (convention == FrameConvention::kKilgard && formulation == Formulation::kNaive) {
+      if (!draw.bump) {  // drawn by the flat variant on every path, whatever the convention
+        const FlatCorner<double> fc = flatFrame<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]));
+        f = lengyelFrame<double>(fc.normal, fc.tangent);
+      } else if (convention == FrameConvention::kKilgard && formulation == Formulation::kNaive) {
         f = kilgardFrame<double>(n, g.cn, g.dn);
       } else if (convention == FrameConvention::kKilgard) {
         const RobustKilgardCorner<double> kc = robustKilgardFrame<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]),
@@ -130,13 +133,17 @@ FrameCheckReport checkFrames(const Scene& scene, FrameConvention convention, con
                              ": gpu took " + frameFlagNames(g.flags) + ", cpu " + frameFlagNames(e.flags);
         }
         const glm::dvec3 t(g.t), b(g.b), n(g.n);
+        const double fb = cornerFrameBudget(tb, e.flags, convention);
+        if (!(fb < 2.0)) {  // no bound: two unit vectors differ by at most 2
+          ++r.unbudgeted;
+          continue;
+        }
         if (handedness(t, b, n) != handedness(e.t, e.b, e.n)) ++r.handednessMismatches;
         const double angT = angleDegrees(t, e.t), angB = angleDegrees(b, e.b), angN = angleDegrees(n, e.n);
         at.push_back(angT), ab.push_back(angB), an.push_back(angN);
         av.push_back(angleDegrees(glm::dvec3(g.viewTs), e.viewTs));
         for (int k = 0; k < lights; ++k) al.push_back(angleDegrees(glm::dvec3(g.lightTs[std::size_t(k)]), e.lightTs[std::size_t(k)]));
         // Error over budget for each vector; the worst names the failure.
-        const double fb = cornerFrameBudget(tb, e.flags, convention);
         const double vb = fb + (kDotUlps + 1) * kUnitRoundoff;
         struct Item {
           const char* what;

@@ -44,7 +44,9 @@ struct ReferenceCorner {
 };
 // 3 per triangle, in index order. Lengyel and Kilgard use `formulation`: robust
 // (robustTangent, robustKilgardFrame, with their FrameFlag bits) or naive (as published);
-// up has the robust one only (upFrame, core/up_frame.h).
+// up has the robust one only (upFrame, core/up_frame.h). A draw without bump mapping
+// (Draw::bump false) has the flat frame (flatFrame) whatever the convention, as the
+// renderer draws it on every path.
 std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention,
                                               Formulation formulation = Formulation::kRobust);
 
@@ -77,6 +79,10 @@ struct FrameCheckReport {
   std::vector<Fallback> fallbackTriangles;  // up to 16, in draw and triangle order
   std::size_t nonFinite = 0;
   std::size_t cornersOverBudget = 0;
+  // Corners whose frame budget is no bound at all (the triangle's det sign is unreliable:
+  // pi, more than two unit vectors can differ by): their vectors and handedness are not
+  // compared, and the check says "not checked" with their count.
+  std::size_t unbudgeted = 0;
   double maxErrorOverBudget = 0;
   std::vector<WorstTriangle> worst;  // up to 5, largest error/budget first
   std::string firstFailure;          // "draw 0 triangle 12 corner 1: bitangent off by 180.000 deg (budget 1.4e-06 rad)"

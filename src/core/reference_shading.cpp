@@ -56,6 +56,7 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
   out.color.assign(pixels, glm::dvec4(kClearColor));
   out.tolerance.assign(pixels, 0.0);
   out.pairTolerance.assign(pixels, 0.0);
+  out.equalFramesTolerance.assign(pixels, 0.0);
   out.draw.assign(pixels, -1);
   out.triangle.assign(pixels, -1);
 
@@ -156,49 +157,28 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
     // The pair's cpu side adds its generator's bound (pairFrameAngle, core/error_budget.h).
     const double vectorError = tb.frame.frameAngle + kDotUlps * u + interp;
     const double pairVectorError = pairFrameAngle(tb.frame) + kDotUlps * u + interp;
+    // Two conventions whose exact frames agree within frameAngle (the condition of a
+    // conditional pair, check/frame_conditions.h), each evaluated within frameAngle of its
+    // own exact frame, one of them possibly by the cpu path's generator.
+    const double equalVectorError = 3.0 * tb.frame.frameAngle + tb.frame.cpuGenerator + kDotUlps * u + interp;
+    PixelPerturbation equal = pair;
     ref.v = 2.0 * vectorError * viewLongest / glm::length(viewTs);
     pair.v = 2.0 * pairVectorError * viewLongest / glm::length(viewTs);
+    equal.v = 2.0 * equalVectorError * viewLongest / glm::length(viewTs);
     for (int k = 0; k < lights; ++k) {
       const double len = glm::length(lightTs[std::size_t(k)]);
       ref.l[std::size_t(k)] = 2.0 * vectorError * lightLongest[std::size_t(k)] / len;
       pair.l[std::size_t(k)] = 2.0 * pairVectorError * lightLongest[std::size_t(k)] / len;
+      equal.l[std::size_t(k)] = 2.0 * equalVectorError * lightLongest[std::size_t(k)] / len;
     }
     in.powEvaluations = 1;
     out.tolerance[p] = pixelShadingBound(in, ref) + kShadeUlps * u;
     in.powEvaluations = 2;
     out.pairTolerance[p] = pixelShadingBound(in, pair) + 2.0 * kShadeUlps * u;
+    out.equalFramesTolerance[p] = pixelShadingBound(in, equal) + 2.0 * kShadeUlps * u;
   }
   return out;
 }
-
-PixelCheck checkPixels(const ImageF& gpu, const std::vector<glm::dvec4>& ref, const std::vector<double>& budget) {
-  PixelCheck r;
-  double sum = 0;
-  for (std::size_t p = 0; p < ref.size(); ++p) {
-    double worst = 0;
-    bool bad = false;
-    for (int c = 0; c < 4; ++c) {
-      const double g = gpu.data[4 * p + std::size_t(c)];
-      if (!std::isfinite(g)) bad = true;
-      else worst = std::max(worst, std::abs(g - ref[p][c]));
-    }
-    // A covered pixel without a finite budget cannot be vouched for: it counts as over.
-    const bool covered = budget[p] != 0;
-    if (covered) ++r.covered, sum += worst, r.maxAbs = std::max(r.maxAbs, worst);
-    if (covered && !std::isfinite(budget[p])) bad = true;
-    const double ratio = budget[p] > 0 ? worst / budget[p] : (worst > 0 ? INFINITY : 0.0);
-    if (bad) ++r.nonFinite;
-    if (bad || ratio > 1.0) ++r.pixelsOverBudget;
-    if (bad || ratio > r.maxErrorOverBudget) {
-      r.maxErrorOverBudget = bad ? INFINITY : ratio;
-      r.worstX = int(p % std::size_t(gpu.width)), r.worstY = int(p / std::size_t(gpu.width));
-    }
-  }
-  r.meanAbs = r.covered ? sum / double(r.covered) : 0.0;
-  return r;
-}
-
-PixelCheck checkPixels(const ImageF& a, const ImageF& b, const std::vector<double>& budget) { return checkPixels(a, toDouble(b), budget); }
 
 ImageF heatMap(const ImageF& gpu, const std::vector<glm::dvec4>& ref, const std::vector<double>& budget) {
   ImageF out(gpu.width, gpu.height, 4);

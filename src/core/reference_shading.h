@@ -34,6 +34,10 @@ struct ReferenceImage {
   std::vector<glm::dvec4> color;      // RGBA
   std::vector<double> tolerance;      // per pixel, per channel bound on |gs - reference|; 0 on background
   std::vector<double> pairTolerance;  // per pixel bound on |gs - cpu| (both GPU images); 0 on background
+  // Per pixel bound on two GPU images of conventions whose exact frames agree within the
+  // triangle's frameAngle (gs-kilgard:gs, cpu-smooth:cpu where their condition holds):
+  // 3 frameAngle + cpuGenerator in place of pairFrameAngle (docs/equivalence.md sec. 8).
+  std::vector<double> equalFramesTolerance;
   std::vector<int> draw, triangle;    // -1 on background
 };
 
@@ -41,21 +45,6 @@ constexpr glm::vec4 kClearColor{0.02f, 0.02f, 0.03f, 1.0f};
 
 ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, const VisibilityBuffer& vis,
                               Formulation formulation = Formulation::kRobust);
-
-struct PixelCheck {
-  std::size_t covered = 0;           // pixels with a triangle
-  std::size_t pixelsOverBudget = 0;  // any channel over its pixel's budget, or non-finite
-  std::size_t nonFinite = 0;
-  double maxAbs = 0, meanAbs = 0;  // over covered pixels, max over r,g,b
-  double maxErrorOverBudget = 0;   // max over pixels of error / budget
-  int worstX = -1, worstY = -1;
-  bool pass() const { return pixelsOverBudget == 0 && nonFinite == 0; }
-};
-
-// Compares an RGBA image with a reference and per-pixel budgets of the same size.
-PixelCheck checkPixels(const ImageF& gpu, const std::vector<glm::dvec4>& reference, const std::vector<double>& budget);
-// Same, against another GPU image (reference = b converted).
-PixelCheck checkPixels(const ImageF& a, const ImageF& b, const std::vector<double>& budget);
 
 // Heat map of error / budget per pixel: black (0) - blue - green - yellow - red (1);
 // white where the budget is exceeded; the background stays dark grey.

@@ -324,6 +324,11 @@ glm::mat4 viewProjection(const Scene& scene, int width, int height) {
 
 float matchingBumpStrength(float amount) { return 256.0f * amount; }
 
+std::string drawLabel(const Scene& scene, std::size_t d) {
+  const std::string& name = d < scene.draws.size() ? scene.draws[d].name : std::string();
+  return "draw " + std::to_string(d) + (name.empty() ? "" : " (" + name + ")");
+}
+
 std::uint32_t drawFeatures(const Scene& scene, const Draw& draw) {
   return draw.bump ? scene.features : scene.features & ~std::uint32_t(kFeatureNormalMap | kFeatureBaseTexture);
 }

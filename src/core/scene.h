@@ -73,7 +73,11 @@ struct Draw {
   // drawn on every path by one variant without tangent setup, shaded with its
   // interpolated normal (no normal map, no base texture; see drawFeatures).
   bool bump = true;
+  // What a report calls it: a mesh file's part and node ("part 2 'roof'"); "" for the
+  // built-in scenes (drawLabel then says "draw N").
+  std::string name{};
 };
+
 
 // The Cg book's normalization cube map: each texel of the six faces (GL order +X, -X,
 // +Y, -Y, +Z, -Z; face coordinates per OpenGL 4.5 table 8.19) holds the unit vector of
@@ -94,6 +98,9 @@ struct Scene {
   std::shared_ptr<const std::vector<ImageRGBA8>> normalizeCube;  // required when kFeatureCubeNormalize
   std::optional<Displacement> displacement;                      // required when kFeatureDisplace (src/core/displacement.h)
 };
+
+// "draw 3 (part 2 'roof')" or "draw 3": how a report names draw `d` of `scene`.
+std::string drawLabel(const Scene& scene, std::size_t d);
 
 // Inputs a user can change from the command line.
 struct SceneOptions {

@@ -288,6 +288,28 @@ bool safeNormalize(Vec3<T> v, Vec3<T>& out) {
   return ok;
 }
 
+// The frame of a draw without bump mapping (Draw::bump false), the same on every path:
+// the unit vertex normal, or +Z where it has no direction, and Duff's basis about it as
+// the tangent (w = +1). The shading uses the normal alone (no normal map), so any unit
+// tangent perpendicular to it serves; a fixed rule keeps every path's pixels the same
+// and lets the CPU reference interpolate the same tangent-space vectors. The renderer
+// uploads it in float (render/renderer.cpp flatMesh); referenceCorners evaluates it in
+// double.
+template <class T>
+struct FlatCorner {
+  Vec3<T> normal;
+  Vec4<T> tangent;
+};
+template <class T>
+FlatCorner<T> flatFrame(Vec3<T> vertexNormal) {
+  FlatCorner<T> f;
+  if (!safeNormalize<T>(vertexNormal, f.normal)) f.normal = Vec3<T>(0, 0, 1);
+  Vec3<T> b1, b2;
+  duffBasis<T>(f.normal, b1, b2);
+  f.tangent = Vec4<T>(b1, T(1));
+  return f;
+}
+
 template <class T>
 struct RobustCorner {
   Vec4<T> tangent;  // xyz unit, w = +-1

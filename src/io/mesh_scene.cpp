@@ -108,6 +108,8 @@ Result<MeshScene> sceneFromAsset(std::shared_ptr<const LoadedAsset> asset, const
     d.material = p.material >= 0 ? p.material : defaultMaterial;
     d.placement = placement;
     d.bump = p.hasTexcoords;
+    d.name = "part " + std::to_string(inst.part) + (p.name.empty() ? "" : " '" + p.name + "'") +
+             (inst.node.empty() ? "" : ", node '" + inst.node + "'");
     placed = placed || !isIdentity(placement);
     s.draws.push_back(d);
     ms.drawPart.push_back(inst.part);

@@ -79,18 +79,15 @@ Status setupAllowed(Path path, const SetupOptions& setup) {
   return Status::ok();
 }
 
-// The frame of a draw without bump mapping, the same on every path: any unit tangent
-// perpendicular to the normal serves (the shading uses the normal alone), and Duff's
-// basis is a fixed rule.
+// The frame of a draw without bump mapping, the same on every path (flatFrame,
+// core/tangent_frame.h).
 MeshUpload flatMesh(const Mesh& m) {
   MeshUpload up;
   up.vertexCount = m.vertexCount(), up.indices = m.indices;
   up.write = [&m](Vertex* out, std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) {
-      glm::vec3 n, b1, b2;
-      if (!safeNormalize(m.normals[v], n)) n = glm::vec3(0, 0, 1);
-      duffBasis(n, b1, b2);
-      out[v] = {m.positions[v], n, m.texcoords[v], glm::vec4(b1, 1.0f)};
+      const FlatCorner<float> f = flatFrame<float>(m.normals[v]);
+      out[v] = {m.positions[v], f.normal, m.texcoords[v], f.tangent};
     }
   };
   return up;

@@ -69,7 +69,7 @@ case "$group" in
     "$check" equal torus demo-torus.png default-torus.png >/dev/null 2>&1 && fail "--orbit/--light made no difference"
     # --verbose prints the status line (path, scene, frame time, live gs-vs-cpu) to stdout.
     x "$bin" demo --size 128x128 --frames 2 --verbose >v.txt 2>&1 || fail "demo --verbose"
-    grep -q "demo: torus | gs | shaded | bump scene | .* ms | gs vs cpu max .*: 0 px over the pair budget (max 0\.[0-9]* of it)" v.txt || fail "--verbose lacks the status line: $(cat v.txt)"
+    grep -q "demo: torus | gs | shaded | bump scene | .* ms | gs vs cpu max .*: pass, 0 px over the pair budget (max 0\.[0-9]* of it)" v.txt || fail "--verbose lacks the status line: $(cat v.txt)"
     ;;
   controls)
     # Every control through the handlers the window's callbacks call, one token per frame.

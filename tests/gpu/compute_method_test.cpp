@@ -221,9 +221,8 @@ void expectPairPasses(const ComparisonReport& r, Path a, Path b) {
   for (const PairResult& p : r.pairs)
     if (p.a == a && p.b == b) {
       EXPECT_TRUE(p.expectEqual) << r.scene;
-      EXPECT_TRUE(p.pass()) << r.scene << " " << pathName(a) << ":" << pathName(b) << ": " << p.diff.pixelsOverTolerance << " pixels over "
-                            << p.diff.tolerance;
-      EXPECT_TRUE(p.perPixelBudget) << r.scene << ": the per-pixel pair budget applies, as to gs:cpu";
+      EXPECT_TRUE(p.pass()) << r.scene << " " << pathName(a) << ":" << pathName(b) << ": " << p.judged.why();
+      EXPECT_STREQ(p.budgetName, "pixel pair") << r.scene << ": the per-pixel pair budget applies, as to gs:cpu";
       return;
     }
   ADD_FAILURE() << r.scene << ": no pair " << pathName(a) << ":" << pathName(b);

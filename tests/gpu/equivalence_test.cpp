@@ -37,9 +37,9 @@ TEST_P(Equivalence, GsMatchesCpuWithinTheFloat32Budget) {
   const PairResult& p = pair(r.value(), Path::kGs, Path::kCpu);
   EXPECT_TRUE(p.expectEqual);
   EXPECT_EQ(p.diff.nonFinite, 0);
-  EXPECT_EQ(p.diff.pixelsOverTolerance, 0) << GetParam() << ": max " << p.diff.maxOverall() << " > tolerance " << p.diff.tolerance;
-  std::printf("%s gs:cpu max %.3g tolerance %.3g (%.2f%% of budget)\n", GetParam(), p.diff.maxOverall(), p.diff.tolerance,
-              100.0 * p.diff.maxOverall() / p.diff.tolerance);
+  EXPECT_EQ(p.verdict(), Verdict::kPass);
+  EXPECT_EQ(p.judged.over, 0) << GetParam() << ": max " << p.diff.maxOverall() << ", largest budget " << p.judged.largestBudget;
+  std::printf("%s gs:cpu max %.3g, %.2f%% of its pixel's budget at most\n", GetParam(), p.diff.maxOverall(), 100.0 * p.judged.maxOverBudget);
 }
 
 TEST_P(Equivalence, FramesAndPixelsStayWithinTheirBudgets) {
@@ -97,7 +97,8 @@ TEST_F(GpuTest, KilgardEqualsGsWhereUvsAreOrthogonal) {
     ASSERT_TRUE(r.isOk()) << r.status().message;
     const PairResult& p = pair(r.value(), Path::kGsKilgard, Path::kGs);
     EXPECT_TRUE(p.expectEqual) << name << ": the CPU frames say the conventions agree here";
-    EXPECT_EQ(p.diff.pixelsOverTolerance, 0) << name;
+    EXPECT_EQ(p.verdict(), Verdict::kPass) << name;
+    EXPECT_STREQ(p.budgetName, "equal frames") << name;
   }
 }
 
@@ -121,7 +122,7 @@ TEST_F(GpuTest, GsEqualsCpuWhereTheStagesInterpolateDifferently) {
   ASSERT_TRUE(r.isOk()) << r.status().message;
   const PairResult& p = pair(r.value(), Path::kGs, Path::kCpu);
   EXPECT_GT(p.diff.maxAbs[0], 1e-3) << "the case this test is about did not occur";
-  EXPECT_TRUE(p.pass()) << p.diff.pixelsOverTolerance << " pixels over";
+  EXPECT_TRUE(p.pass()) << p.judged.why();
   const BudgetCheck* c = findCheck(r.value(), "pixels:gs:cpu");
   ASSERT_NE(c, nullptr);
   EXPECT_TRUE(c->pass()) << c->maxErrorOverBudget();
@@ -144,8 +145,8 @@ TEST_F(GpuTest, CoarseSmoothMeshIsJudgedByThePerPixelBudget) {
   auto r = runComparison(*renderer_, s, kSize, kSize);
   ASSERT_TRUE(r.isOk()) << r.status().message;
   const PairResult& p = pair(r.value(), Path::kGs, Path::kCpu);
-  EXPECT_TRUE(std::isfinite(p.diff.tolerance));
-  EXPECT_TRUE(p.pass()) << p.diff.pixelsOverTolerance << " pixels over";
+  EXPECT_TRUE(std::isfinite(p.judged.largestBudget));
+  EXPECT_EQ(p.verdict(), Verdict::kPass) << p.judged.why();
   EXPECT_TRUE(r->pass());
 }
 

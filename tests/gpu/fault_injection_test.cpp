@@ -48,7 +48,7 @@ TEST_P(FaultInjection, FrameCheckAndImageChecksFail) {
                                           : std::string(fc.scene);
   std::printf("%s on %s: first failure: %s; %zu/%zu corners and %zu/%zu pixels over budget\n", faultName(fc.fault), where.c_str(),
               frames->frames.firstFailure.c_str(), frames->frames.cornersOverBudget, frames->frames.corners,
-              pixels->pixels.pixelsOverBudget, pixels->pixels.covered);
+              pixels->pixels.over, pixels->pixels.covered);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -39,8 +39,8 @@ TEST_P(UpMethod, CompareAgreesWithCpuUpAndCallsGsAConventionDifference) {
     if (p.b == Path::kCpuUp) {
       twin = true;
       EXPECT_TRUE(p.expectEqual);
-      EXPECT_TRUE(p.pass()) << GetParam() << ": " << p.diff.pixelsOverTolerance << " px over " << p.diff.tolerance;
-      EXPECT_TRUE(std::isfinite(p.diff.tolerance));
+      EXPECT_EQ(p.verdict(), Verdict::kPass) << GetParam() << ": " << p.judged.why();
+      EXPECT_TRUE(std::isfinite(p.judged.largestBudget));
     }
     if (p.b == Path::kGs) {
       gs = true;
