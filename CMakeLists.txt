@@ -122,6 +122,7 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # the JSON the CLI prints (src/app/report_json.h)
 add_library(gsbump_io STATIC
   src/io/errors.cpp
+  src/io/text_encoding.cpp
   src/io/asset.cpp
   src/io/file_bytes.cpp
   src/io/image_decode.cpp

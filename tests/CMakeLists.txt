@@ -8,6 +8,8 @@
 #          screenshot of it
 #   export/ gsbump tangents on third-party-shaped glTF/GLB/OBJ fixtures: every output
 #          checked by the Khronos glTF-Validator (npm, tests/package.json) and its accessors
+#   corpus/ compare over a corpus of files shaped like other tools' output (made by
+#          tests/corpus/make_corpus.py): every file passes, quirk by quirk, at three sizes
 #   package/ the installed CMake package (cmake --install, then a consumer project built
 #          against it with find_package(gsbump CONFIG)) and the headless configure
 #          (tests, benchmarks and demo off: no GoogleTest, Google Benchmark, GLFW, xvfb)
@@ -23,3 +25,4 @@ add_subdirectory(browser)
 add_subdirectory(export)
 add_subdirectory(package)
 add_subdirectory(mikktspace)
+add_subdirectory(corpus)

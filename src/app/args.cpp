@@ -33,9 +33,10 @@ Result<Args> parseArgs(int argc, char** argv, int first, const CommandSpec& spec
     }
     if (arg.size() > 1 && arg[0] == '-' && arg[1] != '-') return usage("unknown option '" + arg + "' for '" + commandLabel(spec) + "'");
     if (arg.rfind("--", 0) != 0) {
-      if (!spec.positional || a.positional)
+      if (!spec.positional || (a.positional && !spec.positionalMany))
         return usage("unexpected argument '" + arg + "' for '" + commandLabel(spec) + "' (options start with --)");
-      a.positional = arg;
+      if (!a.positional) a.positional = arg;
+      a.positionals.push_back(arg);
       continue;
     }
     std::string key = arg.substr(2), value;

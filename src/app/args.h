@@ -26,7 +26,8 @@ struct Args;
 
 // One command of the command table (src/app/command_table.cpp): what `gsbump help CMD`
 // prints and everything parseArgs accepts for it. `positional` names the one argument
-// that is not an option (tangents: "MESH"), or is nullptr where there is none.
+// that is not an option (tangents: "MESH"), or is nullptr where there is none; with
+// `positionalMany` any number of them are accepted (compare: more mesh files and folders).
 struct CommandSpec {
   const char* name;      // "" for the main job
   const char* synopsis;  // after "gsbump NAME "
@@ -34,13 +35,15 @@ struct CommandSpec {
   std::vector<OptionSpec> options;
   int (*run)(const Args&) = nullptr;
   const char* positional = nullptr;
+  bool positionalMany = false;
 };
 
 struct Args {
   std::string command;                        // the command's name, "" for the main job
   std::map<std::string, std::string> values;  // --key value
   std::set<std::string> flags;                // --flag
-  std::optional<std::string> positional;      // CommandSpec::positional, where given
+  std::optional<std::string> positional;      // CommandSpec::positional, where given (the first)
+  std::vector<std::string> positionals;       // every one given, in order (positionalMany)
   bool help = false;                          // -h or --help: print the command's usage
 
   bool has(const std::string& k) const { return values.count(k) || flags.count(k); }

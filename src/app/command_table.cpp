@@ -112,10 +112,17 @@ std::vector<CommandSpec> buildTable() {
                 kGlDebug,
                 kVerbose},
                cmdRender});
-  t.push_back({"compare", "--scene S|all|--mesh FILE [--out-dir DIR] [--size WxH] [--json]",
-               "compare one scene (or all) through every path on one backend; report as for the main job",
-               compareOptions("the scene, or all"), cmdCompare});
+  t.push_back({"compare", "--scene S|all|--mesh FILE|DIR [FILE|DIR ...] [--out-dir DIR] [--size WxH] [--json]",
+               "compare one scene (or all) through every path on one backend; report as for the main job.\n"
+               "With several mesh files, or folders (every .obj, .gltf and .glb under them), one batch: the verdict over\n"
+               "all of them first, then one line per file (pass, FAIL with its worst check, or refused with the loader's\n"
+               "named error) and the refusals by name; exit 0 when every loaded file passes (--strict: a refused file\n"
+               "is exit 2)",
+               compareOptions("the scene, or all"), cmdCompare, "FILE|DIR", true});
   t.back().options.insert(t.back().options.begin() + 1, kBackend);
+  for (OptionSpec& o : t.back().options)
+    if (std::string(o.name) == "mesh")
+      o = {"mesh", "FILE|DIR", "a Wavefront OBJ or glTF 2.0 file as the scene; a folder, or more files and folders after it: a batch"};
   t.push_back({"stability",
                "[--json] [--mesh FILE]",
                "the numerical-stability battery, robust vs naive, on egl and osmesa",

@@ -12,6 +12,7 @@
 #include "app/report_json.h"
 #include "app/scene_options.h"
 #include "app/session.h"
+#include "app/text.h"
 #include "io/mesh_scene.h"
 
 namespace gsb {
@@ -96,8 +97,8 @@ Status writeComparisonImages(const ComparisonReport& r, const fs::path& dir) {
   return Status::ok();
 }
 
-// One scene on one backend: compared, its images written, what the report needs kept.
-Result<CompareRun> runOne(Renderer& renderer, const io::MeshScene& ms, Backend b, const CompareSetup& s) {
+// One scene on one backend: compared, its images written (into `dir`), what the report needs kept.
+Result<CompareRun> runOne(Renderer& renderer, const io::MeshScene& ms, Backend b, const CompareSetup& s, const fs::path& dir) {
   CompareRun run;
   run.scene = ms.scene.name;
   run.backend = b;
@@ -112,7 +113,6 @@ Result<CompareRun> runOne(Renderer& renderer, const io::MeshScene& ms, Backend b
   for (std::size_t d = 0; d < ms.scene.draws.size(); ++d)
     if (!ms.scene.draws[d].bump) run.bumpLeftOut.push_back(d);
   run.conventionCause = conventionCause(surfaceScene(ms.scene), run.report.convention);
-  const fs::path dir = s.outDir / (ms.scene.name + "-" + std::string(backendName(b)));
   if (Status st = writeComparisonImages(run.report, dir); !st) return st;
   // The images and per-pixel references are written; the report keeps only its numbers.
   run.report.images.clear(), run.report.checkReference.clear(), run.report.checkBudget.clear();
@@ -128,7 +128,7 @@ int compareScenes(const Args& args, const std::vector<std::string>& names, const
     auto session = openSession(b, args);
     if (!session.isOk()) return fail(session.status());
     for (const io::MeshScene& ms : setup->scenes) {
-      auto run = runOne(*session->renderer, ms, b, setup.value());
+      auto run = runOne(*session->renderer, ms, b, setup.value(), setup->outDir / (ms.scene.name + "-" + std::string(backendName(b))));
       if (!run.isOk()) return fail(run.status());
       runs.push_back(std::move(run.value()));
     }
@@ -142,6 +142,111 @@ int compareScenes(const Args& args, const std::vector<std::string>& names, const
     if (args.has("verbose")) printTables(runs);
   }
   return pass ? 0 : 1;
+}
+
+// ---------------------------------------------------------------- the batch over files and folders
+
+bool isMeshFile(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".obj" || ext == ".gltf" || ext == ".glb";
+}
+
+// Every file of the batch: each file argument as given (the loader judges it), each folder's
+// .obj, .gltf and .glb files at any depth, sorted by path. A folder that cannot be walked is
+// an input error naming it.
+Result<std::vector<std::string>> batchFiles(const std::vector<std::string>& inputs) {
+  std::vector<std::string> files;
+  for (const std::string& in : inputs) {
+    std::error_code ec;
+    if (!fs::is_directory(in, ec)) {
+      files.push_back(in);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (fs::recursive_directory_iterator it(in, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end;
+         it.increment(ec))
+      if (it->is_regular_file(ec) && isMeshFile(it->path())) found.push_back(it->path().string());
+    if (ec) return makeError(ErrorCode::kIo, "--mesh: cannot read the folder '" + printable(in) + "': " + ec.message());
+    std::sort(found.begin(), found.end());
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  if (files.empty()) return makeError(ErrorCode::kUsage, "--mesh: no .obj, .gltf or .glb file under the folders given");
+  return files;
+}
+
+// The loader's error name in "FILE: NAME: detail" (io/errors.h), or "error".
+std::string errorNameOf(const Status& st, const std::string& file) {
+  const std::string& m = st.message;
+  const std::string head = file + ": ";
+  if (m.rfind(head, 0) != 0) return "error";
+  const auto end = m.find(": ", head.size());
+  return end == std::string::npos ? "error" : m.substr(head.size(), end - head.size());
+}
+
+// The folder of one file's images: its path with the separators replaced, then the backend.
+std::string batchImageDir(const std::string& file, Backend b) {
+  std::string name = fs::path(file).lexically_normal().string();
+  for (char& c : name)
+    if (c == '/' || c == '\\') c = '_';
+  while (!name.empty() && (name.front() == '.' || name.front() == '_')) name.erase(0, 1);
+  return (name.empty() ? std::string("mesh") : name) + "-" + std::string(backendName(b));
+}
+
+// `gsbump compare --mesh A B DIR ...`: one run per file on one backend, each file loaded,
+// compared and its images written before the next is loaded; a file the loader refuses is
+// a line of the report, not the end of the batch.
+int compareBatch(const Args& args, const std::vector<std::string>& inputs, Backend backend) {
+  const fs::path outDir = args.get("out-dir").value_or("gsbump-out");
+  if (Status st = checkOutputDir(outDir.string()); !st) return fail(makeError(st.code, "--out-dir: " + st.message));
+  auto files = batchFiles(inputs);
+  if (!files.isOk()) return fail(files.status());
+  CompareSetup s;
+  s.outDir = outDir;
+  auto size = sizeOf(args, {512, 512}, 8192);
+  if (!size.isOk()) return fail(size.status());
+  s.size = size.value();
+  auto options = sceneOptionsOf(args);
+  if (!options.isOk()) return fail(options.status());
+  auto formulation = formulationOf(args);
+  if (!formulation.isOk()) return fail(formulation.status());
+  auto fault = faultOf(args);
+  if (!fault.isOk()) return fail(fault.status());
+  s.options.formulation = formulation.value();
+  s.options.fault = fault.value();
+  auto session = openSession(backend, args);
+  if (!session.isOk()) return fail(session.status());
+  std::vector<BatchEntry> entries;
+  const std::size_t n = files->size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string& file = files.value()[i];
+    std::fprintf(stderr, "gsbump: [%zu/%zu] %s\n", i + 1, n, printable(file).c_str());
+    BatchEntry e;
+    e.file = file;
+    SceneOptions o = options.value();
+    o.meshFile = file;
+    auto built = io::buildSceneOrMesh("mesh", o);
+    if (!built.isOk()) {
+      e.refusedName = errorNameOf(built.status(), file);
+      e.refusedMessage = built.status().message;
+      std::fprintf(stderr, "gsbump: refused: %s\n", printable(e.refusedMessage).c_str());
+      entries.push_back(std::move(e));
+      continue;
+    }
+    printLoadMessages(built.value());
+    const fs::path dir = outDir / batchImageDir(file, backend);
+    if (Status st = checkOutputDir(dir.string()); !st) return fail(makeError(st.code, "--out-dir: " + st.message));
+    auto run = runOne(*session->renderer, built.value(), backend, s, dir);
+    if (!run.isOk()) return fail(run.status());
+    e.run = std::move(run.value());
+    e.run->scene = file;
+    entries.push_back(std::move(e));
+  }
+  if (args.has("json")) std::printf("%s\n", batchJson(entries).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+  else printBatchSummary(entries, outDir.string(), args.has("verbose"));
+  const BatchCounts c = batchCounts(entries);
+  if (c.failed) return 1;
+  return c.refused && args.has("strict") ? 2 : 0;
 }
 
 std::vector<std::string> sceneNames(const Args& a, const std::string& fallback) {
@@ -169,6 +274,15 @@ int cmdMain(const Args& a) {
 int cmdCompare(const Args& a) {
   auto b = backendOf(a);
   if (!b.isOk()) return fail(b.status());
+  // More than one mesh, or a folder: the batch.
+  if (const auto mesh = a.get("mesh")) {
+    std::vector<std::string> inputs = {*mesh};
+    inputs.insert(inputs.end(), a.positionals.begin(), a.positionals.end());
+    std::error_code ec;
+    if (inputs.size() > 1 || fs::is_directory(*mesh, ec)) return compareBatch(a, inputs, b.value());
+  } else if (!a.positionals.empty()) {
+    return fail(makeError(ErrorCode::kUsage, "compare: '" + a.positionals.front() + "': mesh files and folders follow --mesh"));
+  }
   const std::vector<std::string> names = sceneNames(a, "");
   if (names.empty()) return fail(makeError(ErrorCode::kUsage, "compare needs --scene S or --scene all (or --mesh FILE)"));
   return compareScenes(a, names, {b.value()});

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "app/compare_reported.h"
 #include "app/text.h"
@@ -62,12 +63,11 @@ std::string blindNote(const ComparisonReport& r) {
 }
 
 
-std::string runLine(const CompareRun& run, std::size_t sceneWidth, int checkWidth) {
+// A run's verdict, its worst check and its notes: "pass 0.282 of budget pixels:up:reference ...".
+std::string runVerdict(const CompareRun& run, int checkWidth) {
   const ComparisonReport& r = run.report;
   const BudgetCheck* w = worstCheck(r);
-  std::string scene = sceneText(run);
-  scene += std::string(sceneWidth > columns(scene) ? sceneWidth - columns(scene) : 0, ' ');
-  std::string line = format("%s %-6s %-4s ", scene.c_str(), backendText(run.backend).c_str(), r.pass() ? "pass" : "FAIL");
+  std::string line = format("%-4s ", r.pass() ? "pass" : "FAIL");
   line += w ? format("%s of budget %-*s", fraction(w->maxErrorOverBudget()).c_str(), checkWidth, w->name.c_str()) : "no budgeted check";
   std::vector<std::string> notes;
   // What else failed, counted (--verbose lists it): the checks, then the pairs with the
@@ -96,7 +96,13 @@ std::string runLine(const CompareRun& run, std::size_t sceneWidth, int checkWidt
   std::string tail;
   for (const std::string& n : notes) tail += (tail.empty() ? " " : "; ") + n;
   while (line.size() > 1 && line.back() == ' ' && tail.empty()) line.pop_back();
-  return fit(line + tail);
+  return line + tail;
+}
+
+std::string runLine(const CompareRun& run, std::size_t sceneWidth, int checkWidth) {
+  std::string scene = sceneText(run);
+  scene += std::string(sceneWidth > columns(scene) ? sceneWidth - columns(scene) : 0, ' ');
+  return fit(format("%s %-6s ", scene.c_str(), backendText(run.backend).c_str()) + runVerdict(run, checkWidth));
 }
 
 // The pairs that differ by design wherever they differ: what the footer names.
@@ -296,6 +302,63 @@ void printTables(const std::vector<CompareRun>& runs) {
     for (const BudgetCheck& c : run.report.checks) printCheck(run, c, w);
   std::printf("\n");
   for (const CompareRun& run : runs) printRunNotes(run, run.backend == runs.front().backend, w);
+}
+
+}  // namespace gsb
+
+namespace gsb {
+
+BatchCounts batchCounts(const std::vector<BatchEntry>& entries) {
+  BatchCounts c;
+  c.files = entries.size();
+  for (const BatchEntry& e : entries) {
+    if (!e.run) ++c.refused;
+    else if (e.run->report.pass()) ++c.passed;
+    else ++c.failed;
+    if (e.run) c.notChecked += e.run->report.notChecked().size();
+  }
+  return c;
+}
+
+void printBatchSummary(const std::vector<BatchEntry>& entries, const std::string& outDir, bool verbose) {
+  const BatchCounts c = batchCounts(entries);
+  std::vector<CompareRun> runs;
+  for (const BatchEntry& e : entries)
+    if (e.run) runs.push_back(*e.run);
+  double worst = 0;
+  std::string worstWhere;
+  for (const CompareRun& run : runs)
+    if (const BudgetCheck* w = worstCheck(run.report); w && !(w->maxErrorOverBudget() <= worst))
+      worst = w->maxErrorOverBudget(), worstWhere = w->name + ", " + printable(run.scene);
+  const std::string files = std::to_string(c.files) + (c.files == 1 ? " file" : " files");
+  std::string head;
+  if (c.failed) head = format("FAIL: %zu of %s over budget", c.failed, files.c_str());
+  else head = format("PASS: %s, every loaded file within budget", files.c_str());
+  head += format("; %zu compared, %zu refused", runs.size(), c.refused);
+  if (c.notChecked) head += format(", %zu not checked", c.notChecked);
+  if (!runs.empty()) head += "; worst " + fraction(worst) + " of budget (" + worstWhere + ")";
+  std::printf("%s\n", fit(head).c_str());
+  std::size_t nameWidth = 0;
+  for (const BatchEntry& e : entries) nameWidth = std::max(nameWidth, std::min<std::size_t>(48, columns(printable(e.file))));
+  const int cw = checkWidth(runs);
+  for (const BatchEntry& e : entries) {
+    std::string name = fit(printable(e.file), 48);
+    name += std::string(nameWidth > columns(name) ? nameWidth - columns(name) : 0, ' ');
+    if (e.run) std::printf("%s\n", fit(name + " " + runVerdict(*e.run, cw)).c_str());
+    else std::printf("%s\n", fit(name + " refused " + printable(e.refusedName) + ": " + printable(e.refusedMessage)).c_str());
+  }
+  if (c.refused) {
+    std::map<std::string, std::size_t> byName;
+    for (const BatchEntry& e : entries)
+      if (!e.run) ++byName[e.refusedName];
+    std::string s;
+    for (const auto& [name, count] : byName) s += (s.empty() ? "" : ", ") + printable(name) + " " + std::to_string(count);
+    for (const std::string& l : wrap(s, "refused by error: ", "  ")) std::printf("%s\n", l.c_str());
+  }
+  for (const std::string& l : reportedSummary(runs)) std::printf("%s\n", l.c_str());
+  for (const std::string& l : wrap("images per file in " + printable(outDir) + "/; --verbose prints every pair and check", "", "  "))
+    std::printf("%s\n", l.c_str());
+  if (verbose && !runs.empty()) printTables(runs);
 }
 
 }  // namespace gsb

@@ -8,6 +8,7 @@
 // budget that decided each. No line is wider than kMaxColumns (src/app/text.h).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,23 @@ int sceneWidth(const std::vector<CompareRun>& runs);
 
 
 void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir);
+
+// One file of `compare --mesh A B DIR ...`: compared (run, scene = the file's path), or
+// refused by the loader with its named error (io/errors.h).
+struct BatchEntry {
+  std::string file;
+  std::optional<CompareRun> run;
+  std::string refusedName, refusedMessage;
+};
+struct BatchCounts {
+  std::size_t files = 0, passed = 0, failed = 0, refused = 0, notChecked = 0;
+};
+BatchCounts batchCounts(const std::vector<BatchEntry>& entries);
+
+// The batch's report: the verdict over every file first ("PASS: 41 files, ..."), one line
+// per file (pass or FAIL with its worst check and notes, or refused with the error), the
+// refusals counted by error name; with `verbose` the full tables of the compared files.
+void printBatchSummary(const std::vector<BatchEntry>& entries, const std::string& outDir, bool verbose);
 void printTables(const std::vector<CompareRun>& runs);
 
 }  // namespace gsb

@@ -15,6 +15,7 @@ void judgementJson(json& j, const PairJudgement& p) {
   j["pixels_over_budget"] = p.over;
   j["non_finite"] = p.nonFinite;
   j["not_checked_pixels"] = p.unbudgeted;  // differ where no finite budget exists
+  j["edge_pixels"] = p.edge;               // over budget on a triangle edge (coverage may differ)
   j["blind_pixels"] = p.blind;             // budget over 1/255
   j["blind_share"] = p.blindShare();
   j["max_error_over_budget"] = p.maxOverBudget;
@@ -145,6 +146,23 @@ json comparisonJson(const std::vector<CompareRun>& runs) {
   for (const CompareRun& run : runs) all.push_back(comparisonJson(run));
   const bool pass = std::all_of(runs.begin(), runs.end(), [](const CompareRun& r) { return r.report.pass(); });
   return {{"runs", all}, {"pass", pass}};
+}
+
+json batchJson(const std::vector<BatchEntry>& entries) {
+  json all = json::array();
+  for (const BatchEntry& e : entries) {
+    json j = {{"file", e.file}};
+    if (e.run) {
+      j["status"] = e.run->report.pass() ? "pass" : "FAIL";
+      j["run"] = comparisonJson(*e.run);
+    } else {
+      j["status"] = "refused";
+      j["error"] = e.refusedName;
+      j["message"] = e.refusedMessage;
+    }
+    all.push_back(std::move(j));
+  }
+  return all;
 }
 
 json stabilityJson(const StabilityRow& r, Backend b) {

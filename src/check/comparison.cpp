@@ -228,6 +228,7 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
                                       ", triangle " + std::to_string(cond[d].worstTriangle) + ")");
         }
         pr.expectEqual = pr.conditionDraws == 0 || pr.conditionFails.size() < pr.conditionDraws;
+        if (!pr.expectEqual) expected.clear(), pr.conditionFails.clear();  // a convention difference on every draw: judged whole
       }
       if (!budgets.count(m.convention)) budgets[m.convention] = sceneBudget(surface, m.convention);
       pr.diff = compareImages(r.images.at(m.id), r.images.at(b.id), budgets.at(m.convention).channelTolerance);

@@ -21,19 +21,22 @@ PixelBudget pairBudgetOf(const ReferenceImage& ref, BudgetKind kind) {
              : kind == BudgetKind::kEqualFrames ? ref.equalFramesTolerance
                                                 : ref.tolerance;
   b.draw = ref.draw;
+  b.edge = ref.edge;
   return b;
 }
 
 Verdict PairJudgement::verdict() const {
   if (over || nonFinite) return Verdict::kFail;
-  return unbudgeted ? Verdict::kNotChecked : Verdict::kPass;
+  return unbudgeted || edge ? Verdict::kNotChecked : Verdict::kPass;
 }
 
 std::string PairJudgement::why() const {
   if (over || nonFinite)
     return std::to_string(over + nonFinite) + " px over" + (nonFinite ? " (" + std::to_string(nonFinite) + " not finite)" : "");
-  if (unbudgeted) return std::to_string(unbudgeted) + " px without a finite budget";
-  return "";
+  std::string s;
+  if (unbudgeted) s = std::to_string(unbudgeted) + " px without a finite budget";
+  if (edge) s += (s.empty() ? "" : ", ") + std::to_string(edge) + " px over budget on a triangle edge (coverage may differ)";
+  return s;
 }
 
 namespace {
@@ -83,6 +86,10 @@ PairJudgement judge(const ImageF& a, Other b, const PixelBudget& budget, const s
       continue;
     }
     const double ratio = tol > 0 ? worst / tol : INFINITY;
+    if (ratio > 1.0 && p < budget.edge.size() && budget.edge[p]) {
+      ++j.edge;
+      continue;
+    }
     worstHere(ratio);
     if (ratio > 1.0) ++j.over;
   }

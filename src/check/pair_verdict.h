@@ -11,6 +11,9 @@
 //     for that draw): left out, counted as `excluded`;
 //   - no finite budget (a triangle whose UV determinant's sign is unreliable, or no
 //     triangle where the budget needs one): not checked, counted as `unbudgeted`;
+//   - |a - b| over the budget where the pixel centre lies on its triangle's edge, within
+//     the rasteriser's snapping of window coordinates (ReferenceImage::edge): not checked,
+//     counted as `edge` (the other pipeline may have covered it with the neighbour);
 //   - |a - b| over the budget in any of r, g, b: FAIL.
 // The pair is FAIL if any pixel is; else "not checked" if any pixel is; else pass.
 // A budget above one level of an 8-bit output (1/255) cannot see a one-level error: such
@@ -37,6 +40,7 @@ struct PixelBudget {
   int width = 0, height = 0;
   std::vector<double> budget;  // per pixel and channel; 0 on the background (bit-equal there); inf: none derived
   std::vector<int> draw;       // the draw covering each pixel, -1 on the background
+  std::vector<std::uint8_t> edge;  // 1: on a triangle edge, within the rasteriser's snapping (ReferenceImage::edge)
 };
 
 // Which per-pixel bound of shadeReference a pair of images is held to:
@@ -54,6 +58,7 @@ struct PairJudgement {
   std::int64_t over = 0;        // pixels over their budget (any of r, g, b)
   std::int64_t nonFinite = 0;   // pixels where either image is not finite
   std::int64_t unbudgeted = 0;  // pixels that differ where no finite budget exists (not checked)
+  std::int64_t edge = 0;        // pixels over budget on a triangle edge (not checked: coverage may differ)
   std::int64_t excluded = 0;    // differing pixels of draws not expected equal (left out)
   std::int64_t blind = 0;       // covered pixels whose budget exceeds kBlindBudget
   std::int64_t differing = 0;   // pixels that are not bit-equal

@@ -40,6 +40,23 @@ double maxAbsUv(const Mesh& m, std::size_t tri) {
   return v;
 }
 
+// The distance in pixels from (x, y) to the nearest edge line of the triangle with these
+// clip-space corners (0 where a corner is behind the eye: no window position).
+double distanceToEdge(const glm::dvec4 clip[3], int width, int height, double x, double y) {
+  glm::dvec2 w[3];
+  for (int i = 0; i < 3; ++i) {
+    if (!(clip[i].w > 0)) return 0.0;
+    w[i] = glm::dvec2((clip[i].x / clip[i].w + 1) * 0.5 * width, (clip[i].y / clip[i].w + 1) * 0.5 * height);
+  }
+  double d = INFINITY;
+  for (int i = 0; i < 3; ++i) {
+    const glm::dvec2 a = w[i], e = w[(i + 1) % 3] - a;
+    const double len = glm::length(e);
+    d = std::min(d, len > 0 ? std::abs(e.x * (y - a.y) - e.y * (x - a.x)) / len : glm::length(glm::dvec2(x, y) - a));
+  }
+  return d;
+}
+
 }  // namespace
 
 std::vector<glm::dvec4> toDouble(const ImageF& img) {
@@ -59,6 +76,7 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
   out.equalFramesTolerance.assign(pixels, 0.0);
   out.draw.assign(pixels, -1);
   out.triangle.assign(pixels, -1);
+  out.edge.assign(pixels, 0);
 
   std::vector<std::vector<ReferenceCorner>> corners;
   std::vector<std::vector<TriangleShadingBudget>> budgets;
@@ -113,6 +131,9 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
     for (int c = 0; c < 3; ++c)
       clip[c] = viewProj * glm::dmat4(draw.model) * glm::dvec4(glm::dvec3(mesh.positions[mesh.indices[t3 + std::size_t(c)]]), 1.0);
     const double interp = kInterpUlps * u * screenSliverFactor(clip, vis.width, vis.height);
+    if (vis.edgeBand > 0)
+      out.edge[p] = distanceToEdge(clip, vis.width, vis.height, double(p % std::size_t(vis.width)) + 0.5,
+                                   double(p / std::size_t(vis.width)) + 0.5) <= vis.edgeBand;
     // Rounding of the interpolated texcoord, as a fraction of a texel of each texture.
     const double uvErr = interp * maxAbsUv(mesh, std::size_t(h.tri));
 

@@ -14,6 +14,7 @@
 // footprint; for gs against cpu (same texels, same filtering) the frame bound only.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "core/frame_check.h"
@@ -27,6 +28,13 @@ namespace gsb {
 struct VisibilityBuffer {
   int width = 0, height = 0;
   std::vector<glm::vec4> texels;  // row 0 = bottom
+  // How near (pixels) a pixel centre may lie to an edge of its triangle and still be
+  // covered by the triangle across the edge in another pipeline: rasterisers snap window
+  // coordinates to 2^-GL_SUBPIXEL_BITS of a pixel, and two pipelines (the vertex stage
+  // alone, or with a geometry stage) may round a window coordinate one way and the other
+  // (llvmpipe does), which moves the snapped edge by one step: twice that step
+  // (docs/equivalence.md sec. 8). 0: no pixel is on an edge.
+  double edgeBand = 0;
 };
 
 struct ReferenceImage {
@@ -39,6 +47,9 @@ struct ReferenceImage {
   // 3 frameAngle + cpuGenerator in place of pairFrameAngle (docs/equivalence.md sec. 8).
   std::vector<double> equalFramesTolerance;
   std::vector<int> draw, triangle;    // -1 on background
+  // 1 where the pixel centre lies within VisibilityBuffer::edgeBand of its triangle's
+  // edge: another pipeline may cover it with the triangle across the edge.
+  std::vector<std::uint8_t> edge;
 };
 
 constexpr glm::vec4 kClearColor{0.02f, 0.02f, 0.03f, 1.0f};

@@ -11,6 +11,7 @@
 #include "io/errors.h"
 #include "io/file_bytes.h"
 #include "io/image_decode.h"
+#include "io/text_encoding.h"
 
 namespace gsb::io {
 namespace fs = std::filesystem;
@@ -952,6 +953,22 @@ Result<LoadedAsset> parseGltf(const std::string& file, const std::string& bytes,
     return badInput(file, BadInput::kTruncated, "the file is empty");
   }
   if (bytes.size() > 0xFFFFFFF0u) return badInput(file, BadInput::kUnreadable, "over 4 GiB");
+  // glTF's JSON is UTF-8 (glTF 2.0 sec. 3.2): a name in another encoding must not reach
+  // an output as raw bytes, and guessing would be wrong for JSON that claims to be UTF-8.
+  {
+    std::size_t at = 0, length = bytes.size();
+    if (binary && bytes.size() >= 20) {  // checkGlbContainer has read the header and the JSON chunk's length
+      at = 20;
+      length = std::size_t(static_cast<unsigned char>(bytes[12])) | std::size_t(static_cast<unsigned char>(bytes[13])) << 8 |
+               std::size_t(static_cast<unsigned char>(bytes[14])) << 16 | std::size_t(static_cast<unsigned char>(bytes[15])) << 24;
+      length = std::min(length, bytes.size() - at);
+    }
+    if (const auto bad = firstInvalidUtf8(bytes.substr(at, length)))
+      return badInput(file, BadInput::kEncoding,
+                      "the JSON is not UTF-8 (byte " + std::to_string(at + *bad) + ": 0x" +
+                          "0123456789abcdef"[static_cast<unsigned char>(bytes[at + *bad]) >> 4] +
+                          "0123456789abcdef"[static_cast<unsigned char>(bytes[at + *bad]) & 15] + "); glTF requires UTF-8");
+  }
   FsContext fsc;
   fsc.file = file;
   tinygltf::Model model;

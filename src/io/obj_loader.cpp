@@ -14,6 +14,7 @@
 #include "io/errors.h"
 #include "io/file_bytes.h"
 #include "io/image_decode.h"
+#include "io/text_encoding.h"
 
 namespace gsb::io {
 namespace {
@@ -422,6 +423,11 @@ Result<LoadedAsset> parseChecked(const std::string& file, const std::string& obj
   if (lines + points > 0)
     a.warnings.push_back(file + ": skipped " + std::to_string(lines) + " line and " + std::to_string(points) +
                          " point elements; only faces are drawn");
+  // Names that are not UTF-8 (a tool that saved Latin-1): read as Latin-1, said once.
+  bool latin1 = false;
+  for (LoadedPart& p : a.parts) p.name = utf8Name(p.name, latin1);
+  for (LoadedMaterial& m : a.materials) m.name = utf8Name(m.name, latin1);
+  if (latin1) a.warnings.push_back(file + ": names that are not UTF-8 read as Latin-1");
   for (std::size_t pi = 0; pi < a.parts.size(); ++pi) {
     LoadedPart& p = a.parts[pi];
     if (!partHasNormals[pi]) {

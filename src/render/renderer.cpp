@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <map>
@@ -694,6 +695,10 @@ Result<VisibilityBuffer> Renderer::renderVisibility(const Scene& scene, int widt
   VisibilityBuffer vis;
   vis.width = width, vis.height = height;
   vis.texels.resize(std::size_t(width) * height);
+  GLint subpixelBits = 0;
+  glGetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
+  // GL requires at least 4 (OpenGL 4.5 table 23.63); a driver that says less is taken at 4.
+  vis.edgeBand = 2.0 * std::ldexp(1.0, -std::max(4, int(subpixelBits)));
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, vis.texels.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -109,10 +109,11 @@ import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["scene"] == "sheared" and d["backend"] == "osmesa", d
 pairs = {(p["a"], p["b"]): p for p in d["pairs"]}
-for key in ("max_abs", "mean_abs", "pixels_over_tolerance", "tolerance"):
+for key in ("max_abs", "mean_abs", "pixels_over_budget", "tolerance", "verdict", "blind_share", "not_checked_pixels"):
     assert key in pairs[("gs", "cpu")], key
-assert pairs[("gs", "cpu")]["pixels_over_tolerance"] == 0
-assert pairs[("gs-kilgard", "gs")]["pixels_over_tolerance"] > 0
+assert pairs[("gs", "cpu")]["pixels_over_budget"] == 0 and pairs[("gs", "cpu")]["verdict"] == "pass"
+assert pairs[("gs-kilgard", "gs")]["pixels_over_budget"] > 0 and not pairs[("gs-kilgard", "gs")]["expect_equal"]
+assert d["not_checked"] == [], d["not_checked"]
 checks = {c["name"]: c for c in d["checks"]}
 for name in ("frames:gs", "frames:gs-kilgard", "pixels:gs:cpu", "pixels:gs:reference", "pixels:gs-kilgard:reference"):
     assert checks[name]["pass"] is True, name

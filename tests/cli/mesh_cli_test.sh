@@ -93,7 +93,7 @@ PY
 import json, sys
 d = json.load(open(sys.argv[1]))
 pairs = {(p["a"], p["b"]): p for p in d["pairs"]}
-assert pairs[("gs", "cpu")]["pixels_over_tolerance"] == 0, pairs[("gs", "cpu")]
+assert pairs[("gs", "cpu")]["pixels_over_budget"] == 0 and pairs[("gs", "cpu")]["verdict"] == "pass", pairs[("gs", "cpu")]
 checks = {c["name"]: c for c in d["checks"]}
 for name in ("frames:gs", "pixels:gs:cpu", "pixels:gs:reference"):
     assert checks[name]["pass"] is True, name

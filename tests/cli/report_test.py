@@ -66,7 +66,8 @@ def report(tmp):
     rc, out, _ = run("--size", "64x64", "--out-dir", os.path.join(tmp, "main"), "--verbose")
     check_report(rc, out, "gsbump --verbose", 2 * len(names))
     check_width(out, "gsbump --verbose")
-    check("tolerance (budget)" in out and "(image" in out and "per-triangle" in out and "per-pixel" in out,
+    check("tolerance (budget)" in out and "(pixel pair)" in out and "(equal frames)" in out and "per-triangle" in out
+          and "per-pixel" in out and " blind " in out,
           "--verbose: the tables name the budget that decided")
     for fault in ["flip-bitangent", "swap-texcoords", "no-normalize"]:
         rc, out, _ = run("compare", "--scene", "all", "--backend", "osmesa", "--size", "64x64", "--fault", fault,
