@@ -114,10 +114,10 @@ std::vector<CommandSpec> buildTable() {
                cmdRender});
   t.push_back({"compare", "--scene S|all|--mesh FILE|DIR [FILE|DIR ...] [--out-dir DIR] [--size WxH] [--json]",
                "compare one scene (or all) through every path on one backend; report as for the main job.\n"
-               "With several mesh files, or folders (every .obj, .gltf and .glb under them), one batch: the verdict over\n"
-               "all of them first, then one line per file (pass, FAIL with its worst check, or refused with the loader's\n"
-               "named error) and the refusals by name; exit 0 when every loaded file passes (--strict: a refused file\n"
-               "is exit 2)",
+               "Several mesh files, or folders (every .obj, .gltf and .glb under them): one batch, the verdict\n"
+               "over all of them first, then a line per file (pass, FAIL with its worst check, or refused with\n"
+               "the loader's named error) and the refusals by name; exit 0 when every loaded file passes\n"
+               "(--strict: a refused file is exit 2)",
                compareOptions("the scene, or all"), cmdCompare, "FILE|DIR", true});
   t.back().options.insert(t.back().options.begin() + 1, kBackend);
   for (OptionSpec& o : t.back().options)

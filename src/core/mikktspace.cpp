@@ -193,11 +193,15 @@ GSB_ALWAYS_INLINE void triangleKernel(MikkStage& __restrict s, int n, bool areaW
       const float da = nx * ax + ny * ay + nz * az, db = nx * bx + ny * by + nz * bz;
       const float v1x = ax - nx * da, v1y = ay - ny * da, v1z = az - nz * da;
       const float v2x = bx - nx * db, v2y = by - ny * db, v2z = bz - nz * db;
-      const float l12 = std::sqrt(v1x * v1x + v1y * v1y + v1z * v1z) * std::sqrt(v2x * v2x + v2y * v2y + v2z * v2z);
+      // Each edge normalised where it is not zero, then their dot product, as the
+      // reference rounds it: two edges that float32 makes parallel give cos 1 and angle 0
+      // exactly (a zero-area corner adds nothing), where dot / (|v1| |v2|) may not.
       const int v1Nz = int(std::fabs(v1x) > FLT_MIN) | int(std::fabs(v1y) > FLT_MIN) | int(std::fabs(v1z) > FLT_MIN);
       const int v2Nz = int(std::fabs(v2x) > FLT_MIN) | int(std::fabs(v2y) > FLT_MIN) | int(std::fabs(v2z) > FLT_MIN);
-      const float ratio = (v1x * v2x + v1y * v2y + v1z * v2z) / l12;
-      const float cosine = pick(v1Nz & v2Nz & int(l12 > 0.0f), ratio, 0.0f);
+      const float q1 = 1.0f / std::sqrt(v1x * v1x + v1y * v1y + v1z * v1z), q2 = 1.0f / std::sqrt(v2x * v2x + v2y * v2y + v2z * v2z);
+      const float u1x = pick(v1Nz, v1x * q1, v1x), u1y = pick(v1Nz, v1y * q1, v1y), u1z = pick(v1Nz, v1z * q1, v1z);
+      const float u2x = pick(v2Nz, v2x * q2, v2x), u2y = pick(v2Nz, v2y * q2, v2y), u2z = pick(v2Nz, v2z * q2, v2z);
+      const float cosine = u1x * u2x + u1y * u2y + u1z * u2z;
       const float arc = clampedAcos(cosine);
       const float angle = pick(int(areaWeights), faceLen, arc);
       s.ox[c][i] = pick(pNz, px * pq, px);
@@ -293,8 +297,10 @@ MikkStats mikkTangents(const Mesh& m, std::span<glm::vec4> out, MikkWorkspace& w
   std::uint8_t* tf = w.tflags.data();
   const glm::vec4* rec = w.rec.data();
   const glm::vec3* ot = w.ot.data();
+  // Degenerate: two corners at equal positions (==, so NaN never is), whatever their
+  // normals and texcoords, as the reference decides it.
   for (std::size_t f = 0; f < T; ++f) {
-    const std::uint32_t a = cid[3 * f], b = cid[3 * f + 1], c = cid[3 * f + 2];
+    const glm::vec3 &a = m.positions[idx[3 * f]], &b = m.positions[idx[3 * f + 1]], &c = m.positions[idx[3 * f + 2]];
     if (a == b || a == c || b == c) {
       tf[f] |= kDegen;
       ++st.degenerateTriangles;

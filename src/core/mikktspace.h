@@ -14,7 +14,8 @@
 //     and turned to point along dP/ds and dP/dt (multiplied by sign(area)/|O|), with
 //     magnitudes |Os|/|area|, |Ot|/|area|; a triangle is "group with any" (UV-degenerate)
 //     unless |area| > FLT_MIN and both magnitudes are > FLT_MIN. A triangle two of whose
-//     corners weld to the same vertex is degenerate (step 6).
+//     corners have equal positions (float ==) is degenerate (step 6), whatever their
+//     normals and texcoords; three distinct collinear positions are not.
 //  3. Neighbours: two non-degenerate triangles are neighbours across an edge they traverse
 //     in opposite directions (consistent winding); where more than two share an edge, the
 //     edge of the lowest-numbered triangle pairs with the next unpaired opposite one in
@@ -28,7 +29,8 @@
 //     changes) therefore split a vertex into two frames.
 //  5. Per group, for the corners of its triangles: Os and Ot of every non-UV-degenerate
 //     member, projected onto the plane of the vertex normal and made unit, are summed
-//     weighted by the corner angle (between the projected edges at the vertex), with
+//     weighted by the corner angle (acos of the dot product of the projected edges at the
+//     vertex, each made unit first; 0 where float32 makes them parallel), with
 //     their magnitudes; the sums are made unit. A corner's members are all of its group
 //     except triangles (neither UV-degenerate) whose projected Os or Ot is exactly
 //     antiparallel to its own in float32 (dot <= -1: the reference's 180-degree angular
@@ -100,7 +102,7 @@ struct MikkExtras {
 struct MikkStats {
   std::size_t weldedVertices = 0;       // distinct vertices after welding
   std::size_t groups = 0;               // frames built (vertex, orientation group) pairs
-  std::size_t degenerateTriangles = 0;  // two corners welded to one vertex
+  std::size_t degenerateTriangles = 0;  // two corners at one position
   std::size_t defaultCorners = 0;       // kMikkDefault
   std::size_t pairwiseGroups = 0;       // groups that needed the per-corner member sets
 };

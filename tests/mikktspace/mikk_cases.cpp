@@ -182,6 +182,50 @@ int main(int argc, char** argv) {
   Mesh unwelded = deindexed(mirrored);
   for (std::size_t v = 0; v < unwelded.vertexCount(); v += 2) unwelded.normals[v].z = std::nextafter(unwelded.normals[v].z, 2.0f);
   bad |= writeCase(dir, "unwelded-duplicates", unwelded, fault);
+  // The degenerate classes the reference distinguishes (mikktspace.c marks a triangle
+  // degenerate when two of its corners have equal positions, whatever their normals and
+  // texcoords, and gives each of its corners the frame of the first good corner with the
+  // same welded vertex):
+  //   coincident corners with different normals: a new vertex at a good vertex's position
+  //   and texcoord with another normal, in a triangle with that good vertex;
+  //   coincident corners with different texcoords: the same with another texcoord;
+  //   zero area with distinct positions: three collinear vertices (not degenerate to it);
+  //   fully collapsed: one position three times, on a good vertex.
+  {
+    Mesh base = heightField(6, [](float a, float b) { return glm::vec2(a, b); });
+    const auto copyOf = [](Mesh& m, std::uint32_t v, glm::vec3 n, glm::vec2 uv) {
+      m.positions.push_back(m.positions[v]), m.normals.push_back(n), m.texcoords.push_back(uv);
+      return std::uint32_t(m.positions.size() - 1);
+    };
+    Mesh normals = base;
+    for (std::uint32_t v : {8u, 16u, 24u}) {
+      const std::uint32_t twin = copyOf(normals, v, glm::normalize(normals.normals[v] + glm::vec3(0.5f, 0.0f, 0.0f)), normals.texcoords[v]);
+      normals.indices.insert(normals.indices.end(), {v, twin, v + 1});
+      normals.indices.insert(normals.indices.end(), {twin, v, v + 7});  // the twin first: it has no good corner of its own
+    }
+    bad |= writeCase(dir, "degenerate-coincident-normals", normals, fault);
+    Mesh texcoords = base;
+    for (std::uint32_t v : {9u, 17u, 25u}) {
+      const std::uint32_t twin = copyOf(texcoords, v, texcoords.normals[v], texcoords.texcoords[v] + glm::vec2(0.25f, 0.0f));
+      texcoords.indices.insert(texcoords.indices.end(), {v + 1, v, twin});
+    }
+    bad |= writeCase(dir, "degenerate-coincident-texcoords", texcoords, fault);
+    Mesh collinear = base;
+    for (std::uint32_t v : {10u, 18u, 26u}) {
+      const glm::vec3 mid = 0.5f * (collinear.positions[v] + collinear.positions[v + 2]);
+      collinear.positions.push_back(mid), collinear.normals.push_back(collinear.normals[v + 1]);
+      collinear.texcoords.push_back(0.5f * (collinear.texcoords[v] + collinear.texcoords[v + 2]) + glm::vec2(0.0f, 0.1f));
+      collinear.indices.insert(collinear.indices.end(), {v, std::uint32_t(collinear.positions.size() - 1), v + 2});
+    }
+    bad |= writeCase(dir, "degenerate-zero-area-distinct", collinear, fault);
+    Mesh full = base;
+    for (std::uint32_t v : {11u, 19u, 27u}) {
+      const std::uint32_t twin = copyOf(full, v, full.normals[v], full.texcoords[v] + glm::vec2(0.0f, 0.2f));
+      full.indices.insert(full.indices.end(), {v, v, v});
+      full.indices.insert(full.indices.end(), {v, twin, v});
+    }
+    bad |= writeCase(dir, "degenerate-fully-collapsed", full, fault);
+  }
   for (std::uint32_t seed = 1; seed <= 200; ++seed) bad |= writeCase(dir, "random-" + std::to_string(seed), randomMesh(seed), fault);
   std::printf("mikk_cases: %zu groups, %zu of them with per-corner member sets\n", gGroups, gPairwise);
   return bad;
