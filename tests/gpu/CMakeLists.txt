@@ -16,6 +16,7 @@ add_executable(gsbump_gpu_tests
   shared_defs_test.cpp
   export_capture_test.cpp
   filled_buffer_test.cpp
+  verdict_test.cpp
 )
 target_link_libraries(gsbump_gpu_tests PRIVATE gsbump_check PkgConfig::STB GTest::gtest_main gsbump_warnings)
 # Every GPU test runs once per backend; GSBUMP_TEST_BACKEND picks it.

@@ -15,6 +15,9 @@ add_executable(gsbump_unit_tests
   mikktspace_test.cpp
   median_interval_test.cpp
   method_tangents_test.cpp
+  pair_verdict_test.cpp
+  # The verdict's rules are GL-free: its one file is compiled in (src/check links GL).
+  ${PROJECT_SOURCE_DIR}/src/check/pair_verdict.cpp
 )
 target_link_libraries(gsbump_unit_tests PRIVATE gsbump_core GTest::gtest_main gsbump_warnings)
 gtest_discover_tests(gsbump_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
