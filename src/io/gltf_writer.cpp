@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/method_tangents.h"  // adviseHugePages
+#include "io/text_encoding.h"
 
 namespace gsb::io {
 namespace {
@@ -15,7 +16,10 @@ std::string num(double d) {
   return b;
 }
 
-std::string quoted(const std::string& s) {
+// A JSON string; the loaders hand on UTF-8 only (io/text_encoding.h), and a name that is
+// not is read as Latin-1 here too, so no file gsbump writes holds a byte that is not UTF-8.
+std::string quoted(const std::string& name) {
+  const std::string s = firstInvalidUtf8(name) ? latin1ToUtf8(name) : name;
   std::string o = "\"";
   for (unsigned char c : s) {
     if (c == '"' || c == '\\') o += '\\', o += char(c);

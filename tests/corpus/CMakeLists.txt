@@ -15,4 +15,12 @@ foreach(group refused report)
   add_test(NAME corpus.${group} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/corpus_test.py $<TARGET_FILE:gsbump> ${GSBUMP_CORPUS} ${group})
   list(APPEND corpus_tests corpus.${group})
 endforeach()
+# Every exported file through the Khronos glTF-Validator (tests/export/validate.mjs).
+find_program(GSBUMP_NODE node)  # the README test command installs it
+if(NOT GSBUMP_NODE)
+  set(GSBUMP_NODE node)
+endif()
+add_test(NAME corpus.export COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/corpus_test.py $<TARGET_FILE:gsbump> ${GSBUMP_CORPUS} export
+                                    ${GSBUMP_NODE})
+list(APPEND corpus_tests corpus.export)
 set_tests_properties(${corpus_tests} PROPERTIES FIXTURES_REQUIRED gsbump_corpus)

@@ -9,6 +9,9 @@ Groups:
   refused             the refused/ folder: three refusals by name, exit 0; --strict: exit 2
   report              the text report of a batch: the verdict line first, a line per file,
                       the refusals counted by name
+  export NODE         `gsbump tangents` on every file with texcoords: the Khronos glTF-Validator
+                      finds no error, and every name in the file is the UTF-8 of what was read
+                      (Latin-1 names included)
 Each assertion names the file and the fix it guards (docs/equivalence.md, "The corpus").
 """
 import json
@@ -118,6 +121,29 @@ def report(gsbump, corpus):
         check(all(len(l) <= 120 for l in lines), "no line wider than 120 columns")
 
 
+def export(gsbump, corpus, node):
+    here = os.path.dirname(os.path.abspath(__file__))
+    validate = os.path.join(here, "..", "export", "validate.mjs")
+    good = os.path.join(corpus, "good")
+    with tempfile.TemporaryDirectory() as tmp:
+        written = []
+        for name in sorted(os.listdir(good)):
+            if not name.endswith((".obj", ".gltf", ".glb")) or name.startswith("box-"):
+                continue  # the boxes have no texcoords: `tangents` refuses them (tested in cli/)
+            out = os.path.join(tmp, name + ".gltf")
+            rc, _, err = run(gsbump, "tangents", os.path.join(good, name), "--method", "gs", "--out", out)
+            check(rc == 0, f"tangents {name}: exit {rc} {err[-500:]}")
+            written.append(out)
+        p = subprocess.run([node, validate] + written, capture_output=True, text=True)
+        check(p.returncode == 0, f"validate.mjs: exit {p.returncode}\n{p.stdout[-3000:]}{p.stderr[-1000:]}")
+        for line in p.stdout.splitlines():
+            if line.startswith("validate: "):
+                check(line.rsplit(": ", 1)[1].startswith("0 errors"), line)
+        raw = open(os.path.join(tmp, "latin1-names.obj.gltf"), "rb").read()
+        names = [m["name"] for m in json.loads(raw.decode("utf-8"))["materials"]]
+        check("Glasrude_grå" in names, f"latin1-names.obj: the material name arrives as UTF-8 ({names})")
+
+
 def main():
     gsbump, corpus, group = sys.argv[1], sys.argv[2], sys.argv[3]
     if group == "batch":
@@ -126,6 +152,8 @@ def main():
         refused(gsbump, corpus)
     elif group == "report":
         report(gsbump, corpus)
+    elif group == "export":
+        export(gsbump, corpus, sys.argv[4])
     else:
         sys.exit("unknown group " + group)
     print(f"{len(failures)} failures")
