@@ -345,7 +345,12 @@ void printBatchSummary(const std::vector<BatchEntry>& entries, const std::string
     std::string name = fit(printable(e.file), 48);
     name += std::string(nameWidth > columns(name) ? nameWidth - columns(name) : 0, ' ');
     if (e.run) std::printf("%s\n", fit(name + " " + runVerdict(*e.run, cw)).c_str());
-    else std::printf("%s\n", fit(name + " refused " + printable(e.refusedName) + ": " + printable(e.refusedMessage)).c_str());
+    else {
+      // The loader's line is "FILE: NAME: detail"; the file and the name are already on the line.
+      const std::string head = e.file + ": " + e.refusedName + ": ";
+      const std::string detail = e.refusedMessage.rfind(head, 0) == 0 ? e.refusedMessage.substr(head.size()) : e.refusedMessage;
+      std::printf("%s\n", fit(name + " refused " + printable(e.refusedName) + ": " + printable(detail)).c_str());
+    }
   }
   if (c.refused) {
     std::map<std::string, std::size_t> byName;

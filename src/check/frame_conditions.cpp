@@ -29,7 +29,7 @@ std::vector<DrawCondition> perDraw(const Scene& surface, Difference difference) 
       DrawCondition c;
       std::vector<double> corner;
       for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
-        const double budget = triangleBudget(m, tri).frameAngle;
+        const double budget = formulationFrameAngle(triangleBudget(m, tri), Formulation::kRobust);
         for (int k = 0; k < 3; ++k) {
           const double diff = difference(m, tri, k);
           const double ratio = budget > 0 ? diff / budget : (diff > 0 ? INFINITY : 0.0);

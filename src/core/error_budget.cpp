@@ -95,6 +95,12 @@ TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri, FrameConvention
     }
     if (b.detRelError < 1.0) b.frameAngle = kUnitRoundoff * (kUpNormalUlps / b.sinUp + kUpFrameOps + kCpuFrameUlps);
   }
+  {
+    const RobustTriangle<double> rt = robustTriangle<double>(c[0].p, c[1].p, c[2].p, c[0].uv, c[1].uv, c[2].uv);
+    b.fallback = (rt.flags & (kFlagUvDegenerate | kFlagAreaDegenerate)) != 0;
+    b.fallbackAngle = convention == FrameConvention::kUp ? kUnitRoundoff * (kUpNormalUlps / b.sinUp + kUpFrameOps + kCpuFrameUlps)
+                                                         : kFallbackUlps * kUnitRoundoff;
+  }
   if (convention == FrameConvention::kLengyel) {
     glm::vec4 tangents[3];
     int flags[3];
@@ -109,8 +115,18 @@ double pairFrameAngle(const TriangleBudget& tb) {
   return tb.frameAngle >= 3.14159265358979323846 ? tb.frameAngle : tb.frameAngle + tb.cpuGenerator;
 }
 
+double formulationFrameAngle(const TriangleBudget& tb, Formulation formulation) {
+  return formulation == Formulation::kRobust && tb.fallback ? tb.fallbackAngle : tb.frameAngle;
+}
+
+double pairFrameAngle(const TriangleBudget& tb, Formulation formulation) {
+  const double a = formulationFrameAngle(tb, formulation);
+  return a >= 3.14159265358979323846 ? a : a + tb.cpuGenerator;
+}
+
 double cornerFrameBudget(const TriangleBudget& tb, int flags, FrameConvention convention) {
   if (flags & (kFlagBasisFromNormal | kFlagUnperturbed)) return kFallbackUlps * kUnitRoundoff;
+  if (convention == FrameConvention::kUp && (flags & (kFlagUvDegenerate | kFlagAreaDegenerate))) return tb.fallbackAngle;
   if (convention != FrameConvention::kLengyel || tb.detRelError >= 1.0) return tb.frameAngle;
   const double sine = (flags & kFlagFromBitangent) ? tb.sinT : tb.sinS;
   return kUnitRoundoff * ((3 * tb.alpha + kFrameOps) / sine + kCpuFrameUlps);

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "core/scene.h"
+#include "core/tangent_frame.h"
 
 namespace gsb {
 
@@ -65,7 +66,18 @@ struct TriangleBudget {
   double condition = 1;       // condition number of Lengyel's M_ST = [s1 t1; s2 t2] (reported)
   double sinUp = 1;           // min over corners of |cross(axis, N)|, the up rule's axis (kUp only)
   double cpuGenerator = 0;    // what the cpu path's float32 generator may add (Lengyel only; below)
+  // The robust formulation flags the triangle UV- or area-degenerate (robustTriangle in
+  // double): its frames are then built from the normal alone, whatever det's sign, and
+  // fallbackAngle bounds them (kFallbackUlps * u; for kUp dtheta_up, w fixed at +1). The
+  // frame check compares the GPU's flags with these, so the bound holds wherever it passes.
+  bool fallback = false;
+  double fallbackAngle = 0;
 };
+
+// The frame angle a formulation's frames of this triangle are held to: fallbackAngle where
+// the robust formulation takes the fallback, else frameAngle (pi where det's sign is
+// unreliable: no bound). The naive formulation has no fallback: frameAngle.
+double formulationFrameAngle(const TriangleBudget& tb, Formulation formulation);
 
 // The cpu path computes its corner tangents with fastCornerTangents (core/fast_tangents.h,
 // through attributeTangents), not with the double cornerTangents that kCpuFrameUlps
@@ -82,6 +94,7 @@ struct TriangleBudget {
 // and pairFrameAngle); the frame check and the reference check compare the geometry stage
 // with the double twins and keep frameAngle.
 double pairFrameAngle(const TriangleBudget& tb);  // frameAngle + cpuGenerator (pi stays pi)
+double pairFrameAngle(const TriangleBudget& tb, Formulation formulation);  // the same from formulationFrameAngle
 
 // `convention` picks the frame whose float32 error frameAngle bounds: Lengyel's and
 // Kilgard's share dtheta_gs; kUp takes dtheta_up (above).
@@ -92,7 +105,8 @@ TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri, FrameConvention
 //   from-bitangent  u * ((3*alpha + kFrameOps) / sinT + kCpuFrameUlps)     (B from dP/dt)
 //   basis-from-normal, unperturbed: kFallbackUlps * u (a few products of N's components)
 // and for Kilgard's convention the triangle's frameAngle (both directions matter), for the
-// up convention its frameAngle (dtheta_up, up-parallel corners included).
+// up convention its frameAngle (dtheta_up, up-parallel corners included), also where the
+// corner is flagged uv- or area-degenerate (w is then +1 by rule, not det's sign).
 constexpr double kFallbackUlps = 32.0;
 double cornerFrameBudget(const TriangleBudget& tb, int flags, FrameConvention convention);
 

@@ -176,12 +176,13 @@ ReferenceImage shadeReference(const Scene& scene, FrameConvention convention, co
     // by at most vectorError * max |x_i|; relative to the interpolated length (known here
     // exactly), and doubled by the normalisation.
     // The pair's cpu side adds its generator's bound (pairFrameAngle, core/error_budget.h).
-    const double vectorError = tb.frame.frameAngle + kDotUlps * u + interp;
-    const double pairVectorError = pairFrameAngle(tb.frame) + kDotUlps * u + interp;
+    const double frameAngle = formulationFrameAngle(tb.frame, formulation);
+    const double vectorError = frameAngle + kDotUlps * u + interp;
+    const double pairVectorError = pairFrameAngle(tb.frame, formulation) + kDotUlps * u + interp;
     // Two conventions whose exact frames agree within frameAngle (the condition of a
     // conditional pair, check/frame_conditions.h), each evaluated within frameAngle of its
     // own exact frame, one of them possibly by the cpu path's generator.
-    const double equalVectorError = 3.0 * tb.frame.frameAngle + tb.frame.cpuGenerator + kDotUlps * u + interp;
+    const double equalVectorError = 3.0 * frameAngle + tb.frame.cpuGenerator + kDotUlps * u + interp;
     PixelPerturbation equal = pair;
     ref.v = 2.0 * vectorError * viewLongest / glm::length(viewTs);
     pair.v = 2.0 * pairVectorError * viewLongest / glm::length(viewTs);

@@ -59,9 +59,17 @@ def check_quirks(by):
           "roof" in p["condition_fails"][0] and p["excluded_pixels"] > 0,
           f"house-partial-uv.obj: gs-kilgard:gs judged on the walls, the roof named ({p.get('condition_fails')})")
     check(by["house-partial-uv.obj"]["bump_left_out_draws"] != [], "house-partial-uv.obj: the chimney is drawn without bump mapping")
-    # Needle triangles in UV space: what has no finite budget is named, never failed.
-    r = by["uv-sliver.obj"]
-    check(r["pass"] and r["not_checked"] != [], f"uv-sliver.obj: passes with its unbudgeted corners named ({r['not_checked']})")
+    # Needle triangles in UV space and a constant UV layout: the robust formulation builds
+    # their frames from the normal alone, whatever det's sign, so every corner and pixel has
+    # a finite budget (pi before: not checked, and budgets up to 8.7 that saw nothing).
+    for name in ("uv-sliver.obj", "equal-texcoords.obj", "collapsed.obj"):
+        r = by[name]
+        check(r["pass"] and r["not_checked"] == [], f"{name}: passes with every corner budgeted ({r['not_checked']})")
+        checks = {c["name"]: c for c in r["checks"]}
+        check(checks["frames:up"]["not_checked_corners"] == 0, f"{name}: frames:up checks every corner")
+        p = pair(r, "gs", "cpu")
+        check(p["largest_budget"] < 1, f"{name}: gs:cpu's largest budget {p['largest_budget']:.3g} is below the colour range")
+    check(pair(by["equal-texcoords.obj"], "gs", "cpu")["blind_share"] == 0, "equal-texcoords.obj: no blind pixel")
     # Names that are not UTF-8 arrive as UTF-8 (the JSON parsed, so it is valid UTF-8).
     # Every run: the blind share is reported for every pair expected equal and every pixel check.
     for name, r in by.items():
