@@ -62,7 +62,6 @@ std::string blindNote(const ComparisonReport& r) {
   return s.empty() ? s : "blind " + s;
 }
 
-
 // A run's verdict, its worst check and its notes: "pass 0.282 of budget pixels:up:reference ...".
 std::string runVerdict(const CompareRun& run, int checkWidth) {
   const ComparisonReport& r = run.report;
@@ -138,7 +137,6 @@ constexpr std::size_t kSceneColumns = 20;  // a longer scene name (a mesh file's
 
 std::string sceneText(const CompareRun& run) { return fit(printable(run.scene), kSceneColumns); }
 
-
 // As wide as the longest name printed.
 int sceneWidth(const std::vector<CompareRun>& runs) {
   std::size_t w = 5;
@@ -149,9 +147,9 @@ int sceneWidth(const std::vector<CompareRun>& runs) {
 std::string conventionCause(const Scene& surface, const ConventionDifference& d) {
   const double differenceDeg = std::max(d.maxTangentDeg, d.maxBitangentDeg);
   double shearDeg = 0;  // largest over the bump-mapped triangles
-  for (const Draw& d : surface.draws) {
-    if (!d.bump) continue;
-    const Mesh& m = surface.meshes[std::size_t(d.mesh)];
+  for (const Draw& draw : surface.draws) {
+    if (!draw.bump) continue;
+    const Mesh& m = surface.meshes[std::size_t(draw.mesh)];
     for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3) {
       glm::dvec3 p[3];
       glm::dvec2 w[3];
@@ -212,10 +210,7 @@ void printPairTable(const std::vector<CompareRun>& runs) {
       if (p.reported) continue;  // in the reported-pairs table (app/compare_reported.h)
       const DiffStats& d = p.diff;
       const double mean = std::max({d.meanAbs[0], d.meanAbs[1], d.meanAbs[2]});
-      const char* verdict = !p.expectEqual                        ? "differs"
-                            : p.verdict() == Verdict::kNotChecked ? "n/check"
-                            : p.pass()                            ? "equal"
-                                                                  : "FAIL";
+      const char* verdict = !p.expectEqual ? "differs" : p.verdict() == Verdict::kNotChecked ? "n/check" : p.pass() ? "equal" : "FAIL";
       std::printf("%s\n", fit(format("%-*s %-7s %-15s %-7s %.2e,%.2e,%.2e %.2e %8lld %6s %.2e (%s)", w, sceneText(run).c_str(),
                                      backendText(run.backend).c_str(), pairName(p).c_str(), verdict, d.maxAbs[0], d.maxAbs[1], d.maxAbs[2],
                                      mean, static_cast<long long>(p.judged.over), percent(p.judged.blindShare()).c_str(),
@@ -262,11 +257,14 @@ void printCheck(const CompareRun& run, const BudgetCheck& c, int w) {
     max = format("%.2e", c.pixels.maxAbs), mean = format("%.2e", c.pixels.meanAbs);
     over = std::size_t(c.pixels.over), total = std::size_t(c.pixels.covered);
   }
-  std::printf("%s\n",
-              fit(format("%-*s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s", w, sceneText(run).c_str(), backendText(run.backend).c_str(),
-                         c.name.c_str(), c.verdict() == Verdict::kNotChecked ? "n/c" : c.pass() ? "pass" : "FAIL", max.c_str(), mean.c_str(), fraction(c.maxErrorOverBudget()).c_str(),
-                         (std::to_string(over) + "/" + std::to_string(total)).c_str(), budgetOf(c)))
-                  .c_str());
+  std::printf("%s\n", fit(format("%-*s %-7s %-27s %-4s %-9s %-9s %-10s %-13s %s", w, sceneText(run).c_str(),
+                                 backendText(run.backend).c_str(), c.name.c_str(),
+                                 c.verdict() == Verdict::kNotChecked ? "n/c"
+                                 : c.pass()                          ? "pass"
+                                                                     : "FAIL",
+                                 max.c_str(), mean.c_str(), fraction(c.maxErrorOverBudget()).c_str(),
+                                 (std::to_string(over) + "/" + std::to_string(total)).c_str(), budgetOf(c)))
+                          .c_str());
   for (const std::string& l : wrap(checkDetail(c), "    ", "    ")) std::printf("%s\n", l.c_str());
 }
 
@@ -347,8 +345,8 @@ void printBatchSummary(const std::vector<BatchEntry>& entries, const std::string
     if (e.run) std::printf("%s\n", fit(name + " " + runVerdict(*e.run, cw)).c_str());
     else {
       // The loader's line is "FILE: NAME: detail"; the file and the name are already on the line.
-      const std::string head = e.file + ": " + e.refusedName + ": ";
-      const std::string detail = e.refusedMessage.rfind(head, 0) == 0 ? e.refusedMessage.substr(head.size()) : e.refusedMessage;
+      const std::string prefix = e.file + ": " + e.refusedName + ": ";
+      const std::string detail = e.refusedMessage.rfind(prefix, 0) == 0 ? e.refusedMessage.substr(prefix.size()) : e.refusedMessage;
       std::printf("%s\n", fit(name + " refused " + printable(e.refusedName) + ": " + printable(detail)).c_str());
     }
   }

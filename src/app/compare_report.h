@@ -43,7 +43,6 @@ std::string conventionCause(const Scene& surface, const ConventionDifference& d)
 std::string sceneText(const CompareRun& run);
 int sceneWidth(const std::vector<CompareRun>& runs);
 
-
 void printSummary(const std::vector<CompareRun>& runs, const std::string& outDir);
 
 // One file of `compare --mesh A B DIR ...`: compared (run, scene = the file's path), or

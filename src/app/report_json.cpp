@@ -24,14 +24,9 @@ void judgementJson(json& j, const PairJudgement& p) {
 
 json pairJson(const PairResult& p) {
   const auto rgba = [](const std::array<double, 4>& a) { return json::array({a[0], a[1], a[2], a[3]}); };
-  json j = {{"a", std::string(pathName(p.a))},
-            {"b", std::string(pathName(p.b))},
-            {"expect_equal", p.expectEqual},
-            {"verdict", verdictName(p.verdict())},
-            {"max_abs", rgba(p.diff.maxAbs)},
-            {"mean_abs", rgba(p.diff.meanAbs)},
-            {"tolerance", p.judged.largestBudget},
-            {"budget", p.budgetName}};
+  json j = {{"a", std::string(pathName(p.a))},     {"b", std::string(pathName(p.b))}, {"expect_equal", p.expectEqual},
+            {"verdict", verdictName(p.verdict())}, {"max_abs", rgba(p.diff.maxAbs)},  {"mean_abs", rgba(p.diff.meanAbs)},
+            {"tolerance", p.judged.largestBudget}, {"budget", p.budgetName}};
   judgementJson(j, p.judged);
   j["excluded_pixels"] = p.judged.excluded;
   if (p.conditionDraws) {
@@ -88,12 +83,8 @@ json frameCheckJson(const BudgetCheck& c) {
 
 json pixelCheckJson(const BudgetCheck& c) {
   const PairJudgement& p = c.pixels;
-  json j = {{"name", c.name},
-            {"pass", c.pass()},
-            {"verdict", verdictName(c.verdict())},
-            {"max_abs", p.maxAbs},
-            {"mean_abs", p.meanAbs},
-            {"worst_pixel", json::array({p.worstX, p.worstY})}};
+  json j = {{"name", c.name},      {"pass", c.pass()},      {"verdict", verdictName(c.verdict())},
+            {"max_abs", p.maxAbs}, {"mean_abs", p.meanAbs}, {"worst_pixel", json::array({p.worstX, p.worstY})}};
   judgementJson(j, p);
   return j;
 }

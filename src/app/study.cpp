@@ -192,11 +192,11 @@ Result<FrameTable> frameTable(Renderer& r, const Scene& scene) {
 
 std::string studySummary(const Scene& scene, int w, int h, const StudyImages& im, const FrameTable& f) {
   return "scene " + scene.name + ", " + std::to_string(w) + "x" + std::to_string(h) + ", " + std::to_string(f.triangles) + " triangles (" +
-         std::to_string(f.mirrored) + " mirrored, " + std::to_string(f.flagged) + " with a fallback); gs vs cpu max " + sci(im.gsCpu) + ": " +
-         verdictName(im.gsCpuVerdict.verdict()) + ", " + std::to_string(im.gsCpuVerdict.over) + " px over the pair budget (max " +
-         sci(im.gsCpuVerdict.maxOverBudget) + " of it); gs-kilgard vs gs max " + sci(im.kilgardGs) + ", Kilgard's T off Lengyel's by up to " +
-         sci(f.kilgardMaxDeg) + " deg (mean " + sci(f.triangles ? f.kilgardSumDeg / double(f.triangles) : 0.0) +
-         "); cube map vs normalize() max " + sci(im.cubeErr);
+         std::to_string(f.mirrored) + " mirrored, " + std::to_string(f.flagged) + " with a fallback); gs vs cpu max " + sci(im.gsCpu) +
+         ": " + verdictName(im.gsCpuVerdict.verdict()) + ", " + std::to_string(im.gsCpuVerdict.over) + " px over the pair budget (max " +
+         sci(im.gsCpuVerdict.maxOverBudget) + " of it); gs-kilgard vs gs max " + sci(im.kilgardGs) +
+         ", Kilgard's T off Lengyel's by up to " + sci(f.kilgardMaxDeg) + " deg (mean " +
+         sci(f.triangles ? f.kilgardSumDeg / double(f.triangles) : 0.0) + "); cube map vs normalize() max " + sci(im.cubeErr);
 }
 
 std::string studyHtml(const Scene& scene, int w, int h, const std::string& summary, const std::map<std::string, ImageF>& images) {

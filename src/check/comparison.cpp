@@ -84,7 +84,7 @@ const Pairing& pairingOf(Path a, Path b) {
 struct BudgetOutputs {
   std::function<void(const Method&, const Captured&)> captured;
   std::map<FrameConvention, std::vector<double>> pairBudget;
-  std::map<Path, PixelBudget> gpuPair;  // each captured method's pair budget (pairBudgetOf kGpuPair)
+  std::map<Path, PixelBudget> gpuPair;     // each captured method's pair budget (pairBudgetOf kGpuPair)
   std::optional<PixelBudget> equalFrames;  // from gs's reference (Lengyel, with the cpu generator's term)
 };
 
@@ -169,7 +169,8 @@ Result<PixelBudget> pairBudgetFor(Renderer& renderer, const Scene& scene, Path p
   const Scene surface = surfaceScene(scene);
   Result<VisibilityBuffer> vis = renderer.renderVisibility(surface, width, height);
   if (!vis.isOk()) return vis.status();
-  return pairBudgetOf(shadeReference(surface, m.convention, vis.value(), m.naive ? formulation : Formulation::kRobust), BudgetKind::kGpuPair);
+  return pairBudgetOf(shadeReference(surface, m.convention, vis.value(), m.naive ? formulation : Formulation::kRobust),
+                      BudgetKind::kGpuPair);
 }
 
 Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, int width, int height, const ComparisonOptions& options) {
@@ -262,7 +263,8 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
     const auto pair = [&](Path path) { return outputs.gpuPair.count(path) ? &outputs.gpuPair.at(path) : nullptr; };
     const PairExpectation expect = pairingOf(p.a, p.b).expect;
     if (expect == PairExpectation::kEqual) budget = pair(p.a) ? pair(p.a) : pair(p.b), p.budgetName = "pixel pair";
-    else if (expect == PairExpectation::kEqualUnderCondition && outputs.equalFrames) budget = &*outputs.equalFrames, p.budgetName = "equal frames";
+    else if (expect == PairExpectation::kEqualUnderCondition && outputs.equalFrames)
+      budget = &*outputs.equalFrames, p.budgetName = "equal frames";
     else budget = pair(Path::kGs), p.budgetName = "pixel pair";
     PixelBudget whole;
     if (!budget) {  // no visibility buffer: the whole image's channel tolerance at every pixel, every pixel covered

@@ -57,8 +57,8 @@ struct PairResult {
   // Expected equal on at least one draw: always for kEqual; for kEqualUnderCondition where
   // the condition holds on some bump-mapped draw (or the scene has none).
   bool expectEqual = true;
-  DiffStats diff;         // whole-image statistics per channel (the tolerance column: judged.largestBudget)
-  PairJudgement judged;   // the verdict's pixels (check/pair_verdict.h), on the draws expected equal
+  DiffStats diff;               // whole-image statistics per channel (the tolerance column: judged.largestBudget)
+  PairJudgement judged;         // the verdict's pixels (check/pair_verdict.h), on the draws expected equal
   const char* budgetName = "";  // "pixel pair", "equal frames" (per-pixel budgets), or "image" without a visibility buffer
   std::string_view condition;   // the registry row's: where equal, or why they differ by design
   // A conditional pair: the bump-mapped draws it was decided on, and those where it does
@@ -110,7 +110,7 @@ struct ComparisonReport {
   std::map<std::string, std::vector<double>> checkBudget;
   std::map<std::string, Path> checkImage;
   std::vector<std::string> skippedChecks;  // named, with the reason
-  bool pass() const;  // no pair and no check FAIL
+  bool pass() const;                       // no pair and no check FAIL
   // The pairs and checks that are "not checked" (no finite budget where the images
   // differ), each as "NAME: why"; never a failure, always named on the verdict line.
   std::vector<std::string> notChecked() const;

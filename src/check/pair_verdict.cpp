@@ -17,9 +17,7 @@ const char* verdictName(Verdict v) {
 PixelBudget pairBudgetOf(const ReferenceImage& ref, BudgetKind kind) {
   PixelBudget b;
   b.width = ref.width, b.height = ref.height;
-  b.budget = kind == BudgetKind::kGpuPair       ? ref.pairTolerance
-             : kind == BudgetKind::kEqualFrames ? ref.equalFramesTolerance
-                                                : ref.tolerance;
+  b.budget = kind == BudgetKind::kGpuPair ? ref.pairTolerance : kind == BudgetKind::kEqualFrames ? ref.equalFramesTolerance : ref.tolerance;
   b.draw = ref.draw;
   b.edge = ref.edge;
   return b;
@@ -100,7 +98,8 @@ PairJudgement judge(const ImageF& a, Other b, const PixelBudget& budget, const s
 }  // namespace
 
 PairJudgement judgePair(const ImageF& a, const ImageF& b, const PixelBudget& budget, const std::vector<bool>& expectedDraw) {
-  return judge(a, [&b](std::size_t p, int c) { return double(b.data[4 * p + std::size_t(c)]); }, budget, expectedDraw);
+  return judge(
+      a, [&b](std::size_t p, int c) { return double(b.data[4 * p + std::size_t(c)]); }, budget, expectedDraw);
 }
 
 PairJudgement judgeAgainst(const ImageF& a, const std::vector<glm::dvec4>& reference, const PixelBudget& budget) {

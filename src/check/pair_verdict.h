@@ -38,8 +38,8 @@ constexpr double kBlindBudget = 1.0 / 255.0;
 // What two images are judged against.
 struct PixelBudget {
   int width = 0, height = 0;
-  std::vector<double> budget;  // per pixel and channel; 0 on the background (bit-equal there); inf: none derived
-  std::vector<int> draw;       // the draw covering each pixel, -1 on the background
+  std::vector<double> budget;      // per pixel and channel; 0 on the background (bit-equal there); inf: none derived
+  std::vector<int> draw;           // the draw covering each pixel, -1 on the background
   std::vector<std::uint8_t> edge;  // 1: on a triangle edge, within the rasteriser's snapping (ReferenceImage::edge)
 };
 
@@ -54,18 +54,18 @@ enum class BudgetKind : std::uint8_t { kGpuPair, kEqualFrames, kReference };
 PixelBudget pairBudgetOf(const ReferenceImage& ref, BudgetKind kind);
 
 struct PairJudgement {
-  std::int64_t covered = 0;     // pixels with a triangle
-  std::int64_t over = 0;        // pixels over their budget (any of r, g, b)
-  std::int64_t nonFinite = 0;   // pixels where either image is not finite
-  std::int64_t unbudgeted = 0;  // pixels that differ where no finite budget exists (not checked)
-  std::int64_t edge = 0;        // pixels over budget on a triangle edge (not checked: coverage may differ)
-  std::int64_t excluded = 0;    // differing pixels of draws not expected equal (left out)
-  std::int64_t blind = 0;       // covered pixels whose budget exceeds kBlindBudget
-  std::int64_t differing = 0;   // pixels that are not bit-equal
+  std::int64_t covered = 0;        // pixels with a triangle
+  std::int64_t over = 0;           // pixels over their budget (any of r, g, b)
+  std::int64_t nonFinite = 0;      // pixels where either image is not finite
+  std::int64_t unbudgeted = 0;     // pixels that differ where no finite budget exists (not checked)
+  std::int64_t edge = 0;           // pixels over budget on a triangle edge (not checked: coverage may differ)
+  std::int64_t excluded = 0;       // differing pixels of draws not expected equal (left out)
+  std::int64_t blind = 0;          // covered pixels whose budget exceeds kBlindBudget
+  std::int64_t differing = 0;      // pixels that are not bit-equal
   double maxAbs = 0, meanAbs = 0;  // over covered pixels, the largest of r, g, b, a
-  double maxOverBudget = 0;     // max of |a - b| / budget over budgeted pixels
-  double largestBudget = 0;     // the largest finite budget of a covered pixel
-  int worstX = -1, worstY = -1;  // the pixel of maxOverBudget (row 0 = bottom)
+  double maxOverBudget = 0;        // max of |a - b| / budget over budgeted pixels
+  double largestBudget = 0;        // the largest finite budget of a covered pixel
+  int worstX = -1, worstY = -1;    // the pixel of maxOverBudget (row 0 = bottom)
   Verdict verdict() const;
   double blindShare() const { return covered ? double(blind) / double(covered) : 0.0; }
   // "12 px without a finite budget" when not checked, "3 px over" when failed, else "".

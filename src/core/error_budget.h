@@ -93,7 +93,7 @@ double formulationFrameAngle(const TriangleBudget& tb, Formulation formulation);
 // one side is the cpu path (TriangleShadingBudget::channelTolerance, hence sceneBudget,
 // and pairFrameAngle); the frame check and the reference check compare the geometry stage
 // with the double twins and keep frameAngle.
-double pairFrameAngle(const TriangleBudget& tb);  // frameAngle + cpuGenerator (pi stays pi)
+double pairFrameAngle(const TriangleBudget& tb);                           // frameAngle + cpuGenerator (pi stays pi)
 double pairFrameAngle(const TriangleBudget& tb, Formulation formulation);  // the same from formulationFrameAngle
 
 // `convention` picks the frame whose float32 error frameAngle bounds: Lengyel's and

@@ -46,7 +46,7 @@ struct ReferenceImage {
   // triangle's frameAngle (gs-kilgard:gs, cpu-smooth:cpu where their condition holds):
   // 3 frameAngle + cpuGenerator in place of pairFrameAngle (docs/equivalence.md sec. 8).
   std::vector<double> equalFramesTolerance;
-  std::vector<int> draw, triangle;    // -1 on background
+  std::vector<int> draw, triangle;  // -1 on background
   // 1 where the pixel centre lies within VisibilityBuffer::edgeBand of its triangle's
   // edge: another pipeline may cover it with the triangle across the edge.
   std::vector<std::uint8_t> edge;

@@ -78,7 +78,6 @@ struct Draw {
   std::string name{};
 };
 
-
 // The Cg book's normalization cube map: each texel of the six faces (GL order +X, -X,
 // +Y, -Y, +Z, -Z; face coordinates per OpenGL 4.5 table 8.19) holds the unit vector of
 // its direction, encoded rgb = n*0.5 + 0.5.

@@ -39,7 +39,8 @@ TEST_P(Equivalence, GsMatchesCpuWithinTheFloat32Budget) {
   EXPECT_EQ(p.diff.nonFinite, 0);
   EXPECT_EQ(p.verdict(), Verdict::kPass);
   EXPECT_EQ(p.judged.over, 0) << GetParam() << ": max " << p.diff.maxOverall() << ", largest budget " << p.judged.largestBudget;
-  std::printf("%s gs:cpu max %.3g, %.2f%% of its pixel's budget at most\n", GetParam(), p.diff.maxOverall(), 100.0 * p.judged.maxOverBudget);
+  std::printf("%s gs:cpu max %.3g, %.2f%% of its pixel's budget at most\n", GetParam(), p.diff.maxOverall(),
+              100.0 * p.judged.maxOverBudget);
 }
 
 TEST_P(Equivalence, FramesAndPixelsStayWithinTheirBudgets) {

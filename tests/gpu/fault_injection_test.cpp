@@ -47,8 +47,8 @@ TEST_P(FaultInjection, FrameCheckAndImageChecksFail) {
   const std::string where = fc.tess.x > 0 ? std::string(fc.scene) + " " + std::to_string(fc.tess.x) + "x" + std::to_string(fc.tess.y)
                                           : std::string(fc.scene);
   std::printf("%s on %s: first failure: %s; %zu/%zu corners and %zu/%zu pixels over budget\n", faultName(fc.fault), where.c_str(),
-              frames->frames.firstFailure.c_str(), frames->frames.cornersOverBudget, frames->frames.corners,
-              pixels->pixels.over, pixels->pixels.covered);
+              frames->frames.firstFailure.c_str(), frames->frames.cornersOverBudget, frames->frames.corners, pixels->pixels.over,
+              pixels->pixels.covered);
 }
 
 INSTANTIATE_TEST_SUITE_P(

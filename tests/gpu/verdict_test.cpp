@@ -65,7 +65,9 @@ TEST_F(GpuTest, TheReferenceShadesABumplessDrawWithTheRenderersFlatFrame) {
   for (const PairResult& p : r->pairs) {
     if (p.reported) continue;
     EXPECT_EQ(p.judged.differing, 0) << pathName(p.a) << ":" << pathName(p.b);
-    if (p.expectEqual) EXPECT_EQ(p.verdict(), Verdict::kPass) << pathName(p.a) << ":" << pathName(p.b);
+    if (p.expectEqual) {
+      EXPECT_EQ(p.verdict(), Verdict::kPass) << pathName(p.a) << ":" << pathName(p.b);
+    }
   }
 }
 

@@ -24,14 +24,14 @@ TEST(Utf8, EveryInvalidFormIsFoundAtItsFirstByte) {
     const char* text;
     std::size_t at;
   } cases[] = {
-      {"Terraind\xE6k", 8},         // Latin-1 æ: a lead byte without its continuation
-      {"ab\x80", 2},                // a lone continuation byte
-      {"\xC0\xAF", 0},              // overlong '/'
-      {"\xE0\x80\xAF", 0},          // overlong, three bytes
-      {"x\xED\xA0\x80", 1},         // a UTF-16 surrogate (U+D800)
-      {"\xF4\x90\x80\x80", 0},      // above U+10FFFF
-      {"\xF5\x80\x80\x80", 0},      // a lead byte that never occurs
-      {"ok\xE2\x82", 2},            // truncated at the end
+      {"Terraind\xE6k", 8},     // Latin-1 æ: a lead byte without its continuation
+      {"ab\x80", 2},            // a lone continuation byte
+      {"\xC0\xAF", 0},          // overlong '/'
+      {"\xE0\x80\xAF", 0},      // overlong, three bytes
+      {"x\xED\xA0\x80", 1},     // a UTF-16 surrogate (U+D800)
+      {"\xF4\x90\x80\x80", 0},  // above U+10FFFF
+      {"\xF5\x80\x80\x80", 0},  // a lead byte that never occurs
+      {"ok\xE2\x82", 2},        // truncated at the end
   };
   for (const auto& c : cases) {
     const auto at = firstInvalidUtf8(c.text);

@@ -40,7 +40,8 @@ TEST(PairVerdict, BitEqualImagesPassWhateverTheBudget) {
 }
 
 TEST(PairVerdict, ADifferenceWithoutAFiniteBudgetIsNotChecked) {
-  const PairJudgement j = judgePair(image({0.1f, 0.2f, 0.3f, 0.4f}), image({0.1f, 0.25f, 0.3f, 0.4f}), budget({1e-3, INFINITY, 1e-3, 1e-3}));
+  const PairJudgement j = judgePair(image({0.1f, 0.2f, 0.3f, 0.4f}), image({0.1f, 0.25f, 0.3f, 0.4f}),
+                                    budget({1e-3, INFINITY, 1e-3, 1e-3}));
   EXPECT_EQ(j.verdict(), Verdict::kNotChecked);
   EXPECT_EQ(j.unbudgeted, 1);
   EXPECT_EQ(j.over, 0);
@@ -48,8 +49,8 @@ TEST(PairVerdict, ADifferenceWithoutAFiniteBudgetIsNotChecked) {
 }
 
 TEST(PairVerdict, APixelOverItsBudgetFailsEvenBesideAnUnbudgetedOne) {
-  const PairJudgement j =
-      judgePair(image({0.1f, 0.2f, 0.3f, 0.4f}), image({0.1f, 0.25f, 0.302f, 0.4f}), budget({1e-3, INFINITY, 1e-3, 1e-3}));
+  const PairJudgement j = judgePair(image({0.1f, 0.2f, 0.3f, 0.4f}), image({0.1f, 0.25f, 0.302f, 0.4f}),
+                                    budget({1e-3, INFINITY, 1e-3, 1e-3}));
   EXPECT_EQ(j.verdict(), Verdict::kFail);
   EXPECT_EQ(j.over, 1);
   EXPECT_EQ(j.worstX, 2);
