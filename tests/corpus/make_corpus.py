@@ -106,7 +106,7 @@ def house_obj():
         if g != group:
             out.append("g %s\nusemtl %s\n" % (g, g))
             group = g
-        out.append("f " + " ".join("%d/%s/%d" % (a, "" if b is None else b, c) for a, b, c in corners).replace("//", "//") + "\n")
+        out.append("f " + " ".join("%d/%s/%d" % (a, "" if b is None else b, c) for a, b, c in corners) + "\n")
     return "".join(out)
 
 
@@ -408,6 +408,14 @@ def wavy_grid(nx, ny, z0=0.0):
     return v, nor, [(a, 1 - b) for a, b in t], q
 
 
+def bumpy_panel(cells):
+    """A document with the bump material, and a wavy grid's vertices and triangle indices."""
+    g = Gltf()
+    mat = g.normal_material("bumps")
+    v, n, t, q = wavy_grid(cells, cells)
+    return g, mat, v, n, t, [k for a, b, c, d in q for k in (a, b, c, a, c, d)]
+
+
 def strips_fans():
     g = Gltf()
     mat = g.normal_material("bumps")
@@ -430,10 +438,7 @@ def strips_fans():
 
 
 def mirrored_nodes():
-    g = Gltf()
-    mat = g.normal_material("bumps")
-    v, n, t, q = wavy_grid(6, 6)
-    idx = [k for a, b, c, d in q for k in (a, b, c, a, c, d)]
+    g, mat, v, n, t, idx = bumpy_panel(6)
     m = g.mesh("panel", [g.primitive(v, n, t, idx, material=mat)])
     g.node(mesh=m, name="left", translation=[-1.1, 0, 0])
     g.node(mesh=m, name="right_mirrored", translation=[1.1, 0, 0], scale=[-1, 1, 1])
@@ -441,10 +446,7 @@ def mirrored_nodes():
 
 
 def multi_primitive():
-    g = Gltf()
-    mat = g.normal_material("bumps")
-    v, n, t, q = wavy_grid(5, 5)
-    idx = [k for a, b, c, d in q for k in (a, b, c, a, c, d)]
+    g, mat, v, n, t, idx = bumpy_panel(5)
     textured = g.primitive(v, n, t, idx, material=mat)
     v2 = [(x, y - 2.2, z) for x, y, z in v]
     untextured = g.primitive(v2, n, None, idx, material=mat)
@@ -453,10 +455,7 @@ def multi_primitive():
 
 
 def placed_scene():
-    g = Gltf()
-    mat = g.normal_material("bumps")
-    v, n, t, q = wavy_grid(4, 4)
-    idx = [k for a, b, c, d in q for k in (a, b, c, a, c, d)]
+    g, mat, v, n, t, idx = bumpy_panel(4)
     panel = g.mesh("panel", [g.primitive(v, n, t, idx, material=mat)])
     s = 0.5
     cube = [(-s, -s, s), (s, -s, s), (s, s, s), (-s, s, s)]
