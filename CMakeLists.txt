@@ -103,6 +103,9 @@ target_include_directories(gsbump_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gsbump>)
 set_source_files_properties(src/core/fast_tangents.cpp src/core/mikktspace.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")  # sqrt inline (IEEE); never -ffast-math
 target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:gsbump_warnings>)
+# The headers use C++20 (std::span, std::bit_cast, designated initialisers): a consumer
+# gets the standard from the target, whatever its own CMAKE_CXX_STANDARD says.
+target_compile_features(gsbump_core PUBLIC cxx_std_20)
 # The C++ twins of the GLSL (core/tangent_frame.h, shading.h, ...) are templates, evaluated
 # in float where they emulate the shader: no FMA contraction in core or in anything of this
 # project that instantiates them, so they round like the GPU (docs/equivalence.md, "C++
