@@ -57,18 +57,21 @@ include(GNUInstallDirs)
 # (core/shared_defs.h) and its GLSL includes (embedded with shaders/, below).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(GSBUMP_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
-set(GSBUMP_SHARED_DEFS_OUTPUTS ${GSBUMP_GENERATED_DIR}/core/shared_defs.h
+set(GSBUMP_SHARED_DEFS_OUTPUTS ${GSBUMP_GENERATED_DIR}/gsbump/core/shared_defs.h
     ${GSBUMP_GENERATED_DIR}/shaders/lib/shared_defs.glsl ${GSBUMP_GENERATED_DIR}/shaders/lib/capture_record.glsl)
 add_custom_command(
   OUTPUT ${GSBUMP_SHARED_DEFS_OUTPUTS}
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/cmake/gen_shared_defs.py ${PROJECT_SOURCE_DIR}/shaders/shared.defs
-          ${GSBUMP_GENERATED_DIR}/core/shared_defs.h ${GSBUMP_GENERATED_DIR}/shaders
+          ${GSBUMP_GENERATED_DIR}/gsbump/core/shared_defs.h ${GSBUMP_GENERATED_DIR}/shaders
   DEPENDS ${PROJECT_SOURCE_DIR}/shaders/shared.defs ${PROJECT_SOURCE_DIR}/cmake/gen_shared_defs.py
   COMMENT "Generating core/shared_defs.h and lib/shared_defs.glsl from shaders/shared.defs"
   VERBATIM)
 add_custom_target(gsbump_shared_defs DEPENDS ${GSBUMP_SHARED_DEFS_OUTPUTS})
 
-# ---------------------------------------------------------------- core (GL-free)
+# ---------------------------------------------------------------- core (GL-free): the library
+# What an engine links: frames, the tangent generators, MikkTSpace, 'up', mesh, placement,
+# height maps, images and the shared definitions. Its headers are include/gsbump/core/,
+# reached as <gsbump/core/...> in this tree and installed; its sources are src/core/.
 add_library(gsbump_core STATIC
   src/core/status.cpp
   src/core/mesh.cpp
@@ -81,26 +84,12 @@ add_library(gsbump_core STATIC
   src/core/torus.cpp
   src/core/image.cpp
   src/core/height_map.cpp
-  src/core/scene.cpp
-  src/core/error_budget.cpp
-  src/core/image_compare.cpp
-  src/core/shading.cpp
-  src/core/texture_sampling.cpp
-  src/core/frame_check.cpp
-  src/core/reference_shading.cpp
-  src/core/stability_battery.cpp
-  src/core/analytic_reference.cpp
-  src/core/svg_plot.cpp
-  src/core/displacement.cpp
   src/core/placement.cpp
-  src/core/median_interval.cpp
 )
-# Installed, the core headers live in include/gsbump/core/ and keep their "core/..."
-# includes (include/gsbump is on the interface path); <gsbump/gsbump.h> includes them all.
 target_include_directories(gsbump_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${GSBUMP_GENERATED_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gsbump>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${GSBUMP_GENERATED_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>  # the other rooms' headers ("scene/...", "verify/...") and internal ones
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_source_files_properties(src/core/fast_tangents.cpp src/core/mikktspace.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")  # sqrt inline (IEEE); never -ffast-math
 target_link_libraries(gsbump_core PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:gsbump_warnings>)
 # The headers use C++20 (std::span, std::bit_cast, designated initialisers): a consumer
@@ -134,13 +123,38 @@ add_library(gsbump_io STATIC
   src/io/gltf_writer.cpp
   src/io/tangent_export.cpp
   src/io/flatten.cpp
-  src/io/mesh_scene.cpp
 )
-target_include_directories(gsbump_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)  # installed: include/gsbump/io/
+# Headers: include/gsbump/io/ (<gsbump/io/...>); src/io/file_bytes.h is internal.
 target_link_libraries(gsbump_io PUBLIC gsbump_core PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PkgConfig::STB
                       $<BUILD_INTERFACE:gsbump_warnings>)
 set_target_properties(gsbump_io PROPERTIES EXPORT_NAME io)
 add_library(gsbump::io ALIAS gsbump_io)
+
+# ---------------------------------------------------------------- scene and verify (GL-free, not installed)
+# The scenes the renderer draws (src/scene: the catalogue, displacement, a mesh file as a
+# scene) and the oracles that check every method (src/verify: error budgets, reference
+# shading, the frame check, the stability battery, the analytic reference, image
+# comparison, median intervals, plots). The tests and the CLI link both; nothing of
+# either is installed.
+add_library(gsbump_scene STATIC
+  src/scene/scene.cpp
+  src/scene/displacement.cpp
+  src/scene/mesh_scene.cpp
+)
+target_link_libraries(gsbump_scene PUBLIC gsbump_core gsbump_io PRIVATE gsbump_warnings)
+add_library(gsbump_verify STATIC
+  src/verify/error_budget.cpp
+  src/verify/image_compare.cpp
+  src/verify/shading.cpp
+  src/verify/texture_sampling.cpp
+  src/verify/frame_check.cpp
+  src/verify/reference_shading.cpp
+  src/verify/stability_battery.cpp
+  src/verify/analytic_reference.cpp
+  src/verify/svg_plot.cpp
+  src/verify/median_interval.cpp
+)
+target_link_libraries(gsbump_verify PUBLIC gsbump_scene PRIVATE gsbump_warnings)
 
 # ---------------------------------------------------------------- GL loader (glad2, generated offline)
 set(GLAD_DIR ${PROJECT_BINARY_DIR}/glad)
@@ -185,7 +199,7 @@ add_library(gsbump_gl STATIC
   src/render/debug_views.cpp
 )
 target_include_directories(gsbump_gl PUBLIC src)
-target_link_libraries(gsbump_gl PUBLIC gsbump_core gsbump_glad PRIVATE PkgConfig::EGL PkgConfig::OSMESA gsbump_warnings)
+target_link_libraries(gsbump_gl PUBLIC gsbump_verify gsbump_glad PRIVATE PkgConfig::EGL PkgConfig::OSMESA gsbump_warnings)
 add_dependencies(gsbump_gl gsbump_shared_defs)
 
 # ---------------------------------------------------------------- the demo's window (the only GLFW user)
@@ -247,9 +261,10 @@ include(CMakePackageConfigHelpers)
 set(GSBUMP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gsbump)
 install(TARGETS gsbump_core gsbump_io EXPORT gsbumpTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY src/core src/io DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsbump FILES_MATCHING PATTERN "*.h")
-install(FILES include/gsbump/gsbump.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsbump)
-install(FILES ${GSBUMP_GENERATED_DIR}/core/shared_defs.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsbump/core)
+# The library's headers only: include/gsbump (core/, io/, gsbump.h) and the generated
+# shared definitions; no header of src/scene, src/verify or the GL side.
+install(DIRECTORY include/gsbump DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(FILES ${GSBUMP_GENERATED_DIR}/gsbump/core/shared_defs.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsbump/core)
 install(TARGETS gsbump RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT gsbumpTargets NAMESPACE gsbump:: FILE gsbumpTargets.cmake DESTINATION ${GSBUMP_CMAKE_DIR})
 configure_package_config_file(cmake/gsbumpConfig.cmake.in ${PROJECT_BINARY_DIR}/gsbumpConfig.cmake

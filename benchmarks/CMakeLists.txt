@@ -1,7 +1,7 @@
 # Google Benchmark for the CPU tangent generators (timing goals live here, never in tests).
 find_package(benchmark REQUIRED)
 add_executable(gsbump_benchmarks tangent_benchmark.cpp)
-target_link_libraries(gsbump_benchmarks PRIVATE gsbump_core benchmark::benchmark gsbump_warnings)
+target_link_libraries(gsbump_benchmarks PRIVATE gsbump_verify benchmark::benchmark gsbump_warnings)
 # A smoke run so CI proves the benchmarks build and run; it asserts no time. The threaded
 # rows run at 16,384 triangles, the smallest size that uses two threads.
 add_test(NAME benchmark.smoke COMMAND gsbump_benchmarks "--benchmark_filter=/1024$|Threads/16384/" --benchmark_min_time=0.01)

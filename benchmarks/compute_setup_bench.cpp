@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.h"
 #include "platform/context.h"
 #include "render/renderer.h"
+#include "scene/scene.h"
 #include "torus_bench_args.h"
 
 namespace {

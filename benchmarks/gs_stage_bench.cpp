@@ -18,7 +18,7 @@
 // Each round draws F frames of every pass, the passes in an order rotated by one per round,
 // and keeps each pass's median frame; printed are the median over rounds of each pass's
 // frame and of its per-round ratio to gs, cpu and cpu-smooth, with the distribution-free
-// 95% interval of core/median_interval.h. Bad arguments: one line on stderr, exit 2.
+// 95% interval of verify/median_interval.h. Bad arguments: one line on stderr, exit 2.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -26,11 +26,11 @@
 #include <string>
 #include <vector>
 
-#include "core/median_interval.h"
-#include "core/scene.h"
 #include "platform/context.h"
 #include "render/renderer.h"
+#include "scene/scene.h"
 #include "torus_bench_args.h"
+#include "verify/median_interval.h"
 
 namespace {
 

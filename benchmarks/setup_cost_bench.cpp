@@ -14,7 +14,7 @@
 // alternating by round); then Renderer::prepare of cpu, compute and gs, in an order
 // rotated by round (setupMs, sharedMs, computeMs). GL pieces are
 // glFinish to glFinish. Printed: the median over rounds with a distribution-free 95%
-// interval (core/median_interval.h), and whether mapping a store twice returns the same
+// interval (verify/median_interval.h), and whether mapping a store twice returns the same
 // address, without and with GL_MAP_INVALIDATE_BUFFER_BIT (llvmpipe maps its storage in
 // place; a reallocation would show as another address). Bad arguments: one line on
 // stderr, exit 2.
@@ -28,14 +28,14 @@
 #include <utility>
 #include <vector>
 
-#include "core/median_interval.h"
-#include "core/method_tangents.h"
-#include "core/scene.h"
+#include <gsbump/core/method_tangents.h>
 #include "platform/context.h"
 #include "render/filled_buffer.h"
 #include "render/renderer.h"
 #include "render/vertex_layout.h"
+#include "scene/scene.h"
 #include "torus_bench_args.h"
+#include "verify/median_interval.h"
 
 namespace {
 

@@ -17,10 +17,10 @@
 #include <map>
 #include <memory>
 
-#include "core/fast_tangents.h"
-#include "core/mikktspace.h"
-#include "core/tangent_frame.h"
-#include "core/torus.h"
+#include <gsbump/core/fast_tangents.h>
+#include <gsbump/core/mikktspace.h>
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/core/torus.h>
 
 namespace {
 

@@ -14,9 +14,9 @@
 #include <memory>
 #include <string>
 
-#include "core/scene.h"
 #include "platform/context.h"
 #include "render/renderer.h"
+#include "scene/scene.h"
 
 namespace gsb {
 

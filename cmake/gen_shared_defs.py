@@ -3,7 +3,7 @@
 
 usage: gen_shared_defs.py DEFS HEADER GLSL_DIR
 
-HEADER is the C++ header (core/shared_defs.h); GLSL_DIR receives lib/shared_defs.glsl
+HEADER is the C++ header (gsbump/core/shared_defs.h); GLSL_DIR receives lib/shared_defs.glsl
 and lib/capture_record.glsl. A file is rewritten only when its text changes. A malformed
 entry, a duplicate name or a real that float32 cannot hold exactly is an error naming
 the line.
@@ -167,7 +167,7 @@ def cpp_header(entries, source):
 
 def glsl_defs(entries, source):
     lines = [f"// Generated from {source} by cmake/gen_shared_defs.py. Do not edit: change {source}.",
-             "// The C++ side is core/shared_defs.h, generated from the same entries.", ""]
+             "// The C++ side is gsbump/core/shared_defs.h, generated from the same entries.", ""]
     lines += [f"const int kFlag{e['name']} = {e['value']};{comment(e['text'])}" for e in of(entries, "flag")]
     lines.append("")
     lines += [f"const float k{e['name']} = {exact_decimal(e['value'])};{comment(e['text'])}" for e in of(entries, "real")]
@@ -188,7 +188,7 @@ def glsl_capture(entries, source):
         sys.exit(f"{source}: the capture record needs 'binding CaptureBuffer N'")
     lines = [f"// Generated from {source} by cmake/gen_shared_defs.py. Do not edit: change {source}.",
              "// The transform-feedback outputs of one captured corner, in primitive order: record",
-             "// 3*i + c is corner c of triangle i (C++: captureLayout() in core/shared_defs.h).",
+             "// 3*i + c is corner c of triangle i (C++: captureLayout() in gsbump/core/shared_defs.h).",
              '#include "lib/shared_defs.glsl"', ""]
     for name, typ, fixed, per_light in caps:
         offset = affine(fixed, per_light, "GSB_LIGHT_COUNT", 4)

@@ -5,7 +5,7 @@
 # bounded time.
 foreach(target obj gltf image tangents)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
-  target_link_libraries(fuzz_${target} PRIVATE gsbump_io gsbump_warnings)
+  target_link_libraries(fuzz_${target} PRIVATE gsbump_scene gsbump_warnings)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 add_executable(fuzz_make_seeds make_seeds.cpp)

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/gltf_loader.h"
+#include <gsbump/io/gltf_loader.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string in(reinterpret_cast<const char*>(data), size);

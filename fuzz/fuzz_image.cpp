@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/image_decode.h"
+#include <gsbump/io/image_decode.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   auto t = gsb::io::decodeImage("fuzz", "image", std::string(reinterpret_cast<const char*>(data), size), 2048);

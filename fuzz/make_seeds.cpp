@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "core/torus.h"
+#include <gsbump/core/torus.h>
+#include <gsbump/io/asset.h>
+#include <gsbump/io/gltf_writer.h>
 #include "fixtures.h"
-#include "io/asset.h"
-#include "io/gltf_writer.h"
 
 namespace fs = std::filesystem;
 using namespace gsb::fixtures;

@@ -4,20 +4,21 @@
 //   target_link_libraries(app PRIVATE gsbump::core)
 //   #include <gsbump/gsbump.h>
 //
-// Installed, the core headers live in include/gsbump/core/ and include each other as
-// "core/...", so gsbump::core puts both include/ and include/gsbump on the include path.
-// In the source tree this file lives in include/gsbump/ and the headers in src/core/.
+// Every public header lives in include/gsbump/ (core/ for gsbump::core, io/ for
+// gsbump::io) and is reached as <gsbump/...>, in the source tree as installed; the
+// oracles that verify the library (error budgets, reference shading, the frame check, the
+// stability battery: src/verify) are not part of it and are not installed.
 #pragma once
 
 // The includes are listed in reading order, not sorted.
 // clang-format off
-#include "core/status.h"         // Status, Result<T>, error codes and exit codes
-#include "core/mesh.h"           // Mesh, vertices and triangles
-#include "core/tangent_frame.h"  // cornerTangents, smoothVertexTangents, the frame templates
-#include "core/up_frame.h"       // cornerUpTangents, the tangent = up frame templates
-#include "core/path.h"           // the method registry (kMethods)
-#include "core/method_tangents.h"  // an attribute method's CPU tangents (attributeTangents)
-#include "core/fast_tangents.h"  // the fast float tangent generators
-#include "core/placement.h"      // placeMesh, placed positions and normals
-#include "core/error_budget.h"   // per-scene error budgets and tolerances
+#include <gsbump/core/status.h>         // Status, Result<T>, error codes and exit codes
+#include <gsbump/core/mesh.h>           // Mesh, vertices and triangles
+#include <gsbump/core/tangent_frame.h>  // cornerTangents, smoothVertexTangents, the frame templates
+#include <gsbump/core/up_frame.h>       // cornerUpTangents, the tangent = up frame templates
+#include <gsbump/core/path.h>           // the method registry (kMethods)
+#include <gsbump/core/method_tangents.h>  // an attribute method's CPU tangents (attributeTangents)
+#include <gsbump/core/fast_tangents.h>  // the fast float tangent generators
+#include <gsbump/core/placement.h>      // placeMesh, placed positions and normals
+#include <gsbump/core/mikktspace.h>     // MikkTSpace tangents, as the reference computes them
 // clang-format on

@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/status.h"
+#include <gsbump/core/status.h>
 
 namespace gsb {
 

@@ -5,13 +5,13 @@
 #include <deque>
 #include <string>
 
+#include <gsbump/core/path.h>
 #include "app/commands.h"
 #include "app/demo.h"
 #include "app/session.h"
 #include "app/study.h"
 #include "app/tangents_cmd.h"
 #include "app/text.h"
-#include "core/path.h"
 
 namespace gsb {
 namespace {

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include <gsbump/io/errors.h>
 #include "app/demo.h"
 #include "app/png_io.h"
 #include "app/report_json.h"
@@ -22,8 +23,7 @@
 #include "check/bench.h"
 #include "check/bench_displacement.h"
 #include "check/stability.h"
-#include "io/errors.h"
-#include "io/mesh_scene.h"
+#include "scene/mesh_scene.h"
 
 namespace gsb {
 namespace fs = std::filesystem;

@@ -13,7 +13,7 @@
 #include "app/scene_options.h"
 #include "app/session.h"
 #include "app/text.h"
-#include "io/mesh_scene.h"
+#include "scene/mesh_scene.h"
 
 namespace gsb {
 namespace fs = std::filesystem;

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <map>
 
+#include <gsbump/core/tangent_frame.h>
 #include "app/compare_reported.h"
 #include "app/text.h"
-#include "core/tangent_frame.h"
 
 namespace gsb {
 namespace {

@@ -7,18 +7,18 @@
 #include <cstdio>
 #include <memory>
 
+#include <gsbump/core/height_map.h>
 #include "app/png_io.h"
 #include "app/scene_options.h"
 #include "app/session.h"
 #include "check/comparison.h"
-#include "core/error_budget.h"
-#include "core/height_map.h"
-#include "core/image_compare.h"
-#include "core/reference_shading.h"
-#include "io/mesh_scene.h"
 #include "platform/glfw_window.h"
 #include "render/debug_views.h"
 #include "render/renderer.h"
+#include "scene/mesh_scene.h"
+#include "verify/error_budget.h"
+#include "verify/image_compare.h"
+#include "verify/reference_shading.h"
 
 namespace gsb {
 
@@ -122,8 +122,8 @@ std::string_view bumpName(BumpChoice b) {
 
 namespace {
 
-constexpr int kBumpSize = 256;        // the built-in maps' size (src/core/scene.cpp)
-constexpr float kBrickRelief = 4.0f;  // the scenes' default strengths (src/core/scene.cpp)
+constexpr int kBumpSize = 256;        // the built-in maps' size (src/scene/scene.cpp)
+constexpr float kBrickRelief = 4.0f;  // the scenes' default strengths (src/scene/scene.cpp)
 constexpr float kStuccoRelief = 24.0f;
 
 float defaultStrength(BumpChoice b) { return b == BumpChoice::kStucco ? kStuccoRelief : kBrickRelief; }

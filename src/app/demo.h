@@ -17,11 +17,11 @@
 
 #include <glm/glm.hpp>
 
+#include <gsbump/core/image.h>
+#include <gsbump/core/path.h>
+#include <gsbump/core/status.h>
 #include "app/args.h"
-#include "core/image.h"
-#include "core/path.h"
-#include "core/scene.h"
-#include "core/status.h"
+#include "scene/scene.h"
 
 namespace gsb {
 

@@ -15,7 +15,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "io/image_decode.h"
+#include <gsbump/io/image_decode.h>
 
 namespace gsb {
 namespace fs = std::filesystem;

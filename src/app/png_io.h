@@ -13,8 +13,8 @@
 #include <memory>
 #include <string>
 
-#include "core/image.h"
-#include "core/status.h"
+#include <gsbump/core/image.h>
+#include <gsbump/core/status.h>
 
 namespace gsb {
 

@@ -1,7 +1,7 @@
 // gsbump app: the JSON that `compare --json`, the main job's --json and `stability --json`
 // print, through nlohmann::json: strings escaped (a mesh file's name is the scene's),
 // non-finite numbers as null. Every field is a member of the structs it is read from
-// (app/comparison.h, core/frame_check.h, core/reference_shading.h, app/stability.h).
+// (app/comparison.h, verify/frame_check.h, verify/reference_shading.h, app/stability.h).
 #pragma once
 
 #include <vector>

@@ -6,8 +6,8 @@
 #pragma once
 
 #include "app/args.h"
-#include "core/scene.h"
-#include "io/mesh_scene.h"
+#include "scene/mesh_scene.h"
+#include "scene/scene.h"
 
 namespace gsb {
 

@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
+#include <gsbump/core/status.h>
 #include "app/args.h"
-#include "core/status.h"
 #include "platform/context.h"
 #include "render/renderer.h"
 

@@ -7,19 +7,19 @@
 #include <map>
 #include <optional>
 
+#include <gsbump/core/height_map.h>
 #include "app/demo.h"
 #include "app/png_io.h"
 #include "app/scene_options.h"
 #include "app/session.h"
 #include "check/comparison.h"
-#include "core/error_budget.h"
-#include "core/height_map.h"
-#include "core/image_compare.h"
-#include "core/reference_shading.h"
-#include "io/mesh_scene.h"
 #include "platform/context.h"
 #include "render/debug_views.h"
 #include "render/renderer.h"
+#include "scene/mesh_scene.h"
+#include "verify/error_budget.h"
+#include "verify/image_compare.h"
+#include "verify/reference_shading.h"
 
 namespace gsb {
 namespace fs = std::filesystem;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/path.h"
+#include <gsbump/core/path.h>
 
 #include "app/args.h"
 

@@ -11,16 +11,16 @@
 
 #include <sys/resource.h>
 
+#include <gsbump/core/method_tangents.h>
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/io/errors.h>
+#include <gsbump/io/flatten.h>
+#include <gsbump/io/gltf_writer.h>
+#include <gsbump/io/tangent_export.h>
 #include "app/args.h"
 #include "app/png_io.h"
 #include "app/session.h"
-#include "core/method_tangents.h"
-#include "core/tangent_frame.h"
-#include "io/errors.h"
-#include "io/flatten.h"
-#include "io/gltf_writer.h"
-#include "io/mesh_scene.h"
-#include "io/tangent_export.h"
+#include "scene/mesh_scene.h"
 
 namespace gsb {
 namespace fs = std::filesystem;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/tangent_frame.h"
+#include <gsbump/core/tangent_frame.h>
 
 namespace gsb {
 namespace {

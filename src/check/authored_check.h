@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.h"
-#include "io/asset.h"
+#include <gsbump/io/asset.h>
 #include "render/renderer.h"
+#include "scene/scene.h"
 
 namespace gsb {
 

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/analytic_reference.h"
-#include "core/frame_check.h"
-#include "core/method_tangents.h"
-#include "core/svg_plot.h"
-#include "core/tangent_frame.h"
-#include "core/torus.h"
+#include <gsbump/core/method_tangents.h>
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/core/torus.h>
+#include "verify/analytic_reference.h"
+#include "verify/frame_check.h"
+#include "verify/svg_plot.h"
 
 namespace gsb {
 

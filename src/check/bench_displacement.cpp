@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/svg_plot.h"
+#include "verify/svg_plot.h"
 
 namespace gsb {
 namespace {

@@ -4,7 +4,7 @@
 // A configuration's methods are timed in rounds: round r draws every method once, in an
 // order rotated by r, in one process (check/bench.h). A ratio a/b is taken per round,
 // t_a[r] / t_b[r], so the load the two draws of a round share cancels; the ratio reported
-// is the median over rounds with the distribution-free interval of core/median_interval.h
+// is the median over rounds with the distribution-free interval of verify/median_interval.h
 // (docs/results.md says why that interval and not a bootstrap).
 //
 // Which ratios, per configuration, all picked from the registry (core/path.h) and the
@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "core/median_interval.h"
-#include "core/path.h"
+#include <gsbump/core/path.h>
+#include "verify/median_interval.h"
 
 namespace gsb {
 

@@ -37,7 +37,7 @@ const BudgetCheck* findCheck(const ComparisonReport& r, const std::string& name)
 namespace {
 
 // What the gs vertex stage displaced against displaceMesh(): expected equal to the bit
-// (src/core/displacement.h). Reported like a pixel check over corners.
+// (src/scene/displacement.h). Reported like a pixel check over corners.
 BudgetCheck positionCheck(const std::vector<std::vector<CapturedCorner>>& captured, const Scene& surface) {
   BudgetCheck c;
   c.name = "positions:gs";

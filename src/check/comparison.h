@@ -40,15 +40,15 @@
 #include <string>
 #include <vector>
 
+#include <gsbump/core/tangent_frame.h>
 #include "check/comparison_reference.h"
 #include "check/pair_verdict.h"
-#include "core/error_budget.h"
-#include "core/frame_check.h"
-#include "core/image_compare.h"
-#include "core/reference_shading.h"
-#include "core/scene.h"
-#include "core/tangent_frame.h"
 #include "render/renderer.h"
+#include "scene/scene.h"
+#include "verify/error_budget.h"
+#include "verify/frame_check.h"
+#include "verify/image_compare.h"
+#include "verify/reference_shading.h"
 
 namespace gsb {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/method_tangents.h"
-#include "core/mikktspace.h"
+#include <gsbump/core/method_tangents.h>
+#include <gsbump/core/mikktspace.h>
 
 namespace gsb {
 namespace {

@@ -22,10 +22,10 @@
 
 #include <glm/glm.hpp>
 
-#include "core/frame_check.h"
-#include "core/path.h"
-#include "core/scene.h"
-#include "core/tangent_frame.h"
+#include <gsbump/core/path.h>
+#include <gsbump/core/tangent_frame.h>
+#include "scene/scene.h"
+#include "verify/frame_check.h"
 
 namespace gsb {
 

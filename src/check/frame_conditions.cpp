@@ -4,8 +4,8 @@
 #include <cmath>
 #include <map>
 
-#include "core/error_budget.h"
-#include "core/tangent_frame.h"
+#include <gsbump/core/tangent_frame.h>
+#include "verify/error_budget.h"
 
 namespace gsb {
 namespace {

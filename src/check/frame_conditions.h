@@ -20,7 +20,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/scene.h"
+#include "scene/scene.h"
 
 namespace gsb {
 

@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "core/image.h"
-#include "core/reference_shading.h"
+#include <gsbump/core/image.h>
+#include "verify/reference_shading.h"
 
 namespace gsb {
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/frame_check.h"
-#include "core/height_map.h"
-#include "core/shading.h"
-#include "core/tangent_frame.h"
-#include "core/up_frame.h"
+#include <gsbump/core/height_map.h>
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/core/up_frame.h>
+#include "verify/frame_check.h"
+#include "verify/shading.h"
 
 namespace gsb {
 namespace {

@@ -1,4 +1,4 @@
-// gsbump check: running the stability battery (core/stability_battery.h) on a GL context,
+// gsbump check: running the stability battery (verify/stability_battery.h) on a GL context,
 // through the gs and cpu paths and through gs-kilgard, in the robust and the naive
 // formulation.
 #pragma once
@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/stability_battery.h"
 #include "render/renderer.h"
+#include "verify/stability_battery.h"
 
 namespace gsb {
 

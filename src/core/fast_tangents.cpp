@@ -6,7 +6,7 @@
 // that the compiler vectorises (comparisons become masks, selects become blends, the
 // square root is the IEEE instruction), and finally redoes the triangles (vertices)
 // whose certificate failed with the reference's scalar double code.
-#include "core/fast_tangents.h"
+#include <gsbump/core/fast_tangents.h>
 
 #include <algorithm>
 #include <bit>
@@ -15,8 +15,8 @@
 #include <limits>
 #include <thread>
 
+#include <gsbump/core/tangent_frame.h>
 #include "core/simd_staging.h"
-#include "core/tangent_frame.h"
 
 namespace gsb {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/height_map.h"
+#include <gsbump/core/height_map.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "core/image.h"
+#include <gsbump/core/image.h>
 
 #include <algorithm>
 #include <cmath>

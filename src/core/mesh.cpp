@@ -1,4 +1,4 @@
-#include "core/mesh.h"
+#include <gsbump/core/mesh.h>
 
 #include <cmath>
 

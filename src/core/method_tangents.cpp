@@ -1,11 +1,11 @@
-#include "core/method_tangents.h"
+#include <gsbump/core/method_tangents.h>
 
 #include <algorithm>
 
-#include "core/fast_tangents.h"
-#include "core/mikktspace.h"
-#include "core/tangent_frame.h"
-#include "core/up_frame.h"
+#include <gsbump/core/fast_tangents.h>
+#include <gsbump/core/mikktspace.h>
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/core/up_frame.h>
 
 #ifdef __linux__
 #include <sys/mman.h>

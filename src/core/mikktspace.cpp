@@ -14,7 +14,7 @@
 //  - a group's sums are taken as its members join it (member order), dP/dt projected on
 //    the group's normal there; a frame shared by a whole group is written to its corners
 //    in corner order at the end.
-#include "core/mikktspace.h"
+#include <gsbump/core/mikktspace.h>
 
 #include <algorithm>
 #include <bit>

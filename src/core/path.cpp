@@ -1,4 +1,4 @@
-#include "core/path.h"
+#include <gsbump/core/path.h>
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "core/placement.h"
+#include <gsbump/core/placement.h>
 
 #include <cmath>
 

@@ -15,7 +15,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/mesh.h"
+#include <gsbump/core/mesh.h>
 
 #if defined(__GNUC__)
 #define GSB_ALWAYS_INLINE inline __attribute__((always_inline))

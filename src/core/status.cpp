@@ -1,4 +1,4 @@
-#include "core/status.h"
+#include <gsbump/core/status.h>
 
 namespace gsb {
 

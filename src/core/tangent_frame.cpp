@@ -1,4 +1,4 @@
-#include "core/tangent_frame.h"
+#include <gsbump/core/tangent_frame.h>
 
 #include <algorithm>
 #include <cstring>

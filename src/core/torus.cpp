@@ -1,4 +1,4 @@
-#include "core/torus.h"
+#include <gsbump/core/torus.h>
 
 #include <cmath>
 #include <numbers>

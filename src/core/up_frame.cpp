@@ -1,4 +1,4 @@
-#include "core/up_frame.h"
+#include <gsbump/core/up_frame.h>
 
 namespace gsb {
 

@@ -1,11 +1,11 @@
-#include "io/asset.h"
+#include <gsbump/io/asset.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
 
-#include "io/errors.h"
+#include <gsbump/io/errors.h>
 
 namespace gsb::io {
 namespace {

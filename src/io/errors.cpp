@@ -1,4 +1,4 @@
-#include "io/errors.h"
+#include <gsbump/io/errors.h>
 
 namespace gsb::io {
 

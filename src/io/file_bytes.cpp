@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/asset.h"
-#include "io/errors.h"
+#include <gsbump/io/asset.h>
+#include <gsbump/io/errors.h>
 
 namespace gsb::io {
 namespace fs = std::filesystem;

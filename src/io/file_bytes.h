@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/status.h"
+#include <gsbump/core/status.h>
 
 namespace gsb::io {
 

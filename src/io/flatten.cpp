@@ -1,10 +1,10 @@
-#include "io/flatten.h"
+#include <gsbump/io/flatten.h>
 
 #include <cmath>
 
-#include "core/placement.h"
-#include "core/tangent_frame.h"
-#include "io/errors.h"
+#include <gsbump/core/placement.h>
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/io/errors.h>
 
 namespace gsb::io {
 

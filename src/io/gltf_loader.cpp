@@ -1,4 +1,4 @@
-#include "io/gltf_loader.h"
+#include <gsbump/io/gltf_loader.h>
 
 #include <tiny_gltf.h>
 
@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <map>
 
-#include "io/errors.h"
+#include <gsbump/io/errors.h>
+#include <gsbump/io/image_decode.h>
+#include <gsbump/io/text_encoding.h>
 #include "io/file_bytes.h"
-#include "io/image_decode.h"
-#include "io/text_encoding.h"
 
 namespace gsb::io {
 namespace fs = std::filesystem;

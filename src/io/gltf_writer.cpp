@@ -1,11 +1,11 @@
-#include "io/gltf_writer.h"
+#include <gsbump/io/gltf_writer.h>
 
 #include <cstdio>
 #include <cstring>
 #include <limits>
 
-#include "core/method_tangents.h"  // adviseHugePages
-#include "io/text_encoding.h"
+#include <gsbump/core/method_tangents.h>  // adviseHugePages
+#include <gsbump/io/text_encoding.h>
 
 namespace gsb::io {
 namespace {

@@ -1,4 +1,4 @@
-#include "io/image_decode.h"
+#include <gsbump/io/image_decode.h>
 
 #include <stb/stb_image.h>
 
@@ -6,7 +6,7 @@
 #include <climits>
 #include <memory>
 
-#include "io/errors.h"
+#include <gsbump/io/errors.h>
 #include "io/file_bytes.h"
 
 namespace gsb::io {

@@ -1,4 +1,4 @@
-#include "io/obj_loader.h"
+#include <gsbump/io/obj_loader.h>
 
 #include <tiny_obj_loader.h>
 
@@ -10,11 +10,11 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "core/height_map.h"
-#include "io/errors.h"
+#include <gsbump/core/height_map.h>
+#include <gsbump/io/errors.h>
+#include <gsbump/io/image_decode.h>
+#include <gsbump/io/text_encoding.h>
 #include "io/file_bytes.h"
-#include "io/image_decode.h"
-#include "io/text_encoding.h"
 
 namespace gsb::io {
 namespace {

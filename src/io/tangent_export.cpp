@@ -1,6 +1,6 @@
-#include "io/tangent_export.h"
+#include <gsbump/io/tangent_export.h>
 
-#include "core/method_tangents.h"
+#include <gsbump/core/method_tangents.h>
 
 #include <array>
 #include <cmath>

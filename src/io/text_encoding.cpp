@@ -1,4 +1,4 @@
-#include "io/text_encoding.h"
+#include <gsbump/io/text_encoding.h>
 
 namespace gsb::io {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/status.h"
+#include <gsbump/core/status.h>
 
 namespace gsb {
 

@@ -12,7 +12,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/status.h"
+#include <gsbump/core/status.h>
 #include "platform/context.h"
 
 namespace gsb {

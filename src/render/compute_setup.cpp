@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <utility>
 
-#include "core/shared_defs.h"
+#include <gsbump/core/shared_defs.h>
 
 namespace gsb {
 

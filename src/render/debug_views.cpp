@@ -5,10 +5,10 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "core/reference_shading.h"
-#include "core/shading.h"
-#include "core/shared_defs.h"
+#include <gsbump/core/shared_defs.h>
 #include "render/gl_program.h"
+#include "verify/reference_shading.h"
+#include "verify/shading.h"
 
 namespace gsb {
 namespace {

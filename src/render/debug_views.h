@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
-#include "core/image.h"
-#include "core/path.h"
-#include "core/scene.h"
-#include "core/status.h"
+#include <gsbump/core/image.h>
+#include <gsbump/core/path.h>
+#include <gsbump/core/status.h>
 #include "render/gl.h"
 #include "render/program_cache.h"
+#include "scene/scene.h"
 
 namespace gsb {
 

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <thread>
 
-#include "core/method_tangents.h"
+#include <gsbump/core/method_tangents.h>
 
 namespace gsb {
 namespace {

@@ -1,6 +1,6 @@
 #include "render/program_cache.h"
 
-#include "core/shared_defs.h"
+#include <gsbump/core/shared_defs.h>
 #include "render/gl_program.h"
 #include "render/vertex_layout.h"
 

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "core/path.h"
-#include "core/scene.h"
-#include "core/status.h"
+#include <gsbump/core/path.h>
+#include <gsbump/core/status.h>
 #include "render/gl.h"
+#include "scene/scene.h"
 
 namespace gsb {
 

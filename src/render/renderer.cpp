@@ -14,17 +14,17 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "core/displacement.h"
-#include "core/method_tangents.h"
-#include "core/placement.h"
-#include "core/shading.h"
-#include "core/shared_defs.h"
-#include "core/tangent_frame.h"
-#include "core/torus.h"
+#include <gsbump/core/method_tangents.h>
+#include <gsbump/core/placement.h>
+#include <gsbump/core/shared_defs.h>
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/core/torus.h>
 #include "render/compute_setup.h"
 #include "render/filled_buffer.h"
 #include "render/gl_program.h"
 #include "render/vertex_layout.h"
+#include "scene/displacement.h"
+#include "verify/shading.h"
 
 namespace gsb {
 namespace {

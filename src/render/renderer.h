@@ -17,16 +17,16 @@
 #include <memory>
 #include <string>
 
-#include "core/frame_check.h"
-#include "core/image.h"
-#include "core/path.h"
-#include "core/reference_shading.h"
-#include "core/scene.h"
-#include "core/status.h"
+#include <gsbump/core/image.h>
+#include <gsbump/core/path.h>
+#include <gsbump/core/status.h>
 #include "platform/context.h"
 #include "render/compute_setup.h"
 #include "render/gl_debug.h"
 #include "render/program_cache.h"
+#include "scene/scene.h"
+#include "verify/frame_check.h"
+#include "verify/reference_shading.h"
 
 namespace gsb {
 

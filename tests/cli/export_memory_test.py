@@ -23,7 +23,7 @@ gs, gs-kilgard and up, which stream the capture (Renderer::streamCapture) and ke
 the tangent, sign and flags, the draw's upload (the renderer's vertex and index arrays and
 the driver's copy of them, at most 2 * B) and the one feedback buffer of the renderer's
 capture chunk (65,536 triangles, 3 corners each, a record of at most 28 floats: the
-layout of shaders/shared.defs with kMaxLights = 4, core/scene.h); for compute, which streams
+layout of shaders/shared.defs with kMaxLights = 4, scene/scene.h); for compute, which streams
 its capture in the same chunks, the same plus the per-corner buffers its setup writes (a
 48-byte vertex record and a 4-byte flag a corner); 0 for the others.
 The time is printed, not asserted (it depends on the machine's load, printed with it).

@@ -12,7 +12,7 @@ else()
 endif()
 find_program(GSBUMP_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_executable(demo_check demo_check.cpp)
-target_link_libraries(demo_check PRIVATE gsbump_io gsbump_warnings)  # reads PNGs by the io loader; no GL
+target_link_libraries(demo_check PRIVATE gsbump_verify gsbump_warnings)  # reads PNGs by the io loader; no GL
 foreach(group IN LISTS GSBUMP_DEMO_GROUPS)
   add_test(NAME demo.${group}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:gsbump> $<TARGET_FILE:demo_check> ${XVFB_RUN} ${group})

@@ -4,14 +4,14 @@
 
 #include <cmath>
 
+#include <gsbump/core/tangent_frame.h>
 #include "app/demo.h"
-#include "core/reference_shading.h"
-#include "core/stability_battery.h"
-#include "core/tangent_frame.h"
 #include "platform/context.h"
 #include "platform/glfw_window.h"
 #include "render/debug_views.h"
 #include "render/renderer.h"
+#include "verify/reference_shading.h"
+#include "verify/stability_battery.h"
 
 namespace gsb {
 namespace {

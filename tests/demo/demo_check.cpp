@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "core/error_budget.h"
-#include "core/reference_shading.h"
-#include "core/scene.h"
-#include "io/image_decode.h"
+#include <gsbump/io/image_decode.h>
+#include "scene/scene.h"
+#include "verify/error_budget.h"
+#include "verify/reference_shading.h"
 
 using namespace gsb;
 

@@ -14,13 +14,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <gsbump/core/placement.h>
 #include "check/comparison.h"
-#include "core/placement.h"
-#include "core/shading.h"
-#include "core/stability_battery.h"
 #include "geometry_stage_twin.h"
 #include "gpu_fixture.h"
 #include "random_sweep.h"
+#include "verify/shading.h"
+#include "verify/stability_battery.h"
 
 namespace gsb {
 namespace {

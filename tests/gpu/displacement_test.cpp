@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "check/comparison.h"
-#include "core/displacement.h"
 #include "gpu_fixture.h"
+#include "scene/displacement.h"
 
 namespace gsb {
 namespace {

@@ -10,8 +10,8 @@
 
 #include <cstring>
 
+#include <gsbump/io/tangent_export.h>
 #include "gpu_fixture.h"
-#include "io/tangent_export.h"
 
 namespace gsb {
 namespace {

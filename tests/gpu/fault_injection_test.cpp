@@ -2,8 +2,8 @@
 // them, with a message that says what went wrong. A check that cannot fail proves nothing.
 #include <gtest/gtest.h>
 
+#include <gsbump/core/tangent_frame.h>
 #include "check/comparison.h"
-#include "core/tangent_frame.h"
 #include "gpu_fixture.h"
 
 namespace gsb {

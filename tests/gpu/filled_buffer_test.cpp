@@ -8,7 +8,7 @@
 
 #include <cstring>
 
-#include "core/method_tangents.h"
+#include <gsbump/core/method_tangents.h>
 #include "gpu_fixture.h"
 #include "render/filled_buffer.h"
 #include "render/vertex_layout.h"

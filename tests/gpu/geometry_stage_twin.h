@@ -9,8 +9,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "core/frame_check.h"
-#include "core/tangent_frame.h"
+#include <gsbump/core/tangent_frame.h>
+#include "verify/frame_check.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <xmmintrin.h>

@@ -7,12 +7,12 @@
 
 #include <cmath>
 
+#include <gsbump/core/placement.h>
+#include <gsbump/io/gltf_loader.h>
 #include "../io/gltf_fixtures.h"
 #include "check/comparison.h"
-#include "core/placement.h"
 #include "gpu_fixture.h"
-#include "io/gltf_loader.h"
-#include "io/mesh_scene.h"
+#include "scene/mesh_scene.h"
 
 namespace gsb {
 namespace {

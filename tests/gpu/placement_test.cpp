@@ -9,8 +9,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <gsbump/core/placement.h>
 #include "check/comparison.h"
-#include "core/placement.h"
 #include "gpu_fixture.h"
 
 namespace gsb {

@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/mesh.h"
+#include <gsbump/core/mesh.h>
 
 namespace gsb {
 

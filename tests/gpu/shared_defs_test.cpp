@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/shared_defs.h"
+#include <gsbump/core/shared_defs.h>
 #include "gpu_fixture.h"
 #include "render/gl.h"
 #include "render/gl_program.h"

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <gsbump/core/tangent_frame.h>
 #include "check/stability.h"
-#include "core/frame_check.h"
-#include "core/tangent_frame.h"
 #include "gpu_fixture.h"
+#include "verify/frame_check.h"
 
 namespace gsb {
 namespace {

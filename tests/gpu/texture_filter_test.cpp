@@ -1,4 +1,4 @@
-// The texture-filtering error model of src/core/texture_sampling.h, measured on the
+// The texture-filtering error model of src/verify/texture_sampling.h, measured on the
 // driver: an RGBA8 texture of random texels sampled with GL_LINEAR at random texcoords
 // in a fragment shader, written to RGBA32F, against sampleLinearRepeat in double. Every
 // sample must lie within the model's bound; and the worst sample must use the share of
@@ -8,8 +8,8 @@
 
 #include <random>
 
-#include "core/texture_sampling.h"
 #include "gpu_fixture.h"
+#include "verify/texture_sampling.h"
 
 namespace gsb {
 namespace {

@@ -12,12 +12,12 @@
 
 #include <cstdio>
 
-#include "core/scene.h"
-#include "core/shading.h"
-#include "core/stability_battery.h"
 #include "geometry_stage_twin.h"
 #include "gpu_fixture.h"
 #include "random_sweep.h"
+#include "scene/scene.h"
+#include "verify/shading.h"
+#include "verify/stability_battery.h"
 
 namespace gsb {
 namespace {

@@ -5,11 +5,11 @@
 // with no frame) are errors naming the method.
 #include <gtest/gtest.h>
 
+#include <gsbump/core/up_frame.h>
 #include "check/comparison.h"
-#include "core/stability_battery.h"
-#include "core/up_frame.h"
 #include "gpu_fixture.h"
 #include "render/debug_views.h"
+#include "verify/stability_battery.h"
 
 namespace gsb {
 namespace {

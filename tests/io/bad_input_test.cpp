@@ -9,10 +9,10 @@
 #include <functional>
 #include <set>
 
+#include <gsbump/io/errors.h>
+#include <gsbump/io/image_decode.h>
 #include "fixtures.h"
-#include "io/errors.h"
-#include "io/image_decode.h"
-#include "io/mesh_scene.h"
+#include "scene/mesh_scene.h"
 
 namespace gsb::io {
 namespace {

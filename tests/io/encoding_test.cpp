@@ -5,11 +5,11 @@
 
 #include <algorithm>
 
+#include <gsbump/io/errors.h>
+#include <gsbump/io/gltf_loader.h>
+#include <gsbump/io/obj_loader.h>
+#include <gsbump/io/text_encoding.h>
 #include "fixtures.h"
-#include "io/errors.h"
-#include "io/gltf_loader.h"
-#include "io/obj_loader.h"
-#include "io/text_encoding.h"
 
 namespace gsb::io {
 namespace {

@@ -11,7 +11,7 @@
 
 #include <stb/stb_image_write.h>
 
-#include "io/gltf_writer.h"
+#include <gsbump/io/gltf_writer.h>
 
 namespace gsb::fixtures {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <gsbump/io/gltf_writer.h>
 #include "fixtures.h"
-#include "io/gltf_writer.h"
 
 namespace gsb::fixtures {
 

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <string>
 
+#include <gsbump/io/errors.h>
+#include <gsbump/io/gltf_loader.h>
 #include "gltf_fixtures.h"
-#include "io/errors.h"
-#include "io/gltf_loader.h"
 
 namespace gsb::io {
 namespace {

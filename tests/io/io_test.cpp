@@ -7,15 +7,15 @@
 #include <cstring>
 #include <filesystem>
 
-#include "core/tangent_frame.h"
-#include "core/torus.h"
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/core/torus.h>
+#include <gsbump/io/errors.h>
+#include <gsbump/io/gltf_loader.h>
+#include <gsbump/io/gltf_writer.h>
+#include <gsbump/io/obj_loader.h>
+#include <gsbump/io/tangent_export.h>
 #include "fixtures.h"
-#include "io/errors.h"
-#include "io/gltf_loader.h"
-#include "io/gltf_writer.h"
-#include "io/mesh_scene.h"
-#include "io/obj_loader.h"
-#include "io/tangent_export.h"
+#include "scene/mesh_scene.h"
 #include "temp_dir.h"
 
 namespace gsb::io {

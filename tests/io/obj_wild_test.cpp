@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <limits>
 
+#include <gsbump/io/errors.h>
+#include <gsbump/io/obj_loader.h>
 #include "fixtures.h"
-#include "io/errors.h"
-#include "io/mesh_scene.h"
-#include "io/obj_loader.h"
+#include "scene/mesh_scene.h"
 #include "temp_dir.h"
 
 namespace gsb::io {

@@ -3,7 +3,7 @@
 # cases, agree.mjs runs the reference on the same corners and compares. The fault tests
 # inject a known bug and pass only when agree.mjs sees the disagreement.
 add_executable(mikk_cases mikk_cases.cpp)
-target_link_libraries(mikk_cases PRIVATE gsbump_core gsbump_warnings)
+target_link_libraries(mikk_cases PRIVATE gsbump_scene gsbump_warnings)
 find_program(GSBUMP_NODE node)  # the README test command installs it; absent, the tests fail naming node
 if(NOT GSBUMP_NODE)
   set(GSBUMP_NODE node)

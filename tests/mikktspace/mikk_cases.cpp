@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/mikktspace.h"
-#include "core/scene.h"
+#include <gsbump/core/mesh.h>
+#include <gsbump/core/mikktspace.h>
+#include "scene/scene.h"
 
 namespace {
 

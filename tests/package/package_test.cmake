@@ -25,6 +25,17 @@ if(MODE STREQUAL "install_consumer")
       message(FATAL_ERROR "not installed: ${prefix}/${f}")
     endif()
   endforeach()
+  # Only the library's headers: everything under include/ is include/gsbump/..., and no
+  # oracle (src/verify), scene (src/scene) or GL-side header is among them.
+  file(GLOB_RECURSE installed RELATIVE ${prefix}/include ${prefix}/include/*)
+  foreach(h IN LISTS installed)
+    get_filename_component(name ${h} NAME_WE)
+    if(NOT h MATCHES "^gsbump/" OR name MATCHES "^(error_budget|frame_check|reference_shading|stability_battery|analytic_reference|image_compare|median_interval|svg_plot|shading|texture_sampling|scene|displacement|mesh_scene|renderer|context)$")
+      message(FATAL_ERROR "installed a header that is not the library's: include/${h}")
+    endif()
+  endforeach()
+  list(LENGTH installed count)
+  message(STATUS "${count} headers installed, all under include/gsbump, none an oracle's")
   set(extra)
   if(SANITIZE)  # the installed static libraries carry ASan/UBSan: the consumer links the runtimes
     list(APPEND extra -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)

@@ -19,12 +19,20 @@ add_executable(gsbump_unit_tests
   # The verdict's rules are GL-free: its one file is compiled in (src/check links GL).
   ${PROJECT_SOURCE_DIR}/src/check/pair_verdict.cpp
 )
-target_link_libraries(gsbump_unit_tests PRIVATE gsbump_core GTest::gtest_main gsbump_warnings)
+target_link_libraries(gsbump_unit_tests PRIVATE gsbump_verify GTest::gtest_main gsbump_warnings)
 gtest_discover_tests(gsbump_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
 
-# src/core must build without any GL, EGL, OSMesa, GLFW or loader header.
-add_test(NAME unit.core_is_gl_free
-         COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/src/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gl_free.cmake)
+# The library (include/gsbump, src/core), the scenes and the oracles must build without
+# any GL, EGL, OSMesa, GLFW or loader header.
+foreach(room src/core src/scene src/verify include/gsbump)
+  string(REPLACE "/" "_" name ${room})
+  add_test(NAME unit.${name}_is_gl_free
+           COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/${room} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gl_free.cmake)
+endforeach()
+# The library includes nothing of the other rooms: no "scene/..." or "verify/..." include
+# under include/gsbump or src/core (what is installed must compile on its own).
+add_test(NAME unit.library_includes_only_the_library
+         COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_library_room.cmake)
 
 # shaders/shared.defs is the one source of what the C++ and the GLSL share: no file
 # defines its names or writes its units, locations or feedback layout by hand; the

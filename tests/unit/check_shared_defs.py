@@ -81,7 +81,7 @@ def single_source(source_dir):
 
 def generate(source_dir, defs, out):
     gen = os.path.join(source_dir, "cmake", "gen_shared_defs.py")
-    return subprocess.run([sys.executable, gen, defs, os.path.join(out, "core", "shared_defs.h"),
+    return subprocess.run([sys.executable, gen, defs, os.path.join(out, "gsbump", "core", "shared_defs.h"),
                            os.path.join(out, "shaders")], capture_output=True, text=True)
 
 
@@ -90,7 +90,7 @@ def up_to_date(source_dir, generated_dir):
         r = generate(source_dir, os.path.join(source_dir, "shaders", "shared.defs"), tmp)
         if r.returncode != 0:
             sys.exit(r.stderr)
-        for rel in ("core/shared_defs.h", "shaders/lib/shared_defs.glsl", "shaders/lib/capture_record.glsl"):
+        for rel in ("gsbump/core/shared_defs.h", "shaders/lib/shared_defs.glsl", "shaders/lib/capture_record.glsl"):
             with open(os.path.join(tmp, rel), encoding="utf-8") as a, open(os.path.join(generated_dir, rel), encoding="utf-8") as b:
                 if a.read() != b.read():
                     sys.exit(f"{generated_dir}/{rel} is not what shaders/shared.defs generates")

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/displacement.h"
-#include "core/scene.h"
+#include "scene/displacement.h"
+#include "scene/scene.h"
 
 namespace gsb {
 namespace {

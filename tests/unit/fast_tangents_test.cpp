@@ -11,11 +11,11 @@
 #include <limits>
 #include <random>
 
-#include "core/fast_tangents.h"
-#include "core/scene.h"
-#include "core/stability_battery.h"
-#include "core/tangent_frame.h"
-#include "core/torus.h"
+#include <gsbump/core/fast_tangents.h>
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/core/torus.h>
+#include "scene/scene.h"
+#include "verify/stability_battery.h"
 
 namespace gsb {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/image_compare.h"
+#include "verify/image_compare.h"
 
 namespace gsb {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "core/tangent_frame.h"
+#include <gsbump/core/tangent_frame.h>
 
 namespace gsb {
 namespace {

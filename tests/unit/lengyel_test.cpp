@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "core/tangent_frame.h"
-#include "core/torus.h"
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/core/torus.h>
 
 namespace gsb {
 namespace {

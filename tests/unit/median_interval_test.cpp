@@ -1,7 +1,7 @@
-// The distribution-free interval for a median (core/median_interval.h): its order
+// The distribution-free interval for a median (verify/median_interval.h): its order
 // statistics against the published tables, its coverage measured on a known
 // distribution, and an off-by-one rank shown to be caught by that measurement.
-#include "core/median_interval.h"
+#include "verify/median_interval.h"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "core/mesh.h"
-#include "core/tangent_frame.h"
+#include <gsbump/core/mesh.h>
+#include <gsbump/core/tangent_frame.h>
 
 namespace gsb {
 namespace {

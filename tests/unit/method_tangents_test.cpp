@@ -11,12 +11,12 @@
 #include <cmath>
 #include <cstring>
 
-#include "core/error_budget.h"
-#include "core/method_tangents.h"
-#include "core/scene.h"
-#include "core/stability_battery.h"
-#include "core/tangent_frame.h"
-#include "core/torus.h"
+#include <gsbump/core/method_tangents.h>
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/core/torus.h>
+#include "scene/scene.h"
+#include "verify/error_budget.h"
+#include "verify/stability_battery.h"
 
 namespace gsb {
 namespace {

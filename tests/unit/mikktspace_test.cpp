@@ -6,8 +6,8 @@
 #include <cstring>
 #include <limits>
 
-#include "core/mesh.h"
-#include "core/mikktspace.h"
+#include <gsbump/core/mesh.h>
+#include <gsbump/core/mikktspace.h>
 
 namespace gsb {
 namespace {

@@ -8,8 +8,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/placement.h"
-#include "core/scene.h"
+#include <gsbump/core/placement.h>
+#include "scene/scene.h"
 
 namespace gsb {
 namespace {

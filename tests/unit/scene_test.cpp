@@ -1,8 +1,8 @@
 // Scenes: every one builds, and each one has the property it exists to show.
 #include <gtest/gtest.h>
 
-#include "core/scene.h"
-#include "core/tangent_frame.h"
+#include <gsbump/core/tangent_frame.h>
+#include "scene/scene.h"
 
 namespace gsb {
 namespace {

@@ -10,9 +10,9 @@
 #include <cmath>
 #include <random>
 
-#include "core/stability_battery.h"
-#include "core/tangent_frame.h"
-#include "core/up_frame.h"
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/core/up_frame.h>
+#include "verify/stability_battery.h"
 
 namespace gsb {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "core/height_map.h"
+#include <gsbump/core/height_map.h>
 
 namespace gsb {
 namespace {

@@ -1,8 +1,8 @@
 // The torus's analytic frame against finite differences and against its texture chart.
 #include <gtest/gtest.h>
 
-#include "core/tangent_frame.h"
-#include "core/torus.h"
+#include <gsbump/core/tangent_frame.h>
+#include <gsbump/core/torus.h>
 
 namespace gsb {
 namespace {

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <random>
 
-#include "core/error_budget.h"
-#include "core/frame_check.h"
-#include "core/path.h"
-#include "core/shading.h"
-#include "core/up_frame.h"
+#include <gsbump/core/path.h>
+#include <gsbump/core/up_frame.h>
+#include "verify/error_budget.h"
+#include "verify/frame_check.h"
+#include "verify/shading.h"
 
 namespace gsb {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <gsbump/gsbump.h>
 
-#include "io/obj_loader.h"  // gsbump::io's headers, on the same include path
+#include <gsbump/io/obj_loader.h>  // gsbump::io's headers, on the same include path
 
 int main() {
   const std::string obj =
