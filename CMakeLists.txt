@@ -64,7 +64,7 @@ add_custom_command(
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/cmake/gen_shared_defs.py ${PROJECT_SOURCE_DIR}/shaders/shared.defs
           ${GSBUMP_GENERATED_DIR}/gsbump/core/shared_defs.h ${GSBUMP_GENERATED_DIR}/shaders
   DEPENDS ${PROJECT_SOURCE_DIR}/shaders/shared.defs ${PROJECT_SOURCE_DIR}/cmake/gen_shared_defs.py
-  COMMENT "Generating core/shared_defs.h and lib/shared_defs.glsl from shaders/shared.defs"
+  COMMENT "Generating gsbump/core/shared_defs.h and lib/shared_defs.glsl from shaders/shared.defs"
   VERBATIM)
 add_custom_target(gsbump_shared_defs DEPENDS ${GSBUMP_SHARED_DEFS_OUTPUTS})
 

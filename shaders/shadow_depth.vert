@@ -1,7 +1,7 @@
 // Shadow-map pass for light 0 (scenes with kFeatureShadow): depth only, from the light.
 // Draws the same surface as the shading pass of the path: the gs paths displace here
 // exactly as passthrough.vert does (GSB_DISPLACE), the attribute paths upload the
-// CPU-displaced mesh, and the two are equal to the bit (src/core/displacement.h).
+// CPU-displaced mesh, and the two are equal to the bit (src/scene/displacement.h).
 #include "lib/shared_defs.glsl"  // texture units, attribute locations (shaders/shared.defs)
 #ifdef GSB_DISPLACE
 #include "lib/displace.glsl"

@@ -8,7 +8,7 @@
 //   GSB_PATH_UP          the lecture's 'tangent = up' rule (lib/up_frame.glsl), handedness from
 //                        the texcoords; robust only
 //   GSB_DISPLACE         the vertex stage displaced the corners: the normal is the displaced
-//                        triangle's own, cross(p1 - p0, p2 - p0) (src/core/displacement.h)
+//                        triangle's own, cross(p1 - p0, p2 - p0) (src/scene/displacement.h)
 //   GSB_SHADOW           also emit the light-0 shadow-map coordinate (lib/tangent_space_outputs.glsl)
 // Interface variants (render/program_cache.h GsStageBits; the same frames and pixels):
 //   GSB_PACKED_OUTPUTS   emit uv, viewTs and lightTs packed into the fewest vec4 slots

@@ -1,5 +1,5 @@
 // Displacement mapping in the vertex stage (GSB_DISPLACE). C++ twin:
-// src/core/displacement.cpp, same names, same operations in the same order.
+// src/scene/displacement.cpp, same names, same operations in the same order.
 //
 //   p' = p + n * (amount * h(uv)),  h bilinear by GL's texel-centre rule
 //

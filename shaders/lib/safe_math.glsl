@@ -1,5 +1,5 @@
 // Length checks before every normalisation, shared by the setup and shading stages.
-// C++ twins: scaleToUnit(), safeNormalize() in src/core/tangent_frame.h.
+// C++ twins: scaleToUnit(), safeNormalize() in include/gsbump/core/tangent_frame.h.
 // kFloatMin and safeNormalize's limits come from lib/shared_defs.glsl (shaders/shared.defs).
 #include "lib/shared_defs.glsl"
 

@@ -14,7 +14,7 @@
 #include "lib/shared_defs.glsl"  // texture units, attribute locations (shaders/shared.defs)
 #include "lib/safe_math.glsl"
 
-// rgb = n*0.5 + 0.5  <=>  n = rgb*2 - 1. C++: decodeNormal() in src/core/height_map.h.
+// rgb = n*0.5 + 0.5  <=>  n = rgb*2 - 1. C++: decodeNormal() in include/gsbump/core/height_map.h.
 vec3 decodeNormal(vec4 texel) {
   return texel.xyz * 2.0 - 1.0;
 }

@@ -1,4 +1,4 @@
-// Tangent frames per triangle: the GLSL twin of src/core/tangent_frame.h.
+// Tangent frames per triangle: the GLSL twin of include/gsbump/core/tangent_frame.h.
 // Same names, same arguments, the same arithmetic in the same order (selects where the
 // C++ branches, taking the same decisions); see that header for the
 // notation, the handedness convention, the preconditions of the naive formulation and

@@ -1,4 +1,4 @@
-// The lecture's 'tangent = up' frame: the GLSL twin of src/core/up_frame.h (methods up and
+// The lecture's 'tangent = up' frame: the GLSL twin of include/gsbump/core/up_frame.h (methods up and
 // cpu-up). Same names, same arguments, same order of operations; see that header for the
 // choice of axes, the handedness rule and the float32 budget.
 #include "lib/tangent_frame.glsl"
