@@ -93,7 +93,7 @@ TEST_F(GpuTest, CompileFailureNamesTheFileTheVariantAndTheLog) {
   EXPECT_NE(m.find("gs + normal-map,lights=0"), std::string::npos) << m;
   EXPECT_NE(m.find("lib/tangent_frame.glsl"), std::string::npos) << m;
   EXPECT_GT(m.size(), m.find(":\n") + 3) << "the driver log must follow";
-  renderer_->debugLog().take("expected compile failure");  // Mesa may also log it
+  static_cast<void>(renderer_->debugLog().take("expected compile failure"));  // Mesa may also log it; not a failure here
 }
 
 bool appearsOnce(const std::string& text, const std::string& needle) {

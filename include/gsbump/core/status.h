@@ -27,7 +27,9 @@ enum class ErrorCode {
 const char* errorCodeName(ErrorCode code);
 int exitCodeFor(ErrorCode code);
 
-struct Status {
+// [[nodiscard]]: a Status or Result that is dropped is a compiler warning, never a silent
+// success (a caller that means to ignore one says so with static_cast<void>).
+struct [[nodiscard]] Status {
   ErrorCode code = ErrorCode::kOk;
   std::string message;
 
@@ -41,7 +43,7 @@ inline Status makeError(ErrorCode code, std::string message) { return Status{cod
 
 // A value or the Status that explains why there is none.
 template <class T>
-class Result {
+class [[nodiscard]] Result {
  public:
   Result(T value) : value_(std::move(value)) {}          // NOLINT: implicit by design
   Result(Status status) : status_(std::move(status)) {}  // NOLINT
