@@ -37,12 +37,13 @@ struct CompareSetup {
   fs::path outDir;
   glm::ivec2 size;
   ComparisonOptions options;
+  SceneOptions sceneOptions;
   std::vector<io::MeshScene> scenes;
 };
 
-// Every option read and every scene built before any GL work; the output folders are
-// checked first, so a file in their place fails at once with nothing on stdout.
-Result<CompareSetup> setupOf(const Args& args, const std::vector<std::string>& names, const std::vector<Backend>& backends) {
+// Every option read before any GL work, the output folder checked first, so a file in
+// its place fails at once with nothing on stdout. The scenes are not built here.
+Result<CompareSetup> optionsOf(const Args& args) {
   CompareSetup s;
   s.outDir = args.get("out-dir").value_or("gsbump-out");
   if (Status st = checkOutputDir(s.outDir.string()); !st) return makeError(st.code, "--out-dir: " + st.message);
@@ -51,14 +52,23 @@ Result<CompareSetup> setupOf(const Args& args, const std::vector<std::string>& n
   s.size = size.value();
   auto options = sceneOptionsOf(args);
   if (!options.isOk()) return options.status();
+  s.sceneOptions = std::move(options.value());
   auto formulation = formulationOf(args);
   if (!formulation.isOk()) return formulation.status();
   auto fault = faultOf(args);
   if (!fault.isOk()) return fault.status();
   s.options.formulation = formulation.value();
   s.options.fault = fault.value();
+  return s;
+}
+
+// optionsOf, then every scene built and its output folders checked.
+Result<CompareSetup> setupOf(const Args& args, const std::vector<std::string>& names, const std::vector<Backend>& backends) {
+  auto setup = optionsOf(args);
+  if (!setup.isOk()) return setup.status();
+  CompareSetup& s = setup.value();
   for (const std::string& name : names) {
-    auto built = io::buildSceneOrMesh(name, options.value());
+    auto built = io::buildSceneOrMesh(name, s.sceneOptions);
     if (!built.isOk()) return built.status();
     printLoadMessages(built.value());
     if (args.has("verbose"))
@@ -69,7 +79,7 @@ Result<CompareSetup> setupOf(const Args& args, const std::vector<std::string>& n
     for (const io::MeshScene& ms : s.scenes)
       if (Status st = checkOutputDir((s.outDir / (ms.scene.name + "-" + std::string(backendName(b)))).string()); !st)
         return makeError(st.code, "--out-dir: " + st.message);
-  return s;
+  return setup;
 }
 
 Status writeComparisonImages(const ComparisonReport& r, const fs::path& dir) {
@@ -197,23 +207,12 @@ std::string batchImageDir(const std::string& file, Backend b) {
 // compared and its images written before the next is loaded; a file the loader refuses is
 // a line of the report, not the end of the batch.
 int compareBatch(const Args& args, const std::vector<std::string>& inputs, Backend backend) {
-  const fs::path outDir = args.get("out-dir").value_or("gsbump-out");
-  if (Status st = checkOutputDir(outDir.string()); !st) return fail(makeError(st.code, "--out-dir: " + st.message));
+  auto setup = optionsOf(args);
+  if (!setup.isOk()) return fail(setup.status());
+  const CompareSetup& s = setup.value();
+  const fs::path& outDir = s.outDir;
   auto files = batchFiles(inputs);
   if (!files.isOk()) return fail(files.status());
-  CompareSetup s;
-  s.outDir = outDir;
-  auto size = sizeOf(args, {512, 512}, 8192);
-  if (!size.isOk()) return fail(size.status());
-  s.size = size.value();
-  auto options = sceneOptionsOf(args);
-  if (!options.isOk()) return fail(options.status());
-  auto formulation = formulationOf(args);
-  if (!formulation.isOk()) return fail(formulation.status());
-  auto fault = faultOf(args);
-  if (!fault.isOk()) return fail(fault.status());
-  s.options.formulation = formulation.value();
-  s.options.fault = fault.value();
   auto session = openSession(backend, args);
   if (!session.isOk()) return fail(session.status());
   std::vector<BatchEntry> entries;
@@ -223,7 +222,7 @@ int compareBatch(const Args& args, const std::vector<std::string>& inputs, Backe
     std::fprintf(stderr, "gsbump: [%zu/%zu] %s\n", i + 1, n, printable(file).c_str());
     BatchEntry e;
     e.file = file;
-    SceneOptions o = options.value();
+    SceneOptions o = s.sceneOptions;
     o.meshFile = file;
     auto built = io::buildSceneOrMesh("mesh", o);
     if (!built.isOk()) {
