@@ -197,7 +197,8 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
   // Whether a pair that is equal only under its row's condition meets it, decided per draw
   // from the CPU frames (check/frame_conditions.h); a condition with no test here is an
   // error, never a guess.
-  const std::vector<DrawCondition> kilgard = kilgardIsLengyel(surface), smooth = smoothIsCorner(surface);
+  const DrawConditions conditions = drawConditions(surface);
+  const std::vector<DrawCondition>&kilgard = conditions.kilgardIsLengyel, &smooth = conditions.smoothIsCorner;
   const auto conditionOf = [&](const Method& a, const Method& b) -> const std::vector<DrawCondition>& {
     if (a.convention == FrameConvention::kKilgard && b.convention == FrameConvention::kLengyel) return kilgard;
     if (a.upload == Upload::kVertexTangents && b.upload == Upload::kCornerTangents) return smooth;

@@ -5,6 +5,7 @@
 #include <map>
 
 #include <gsbump/core/tangent_frame.h>
+
 #include "verify/error_budget.h"
 
 namespace gsb {
@@ -12,72 +13,51 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// `difference(mesh, tri, corner)` of every corner against its triangle's frame budget;
-// draws sharing a mesh share the result.
-template <class Difference>
-std::vector<DrawCondition> perDraw(const Scene& surface, Difference difference) {
-  std::map<int, DrawCondition> byMesh;
-  std::vector<DrawCondition> out;
-  for (const Draw& d : surface.draws) {
-    if (!d.bump) {
-      out.push_back({});
-      continue;
+// Adds one corner's difference against its triangle's frame budget.
+void add(DrawCondition& c, double diff, double budget, std::size_t tri) {
+  const double ratio = budget > 0 ? diff / budget : (diff > 0 ? INFINITY : 0.0);
+  c.worst = std::max(c.worst, diff);
+  if (!(ratio <= c.worstOverBudget)) c.worstOverBudget = ratio, c.worstTriangle = tri;
+  if (!(diff <= budget)) c.holds = false;
+}
+
+// Both conditions over one mesh, corner by corner, in one pass over its triangles.
+std::pair<DrawCondition, DrawCondition> meshConditions(const Mesh& m) {
+  DrawCondition kilgard, smooth;
+  const std::vector<glm::vec4> corner = cornerTangents(m), vertex = smoothVertexTangents(m);
+  for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
+    const double budget = formulationFrameAngle(triangleBudget(m, tri), Formulation::kRobust);
+    const CornerD k[3] = {cornerOf(m, tri, 0), cornerOf(m, tri, 1), cornerOf(m, tri, 2)};
+    const RobustTriangle<double> rt = robustTriangle<double>(k[0].p, k[1].p, k[2].p, k[0].uv, k[1].uv, k[2].uv);
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t c = 3 * tri + std::size_t(i);
+      const glm::dvec3 nIn(m.normals[m.indices[c]]);
+      const RobustCorner<double> rc = robustTangent<double>(nIn, rt);
+      const FrameRows<double> l = lengyelFrame<double>(rc.normal, rc.tangent);
+      const FrameRows<double> kf = robustKilgardFrame<double>(nIn, rt).rows;
+      add(kilgard, std::max({glm::length(kf.t - l.t), glm::length(kf.b - l.b), glm::length(kf.n - l.n)}), budget, tri);
+      const glm::vec4 a = corner[c], b = vertex[m.indices[c]];
+      add(smooth, a.w != b.w ? kPi : angleDegrees(glm::dvec3(a), glm::dvec3(b)) * kPi / 180.0, budget, tri);
     }
-    auto it = byMesh.find(d.mesh);
-    if (it == byMesh.end()) {
-      const Mesh& m = surface.meshes[std::size_t(d.mesh)];
-      DrawCondition c;
-      std::vector<double> corner;
-      for (std::size_t tri = 0; tri < m.triangleCount(); ++tri) {
-        const double budget = formulationFrameAngle(triangleBudget(m, tri), Formulation::kRobust);
-        for (int k = 0; k < 3; ++k) {
-          const double diff = difference(m, tri, k);
-          const double ratio = budget > 0 ? diff / budget : (diff > 0 ? INFINITY : 0.0);
-          c.worst = std::max(c.worst, diff);
-          if (!(ratio <= c.worstOverBudget)) c.worstOverBudget = ratio, c.worstTriangle = tri;
-          if (!(diff <= budget)) c.holds = false;
-        }
-      }
-      it = byMesh.emplace(d.mesh, c).first;
-    }
-    out.push_back(it->second);
   }
-  return out;
+  return {kilgard, smooth};
 }
 
 }  // namespace
 
-std::vector<DrawCondition> kilgardIsLengyel(const Scene& surface) {
-  return perDraw(surface, [](const Mesh& m, std::size_t tri, int i) {
-    const CornerD k[3] = {cornerOf(m, tri, 0), cornerOf(m, tri, 1), cornerOf(m, tri, 2)};
-    const RobustTriangle<double> rt = robustTriangle<double>(k[0].p, k[1].p, k[2].p, k[0].uv, k[1].uv, k[2].uv);
-    const glm::dvec3 nIn(m.normals[m.indices[3 * tri + std::size_t(i)]]);
-    const RobustCorner<double> rc = robustTangent<double>(nIn, rt);
-    const FrameRows<double> l = lengyelFrame<double>(rc.normal, rc.tangent);
-    const FrameRows<double> kf = robustKilgardFrame<double>(nIn, rt).rows;
-    return std::max({glm::length(kf.t - l.t), glm::length(kf.b - l.b), glm::length(kf.n - l.n)});
-  });
-}
-
-std::vector<DrawCondition> smoothIsCorner(const Scene& surface) {
-  std::map<int, std::pair<std::vector<glm::vec4>, std::vector<glm::vec4>>> tangents;  // per mesh: corner, smooth
-  for (const Draw& d : surface.draws)
-    if (d.bump && !tangents.count(d.mesh)) {
-      const Mesh& m = surface.meshes[std::size_t(d.mesh)];
-      tangents[d.mesh] = {cornerTangents(m), smoothVertexTangents(m)};
+DrawConditions drawConditions(const Scene& surface) {
+  std::map<int, std::pair<DrawCondition, DrawCondition>> byMesh;  // draws sharing a mesh share its result
+  DrawConditions out;
+  for (const Draw& d : surface.draws) {
+    if (!d.bump) {  // every path draws it with the same flat frame: both hold
+      out.kilgardIsLengyel.push_back({}), out.smoothIsCorner.push_back({});
+      continue;
     }
-  const Mesh* current = nullptr;
-  const std::pair<std::vector<glm::vec4>, std::vector<glm::vec4>>* t = nullptr;
-  return perDraw(surface, [&](const Mesh& m, std::size_t tri, int k) {
-    if (&m != current) {
-      current = &m;
-      for (const auto& [mesh, v] : tangents)
-        if (&surface.meshes[std::size_t(mesh)] == &m) t = &v;
-    }
-    const std::size_t c = 3 * tri + std::size_t(k);
-    const glm::vec4 a = t->first[c], b = t->second[m.indices[c]];
-    return a.w != b.w ? kPi : angleDegrees(glm::dvec3(a), glm::dvec3(b)) * kPi / 180.0;
-  });
+    auto it = byMesh.find(d.mesh);
+    if (it == byMesh.end()) it = byMesh.emplace(d.mesh, meshConditions(surface.meshes[std::size_t(d.mesh)])).first;
+    out.kilgardIsLengyel.push_back(it->second.first), out.smoothIsCorner.push_back(it->second.second);
+  }
+  return out;
 }
 
 }  // namespace gsb

@@ -31,8 +31,11 @@ struct DrawCondition {
   std::size_t worstTriangle = 0;  // where worstOverBudget is
 };
 
-// One entry per draw of `surface` (surfaceScene: the triangles as drawn).
-std::vector<DrawCondition> kilgardIsLengyel(const Scene& surface);
-std::vector<DrawCondition> smoothIsCorner(const Scene& surface);
+// One entry per draw of `surface` (surfaceScene: the triangles as drawn) for each
+// condition; each mesh's frame budgets are computed once for both.
+struct DrawConditions {
+  std::vector<DrawCondition> kilgardIsLengyel, smoothIsCorner;
+};
+DrawConditions drawConditions(const Scene& surface);
 
 }  // namespace gsb
