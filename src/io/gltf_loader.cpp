@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <string_view>
 
 #include <gsbump/io/errors.h>
 #include <gsbump/io/image_decode.h>
@@ -956,18 +958,15 @@ Result<LoadedAsset> parseGltf(const std::string& file, const std::string& bytes,
   // glTF's JSON is UTF-8 (glTF 2.0 sec. 3.2): a name in another encoding must not reach
   // an output as raw bytes, and guessing would be wrong for JSON that claims to be UTF-8.
   {
-    std::size_t at = 0, length = bytes.size();
-    if (binary && bytes.size() >= 20) {  // checkGlbContainer has read the header and the JSON chunk's length
-      at = 20;
-      length = std::size_t(static_cast<unsigned char>(bytes[12])) | std::size_t(static_cast<unsigned char>(bytes[13])) << 8 |
-               std::size_t(static_cast<unsigned char>(bytes[14])) << 16 | std::size_t(static_cast<unsigned char>(bytes[15])) << 24;
-      length = std::min(length, bytes.size() - at);
+    // A GLB's JSON chunk follows its 20-byte header (checkGlbContainer has checked its length).
+    const std::string_view json = binary ? std::string_view(bytes).substr(20, le32(bytes, 12)) : std::string_view(bytes);
+    if (const auto bad = firstInvalidUtf8(json)) {
+      const std::size_t at = std::size_t(json.data() - bytes.data()) + *bad;
+      char b[96];
+      std::snprintf(b, sizeof b, "the JSON is not UTF-8 (byte %zu: 0x%02x); glTF requires UTF-8", at,
+                    unsigned(static_cast<unsigned char>(bytes[at])));
+      return badInput(file, BadInput::kEncoding, b);
     }
-    if (const auto bad = firstInvalidUtf8(bytes.substr(at, length)))
-      return badInput(file, BadInput::kEncoding,
-                      "the JSON is not UTF-8 (byte " + std::to_string(at + *bad) + ": 0x" +
-                          "0123456789abcdef"[static_cast<unsigned char>(bytes[at + *bad]) >> 4] +
-                          "0123456789abcdef"[static_cast<unsigned char>(bytes[at + *bad]) & 15] + "); glTF requires UTF-8");
   }
   FsContext fsc;
   fsc.file = file;

@@ -2,7 +2,7 @@
 
 namespace gsb::io {
 
-std::optional<std::size_t> firstInvalidUtf8(const std::string& s) {
+std::optional<std::size_t> firstInvalidUtf8(std::string_view s) {
   const auto byte = [&](std::size_t i) { return i < s.size() ? static_cast<unsigned char>(s[i]) : 0u; };
   const auto cont = [&](std::size_t i) { return i < s.size() && (byte(i) & 0xC0u) == 0x80u; };
   for (std::size_t i = 0; i < s.size();) {

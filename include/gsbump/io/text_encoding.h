@@ -11,12 +11,13 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace gsb::io {
 
 // The offset of the first byte that does not begin a valid UTF-8 sequence (RFC 3629: no
 // overlong forms, no surrogates, nothing above U+10FFFF), or nullopt when `s` is valid.
-std::optional<std::size_t> firstInvalidUtf8(const std::string& s);
+std::optional<std::size_t> firstInvalidUtf8(std::string_view s);
 
 // `s` as UTF-8, reading each byte as the Latin-1 code point of its value.
 std::string latin1ToUtf8(const std::string& s);
