@@ -12,6 +12,7 @@
 #include <gsbump/io/errors.h>
 #include <gsbump/io/gltf_loader.h>
 #include <gsbump/io/gltf_writer.h>
+#include <gsbump/io/image_decode.h>
 #include <gsbump/io/obj_loader.h>
 #include <gsbump/io/tangent_export.h>
 #include "fixtures.h"
@@ -329,6 +330,20 @@ TEST(IoGltf, JpegDataUriAndPngInGlbBufferView) {
   auto b = parseGltf("q.glb", glb(bad, bin), true, "");
   ASSERT_FALSE(b.isOk());
   EXPECT_NE(b.status().message.find("buffer-view-range"), std::string::npos) << b.status().message;
+}
+
+// fuzz_image found it: a 3x2 PNG whose 19 bytes of IDAT made stb_image's inflate ask for
+// 2 GiB. The stream is inflated first into the size the IHDR implies, and refused.
+TEST(ImageDecode, AnIdatStreamThatInflatesPastItsImageIsRefusedWithoutAllocatingIt) {
+  const std::string png(
+      "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x03\x00\x00\x00\x02\x08\x06\x00\x00\x00\x9d\x74\x76\x1a"
+      "\x00\x00\x00\x13\x49\x44\x41\x54\x78\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\x00\xff\xff\xff\xff\xff\xff\xff\x89\x50\x4e"
+      "\x00\x13\x49\x44\x41\x54\x78\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\x00\x47\x0d\x0a\x1a\x0a\x0a\x00\x00\x00\xff\xff"
+      "\x00",
+      99);
+  auto t = decodeImage("bomb.png", "image 'bomb.png'", png, 16384);
+  ASSERT_FALSE(t.isOk());
+  EXPECT_TRUE(isBadInput(t.status(), "bomb.png", BadInput::kImageDecode)) << t.status().message;
 }
 
 }  // namespace
