@@ -75,6 +75,7 @@ add_custom_target(gsbump_shared_defs DEPENDS ${GSBUMP_SHARED_DEFS_OUTPUTS})
 add_library(gsbump_core STATIC
   src/core/status.cpp
   src/core/mesh.cpp
+  src/core/mesh_view.cpp
   src/core/path.cpp
   src/core/up_frame.cpp
   src/core/mikktspace.cpp

@@ -14,6 +14,7 @@
 // clang-format off
 #include <gsbump/core/status.h>         // Status, Result<T>, error codes and exit codes
 #include <gsbump/core/mesh.h>           // Mesh, vertices and triangles
+#include <gsbump/core/mesh_view.h>      // MeshView: the caller's own arrays, by pointer and stride
 #include <gsbump/core/tangent_frame.h>  // cornerTangents, smoothVertexTangents, the frame templates
 #include <gsbump/core/up_frame.h>       // cornerUpTangents, the tangent = up frame templates
 #include <gsbump/core/path.h>           // the method registry (kMethods)

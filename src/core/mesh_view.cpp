@@ -1,0 +1,63 @@
+#include <gsbump/core/mesh_view.h>
+
+#include <limits>
+#include <string>
+
+#include <gsbump/core/mesh.h>
+
+namespace gsb {
+
+MeshView viewOf(const Mesh& mesh) {
+  MeshView v;
+  v.positions = mesh.positions.data();
+  v.normals = mesh.normals.data();
+  v.texcoords = mesh.texcoords.data();
+  v.vertexCount = mesh.positions.size();
+  v.indices = mesh.indices.data();
+  v.indexType = IndexType::kUint32;
+  v.indexCount = mesh.indices.size();
+  return v;
+}
+
+namespace {
+
+Status fail(const std::string& what) { return makeError(ErrorCode::kInvalidInput, "mesh view: " + what); }
+
+Status checkArray(const void* p, std::size_t stride, std::size_t element, const char* name, const char* type, std::size_t vertices) {
+  if (p == nullptr && vertices > 0) return fail(std::string(name) + " is null");
+  if (stride != 0 && stride < element)
+    return fail(std::string(name) + "Stride " + std::to_string(stride) + " is smaller than a " + type + " (" + std::to_string(element) +
+                " bytes)");
+  const std::size_t step = stride ? stride : element;
+  if (vertices > 0 && vertices - 1 > (std::numeric_limits<std::size_t>::max() - element) / step)
+    return fail(std::string(name) + ": " + std::to_string(vertices) + " vertices of stride " + std::to_string(step) +
+                " overflow the address range");
+  return Status::ok();
+}
+
+}  // namespace
+
+Status checkMeshView(const MeshView& view) {
+  if (Status s = checkArray(view.positions, view.positionStride, 12, "positions", "vec3", view.vertexCount); !s) return s;
+  if (Status s = checkArray(view.normals, view.normalStride, 12, "normals", "vec3", view.vertexCount); !s) return s;
+  if (Status s = checkArray(view.texcoords, view.texcoordStride, 8, "texcoords", "vec2", view.vertexCount); !s) return s;
+  if (view.vertexCount > std::numeric_limits<std::uint32_t>::max())
+    return fail("vertexCount " + std::to_string(view.vertexCount) + " exceeds 2^32 - 1 (indices are 32-bit)");
+  if (view.indexType == IndexType::kNone) {
+    if (view.indices != nullptr || view.indexCount != 0) return fail("indices given with indexType none");
+  } else {
+    if (view.indices == nullptr && view.indexCount > 0) return fail("indices is null");
+    if (view.indexCount > std::numeric_limits<std::size_t>::max() / 4) return fail("indexCount overflows the address range");
+  }
+  if (view.cornerCount() % 3 != 0)
+    return fail(std::string(view.indexType == IndexType::kNone ? "vertexCount " : "indexCount ") + std::to_string(view.cornerCount()) +
+                " is not a multiple of 3 (triangles)");
+  if (view.indexType != IndexType::kNone)
+    for (std::size_t c = 0; c < view.indexCount; ++c)
+      if (const std::uint32_t i = view.index(c); i >= view.vertexCount)
+        return fail("index " + std::to_string(c) + " is " + std::to_string(i) + ", not below vertexCount " +
+                    std::to_string(view.vertexCount));
+  return Status::ok();
+}
+
+}  // namespace gsb
