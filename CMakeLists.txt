@@ -68,6 +68,21 @@ add_custom_command(
   VERBATIM)
 add_custom_target(gsbump_shared_defs DEPENDS ${GSBUMP_SHARED_DEFS_OUTPUTS})
 
+# ---------------------------------------------------------------- shaders: embedded in the library (the kit, core/shader_kit.h)
+# Recursive, like cmake/embed_shaders.cmake itself: a new file in shaders/ or any folder
+# under it (shaders/lib/) reconfigures and re-embeds.
+file(GLOB_RECURSE GSBUMP_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
+     ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.comp
+     ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+add_custom_command(
+  OUTPUT ${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
+  COMMAND ${CMAKE_COMMAND} -DSHADER_ROOT=${PROJECT_SOURCE_DIR}/shaders
+          -DGENERATED_ROOT=${GSBUMP_GENERATED_DIR}/shaders
+          -DOUTPUT=${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${GSBUMP_SHADER_FILES} ${GSBUMP_SHARED_DEFS_OUTPUTS} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding shaders/")
+
 # ---------------------------------------------------------------- core (GL-free): the library
 # What an engine links: frames, the tangent generators, MikkTSpace, 'up', mesh, placement,
 # height maps, images and the shared definitions. Its headers are include/gsbump/core/,
@@ -86,6 +101,8 @@ add_library(gsbump_core STATIC
   src/core/image.cpp
   src/core/height_map.cpp
   src/core/placement.cpp
+  src/core/shader_kit.cpp
+  ${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
 )
 target_include_directories(gsbump_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${GSBUMP_GENERATED_DIR}>
@@ -169,28 +186,11 @@ add_custom_command(
 add_library(gsbump_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(gsbump_glad PUBLIC ${GLAD_DIR}/include)
 
-# ---------------------------------------------------------------- shaders, embedded in the binary
-# Recursive, like cmake/embed_shaders.cmake itself: a new file in shaders/ or any folder
-# under it (shaders/lib/) reconfigures and re-embeds.
-file(GLOB_RECURSE GSBUMP_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
-     ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.comp
-     ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
-add_custom_command(
-  OUTPUT ${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
-  COMMAND ${CMAKE_COMMAND} -DSHADER_ROOT=${PROJECT_SOURCE_DIR}/shaders
-          -DGENERATED_ROOT=${GSBUMP_GENERATED_DIR}/shaders
-          -DOUTPUT=${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
-  DEPENDS ${GSBUMP_SHADER_FILES} ${GSBUMP_SHARED_DEFS_OUTPUTS} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
-  COMMENT "Embedding shaders/")
-
 # ---------------------------------------------------------------- platform + renderer
 add_library(gsbump_gl STATIC
   src/platform/context.cpp
   src/platform/egl_context.cpp
   src/platform/osmesa_context.cpp
-  src/render/shader_library.cpp
-  ${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
   src/render/gl_program.cpp
   src/render/program_cache.cpp
   src/render/compute_setup.cpp
@@ -266,6 +266,11 @@ install(TARGETS gsbump_core gsbump_io EXPORT gsbumpTargets
 # shared definitions; no header of src/scene, src/verify or the GL side.
 install(DIRECTORY include/gsbump DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(FILES ${GSBUMP_GENERATED_DIR}/gsbump/core/shared_defs.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsbump/core)
+# The shader kit (docs/shader-kit.md): shaders/ as it is, plus the GLSL generated from
+# shaders/shared.defs, the same files core/shader_kit.h embeds.
+install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gsbump/shaders FILES_MATCHING PATTERN "*.vert" PATTERN "*.geom"
+        PATTERN "*.frag" PATTERN "*.comp" PATTERN "*.glsl" PATTERN "shared.defs")
+install(DIRECTORY ${GSBUMP_GENERATED_DIR}/shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gsbump/shaders FILES_MATCHING PATTERN "*.glsl")
 install(TARGETS gsbump RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT gsbumpTargets NAMESPACE gsbump:: FILE gsbumpTargets.cmake DESTINATION ${GSBUMP_CMAKE_DIR})
 configure_package_config_file(cmake/gsbumpConfig.cmake.in ${PROJECT_BINARY_DIR}/gsbumpConfig.cmake

@@ -13,6 +13,7 @@ PACKAGES=(
   cmake g++ make pkg-config   # toolchain
   libglm-dev                  # vector math (header-only, no GL)
   libegl-dev libegl-mesa0     # EGL headers/loader (glvnd) and Mesa's EGL vendor
+  libopengl-dev               # glvnd's libOpenGL, which examples/integrate links (its own GL, no loader)
   libgl1-mesa-dri             # llvmpipe, the software GL driver EGL loads
   libosmesa6-dev              # OSMesa off-screen contexts
   python3-glad                # glad2: generates the GL 4.5 core loader at build time, offline

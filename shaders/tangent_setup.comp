@@ -1,10 +1,12 @@
 // Compute stage of the compute method: builds the tangent frame of each triangle once,
-// with the same functions and the same inputs as tangent_setup.geom under GSB_PATH_GS,
+// with the same kernel and the same inputs as tangent_setup.geom for gs (lib/frame_kernel.glsl
+// under GSB_FRAME_LENGYEL),
 // and writes one vertex per triangle corner, laid out as the cpu path uploads it
 // (P, N, uv, tangent: render/vertex_layout.h), which attrib_tangent.vert then draws.
 // One invocation per triangle; the renderer runs it when it prepares a pass and again
 // only when the draw's displacement or placement changes.
-//   GSB_NAIVE     Lengyel's text as written (tangent_setup.geom's GSB_PATH_GS + GSB_NAIVE)
+//   GSB_FRAME_LENGYEL  the frame kernel (the only convention compute has a registry row for)
+//   GSB_NAIVE     Lengyel's text as written (the kernel's naive formulation)
 //   GSB_DISPLACE  displace the corners first, as passthrough.vert does (lib/displace.glsl);
 //                 the normal is then the displaced triangle's face normal, as in the geometry stage
 //   GSB_PLACE     place the corners by the draw's placement, as passthrough.vert does
@@ -13,7 +15,7 @@
 // Defines from the renderer: GSB_VERTEX_FLOATS and GSB_VERTEX_{NORMAL,TEXCOORD,TANGENT}
 // (offsets in floats), GSB_LIGHT_COUNT.
 #include "lib/shared_defs.glsl"
-#include "lib/tangent_frame.glsl"
+#include "lib/frame_kernel.glsl"
 #ifdef GSB_DISPLACE
 #include "lib/displace.glsl"
 #endif
@@ -58,12 +60,12 @@ void captureVec3(uint at, vec3 x) {
 #endif
 
 void main() {
-  uint tri = u_firstTriangle + gl_GlobalInvocationID.x;
-  if (tri >= u_triangleCount) return;
+  uint t = u_firstTriangle + gl_GlobalInvocationID.x;
+  if (t >= u_triangleCount) return;
   vec3 p[3], normal[3];
   vec2 uv[3];
   for (int c = 0; c < 3; ++c) {  // passthrough.vert, per corner
-    uint v = setupIndex[3u * tri + uint(c)];
+    uint v = setupIndex[3u * t + uint(c)];
     vec3 a_position = vertexVec3(v, 0), a_normal = vertexVec3(v, GSB_VERTEX_NORMAL);
     uint w = v * uint(GSB_VERTEX_FLOATS) + uint(GSB_VERTEX_TEXCOORD);
     uv[c] = vec2(setupVertex[w], setupVertex[w + 1u]);
@@ -79,12 +81,8 @@ void main() {
     normal[c] = a_normal;
 #endif
   }
-  // tangent_setup.geom, GSB_PATH_GS, from here on.
-#ifdef GSB_NAIVE
-  TriangleDerivatives d = lengyelTriangle(p[0], p[1], p[2], uv[0], uv[1], uv[2]);
-#else
-  RobustTriangle rt = robustTriangle(p[0], p[1], p[2], uv[0], uv[1], uv[2]);
-#endif
+  // tangent_setup.geom from here on.
+  KernelTriangle tri = kernelTriangle(p[0], p[1], p[2], uv[0], uv[1], uv[2]);
 #ifdef GSB_DISPLACE
   // C++: faceNormal(), as tangent_setup.geom under GSB_DISPLACE.
   precise vec3 e1 = p[1] - p[0];
@@ -95,17 +93,11 @@ void main() {
   vec3 cornerNormal[3] = vec3[3](normal[0], normal[1], normal[2]);
 #endif
   for (int i = 0; i < 3; ++i) {
-    int flags = 0;
-#ifdef GSB_NAIVE
-    vec3 n = normalize(cornerNormal[i]);
-    vec4 tangent = lengyelTangent(n, d.sdir, d.tdir);
-#else
-    RobustCorner rc = robustTangent(cornerNormal[i], rt);
-    vec3 n = rc.normal;
-    vec4 tangent = rc.tangent;
-    flags = rc.flags;
-#endif
-    uint k = 3u * tri + uint(i);
+    KernelCorner kc = kernelCorner(cornerNormal[i], tri);
+    vec3 n = kc.rows.n;
+    vec4 tangent = kc.tangent;
+    int flags = kc.flags;
+    uint k = 3u * t + uint(i);
     uint at = k * uint(GSB_VERTEX_FLOATS);
     putVec3(at, p[i]);
     putVec3(at + uint(GSB_VERTEX_NORMAL), n);
@@ -115,7 +107,7 @@ void main() {
     cornerVertex[at + uint(GSB_VERTEX_TANGENT) + 3u] = tangent.w;
     cornerFlags[k] = flags;
 #ifdef GSB_CAPTURE
-    FrameRows f = lengyelFrame(n, tangent);
+    FrameRows f = kc.rows;
     TangentSpaceOutputs o = tangentSpaceOutputs(f, p[i]);
     uint r = (k - 3u * u_captureFirstTriangle) * uint(GSB_CAPTURE_FLOATS);
     captureVec3(r + uint(GSB_CAPTURE_T), f.t);

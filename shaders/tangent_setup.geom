@@ -1,12 +1,8 @@
 // Geometry stage of the gs paths: builds the tangent frame of each triangle from its
 // positions and texcoords (no precomputed tangents) and emits the tangent-space view
 // and light vectors per corner.
-//   GSB_PATH_GS          Lengyel's dP/ds, dP/dt, Gram-Schmidt against each vertex normal, in the
-//                        robust formulation (GSB_NAIVE: Lengyel's text as written)
-//   GSB_PATH_GS_KILGARD  Kilgard 2007: normalised texcoord gradients crossed with the normal, in
-//                        the robust formulation (GSB_NAIVE: as published)
-//   GSB_PATH_UP          the lecture's 'tangent = up' rule (lib/up_frame.glsl), handedness from
-//                        the texcoords; robust only
+//   GSB_FRAME_*          the convention's frame kernel (lib/frame_kernel.glsl: Lengyel for gs,
+//                        Kilgard for gs-kilgard, up for up), GSB_NAIVE its published text
 //   GSB_DISPLACE         the vertex stage displaced the corners: the normal is the displaced
 //                        triangle's own, cross(p1 - p0, p2 - p0) (src/scene/displacement.h)
 //   GSB_SHADOW           also emit the light-0 shadow-map coordinate (lib/tangent_space_outputs.glsl)
@@ -18,8 +14,7 @@
 // Test-only variants (never reached from a scene):
 //   GSB_CAPTURE          also write the frame and the emitted vectors to transform feedback
 //   GSB_FAULT_*          a known bug, injected to show the equivalence checks catch it
-#include "lib/tangent_frame.glsl"
-#include "lib/up_frame.glsl"
+#include "lib/frame_kernel.glsl"
 #include "lib/tangent_space_outputs.glsl"
 #ifdef GSB_PACKED_OUTPUTS
 #include "lib/packed_shade_in.glsl"
@@ -90,24 +85,7 @@ void main() {
 #else
   vec2 w1 = gs_in[1].uv, w2 = gs_in[2].uv;
 #endif
-#if defined(GSB_PATH_GS) && defined(GSB_NAIVE)
-  TriangleDerivatives d = lengyelTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
-                                          gs_in[0].uv, w1, w2);
-#elif defined(GSB_PATH_GS)
-  RobustTriangle rt = robustTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
-                                     gs_in[0].uv, w1, w2);
-#elif defined(GSB_PATH_GS_KILGARD) && defined(GSB_NAIVE)
-  KilgardGradients g = kilgardGradients(gs_in[0].position, gs_in[1].position, gs_in[2].position,
-                                        gs_in[0].uv, w1, w2);
-#elif defined(GSB_PATH_GS_KILGARD)
-  RobustTriangle rt = robustTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
-                                     gs_in[0].uv, w1, w2);
-#elif defined(GSB_PATH_UP) && !defined(GSB_NAIVE)
-  RobustTriangle rt = robustTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position,
-                                     gs_in[0].uv, w1, w2);
-#else
-#error "tangent_setup.geom needs GSB_PATH_GS, GSB_PATH_GS_KILGARD or GSB_PATH_UP (up has no naive formulation)"
-#endif
+  KernelTriangle tri = kernelTriangle(gs_in[0].position, gs_in[1].position, gs_in[2].position, gs_in[0].uv, w1, w2);
 #ifdef GSB_DISPLACE
   // C++: faceNormal(). Unnormalised; robustTangent and robustKilgardFrame normalise it (or fall back).
   precise vec3 e1 = gs_in[1].position - gs_in[0].position;
@@ -118,40 +96,8 @@ void main() {
   vec3 cornerNormal[3] = vec3[3](gs_in[0].normal, gs_in[1].normal, gs_in[2].normal);
 #endif
   for (int i = 0; i < 3; ++i) {
-    int flags = 0;
-#if defined(GSB_PATH_GS) && defined(GSB_NAIVE)
-    vec3 n = normalize(cornerNormal[i]);
-    vec4 tangent = lengyelTangent(n, d.sdir, d.tdir);
-    vec3 sdir = d.sdir;
-#elif defined(GSB_PATH_GS)
-    RobustCorner rc = robustTangent(cornerNormal[i], rt);
-    vec3 n = rc.normal;
-    vec4 tangent = rc.tangent;
-    vec3 sdir = rt.sdir;
-    flags = rc.flags;
-#elif defined(GSB_PATH_UP)
-    RobustCorner uc = upFrame(cornerNormal[i], rt);
-    flags = uc.flags;
-#elif defined(GSB_NAIVE)
-    vec3 n = normalize(cornerNormal[i]);
-#else
-    RobustKilgardCorner kc = robustKilgardFrame(cornerNormal[i], rt);
-    flags = kc.flags;
-#endif
-#if defined(GSB_PATH_GS)
-#if defined(GSB_FAULT_NO_GRAM_SCHMIDT)
-    tangent.xyz = normalize(sdir);  // fault: T not re-orthogonalised against the vertex normal
-#elif defined(GSB_FAULT_NO_NORMALIZE)
-    tangent.xyz = sdir - n * dot(n, sdir);  // fault: the projected tangent is not normalised
-#endif
-    FrameRows f = lengyelFrame(n, tangent);
-#elif defined(GSB_PATH_UP)
-    FrameRows f = lengyelFrame(uc.normal, uc.tangent);
-#elif defined(GSB_NAIVE)
-    FrameRows f = kilgardFrame(n, g.cn, g.dn);
-#else
+    KernelCorner kc = kernelCorner(cornerNormal[i], tri);
     FrameRows f = kc.rows;
-#endif
 #ifdef GSB_FAULT_FLIP_BITANGENT
     f.b = -f.b;  // fault: bitangent sign flipped
 #endif
@@ -162,7 +108,7 @@ void main() {
     cap_n = f.n;
     cap_viewTs = o.viewTs;
     for (int k = 0; k < GSB_LIGHT_COUNT; ++k) cap_lightTs[k] = o.lightTs[k];
-    cap_flags = float(flags);
+    cap_flags = float(kc.flags);
     cap_position = gs_in[i].position;
 #endif
 #ifdef GSB_PACKED_OUTPUTS

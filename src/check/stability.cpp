@@ -1,5 +1,7 @@
 #include "check/stability.h"
 
+#include <gsbump/core/frame_kernel.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -45,11 +47,11 @@ double inputError(const StabilityCase& c, const std::vector<ReferenceCorner>& re
   for (std::size_t tri = 0; tri < c.mesh.triangleCount(); ++tri) {
     const auto P = [&](int k) { return c.intendedPositions[c.mesh.indices[3 * tri + std::size_t(k)]]; };
     const auto W = [&](int k) { return c.intendedTexcoords[c.mesh.indices[3 * tri + std::size_t(k)]]; };
-    const RobustTriangle<double> rt = robustTriangle<double>(P(0), P(1), P(2), W(0), W(1), W(2));
+    const FrameKernel& kernel = *frameKernelOf(convention);
+    const KernelTriangle<double> kt = kernel.triangle<double>(Formulation::kRobust, P(0), P(1), P(2), W(0), W(1), W(2));
     for (int k = 0; k < 3; ++k) {
       const glm::dvec3 n(c.mesh.normals[c.mesh.indices[3 * tri + std::size_t(k)]]);
-      const glm::dvec3 t = convention == FrameConvention::kKilgard ? robustKilgardFrame<double>(n, rt).rows.t
-                                                                   : glm::dvec3(robustTangent<double>(n, rt).tangent);
+      const glm::dvec3 t = kernel.corner<double>(n, kt).rows.t;
       const ReferenceCorner& r = ref[3 * tri + std::size_t(k)];
       worst = std::max(worst, angleDegrees(t, r.t));
     }

@@ -90,12 +90,12 @@ DebugViews::~DebugViews() {
   for (auto& [k, p] : programs_) glDeleteProgram(p);
 }
 
-Result<GLuint> DebugViews::program(bool lines, Setup frame, bool normalMap) {
+Result<GLuint> DebugViews::program(bool lines, FrameConvention frame, bool normalMap) {
   const int key = int(lines) | int(normalMap) << 1 | int(frame) << 2;
   if (auto it = programs_.find(key); it != programs_.end()) return it->second;
   const std::vector<std::string> common = {"GSB_LIGHT_COUNT 1"};
   std::vector<std::string> geom = common, frag = common;
-  geom.push_back(geometryPathDefine(frame));
+  geom.push_back(frameKernelDefine(frame));
   if (normalMap) frag.push_back("GSB_NORMAL_MAP");
   Result<GLuint> p = link({{GL_VERTEX_SHADER, "passthrough.vert", common},
                            {GL_GEOMETRY_SHADER, lines ? "debug_frame_lines.geom" : "debug_frame.geom", geom},
@@ -112,7 +112,7 @@ Result<ImageF> DebugViews::render(const Scene& scene, DebugView view, Path frame
   if (scene.features & kFeaturePlacement) return render(surfaceScene(scene), view, framePath, width, height);
   const std::optional<Path> shown = method(framePath).frameShownAs;
   if (!shown) return makeError(ErrorCode::kUsage, noFrameView(framePath));
-  const Setup frame = setupOf(*shown);
+  const FrameConvention frame = method(*shown).convention;  // a geometry-stage method's (frameShownAs, core/path.h)
   const bool normalMap = (scene.features & kFeatureNormalMap) != 0;
   Result<GLuint> surface = program(false, frame, normalMap);
   if (!surface.isOk()) return surface.status();

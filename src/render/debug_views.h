@@ -51,7 +51,7 @@ class DebugViews {
   Result<ImageF> render(const Scene& scene, DebugView view, Path framePath, int width, int height);
 
  private:
-  Result<GLuint> program(bool lines, Setup frame, bool normalMap);
+  Result<GLuint> program(bool lines, FrameConvention frame, bool normalMap);
   std::map<int, GLuint> programs_;
 };
 

@@ -1,6 +1,6 @@
 #include "render/gl_program.h"
 
-#include "render/shader_library.h"
+#include <gsbump/core/shader_kit.h>
 
 namespace gsb {
 namespace {

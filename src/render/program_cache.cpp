@@ -1,6 +1,7 @@
 #include "render/program_cache.h"
 
 #include <gsbump/core/shared_defs.h>
+#include "core/stage_recipe.h"
 #include "render/gl_program.h"
 #include "render/vertex_layout.h"
 
@@ -8,9 +9,7 @@ namespace gsb {
 
 const char* setupName(Setup s) {
   switch (s) {
-    case Setup::kGsLengyel: return "gs";
-    case Setup::kGsKilgard: return "gs-kilgard";
-    case Setup::kGsUp: return "up";
+    case Setup::kGeometryFrame: return "geometry-frame";
     case Setup::kAttribute: return "attribute";
     case Setup::kDerivative: return "derivative";
     case Setup::kAttributePassthroughGs: return "attribute+passthrough-gs";
@@ -41,8 +40,19 @@ std::string gsStageName(std::uint32_t bits) {
   return s;
 }
 
+namespace {
+// The name a variant is known by: a frame-building setup by the method whose stage it is ("gs",
+// "gs-kilgard", "up"), every other by its setup's name.
+std::string variantName(const VariantKey& key) {
+  if (key.setup == Setup::kGeometryFrame)
+    for (const Method& m : kMethods)
+      if (m.stage == SetupStage::kGeometry && m.convention == key.convention) return std::string(m.name);
+  return setupName(key.setup);
+}
+}  // namespace
+
 std::string describeVariant(const VariantKey& key) {
-  std::string s = setupName(key.setup);
+  std::string s = variantName(key);
   std::string f;
   const auto add = [&](const std::string& n) {
     if (!f.empty()) f += ',';
@@ -66,50 +76,66 @@ std::string describeVariant(const VariantKey& key) {
 namespace {
 std::string lightDefine(const VariantKey& key) { return "GSB_LIGHT_COUNT " + std::to_string(lightCountOf(key.features)); }
 
-bool isGsSetup(Setup s) { return s == Setup::kGsLengyel || s == Setup::kGsKilgard || s == Setup::kGsUp; }
+bool isGsSetup(Setup s) { return s == Setup::kGeometryFrame; }
 
 }  // namespace
 
-// The define tangent_setup.geom dispatches on; no other setup has that stage.
-const char* geometryPathDefine(Setup s) {
-  switch (s) {
-    case Setup::kGsLengyel: return "GSB_PATH_GS";
-    case Setup::kGsKilgard: return "GSB_PATH_GS_KILGARD";
-    case Setup::kGsUp: return "GSB_PATH_UP";
+std::string frameKernelDefine(FrameConvention c) {
+  if (const FrameKernel* k = frameKernelOf(c)) return std::string(k->define);
+  unsupportedCombination("frameKernelDefine: this convention has no frame kernel (core/frame_kernel.h)");
+}
+
+namespace {
+
+// The registry method whose program a setup is (the kit's recipe, core/shader_kit.h), or none for
+// the renderer's own passes (visibility, shadow depth, compute frames).
+const Method* methodOf(const VariantKey& key) {
+  switch (key.setup) {
+    case Setup::kGeometryFrame:
+      for (const Method& m : kMethods)
+        if (m.stage == SetupStage::kGeometry && m.convention == key.convention) return &m;
+      break;
     case Setup::kAttribute:
+    case Setup::kAttributePassthroughGs: return &method(Path::kCpu);  // every attribute method draws this program
+    case Setup::kDerivative: return &method(Path::kDerivative);
     case Setup::kVisibility:
-    case Setup::kDerivative:
-    case Setup::kAttributePassthroughGs:
     case Setup::kShadowDepth:
     case Setup::kComputeFrames: break;
   }
-  unsupportedCombination(std::string("geometryDefines: setup '") + setupName(s) + "' has no tangent_setup.geom variant");
+  return nullptr;
 }
-bool isAttributeSetup(Setup s) { return s == Setup::kAttribute || s == Setup::kAttributePassthroughGs; }
 
-// Displacement and placement run in the vertex stage of the gs paths and of their
-// shadow pass only: the other paths upload the surface the CPU displaced and placed. The shadow coordinate is made
-// wherever the tangent-space outputs are (attribute vertex stage or geometry stage).
+StageRecipe recipeOf(const VariantKey& key, ShaderStage stage) { return stageRecipe(*methodOf(key), stage, key.features, key.naive); }
+
+std::vector<std::string> gsStageDefines(std::uint32_t bits, std::uint32_t which) {
+  std::vector<std::string> d;
+  if (bits & which & kGsPackedOutputs) d.push_back("GSB_PACKED_OUTPUTS");
+  if (bits & which & kGsPackedInputs) d.push_back("GSB_PACKED_INPUTS");
+  if (bits & which & kGsClipInGs) d.push_back("GSB_CLIP_IN_GS");
+  return d;
+}
+
+void append(std::vector<std::string>& to, const std::vector<std::string>& more) { to.insert(to.end(), more.begin(), more.end()); }
+
+}  // namespace
+
+// A method's stages are the kit's recipe (core/shader_kit.h: scene-reachable defines); the
+// renderer adds only test-only ones (capture, faults, interface variants). The shadow pass
+// displaces and places like the gs vertex stage.
 std::vector<std::string> vertexDefines(const VariantKey& key) {
   std::vector<std::string> d{lightDefine(key)};
-  if ((key.features & kFeatureDisplace) && (isGsSetup(key.setup) || key.setup == Setup::kShadowDepth)) d.push_back("GSB_DISPLACE");
-  if ((key.features & kFeaturePlacement) && (isGsSetup(key.setup) || key.setup == Setup::kShadowDepth)) d.push_back("GSB_PLACE");
+  if (methodOf(key)) d = recipeOf(key, ShaderStage::kVertex).defines;
+  if (key.setup == Setup::kShadowDepth && (key.features & kFeatureDisplace)) d.push_back("GSB_DISPLACE");
+  if (key.setup == Setup::kShadowDepth && (key.features & kFeaturePlacement)) d.push_back("GSB_PLACE");
   if (key.fault == Fault::kDisplaceNoHalfTexel) d.push_back("GSB_FAULT_DISPLACE_NO_HALF_TEXEL");
-  if ((key.features & kFeatureShadow) && isAttributeSetup(key.setup)) d.push_back("GSB_SHADOW");
-  if (key.gsStage & kGsPackedInputs) d.push_back("GSB_PACKED_INPUTS");
-  if (key.gsStage & kGsClipInGs) d.push_back("GSB_CLIP_IN_GS");
+  append(d, gsStageDefines(key.gsStage, kGsPackedInputs | kGsClipInGs));
   return d;
 }
 
 std::vector<std::string> geometryDefines(const VariantKey& key) {
-  std::vector<std::string> d{lightDefine(key), geometryPathDefine(key.setup)};
-  if (key.features & kFeatureDisplace) d.push_back("GSB_DISPLACE");
-  if (key.features & kFeatureShadow) d.push_back("GSB_SHADOW");
+  std::vector<std::string> d = recipeOf(key, ShaderStage::kGeometry).defines;
   if (key.capture) d.push_back("GSB_CAPTURE");
-  if (key.naive) d.push_back("GSB_NAIVE");
-  if (key.gsStage & kGsPackedOutputs) d.push_back("GSB_PACKED_OUTPUTS");
-  if (key.gsStage & kGsPackedInputs) d.push_back("GSB_PACKED_INPUTS");
-  if (key.gsStage & kGsClipInGs) d.push_back("GSB_CLIP_IN_GS");
+  append(d, gsStageDefines(key.gsStage, kGsStageAll));
   switch (key.fault) {
     case Fault::kNone: break;
     case Fault::kFlipBitangent: d.push_back("GSB_FAULT_FLIP_BITANGENT"); break;
@@ -123,21 +149,19 @@ std::vector<std::string> geometryDefines(const VariantKey& key) {
 
 std::vector<std::string> fragmentDefines(const VariantKey& key) {
   std::vector<std::string> d{lightDefine(key)};
-  if (key.features & kFeatureNormalMap) d.push_back("GSB_NORMAL_MAP");
-  if (key.features & kFeatureBaseTexture) d.push_back("GSB_BASE_TEXTURE");
-  if (key.features & kFeatureSpecular) d.push_back("GSB_SPECULAR");
-  if (key.features & kFeatureCubeNormalize) d.push_back("GSB_CUBE_NORMALIZE");
-  if (key.features & kFeatureShadow) d.push_back("GSB_SHADOW");
-  if (key.setup == Setup::kDerivative) d.push_back("GSB_DERIVATIVE_FRAME");  // the frame is built in this stage
-  if (key.naive) d.push_back("GSB_NAIVE");
-  if (key.gsStage & kGsPackedOutputs) d.push_back("GSB_PACKED_OUTPUTS");
+  if (methodOf(key)) d = recipeOf(key, ShaderStage::kFragment).defines;
+  append(d, gsStageDefines(key.gsStage, kGsPackedOutputs));
   return d;
 }
 
 std::vector<std::string> computeDefines(const VariantKey& key) {
   const auto def = [](const char* name, std::size_t v) { return std::string(name) + " " + std::to_string(v); };
-  std::vector<std::string> d{lightDefine(key), def("GSB_VERTEX_FLOATS", kVertexFloats), def("GSB_VERTEX_NORMAL", kVertexNormalAt),
-                             def("GSB_VERTEX_TEXCOORD", kVertexTexcoordAt), def("GSB_VERTEX_TANGENT", kVertexTangentAt)};
+  std::vector<std::string> d{lightDefine(key),
+                             def("GSB_VERTEX_FLOATS", kVertexFloats),
+                             def("GSB_VERTEX_NORMAL", kVertexNormalAt),
+                             def("GSB_VERTEX_TEXCOORD", kVertexTexcoordAt),
+                             def("GSB_VERTEX_TANGENT", kVertexTangentAt),
+                             frameKernelDefine(key.convention)};
   if (key.features & kFeatureDisplace) d.push_back("GSB_DISPLACE");
   if (key.features & kFeaturePlacement) d.push_back("GSB_PLACE");
   if (key.naive) d.push_back("GSB_NAIVE");
@@ -159,11 +183,11 @@ std::vector<std::string> computeDefines(const VariantKey& key) {
 
 const char* vertexEntry(const VariantKey& key) {
   switch (key.setup) {
-    case Setup::kAttribute:
-    case Setup::kAttributePassthroughGs: return "attrib_tangent.vert";
     case Setup::kVisibility: return "visibility.vert";
     case Setup::kShadowDepth: return "shadow_depth.vert";
-    default: return "passthrough.vert";
+    case Setup::kAttribute:
+    case Setup::kAttributePassthroughGs: return "attrib_tangent.vert";
+    default: return "passthrough.vert";  // the kit's recipe for the geometry-stage and derivative methods
   }
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <gsbump/core/frame_kernel.h>
 #include <gsbump/core/path.h>
 #include <gsbump/core/status.h>
 #include "render/gl.h"
@@ -19,31 +20,29 @@
 
 namespace gsb {
 
-// Where the frame is built: in the geometry stage (one setup per convention) or from attributes.
+// Where the frame is built: in the geometry stage (kGeometryFrame: tangent_setup.geom with the
+// frame kernel of VariantKey::convention, core/frame_kernel.h) or from attributes.
 // kVisibility is the visibility pass of the CPU reference (no shading at all).
 // kDerivative builds a per-pixel frame in the fragment stage from dFdx/dFdy.
 // kAttributePassthroughGs is a benchmark diagnostic: the attribute path plus a geometry
 // stage that only re-emits (passthrough.geom).
 // kShadowDepth is the light-0 shadow-map pass (depth only); its features carry only
 // kFeatureDisplace, set when the vertex stage displaces (the gs paths' geometry).
-// kGsUp is the 'tangent = up' geometry stage (lib/up_frame.glsl).
 // kComputeFrames is the compute method's setup program (tangent_setup.comp, a compute stage
 // alone); its features carry only kFeatureDisplace and kFeaturePlacement, and the light count
 // for the capture record. The compute method draws with kAttribute, cpu's program.
 enum class Setup : std::uint32_t {
-  kGsLengyel = 1,
-  kGsKilgard = 2,
+  kGeometryFrame = 1,
   kAttribute = 3,
   kVisibility = 4,
   kDerivative = 5,
   kAttributePassthroughGs = 6,
   kShadowDepth = 7,
-  kGsUp = 8,
   kComputeFrames = 9
 };
 
 // The setup of a method, from its registry row (core/path.h): attribute stage -> kAttribute;
-// geometry stage -> the convention's geometry setup; fragment stage with the derivative
+// geometry stage with a convention that has a frame kernel -> kGeometryFrame; fragment stage with the derivative
 // convention -> kDerivative; compute stage with Lengyel's convention -> kAttribute (its frames are
 // built by kComputeFrames beforehand and drawn as cpu's). Any other (stage, convention) has no program: reaching it is a
 // compile-time error for every row (the static_assert below) and an abort naming it otherwise.
@@ -52,19 +51,13 @@ constexpr Setup setupOf(Path p) {
   switch (m.stage) {
     case SetupStage::kAttribute: return Setup::kAttribute;
     case SetupStage::kGeometry:
-      switch (m.convention) {
-        case FrameConvention::kLengyel: return Setup::kGsLengyel;
-        case FrameConvention::kKilgard: return Setup::kGsKilgard;
-        case FrameConvention::kUp: return Setup::kGsUp;
-        case FrameConvention::kAnalytic:
-        case FrameConvention::kDerivative: break;
-      }
+      if (frameKernelOf(m.convention)) return Setup::kGeometryFrame;
       break;
     case SetupStage::kFragment:
       if (m.convention == FrameConvention::kDerivative) return Setup::kDerivative;
       break;
     case SetupStage::kCompute:
-      if (m.convention == FrameConvention::kLengyel) return Setup::kAttribute;
+      if (frameKernelOf(m.convention)) return Setup::kAttribute;
       break;
   }
   unsupportedCombination("setupOf: no program variant for this method's (stage, convention)");
@@ -101,10 +94,11 @@ const char* faultName(Fault f);
 //                     stage writes none: GSB_CLIP_IN_GS, vertex and geometry stages
 enum GsStageBits : std::uint32_t { kGsPackedOutputs = 1, kGsPackedInputs = 2, kGsClipInGs = 4, kGsStageAll = 7 };
 std::string gsStageName(std::uint32_t bits);  // "packed-outputs,packed-inputs", "" for none
-const char* setupName(Setup s);               // "gs", "gs-kilgard", "up", "attribute", ...
-// The define a geometry-stage setup's frame is built under (GSB_PATH_GS, GSB_PATH_GS_KILGARD,
-// GSB_PATH_UP: tangent_setup.geom and the debug views' geometry stages); any other setup aborts naming it.
-const char* geometryPathDefine(Setup s);
+const char* setupName(Setup s);               // "geometry-frame", "attribute", ...
+// The define that selects a convention's frame kernel (core/frame_kernel.h: GSB_FRAME_LENGYEL, ...;
+// tangent_setup.geom, tangent_setup.comp and the debug views' geometry stages); a convention
+// without a kernel aborts naming it.
+std::string frameKernelDefine(FrameConvention c);
 
 struct VariantKey {
   Setup setup;
@@ -113,17 +107,25 @@ struct VariantKey {
   Fault fault = Fault::kNone;
   bool naive = false;         // gs, gs-kilgard, cpu: the published text as written instead of the robust formulation
   std::uint32_t gsStage = 0;  // GsStageBits; geometry-stage setups only
+  // kGeometryFrame and kComputeFrames: whose frame kernel the setup stage includes (ignored by the others)
+  FrameConvention convention = FrameConvention::kLengyel;
   // Bit fields of packed(), low to high; each value is checked to fit its field below.
-  static constexpr int kFeatureBits = 16, kSetupBits = 4, kCaptureBits = 1, kFaultBits = 3, kNaiveBits = 1, kGsStageBits = 3;
+  static constexpr int kFeatureBits = 16, kSetupBits = 4, kCaptureBits = 1, kFaultBits = 3, kNaiveBits = 1, kGsStageBits = 3,
+                       kConventionBits = 3;
   static constexpr int kSetupShift = kFeatureBits, kCaptureShift = kSetupShift + kSetupBits, kFaultShift = kCaptureShift + kCaptureBits,
-                       kNaiveShift = kFaultShift + kFaultBits, kGsStageShift = kNaiveShift + kNaiveBits;
+                       kNaiveShift = kFaultShift + kFaultBits, kGsStageShift = kNaiveShift + kNaiveBits,
+                       kConventionShift = kGsStageShift + kGsStageBits;
   std::uint32_t packed() const {
+    const bool framed = setup == Setup::kGeometryFrame || setup == Setup::kComputeFrames;
     return features | (std::uint32_t(setup) << kSetupShift) | (std::uint32_t(capture) << kCaptureShift) |
-           (std::uint32_t(fault) << kFaultShift) | (std::uint32_t(naive) << kNaiveShift) | (gsStage << kGsStageShift);
+           (std::uint32_t(fault) << kFaultShift) | (std::uint32_t(naive) << kNaiveShift) | (gsStage << kGsStageShift) |
+           (framed ? std::uint32_t(convention) << kConventionShift : 0u);
   }
   bool operator<(const VariantKey& o) const { return packed() < o.packed(); }
 };
-static_assert(VariantKey::kGsStageShift + VariantKey::kGsStageBits <= 32, "VariantKey::packed: fields exceed 32 bits");
+static_assert(VariantKey::kConventionShift + VariantKey::kConventionBits <= 32, "VariantKey::packed: fields exceed 32 bits");
+static_assert(std::uint32_t(FrameConvention::kUp) < (1u << VariantKey::kConventionBits),
+              "VariantKey::packed: a FrameConvention does not fit its field");
 static_assert(kGsStageAll < (1u << VariantKey::kGsStageBits), "VariantKey::packed: the geometry-stage bits do not fit their field");
 static_assert((kFeaturePlacement | lightCountBits(kMaxLights)) < (1u << VariantKey::kFeatureBits) &&
                   kFeaturePlacement < (1u << kLightCountShift),

@@ -430,7 +430,8 @@ struct ComputedDraw {
 // The compute method's setup program for `scene`: the surface bits and the light count.
 VariantKey computeKey(const Scene& scene, const SetupOptions& setup, bool capture) {
   const std::uint32_t bits = scene.features & (kFeatureDisplace | kFeaturePlacement | (7u << kLightCountShift));
-  return {Setup::kComputeFrames, bits, capture, Fault::kNone, setup.formulation == Formulation::kNaive};
+  return {
+      Setup::kComputeFrames, bits, capture, Fault::kNone, setup.formulation == Formulation::kNaive, 0, method(Path::kCompute).convention};
 }
 
 // `corners` capture records (shaders/shared.defs' layout) as CapturedCorner, appended to `draw`.

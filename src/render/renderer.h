@@ -118,7 +118,13 @@ class Renderer {
   // The variant a (scene, path) pair uses.
   static VariantKey variantFor(const Scene& scene, Path path, const SetupOptions& setup = {}) {
     const Setup s = setup.passthroughGs && path == Path::kCpu ? Setup::kAttributePassthroughGs : setupOf(path);
-    return {s, scene.features, false, setup.fault, setup.formulation == Formulation::kNaive && method(path).naive, setup.gsStage};
+    return {s,
+            scene.features,
+            false,
+            setup.fault,
+            setup.formulation == Formulation::kNaive && method(path).naive,
+            setup.gsStage,
+            method(path).convention};
   }
 
  private:

@@ -19,27 +19,14 @@
 #include <gsbump/core/image.h>
 #include <gsbump/core/mesh.h>
 #include <gsbump/core/path.h>
+#include <gsbump/core/shader_kit.h>
 #include <gsbump/core/status.h>
 #include <gsbump/core/torus.h>
 #include "scene/displacement.h"
 
 namespace gsb {
 
-// Feature bits: the shader variant a scene needs. Bits 0-7 are material features;
-// bits 8-10 hold the light count (1..4).
-enum Feature : std::uint32_t {
-  kFeatureNormalMap = 1u << 0,      // sample a tangent-space normal map (else the flat normal)
-  kFeatureBaseTexture = 1u << 1,    // sample a base-colour texture (else a constant colour)
-  kFeatureSpecular = 1u << 2,       // Blinn-Phong specular term
-  kFeatureCubeNormalize = 1u << 3,  // normalise l, v, h by a normalization cube map (the Cg book's), not normalize()
-  kFeatureDisplace = 1u << 4,       // vertices move along the normal by the height map; per-face normals
-  kFeatureShadow = 1u << 5,         // a shadow-map pass for light 0, looked up by every path
-  kFeaturePlacement = 1u << 6,      // some draw has a placement (core/placement.h): the gs vertex stage places
-};
-constexpr int kMaxLights = 4;
-constexpr std::uint32_t kLightCountShift = 8;
-constexpr std::uint32_t lightCountBits(int n) { return std::uint32_t(n) << kLightCountShift; }
-constexpr int lightCountOf(std::uint32_t features) { return int((features >> kLightCountShift) & 7u); }
+// Feature bits (kFeature*, lightCountBits, kMaxLights): core/shader_kit.h.
 
 struct Material {
   std::string name;

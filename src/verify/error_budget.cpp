@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <gsbump/core/fast_tangents.h>
+#include <gsbump/core/frame_kernel.h>
 #include <gsbump/core/tangent_frame.h>
 #include <gsbump/core/up_frame.h>
 
@@ -81,33 +82,12 @@ TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri, FrameConvention
   b.detRelError = det == 0.0 ? INFINITY : kUnitRoundoff * (3.0 * (std::abs(s1 * t2) + std::abs(s2 * t1)) / std::abs(det) + 1.0);
   b.frameAngle = b.detRelError >= 1.0 ? 3.14159265358979323846 : kUnitRoundoff * ((3 * b.alpha + kFrameOps) / b.sinGs + kCpuFrameUlps);
   b.condition = uvJacobianCondition(mesh, tri);
-  if (convention == FrameConvention::kUp) {
-    for (const CornerD& k : c) {
-      // The normal robustNormal builds around: the vertex normal, else the face normal
-      // (neither: the identity frame, whose budget is kFallbackUlps).
-      const glm::dvec3 nk = glm::dot(k.n, k.n) > 0 ? k.n : glm::cross(e1, e2);
-      const double n2 = glm::dot(nk, nk);
-      if (!(n2 > 0)) continue;
-      const glm::dvec3 n = nk / std::sqrt(n2);
-      const glm::dvec3 up(kUpAxis[0], kUpAxis[1], kUpAxis[2]), second(kUpSecondAxis[0], kUpSecondAxis[1], kUpSecondAxis[2]);
-      const double s = glm::length(glm::cross(up, n));
-      b.sinUp = std::min(b.sinUp, s > kCollapseEps ? s : glm::length(glm::cross(second, n)));
-    }
-    if (b.detRelError < 1.0) b.frameAngle = kUnitRoundoff * (kUpNormalUlps / b.sinUp + kUpFrameOps + kCpuFrameUlps);
-  }
   {
     const RobustTriangle<double> rt = robustTriangle<double>(c[0].p, c[1].p, c[2].p, c[0].uv, c[1].uv, c[2].uv);
     b.fallback = (rt.flags & (kFlagUvDegenerate | kFlagAreaDegenerate)) != 0;
-    b.fallbackAngle = convention == FrameConvention::kUp ? kUnitRoundoff * (kUpNormalUlps / b.sinUp + kUpFrameOps + kCpuFrameUlps)
-                                                         : kFallbackUlps * kUnitRoundoff;
+    b.fallbackAngle = kFallbackUlps * kUnitRoundoff;
   }
-  if (convention == FrameConvention::kLengyel) {
-    glm::vec4 tangents[3];
-    int flags[3];
-    robustTriangleCorners(mesh, tri, tangents, nullptr, flags);
-    if ((flags[0] | flags[1] | flags[2]) == kFlagNone)
-      for (int k = 0; k < 3; ++k) b.cpuGenerator = std::max(b.cpuGenerator, fastCornerTangentBound(mesh, tri, k));
-  }
+  conventionBudgetOf(convention).refine(b, mesh, tri);
   return b;
 }
 
@@ -126,10 +106,70 @@ double pairFrameAngle(const TriangleBudget& tb, Formulation formulation) {
 
 double cornerFrameBudget(const TriangleBudget& tb, int flags, FrameConvention convention) {
   if (flags & (kFlagBasisFromNormal | kFlagUnperturbed)) return kFallbackUlps * kUnitRoundoff;
-  if (convention == FrameConvention::kUp && (flags & (kFlagUvDegenerate | kFlagAreaDegenerate))) return tb.fallbackAngle;
-  if (convention != FrameConvention::kLengyel || tb.detRelError >= 1.0) return tb.frameAngle;
+  return conventionBudgetOf(convention).corner(tb, flags);
+}
+
+namespace {
+
+// Lengyel's convention: the cpu path's generator term, and a corner's own sine (T from dP/ds,
+// or B from dP/dt where it fell back to the bitangent).
+void refineLengyel(TriangleBudget& b, const Mesh& mesh, std::size_t tri) {
+  glm::vec4 tangents[3];
+  int flags[3];
+  robustTriangleCorners(mesh, tri, tangents, nullptr, flags);
+  if ((flags[0] | flags[1] | flags[2]) == kFlagNone)
+    for (int k = 0; k < 3; ++k) b.cpuGenerator = std::max(b.cpuGenerator, fastCornerTangentBound(mesh, tri, k));
+}
+double cornerLengyel(const TriangleBudget& tb, int flags) {
+  if (tb.detRelError >= 1.0) return tb.frameAngle;
   const double sine = (flags & kFlagFromBitangent) ? tb.sinT : tb.sinS;
   return kUnitRoundoff * ((3 * tb.alpha + kFrameOps) / sine + kCpuFrameUlps);
+}
+
+// Kilgard's convention: both directions matter, the triangle's frameAngle for every corner. The
+// same common terms stand for the conventions without a frame kernel (analytic, derivative),
+// whose budgets other code derives (they build no frame from a triangle).
+void refineNone(TriangleBudget&, const Mesh&, std::size_t) {}
+double cornerTriangleAngle(const TriangleBudget& tb, int) { return tb.frameAngle; }
+
+// The up convention: dtheta_up from the smallest sine between the axis and a corner normal,
+// for the frame and for the fallback (w is +1 by rule there, not det's sign).
+void refineUp(TriangleBudget& b, const Mesh& mesh, std::size_t tri) {
+  const CornerD c[3] = {cornerOf(mesh, tri, 0), cornerOf(mesh, tri, 1), cornerOf(mesh, tri, 2)};
+  const glm::dvec3 e1 = c[1].p - c[0].p, e2 = c[2].p - c[0].p;
+  for (const CornerD& k : c) {
+    // The normal robustNormal builds around: the vertex normal, else the face normal
+    // (neither: the identity frame, whose budget is kFallbackUlps).
+    const glm::dvec3 nk = glm::dot(k.n, k.n) > 0 ? k.n : glm::cross(e1, e2);
+    const double n2 = glm::dot(nk, nk);
+    if (!(n2 > 0)) continue;
+    const glm::dvec3 n = nk / std::sqrt(n2);
+    const glm::dvec3 up(kUpAxis[0], kUpAxis[1], kUpAxis[2]), second(kUpSecondAxis[0], kUpSecondAxis[1], kUpSecondAxis[2]);
+    const double s = glm::length(glm::cross(up, n));
+    b.sinUp = std::min(b.sinUp, s > kCollapseEps ? s : glm::length(glm::cross(second, n)));
+  }
+  const double upAngle = kUnitRoundoff * (kUpNormalUlps / b.sinUp + kUpFrameOps + kCpuFrameUlps);
+  if (b.detRelError < 1.0) b.frameAngle = upAngle;
+  b.fallbackAngle = upAngle;
+}
+double cornerUp(const TriangleBudget& tb, int flags) {
+  return (flags & (kFlagUvDegenerate | kFlagAreaDegenerate)) ? tb.fallbackAngle : tb.frameAngle;
+}
+
+constexpr std::array<ConventionBudget, 3> kConventionBudgets = {{
+    {FrameConvention::kLengyel, &refineLengyel, &cornerLengyel},
+    {FrameConvention::kKilgard, &refineNone, &cornerTriangleAngle},
+    {FrameConvention::kUp, &refineUp, &cornerUp},
+}};
+static_assert(kConventionBudgets.size() == kFrameKernels.size(), "every frame kernel (core/frame_kernel.h) needs its budget row");
+
+}  // namespace
+
+const ConventionBudget& conventionBudgetOf(FrameConvention c) {
+  static constexpr ConventionBudget kCommonOnly{FrameConvention::kAnalytic, &refineNone, &cornerTriangleAngle};
+  for (const ConventionBudget& r : kConventionBudgets)
+    if (r.convention == c) return r;
+  return kCommonOnly;
 }
 
 TriangleShadingBudget triangleShadingBudget(const Scene& scene, const Draw& draw, std::size_t tri, FrameConvention convention) {

@@ -110,6 +110,18 @@ TriangleBudget triangleBudget(const Mesh& mesh, std::size_t tri, FrameConvention
 constexpr double kFallbackUlps = 32.0;
 double cornerFrameBudget(const TriangleBudget& tb, int flags, FrameConvention convention);
 
+// The per-convention part of the frame budget, one row per frame kernel
+// (core/frame_kernel.h), beside it and in the same order: what triangleBudget adds to the
+// terms every convention shares, and a corner's budget where it took no normal-only fallback.
+struct ConventionBudget {
+  FrameConvention convention;
+  void (*refine)(TriangleBudget& b, const Mesh& mesh, std::size_t tri);
+  double (*corner)(const TriangleBudget& tb, int flags);
+};
+// The row of a convention with a frame kernel; for any other (analytic, derivative: no frame
+// built from a triangle) the common terms alone.
+const ConventionBudget& conventionBudgetOf(FrameConvention c);
+
 // What one triangle of one draw may contribute to a pixel's error.
 struct TriangleShadingBudget {
   TriangleBudget frame;

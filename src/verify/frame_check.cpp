@@ -4,53 +4,34 @@
 #include <cmath>
 #include <cstdio>
 
-#include <gsbump/core/tangent_frame.h>
-#include <gsbump/core/up_frame.h>
+#include <gsbump/core/frame_kernel.h>
 #include "verify/error_budget.h"
 #include "verify/shading.h"
 
 namespace gsb {
 
 std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& draw, FrameConvention convention, Formulation formulation) {
-  if (convention != FrameConvention::kLengyel && convention != FrameConvention::kKilgard && convention != FrameConvention::kUp)
-    unsupportedCombination("referenceCorners: no geometry-stage frame for this convention");
+  const FrameKernel* kernel = frameKernelOf(convention);
+  if (kernel == nullptr) unsupportedCombination("referenceCorners: no frame kernel for this convention");
   const Mesh& mesh = scene.meshes[std::size_t(draw.mesh)];
   const ObjectSpacePoints pts = objectSpacePoints(scene, draw);
   const int lights = int(scene.lights.size());
   std::vector<ReferenceCorner> out(mesh.indices.size());
   for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
     const CornerD c[3] = {cornerOf(mesh, tri, 0), cornerOf(mesh, tri, 1), cornerOf(mesh, tri, 2)};
-    // Mirrors tangent_setup.geom: one solve per triangle, then per corner.
-    const TriangleDerivatives<double> d = lengyelTriangle<double>(c[0].p, c[1].p, c[2].p, c[0].uv, c[1].uv, c[2].uv);
-    const KilgardGradients<double> g = kilgardGradients<double>(c[0].p, c[1].p, c[2].p, c[0].uv, c[1].uv, c[2].uv);
-    const RobustTriangle<double> rt = robustTriangle<double>(c[0].p, c[1].p, c[2].p, c[0].uv, c[1].uv, c[2].uv);
+    // Mirrors tangent_setup.geom: the convention's kernel, once per triangle, then per corner.
+    const KernelTriangle<double> kt = kernel->triangle<double>(formulation, c[0].p, c[1].p, c[2].p, c[0].uv, c[1].uv, c[2].uv);
     for (int i = 0; i < 3; ++i) {
       ReferenceCorner& r = out[3 * tri + std::size_t(i)];
-      glm::dvec3 n = c[i].n;
+      const glm::dvec3 stored(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]);
       FrameRows<double> f;
       if (!draw.bump) {  // drawn by the flat variant on every path, whatever the convention
-        const FlatCorner<double> fc = flatFrame<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]));
+        const FlatCorner<double> fc = flatFrame<double>(stored);
         f = lengyelFrame<double>(fc.normal, fc.tangent);
-      } else if (convention == FrameConvention::kKilgard && formulation == Formulation::kNaive) {
-        f = kilgardFrame<double>(n, g.cn, g.dn);
-      } else if (convention == FrameConvention::kKilgard) {
-        const RobustKilgardCorner<double> kc = robustKilgardFrame<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]),
-                                                                          rt);
-        f = kc.rows;
-        n = f.n;
-        r.flags = kc.flags;
-      } else if (convention == FrameConvention::kUp) {
-        const RobustCorner<double> uc = upFrame<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]), rt);
-        n = uc.normal;
-        f = lengyelFrame<double>(n, uc.tangent);
-        r.flags = uc.flags;
-      } else if (formulation == Formulation::kNaive) {
-        f = lengyelFrame<double>(n, lengyelTangent<double>(n, d.sdir, d.tdir));
       } else {
-        const RobustCorner<double> rc = robustTangent<double>(glm::dvec3(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]), rt);
-        n = rc.normal;
-        f = lengyelFrame<double>(n, rc.tangent);
-        r.flags = rc.flags;
+        const KernelCorner<double> kc = kernel->corner<double>(stored, kt);
+        f = kc.rows;
+        r.flags = kc.flags;
       }
       r.t = f.t, r.b = f.b, r.n = f.n;
       const glm::dvec3 toEye = glm::dvec3(pts.eye) - c[i].p;

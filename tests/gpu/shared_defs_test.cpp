@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
+#include <gsbump/core/shader_kit.h>
 #include <gsbump/core/shared_defs.h>
 #include "gpu_fixture.h"
 #include "render/gl.h"
 #include "render/gl_program.h"
 #include "render/program_cache.h"
-#include "render/shader_library.h"
 
 namespace gsb {
 namespace {

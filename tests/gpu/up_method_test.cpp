@@ -116,10 +116,10 @@ TEST_F(GpuTest, DebugViewsShowTheMethodsOwnFrame) {
 }
 
 TEST_F(GpuTest, UpVariantIsItsOwnGeometrySetup) {
-  static_assert(setupOf(Path::kUp) == Setup::kGsUp && setupOf(Path::kCpuUp) == Setup::kAttribute);
+  static_assert(setupOf(Path::kUp) == Setup::kGeometryFrame && setupOf(Path::kCpuUp) == Setup::kAttribute);
   const VariantKey key = Renderer::variantFor(scene("brick-wall"), Path::kUp);
   const std::vector<std::string> d = geometryDefines(key);
-  EXPECT_NE(std::find(d.begin(), d.end(), "GSB_PATH_UP"), d.end());
+  EXPECT_NE(std::find(d.begin(), d.end(), "GSB_FRAME_UP"), d.end());
   EXPECT_STREQ(geometryEntry(key), "tangent_setup.geom");
   auto p = renderer_->programs().get(key);
   ASSERT_TRUE(p.isOk()) << p.status().message;

@@ -1,5 +1,5 @@
 # cmake -DMODE=install_consumer|headless -DMODE_BUILD=<this build> -DSOURCE=<gsbump source>
-#       -DCONSUMER=<consumer dir> -DWORK=<scratch dir> -DCXX=.. -DC=.. -DBUILD_TYPE=.. -DSANITIZE=ON|OFF
+#       -DCONSUMER=<consumer dir> -DWORK=<scratch dir> -DCXX=.. -DC=.. -DBUILD_TYPE=.. -DSANITIZE=ON|OFF -DPYTHON=..
 #       -P package_test.cmake
 # Every step runs a fresh cmake in its own directory under WORK; any failure is fatal.
 cmake_minimum_required(VERSION 3.25)
@@ -47,6 +47,42 @@ if(MODE STREQUAL "install_consumer")
   if(NOT step_output MATCHES "tangent 1 0 0 1")
     message(FATAL_ERROR "the consumer printed no tangent (1, 0, 0, +1):\n${step_output}")
   endif()
+elseif(MODE STREQUAL "integrate")
+  # The integrator's example (examples/integrate) built against the installed package, drawing a mesh
+  # with the installed kit's geometry-stage setup in its own pipeline; its picture against the installed
+  # `gsbump render --mesh MESH --path gs --size 256x256`, within 2/255 per channel. And the check itself
+  # checked: `--path up` (a different frame by design) must exceed that.
+  set(prefix ${WORK}/integrate-install)
+  set(ebuild ${WORK}/integrate-build)
+  set(mesh ${WORK}/integrate-mesh)
+  file(REMOVE_RECURSE ${prefix} ${ebuild} ${mesh})
+  file(MAKE_DIRECTORY ${mesh})
+  step("cmake --install ${MODE_BUILD}" ${CMAKE_COMMAND} --install ${MODE_BUILD} --prefix ${prefix})
+  foreach(f tangent_setup.geom passthrough.vert shade.frag lib/frame_kernel.glsl kernels/lengyel.glsl kernels/kilgard.glsl kernels/up.glsl
+          lib/shared_defs.glsl lib/capture_record.glsl shared.defs)
+    if(NOT EXISTS ${prefix}/share/gsbump/shaders/${f})
+      message(FATAL_ERROR "the shader kit is not installed: share/gsbump/shaders/${f}")
+    endif()
+  endforeach()
+  set(extra)
+  if(SANITIZE)
+    list(APPEND extra -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
+  endif()
+  step("write the mesh" ${PYTHON} ${CMAKE_CURRENT_LIST_DIR}/integrate_check.py fixture ${mesh})
+  step("configure examples/integrate" ${CMAKE_COMMAND} -S ${SOURCE}/examples/integrate -B ${ebuild} ${compilers} -DCMAKE_PREFIX_PATH=${prefix} ${extra})
+  step("build examples/integrate" ${CMAKE_COMMAND} --build ${ebuild})
+  step("run the example" ${ebuild}/gsbump_integrate ${mesh}/bumpy-sphere.obj ${WORK}/integrate-example.png)
+  message(STATUS "${step_output}")
+  step("gsbump render --path gs" ${prefix}/bin/gsbump render --mesh ${mesh}/bumpy-sphere.obj --path gs --size 256x256 --out ${WORK}/integrate-gs.png)
+  step("the example against gsbump render" ${PYTHON} ${CMAKE_CURRENT_LIST_DIR}/integrate_check.py diff ${WORK}/integrate-example.png ${WORK}/integrate-gs.png 2)
+  message(STATUS "${step_output}")
+  step("gsbump render --path up" ${prefix}/bin/gsbump render --mesh ${mesh}/bumpy-sphere.obj --path up --size 256x256 --out ${WORK}/integrate-up.png)
+  execute_process(COMMAND ${PYTHON} ${CMAKE_CURRENT_LIST_DIR}/integrate_check.py diff ${WORK}/integrate-example.png ${WORK}/integrate-up.png 2
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "the comparison did not tell the example's gs picture from up's:\n${out}")
+  endif()
+  message(STATUS "ok: up's picture is told apart: ${out}")
 elseif(MODE STREQUAL "headless")
   set(hbuild ${WORK}/headless-build)
   file(REMOVE_RECURSE ${hbuild})
@@ -63,5 +99,5 @@ elseif(MODE STREQUAL "headless")
   endforeach()
   step("build gsbump_core headless" ${CMAKE_COMMAND} --build ${hbuild} --target gsbump_core)
 else()
-  message(FATAL_ERROR "MODE must be install_consumer or headless, not '${MODE}'")
+  message(FATAL_ERROR "MODE must be install_consumer, integrate or headless, not '${MODE}'")
 endif()
