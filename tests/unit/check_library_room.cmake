@@ -7,7 +7,10 @@ foreach(f IN LISTS files)
   file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"(scene|verify|check|render|platform|app)/")
   file(STRINGS ${f} public REGEX "^[ \t]*#[ \t]*include[ \t]*\"(core|io)/")
   foreach(l IN LISTS public)
-    if(NOT l MATCHES "core/simd_staging.h|io/file_bytes.h")  # the two internal headers
+    # An internal header (src/core/x.h, src/io/x.h: never installed) is reached by its room's
+    # path; a public one only as <gsbump/...>.
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]+)\".*" "\\1" path "${l}")
+    if(NOT EXISTS ${DIR}/src/${path} OR EXISTS ${DIR}/include/gsbump/${path})
       list(APPEND lines "${l}")
     endif()
   endforeach()
