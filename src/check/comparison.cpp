@@ -198,11 +198,13 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
   // from the CPU frames (check/frame_conditions.h); a condition with no test here is an
   // error, never a guess.
   const DrawConditions conditions = drawConditions(surface);
-  const std::vector<DrawCondition>&kilgard = conditions.kilgardIsLengyel, &smooth = conditions.smoothIsCorner;
-  const auto conditionOf = [&](const Method& a, const Method& b) -> const std::vector<DrawCondition>& {
-    if (a.convention == FrameConvention::kKilgard && b.convention == FrameConvention::kLengyel) return kilgard;
-    if (a.upload == Upload::kVertexTangents && b.upload == Upload::kCornerTangents) return smooth;
-    unsupportedCombination("compare: no test for the condition of pair " + std::string(a.name) + ":" + std::string(b.name));
+  const auto conditionOf = [&](const Pairing& p) -> const std::vector<DrawCondition>& {
+    switch (p.when) {
+      case PairCondition::kKilgardIsLengyel: return conditions.kilgardIsLengyel;
+      case PairCondition::kSmoothIsCorner: return conditions.smoothIsCorner;
+      case PairCondition::kNone: break;
+    }
+    unsupportedCombination("compare: a pair equal under a condition names no test of it (core/path.h PairCondition)");
   };
   std::map<FrameConvention, SceneBudget> budgets;  // the whole-image tolerance of each convention (statistics only)
   std::vector<std::vector<bool>> expectedDraws;    // per pair: the draws expected equal (empty: every draw)
@@ -216,8 +218,8 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
       pr.expectEqual = pairing.expect == PairExpectation::kEqual;
       std::vector<bool> expected;
       if (pairing.expect == PairExpectation::kEqualUnderCondition) {
-        const std::vector<DrawCondition>& cond = conditionOf(m, b);
-        const bool rows = &cond == &kilgard;
+        const std::vector<DrawCondition>& cond = conditionOf(pairing);
+        const bool rows = pairing.when == PairCondition::kKilgardIsLengyel;
         expected.assign(surface.draws.size(), true);
         for (std::size_t d = 0; d < surface.draws.size(); ++d) {
           if (!surface.draws[d].bump) continue;

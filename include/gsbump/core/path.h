@@ -92,11 +92,20 @@ enum Command : std::uint8_t {
   kInEvery = 63,
 };
 
+// The test that decides, draw by draw, where a kEqualUnderCondition pair is expected equal
+// (check/frame_conditions.h computes each from the CPU frames).
+enum class PairCondition : std::uint8_t {
+  kNone,
+  kKilgardIsLengyel,  // Kilgard's rows equal Lengyel's frame (orthogonal UVs, vertex normal = face normal)
+  kSmoothIsCorner,    // per-vertex accumulated tangents equal the per-corner ones
+};
+
 // One comparison of `compare`: this method's image against `with`'s.
 struct Pairing {
   Path with = Path::kGs;
   PairExpectation expect = PairExpectation::kNone;
-  std::string_view condition = "";  // kEqualUnderCondition: where equal; kDiffersByDesign: why not
+  std::string_view condition = "";            // kEqualUnderCondition: where equal; kDiffersByDesign: why not
+  PairCondition when = PairCondition::kNone;  // kEqualUnderCondition: the test of `condition`
 };
 
 struct Method {
@@ -149,7 +158,7 @@ inline constexpr std::array<Method, 10> kMethods = {{
      .capture = true,
      .frameShownAs = Path::kGsKilgard,
      .pairs = {{{Path::kGs, PairExpectation::kEqualUnderCondition,
-                 "where Kilgard's frame is Lengyel's (orthogonal UVs, vertex normal = face normal)"},
+                 "where Kilgard's frame is Lengyel's (orthogonal UVs, vertex normal = face normal)", PairCondition::kKilgardIsLengyel},
                 kAgainstBaker}},
      .available = kInEvery},
     {.id = Path::kCpu,
@@ -178,7 +187,9 @@ inline constexpr std::array<Method, 10> kMethods = {{
      .notDisplacedWhy = "",
      .capture = false,
      .frameShownAs = std::nullopt,
-     .pairs = {{{Path::kCpu, PairExpectation::kEqualUnderCondition, "where per-vertex accumulation changes nothing"}, kAgainstBaker}},
+     .pairs = {{{Path::kCpu, PairExpectation::kEqualUnderCondition, "where per-vertex accumulation changes nothing",
+                 PairCondition::kSmoothIsCorner},
+                kAgainstBaker}},
      .available = kInRender | kInCompare | kInBench | kInTangents | kInDemo},
     {.id = Path::kAnalytic,
      .name = "analytic",
@@ -283,13 +294,16 @@ constexpr bool namesUnique() {
   return true;
 }
 // No method is compared with itself; a reported pair's method has corner frames (captured
-// or uploaded) and its reference is an attribute method (frames from the CPU); an attribute method
+// or uploaded) and its reference is an attribute method (frames from the CPU); a pair equal under a
+// condition names the test of it, and no other pair does; an attribute method
 // uploads tangents, a GPU one does not; a captured method builds its frame in the
 // geometry or compute stage; a frame shown as another method's has that method's convention.
 constexpr bool rowsConsistent() {
   for (const Method& m : kMethods) {
     for (const Pairing& p : m.pairs)
       if (p.expect != PairExpectation::kNone && p.with == m.id) return false;
+    for (const Pairing& p : m.pairs)
+      if ((p.expect == PairExpectation::kEqualUnderCondition) != (p.when != PairCondition::kNone)) return false;
     for (const Pairing& p : m.pairs)
       if (p.expect == PairExpectation::kReported &&
           ((!m.capture && m.stage != SetupStage::kAttribute) || method(p.with).stage != SetupStage::kAttribute))
