@@ -3,10 +3,17 @@
 // gsbump's tangents for the same mesh (indexed) and its corner flags.
 //
 //   mikk_cases OUTDIR [--fault none|no-handedness|area-weights]
+//   mikk_cases --digest
+//
+// --digest writes no files: it prints, per case and fault (and for indexed tori of 1e3 to
+// 1e6 triangles), a 64-bit FNV-1a hash of everything mikkTangents returns (tangents,
+// flags, extras, welded ids and stats), so that two builds can be shown to give the same
+// output bit for bit (diff their digests).
 //
 // Cases: every catalogue scene's meshes, constructed meshes (mirrored islands, texcoord
 // seams, UV-degenerate regions, needle and zero-area triangles, index-collapsed
 // triangles, welded and unwelded duplicates) and a seeded random-mesh sweep.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -16,6 +23,7 @@
 
 #include <gsbump/core/mesh.h>
 #include <gsbump/core/mikktspace.h>
+#include <gsbump/core/torus.h>
 #include "scene/scene.h"
 
 namespace {
@@ -23,8 +31,42 @@ namespace {
 using gsb::Mesh;
 
 std::size_t gPairwise = 0, gGroups = 0;  // over all cases: groups, and those needing per-corner member sets
+bool gDigest = false;
+
+std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t bytes) {
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+  return h;
+}
+
+// The digest of one mesh under one fault: the call with flags only and the call with
+// flags, extras and welded ids, each output and the stats hashed in order.
+std::uint64_t digest(const Mesh& m, gsb::MikkFault fault) {
+  const std::size_t c = m.indices.size();
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  gsb::MikkWorkspace w;
+  for (int withExtras = 0; withExtras < 2; ++withExtras) {
+    std::vector<glm::vec4> out(c);
+    std::vector<std::uint8_t> flags(c);
+    std::vector<gsb::MikkExtras> extras(withExtras ? c : 0);
+    std::vector<std::uint32_t> weld(withExtras ? c : 0);
+    const gsb::MikkStats st = gsb::mikkTangents(m, out, w, flags, extras, weld, fault);
+    const std::size_t s[5] = {st.weldedVertices, st.groups, st.degenerateTriangles, st.defaultCorners, st.pairwiseGroups};
+    h = fnv(h, out.data(), out.size() * sizeof(glm::vec4));
+    h = fnv(h, flags.data(), flags.size());
+    h = fnv(h, extras.data(), extras.size() * sizeof(gsb::MikkExtras));
+    h = fnv(h, weld.data(), weld.size() * sizeof(std::uint32_t));
+    h = fnv(h, s, sizeof s);
+  }
+  return h;
+}
 
 int writeCase(const std::string& dir, const std::string& name, const Mesh& m, gsb::MikkFault fault) {
+  if (gDigest) {
+    for (gsb::MikkFault f : {gsb::MikkFault::kNone, gsb::MikkFault::kNoHandednessSplit, gsb::MikkFault::kAreaWeights})
+      std::printf("%s fault %d: %016llx\n", name.c_str(), int(f), static_cast<unsigned long long>(digest(m, f)));
+    return 0;
+  }
   const std::size_t c = m.indices.size();
   std::vector<glm::vec4> out(c);
   std::vector<std::uint8_t> flags(c);
@@ -127,16 +169,17 @@ Mesh randomMesh(std::uint32_t seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) return std::fprintf(stderr, "usage: mikk_cases OUTDIR [--fault none|no-handedness|area-weights]\n"), 2;
+  if (argc < 2) return std::fprintf(stderr, "usage: mikk_cases OUTDIR [--fault none|no-handedness|area-weights] | --digest\n"), 2;
   const std::string dir = argv[1];
   gsb::MikkFault fault = gsb::MikkFault::kNone;
+  gDigest = argc == 2 && dir == "--digest";
   if (argc == 4 && std::strcmp(argv[2], "--fault") == 0) {
     const std::string f = argv[3];
     if (f == "no-handedness") fault = gsb::MikkFault::kNoHandednessSplit;
     else if (f == "area-weights") fault = gsb::MikkFault::kAreaWeights;
     else if (f != "none") return std::fprintf(stderr, "mikk_cases: unknown fault '%s'\n", f.c_str()), 2;
   } else if (argc != 2) {
-    return std::fprintf(stderr, "usage: mikk_cases OUTDIR [--fault none|no-handedness|area-weights]\n"), 2;
+    return std::fprintf(stderr, "usage: mikk_cases OUTDIR [--fault none|no-handedness|area-weights] | --digest\n"), 2;
   }
   int bad = 0;
   for (const gsb::SceneInfo& info : gsb::sceneCatalog()) {
@@ -227,6 +270,17 @@ int main(int argc, char** argv) {
     bad |= writeCase(dir, "degenerate-fully-collapsed", full, fault);
   }
   for (std::uint32_t seed = 1; seed <= 200; ++seed) bad |= writeCase(dir, "random-" + std::to_string(seed), randomMesh(seed), fault);
+  if (gDigest) {
+    for (int triangles : {1000, 10000, 100000, 1000000}) {
+      gsb::TorusParams p;
+      p.tessT = std::max(2, int(std::lround(std::sqrt(triangles / 4.0))));
+      p.tessS = 2 * p.tessT;
+      const Mesh torus = gsb::makeTorus(p);
+      bad |= writeCase(dir, "torus-" + std::to_string(triangles), torus, fault);
+      bad |= writeCase(dir, "torus-deindexed-" + std::to_string(triangles), deindexed(torus), fault);
+    }
+    return bad;
+  }
   std::printf("mikk_cases: %zu groups, %zu of them with per-corner member sets\n", gGroups, gPairwise);
   return bad;
 }
