@@ -1,7 +1,8 @@
 // gsbump core: MikkTSpace tangents (M. Mikkelsen, "Simulation of wrinkled surfaces
 // revisited", 2008), the frames tangent-space normal maps are baked against, computed the
 // way the reference implementation (mikktspace.c, documented in mikktspace.h) does, from
-// the thesis and that documented behaviour. Per triangle corner, float32, single-threaded.
+// the thesis and that documented behaviour. Per triangle corner, float32, on one thread
+// or several (`threads` below; the output is the same bit for bit).
 //
 // The algorithm, step by step (each step is the reference's):
 //  1. Weld: corners with identical position, normal and texcoord (float ==, so -0 == +0
@@ -82,6 +83,8 @@
 #include <glm/glm.hpp>
 
 #include <gsbump/core/mesh.h>
+#include <gsbump/core/mesh_view.h>
+#include <gsbump/core/status.h>
 
 namespace gsb {
 
@@ -107,17 +110,22 @@ struct MikkStats {
   std::size_t pairwiseGroups = 0;       // groups that needed the per-corner member sets
 };
 
+// Per-thread scratch of step 5: a group's member directions and weights, where its
+// corners need member sets of their own.
+struct MikkScratch {
+  std::vector<glm::vec3> s, t;
+  std::vector<float> a;
+};
+
 // Scratch memory; keep one to reuse between calls.
 struct MikkWorkspace {
   std::vector<std::uint64_t> table;  // welding hash: (hash << 32 | vertex) per slot
-  std::vector<std::uint32_t> weld, cornerId, nb, group, vstart, vtri, gstart, members, stack;
-  std::vector<std::uint8_t> tflags, cflags, gflag;
-  std::vector<glm::vec4> gres;  // per group: its frame, when all its corners share one
-  std::vector<glm::vec4> rec;   // per corner: unit dP/ds projected on the normal, corner angle
-  std::vector<glm::vec3> ot;    // per triangle: unit dP/dt (as step 2 leaves it)
-  std::vector<glm::vec2> mags;  // per triangle |dP/ds|, |dP/dt| (only when extras are asked for)
-  std::vector<glm::vec3> scratchS, scratchT;
-  std::vector<float> scratchA;
+  std::vector<std::uint32_t> weld, cornerId, nb, vstart, vtri, gstart, members, stack;
+  std::vector<std::uint8_t> tflags, cflags;
+  std::vector<glm::vec4> rec;        // per corner: unit dP/ds projected on the normal, corner angle
+  std::vector<glm::vec3> ot;         // per triangle: unit dP/dt (as step 2 leaves it)
+  std::vector<glm::vec2> mags;       // per triangle |dP/ds|, |dP/dt| (only when extras are asked for)
+  std::vector<MikkScratch> scratch;  // one per thread of step 5
   std::size_t bytes() const;
 };
 
@@ -129,9 +137,27 @@ enum class MikkFault : std::uint8_t { kNone, kNoHandednessSplit, kAreaWeights };
 // MikkTSpace tangents into out (3 per triangle). `weld`, when given, receives the welded
 // vertex id of every corner (ids dense from 0 in order of first appearance; a corner
 // with a NaN attribute gets its own).
+//
+// `threads`: how many threads the parallel steps use (0: std::thread::hardware_concurrency(),
+// 1: the calling thread only). The per-triangle pass (step 2 and the per-corner records)
+// runs in ranges of whole 64-triangle blocks, at least 64 blocks per thread, and the
+// per-group sums and frames (step 5) in ranges of groups, at least 12,288 corners per
+// thread; welding, the vertex lists, the neighbours and the depth-first grouping stay
+// serial. Every group's sums are the same additions in the same order whichever thread
+// takes it, so the output and the stats are bit-identical for every thread count.
+//
+// The view entry point checks its preconditions first (checkMeshView; out with 3 entries
+// per triangle; flags, extras and weld empty or as many; at most 2^32 - 1 corners) and
+// returns kInvalidInput naming the first that fails, before writing anything. The Mesh
+// overloads read the same arrays through viewOf(mesh) and check nothing (the
+// preconditions above are the caller's).
+[[nodiscard]] Result<MikkStats> mikkTangents(const MeshView& view, std::span<glm::vec4> out, MikkWorkspace& work,
+                                             std::span<std::uint8_t> flags = {}, std::span<MikkExtras> extras = {},
+                                             std::span<std::uint32_t> weld = {}, MikkFault fault = MikkFault::kNone, unsigned threads = 1);
 MikkStats mikkTangents(const Mesh& mesh, std::span<glm::vec4> out, MikkWorkspace& work, std::span<std::uint8_t> flags = {},
-                       std::span<MikkExtras> extras = {}, std::span<std::uint32_t> weld = {}, MikkFault fault = MikkFault::kNone);
-std::vector<glm::vec4> mikkTangents(const Mesh& mesh, std::vector<std::uint8_t>* flags = nullptr);
+                       std::span<MikkExtras> extras = {}, std::span<std::uint32_t> weld = {}, MikkFault fault = MikkFault::kNone,
+                       unsigned threads = 1);
+std::vector<glm::vec4> mikkTangents(const Mesh& mesh, std::vector<std::uint8_t>* flags = nullptr, unsigned threads = 1);
 
 // The reference's corner angle: arccos of a clamped cosine (polynomial, see above).
 float mikkAcos(float x);
