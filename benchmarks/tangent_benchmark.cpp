@@ -1,4 +1,5 @@
-// CPU tangent generation on indexed tori of 1e3 to 1e6 triangles, single-threaded.
+// CPU tangent generation on indexed tori of 1e3 to 1e6 triangles, single-threaded (the
+// *Threads rows aside).
 // Counters: ns_per_tri (time per iteration / triangles), bytes (input + output +
 // working memory), staging (working memory beyond input and output) and rss_delta (the
 // process's peak resident set while the benchmark ran, minus its resident set before:
@@ -18,6 +19,7 @@
 #include <memory>
 
 #include <gsbump/core/fast_tangents.h>
+#include <gsbump/core/mesh_view.h>
 #include <gsbump/core/mikktspace.h>
 #include <gsbump/core/tangent_frame.h>
 #include <gsbump/core/torus.h>
@@ -227,6 +229,50 @@ void BM_MikkTangents(benchmark::State& state) {
   state.counters["groups"] = double(st.groups);
 }
 
+// The same through a MeshView of one interleaved buffer (position, normal, texcoord: stride
+// 32 bytes) with the Mesh's 32-bit indices: the caller's own layout, read in place.
+void BM_MikkTangentsInterleaved(benchmark::State& state) {
+  const gsb::Mesh& m = torusMesh(int(state.range(0)));
+  std::vector<float> inter;
+  inter.reserve(8 * m.vertexCount());
+  for (std::size_t v = 0; v < m.vertexCount(); ++v) {
+    const glm::vec3 p = m.positions[v], n = m.normals[v];
+    const glm::vec2 t = m.texcoords[v];
+    inter.insert(inter.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y});
+  }
+  gsb::MeshView view = gsb::viewOf(m);
+  view.positions = inter.data(), view.normals = inter.data() + 3, view.texcoords = inter.data() + 6;
+  view.positionStride = view.normalStride = view.texcoordStride = 8 * sizeof(float);
+  auto out = uninitialised(m.indices.size());
+  const std::span<glm::vec4> o(out.get(), m.indices.size());
+  gsb::MikkWorkspace work;
+  if (!gsb::mikkTangents(view, o, work).isOk()) return state.SkipWithError("mikkTangents refused the view");  // first touch, untimed
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gsb::mikkTangents(view, o, work).isOk());
+    benchmark::ClobberMemory();
+  }
+  counters(state, m, o.size_bytes() + work.bytes());
+  state.counters["staging"] = double(work.bytes());
+}
+
+// mikkTangents on range(1) threads, timed in wall-clock time (ns_per_tri is real time per
+// triangle here): the 1-thread row is the baseline of the speedup.
+void BM_MikkTangentsThreads(benchmark::State& state) {
+  const gsb::Mesh& m = torusMesh(int(state.range(0)));
+  const unsigned threads = unsigned(state.range(1));
+  auto out = uninitialised(m.indices.size());
+  const std::span<glm::vec4> o(out.get(), m.indices.size());
+  gsb::MikkWorkspace work;
+  gsb::mikkTangents(m, o, work, {}, {}, {}, gsb::MikkFault::kNone, threads);  // first touch, untimed
+  for (auto _ : state) {
+    gsb::mikkTangents(m, o, work, {}, {}, {}, gsb::MikkFault::kNone, threads);
+    benchmark::DoNotOptimize(out.get());
+    benchmark::ClobberMemory();
+  }
+  counters(state, m, o.size_bytes() + work.bytes());
+  state.counters["threads"] = double(threads);
+}
+
 }  // namespace
 
 BENCHMARK(BM_CornerTangentsRobust)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
@@ -250,5 +296,15 @@ BENCHMARK(BM_FastVertexTangentsPortable)->Arg(1024)->Arg(10000)->Arg(100000)->Ar
 BENCHMARK(BM_FastVertexTangentsAlloc)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_MikkTangents)->Arg(1024)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MikkTangentsInterleaved)->Arg(1024)->Arg(1000000)->Unit(benchmark::kMillisecond);
+// 16,384 triangles is also the smallest torus on which both parallel steps of
+// mikkTangents take two ranges.
+BENCHMARK(BM_MikkTangentsThreads)
+    ->Args({16384, 1})
+    ->Args({16384, 2})
+    ->Args({1000000, 1})
+    ->Args({1000000, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

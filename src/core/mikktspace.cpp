@@ -428,7 +428,7 @@ struct GroupSums {
   MikkExtras* extras;
 
   // Returns whether the group needed the per-corner member sets.
-  bool operator()(const std::uint32_t* gm, std::size_t k, MikkScratch& scratch) const {
+  GSB_ALWAYS_INLINE bool operator()(const std::uint32_t* gm, std::size_t k, MikkScratch& scratch) const {
     const std::uint32_t start = gm[0];
     const glm::vec3 n = arrays->normal(view->index(start));  // the group's normal (its vertex's)
     const bool orient = tf[start / 3] & kOrient;             // a UV-degenerate triangle never starts a group
@@ -464,6 +464,11 @@ struct GroupSums {
         return false;
       }
     }
+    return general(gm, k, n, sgn, scratch);
+  }
+
+  // The rest: with extras, or where the screening failed.
+  [[gnu::noinline]] bool general(const std::uint32_t* gm, std::size_t k, glm::vec3 n, float sgn, MikkScratch& scratch) const {
     const auto project = [n](glm::vec3 v) { return v - n * glm::dot(n, v); };
     bool screened = true;
     glm::vec3 sumS(0.0f), sumT(0.0f), s0(0.0f), b0(0.0f);
