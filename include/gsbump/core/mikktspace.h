@@ -62,17 +62,19 @@
 //
 // Preconditions: indices.size() a multiple of 3, every index < vertexCount(), normals and
 // texcoords with vertexCount() entries; out.size() == indices.size(); flags empty or
-// indices.size(). Any values (degenerate, NaN, Inf) are accepted without a crash.
+// indices.size() (for a MeshView, those of core/mesh_view.h and the same sizes, checked
+// at entry). Any values (degenerate, NaN, Inf) are accepted without a crash.
 //
 // Working memory (MikkWorkspace::bytes), for V vertices, W welded ids, G groups and T
 // triangles (3T corners), besides the output: welding 4 V + 8 H (weld ids; the hash table
 // of H = the power of two >= 2 V slots of 8 bytes); per corner 4 bytes each of welded id,
-// neighbour, group, group member and vertex-to-triangle entry, 16 of record (the unit
-// projected dP/ds and the corner angle) and 1 of flags (111 T); per triangle 12 of dP/dt
-// and 1 of flags (13 T); 8 W (list offsets and cursors); 21 G (group start, shared frame
-// and its flag); with extras 8 T more. Measured (the benchmark's `staging`): the
-// 1M-triangle torus (V = W = G = 501,501, H = 2^20) needs 149.0 MB, about 149 bytes per
-// triangle.
+// neighbour and vertex-to-triangle entry, 16 of record (the unit projected dP/ds and the
+// corner angle) and 1 of flags (87 T); per triangle 12 of dP/dt and 1 of flags (13 T);
+// 8 W (list offsets and cursors); with extras 8 T more; on more than one thread 4 bytes
+// of group member per corner and 4 of group start per group (12 T + 4 G) more. Measured
+// (the benchmark's `staging`): the 1M-triangle torus (V = W = G = 501,501, H = 2^20) needs
+// 114.4 MB on one thread, about 114 bytes per triangle (149.0 MB before the per-corner
+// group ids and the per-group frames were dropped).
 #pragma once
 
 #include <cstddef>
