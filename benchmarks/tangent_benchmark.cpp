@@ -263,9 +263,9 @@ void BM_MikkTangentsThreads(benchmark::State& state) {
   auto out = uninitialised(m.indices.size());
   const std::span<glm::vec4> o(out.get(), m.indices.size());
   gsb::MikkWorkspace work;
-  gsb::mikkTangents(m, o, work, {}, {}, {}, gsb::MikkFault::kNone, threads);  // first touch, untimed
+  gsb::mikkTangents(m, o, work, {}, {}, {}, threads);  // first touch, untimed
   for (auto _ : state) {
-    gsb::mikkTangents(m, o, work, {}, {}, {}, gsb::MikkFault::kNone, threads);
+    gsb::mikkTangents(m, o, work, {}, {}, {}, threads);
     benchmark::DoNotOptimize(out.get());
     benchmark::ClobberMemory();
   }

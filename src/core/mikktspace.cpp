@@ -33,6 +33,7 @@
 #include <string>
 #include <thread>
 
+#include "core/mikktspace_fault.h"
 #include "core/simd_staging.h"
 
 namespace gsb {
@@ -768,7 +769,7 @@ Status sizeError(const char* what, std::size_t have, std::size_t corners) {
 }  // namespace
 
 Result<MikkStats> mikkTangents(const MeshView& view, std::span<glm::vec4> out, MikkWorkspace& work, std::span<std::uint8_t> flags,
-                               std::span<MikkExtras> extras, std::span<std::uint32_t> weld, MikkFault fault, unsigned threads) {
+                               std::span<MikkExtras> extras, std::span<std::uint32_t> weld, unsigned threads) {
   if (Status s = checkMeshView(view); !s) return s;
   const std::size_t corners = 3 * view.triangleCount();
   if (out.size() != corners) return sizeError("out", out.size(), corners);
@@ -776,11 +777,16 @@ Result<MikkStats> mikkTangents(const MeshView& view, std::span<glm::vec4> out, M
   if (!extras.empty() && extras.size() != corners) return sizeError("extras", extras.size(), corners);
   if (!weld.empty() && weld.size() != corners) return sizeError("weld", weld.size(), corners);
   if (corners > kNone) return makeError(ErrorCode::kInvalidInput, "mikkTangents: " + std::to_string(corners) + " corners exceed 2^32 - 1");
-  return mikkImpl(view, out, work, flags, extras, weld, fault, threads);
+  return mikkImpl(view, out, work, flags, extras, weld, MikkFault::kNone, threads);
 }
 
 MikkStats mikkTangents(const Mesh& mesh, std::span<glm::vec4> out, MikkWorkspace& work, std::span<std::uint8_t> flags,
-                       std::span<MikkExtras> extras, std::span<std::uint32_t> weld, MikkFault fault, unsigned threads) {
+                       std::span<MikkExtras> extras, std::span<std::uint32_t> weld, unsigned threads) {
+  return mikkImpl(viewOf(mesh), out, work, flags, extras, weld, MikkFault::kNone, threads);
+}
+
+MikkStats mikkTangentsWithFault(const Mesh& mesh, std::span<glm::vec4> out, MikkWorkspace& work, std::span<std::uint8_t> flags,
+                                std::span<MikkExtras> extras, std::span<std::uint32_t> weld, MikkFault fault, unsigned threads) {
   return mikkImpl(viewOf(mesh), out, work, flags, extras, weld, fault, threads);
 }
 
@@ -788,7 +794,7 @@ std::vector<glm::vec4> mikkTangents(const Mesh& mesh, std::vector<std::uint8_t>*
   std::vector<glm::vec4> out(mesh.indices.size());
   MikkWorkspace w;
   if (flags) flags->assign(out.size(), 0);
-  mikkTangents(mesh, out, w, flags ? std::span<std::uint8_t>(*flags) : std::span<std::uint8_t>{}, {}, {}, MikkFault::kNone, threads);
+  mikkTangents(mesh, out, w, flags ? std::span<std::uint8_t>(*flags) : std::span<std::uint8_t>{}, {}, {}, threads);
   return out;
 }
 

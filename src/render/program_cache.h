@@ -124,8 +124,14 @@ struct VariantKey {
   bool operator<(const VariantKey& o) const { return packed() < o.packed(); }
 };
 static_assert(VariantKey::kConventionShift + VariantKey::kConventionBits <= 32, "VariantKey::packed: fields exceed 32 bits");
-static_assert(std::uint32_t(FrameConvention::kUp) < (1u << VariantKey::kConventionBits),
-              "VariantKey::packed: a FrameConvention does not fit its field");
+namespace registry_checks {
+constexpr bool everyKernelConventionFits() {
+  for (const FrameKernel& k : kFrameKernels)
+    if (std::uint32_t(k.convention) >= (1u << VariantKey::kConventionBits)) return false;
+  return true;
+}
+static_assert(everyKernelConventionFits(), "VariantKey::packed: a frame kernel's FrameConvention does not fit its field");
+}  // namespace registry_checks
 static_assert(kGsStageAll < (1u << VariantKey::kGsStageBits), "VariantKey::packed: the geometry-stage bits do not fit their field");
 static_assert((kFeaturePlacement | lightCountBits(kMaxLights)) < (1u << VariantKey::kFeatureBits) &&
                   kFeaturePlacement < (1u << kLightCountShift),

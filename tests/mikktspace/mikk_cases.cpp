@@ -24,6 +24,7 @@
 #include <gsbump/core/mesh.h>
 #include <gsbump/core/mikktspace.h>
 #include <gsbump/core/torus.h>
+#include "core/mikktspace_fault.h"
 #include "scene/scene.h"
 
 namespace {
@@ -50,7 +51,7 @@ std::uint64_t digest(const Mesh& m, gsb::MikkFault fault) {
     std::vector<std::uint8_t> flags(c);
     std::vector<gsb::MikkExtras> extras(withExtras ? c : 0);
     std::vector<std::uint32_t> weld(withExtras ? c : 0);
-    const gsb::MikkStats st = gsb::mikkTangents(m, out, w, flags, extras, weld, fault);
+    const gsb::MikkStats st = gsb::mikkTangentsWithFault(m, out, w, flags, extras, weld, fault);
     const std::size_t s[5] = {st.weldedVertices, st.groups, st.degenerateTriangles, st.defaultCorners, st.pairwiseGroups};
     h = fnv(h, out.data(), out.size() * sizeof(glm::vec4));
     h = fnv(h, flags.data(), flags.size());
@@ -71,7 +72,7 @@ int writeCase(const std::string& dir, const std::string& name, const Mesh& m, gs
   std::vector<glm::vec4> out(c);
   std::vector<std::uint8_t> flags(c);
   gsb::MikkWorkspace w;
-  const gsb::MikkStats st = gsb::mikkTangents(m, out, w, flags, {}, {}, fault);
+  const gsb::MikkStats st = gsb::mikkTangentsWithFault(m, out, w, flags, {}, {}, fault);
   gPairwise += st.pairwiseGroups, gGroups += st.groups;
   std::vector<float> p, n, uv, t;
   for (std::uint32_t i : m.indices) {

@@ -14,6 +14,7 @@
 #include <gsbump/core/mesh_view.h>
 #include <gsbump/core/mikktspace.h>
 #include <gsbump/core/torus.h>
+#include "core/mikktspace_fault.h"
 
 namespace gsb {
 namespace {
@@ -87,7 +88,7 @@ MikkRun runMesh(const Mesh& m, bool withExtras, unsigned threads, MikkFault faul
   const std::size_t c = m.indices.size();
   r.out.resize(c), r.flags.resize(c), r.extras.resize(withExtras ? c : 0), r.weld.resize(withExtras ? c : 0);
   MikkWorkspace w;
-  r.st = mikkTangents(m, r.out, w, r.flags, r.extras, r.weld, fault, threads);
+  r.st = mikkTangentsWithFault(m, r.out, w, r.flags, r.extras, r.weld, fault, threads);
   return r;
 }
 
@@ -183,7 +184,7 @@ TEST(Mikktspace, MeshViewsOfOtherLayoutsGiveTheMeshOutput) {
       const std::size_t c = m.indices.size();
       got.out.resize(c), got.flags.resize(c), got.extras.resize(withExtras ? c : 0), got.weld.resize(withExtras ? c : 0);
       MikkWorkspace w;
-      Result<MikkStats> r = mikkTangents(view, got.out, w, got.flags, got.extras, got.weld, MikkFault::kNone, threads);
+      Result<MikkStats> r = mikkTangents(view, got.out, w, got.flags, got.extras, got.weld, threads);
       ASSERT_TRUE(r.isOk()) << r.status().message;
       got.st = r.value();
       expectSame(want, got, "interleaved, 16-bit indices");

@@ -131,11 +131,6 @@ struct MikkWorkspace {
   std::size_t bytes() const;
 };
 
-// Known bugs to inject, so that a test can show its checks catch them: no handedness
-// split (triangles of either orientation join one group) and area instead of corner-angle
-// weights.
-enum class MikkFault : std::uint8_t { kNone, kNoHandednessSplit, kAreaWeights };
-
 // MikkTSpace tangents into out (3 per triangle). `weld`, when given, receives the welded
 // vertex id of every corner (ids dense from 0 in order of first appearance; a corner
 // with a NaN attribute gets its own).
@@ -155,10 +150,9 @@ enum class MikkFault : std::uint8_t { kNone, kNoHandednessSplit, kAreaWeights };
 // preconditions above are the caller's).
 [[nodiscard]] Result<MikkStats> mikkTangents(const MeshView& view, std::span<glm::vec4> out, MikkWorkspace& work,
                                              std::span<std::uint8_t> flags = {}, std::span<MikkExtras> extras = {},
-                                             std::span<std::uint32_t> weld = {}, MikkFault fault = MikkFault::kNone, unsigned threads = 1);
+                                             std::span<std::uint32_t> weld = {}, unsigned threads = 1);
 MikkStats mikkTangents(const Mesh& mesh, std::span<glm::vec4> out, MikkWorkspace& work, std::span<std::uint8_t> flags = {},
-                       std::span<MikkExtras> extras = {}, std::span<std::uint32_t> weld = {}, MikkFault fault = MikkFault::kNone,
-                       unsigned threads = 1);
+                       std::span<MikkExtras> extras = {}, std::span<std::uint32_t> weld = {}, unsigned threads = 1);
 std::vector<glm::vec4> mikkTangents(const Mesh& mesh, std::vector<std::uint8_t>* flags = nullptr, unsigned threads = 1);
 
 // The reference's corner angle: arccos of a clamped cosine (polynomial, see above).
