@@ -13,10 +13,13 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <system_error>
 #include <thread>
 
 #include <gsbump/core/tangent_frame.h>
 #include "core/simd_staging.h"
+#include "core/view_checks.h"
+#include "core/view_staging.h"
 
 namespace gsb {
 namespace {
@@ -140,22 +143,25 @@ GSB_ALWAYS_INLINE void cornerKernel(CornerStage& __restrict s, int n) {
 }
 
 // The reference's code for one triangle (cornerTangents, robust branch): bit-identical.
-void cornerFallback(const Mesh& mesh, std::size_t tri, glm::vec4* out, int* flags) {
-  robustTriangleCorners(mesh, tri, out, nullptr, flags);
+void cornerFallback(const MeshView& view, std::size_t tri, glm::vec4* out, int* flags) {
+  robustTriangleCorners(view, tri, out, nullptr, flags);
 }
 
 template <bool kAvx2>
-GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
+GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const MeshView& view, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
   FastTangentStats st;
   CornerStage s;
-  [[maybe_unused]] const bool stream = mesh.triangleCount() * 3 * sizeof(glm::vec4) >= kStreamBytes;
+  alignas(64) std::uint32_t scratch[3 * kBlock];  // the block's indices where the view's are not aligned 32-bit ones
+  const staging::ViewArrays arrays(view);
+  [[maybe_unused]] const bool stream = view.triangleCount() * 3 * sizeof(glm::vec4) >= kStreamBytes;
   for (std::size_t t0 = begin; t0 < end; t0 += kBlock) {
     const int n = int(std::min<std::size_t>(kBlock, end - t0));
+    const std::uint32_t* I = staging::blockIndices(view, t0, n, scratch);
     int from = 0;
 #if GSB_HAVE_AVX2_CLONE
-    if constexpr (kAvx2) from = staging::gatherCornersAvx2<true>(mesh, t0, n, s);
+    if constexpr (kAvx2) from = staging::gatherViewCornersAvx2<true>(arrays, I, n, s);
 #endif
-    staging::gatherCorners<true>(mesh, t0, from, n, s);
+    staging::gatherViewCorners<true>(arrays, I, from, n, s);
     cornerKernel(s, n);
     int done = 0;
 #if GSB_HAVE_AVX2_CLONE
@@ -166,7 +172,7 @@ GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out
     for (int i = 0; i < n; ++i) {
       if (s.ok[i]) continue;
       ++st.fallbackCount;
-      cornerFallback(mesh, t0 + std::size_t(i), out + 3 * (t0 + std::size_t(i)), flags ? flags + 3 * (t0 + std::size_t(i)) : nullptr);
+      cornerFallback(view, t0 + std::size_t(i), out + 3 * (t0 + std::size_t(i)), flags ? flags + 3 * (t0 + std::size_t(i)) : nullptr);
     }
   }
 #if GSB_HAVE_AVX2_CLONE
@@ -177,27 +183,27 @@ GSB_ALWAYS_INLINE FastTangentStats cornerDriver(const Mesh& mesh, glm::vec4* out
   return st;
 }
 
-// Triangles [begin, end) of the mesh.
-FastTangentStats cornerPortable(const Mesh& mesh, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
-  return cornerDriver<false>(mesh, out, flags, begin, end);
+// Triangles [begin, end) of the view.
+FastTangentStats cornerPortable(const MeshView& view, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
+  return cornerDriver<false>(view, out, flags, begin, end);
 }
 #if GSB_HAVE_AVX2_CLONE
-GSB_TARGET_AVX2 FastTangentStats cornerAvx2(const Mesh& mesh, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
-  return cornerDriver<true>(mesh, out, flags, begin, end);
+GSB_TARGET_AVX2 FastTangentStats cornerAvx2(const MeshView& view, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
+  return cornerDriver<true>(view, out, flags, begin, end);
 }
-GSB_TARGET_AVX512 FastTangentStats cornerAvx512(const Mesh& mesh, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
-  return cornerDriver<true>(mesh, out, flags, begin, end);
+GSB_TARGET_AVX512 FastTangentStats cornerAvx512(const MeshView& view, glm::vec4* out, int* flags, std::size_t begin, std::size_t end) {
+  return cornerDriver<true>(view, out, flags, begin, end);
 }
 #endif
 
-FastTangentStats cornerRange(const Mesh& mesh, glm::vec4* out, int* flags, FastIsa use, std::size_t begin, std::size_t end) {
+FastTangentStats cornerRange(const MeshView& view, glm::vec4* out, int* flags, FastIsa use, std::size_t begin, std::size_t end) {
 #if GSB_HAVE_AVX2_CLONE
-  if (use == FastIsa::kAvx512) return cornerAvx512(mesh, out, flags, begin, end);
-  if (use == FastIsa::kAvx2) return cornerAvx2(mesh, out, flags, begin, end);
+  if (use == FastIsa::kAvx512) return cornerAvx512(view, out, flags, begin, end);
+  if (use == FastIsa::kAvx2) return cornerAvx2(view, out, flags, begin, end);
 #else
   (void)use;
 #endif
-  return cornerPortable(mesh, out, flags, begin, end);
+  return cornerPortable(view, out, flags, begin, end);
 }
 
 // ---------------------------------------------------------------- per-vertex
@@ -278,9 +284,9 @@ GSB_ALWAYS_INLINE void triangleKernel(VertexStage& __restrict s, int n) {
 // acc[v] += record of each triangle at v, in triangle and corner order (the order of the
 // reference's sums). Scalar: the portable compilation, and the reference the vector
 // version is tested against (GCC does not vectorise this loop: 8 scalar adds and stores).
-GSB_SCALAR_LOOP void scatterTriangles(const Mesh& mesh, std::size_t t0, int n, const VertexStage& s, float* __restrict acc,
+// I: the block's indices (staging::blockIndices).
+GSB_SCALAR_LOOP void scatterTriangles(const std::uint32_t* I, int n, const VertexStage& s, float* __restrict acc,
                                       std::uint32_t* __restrict count) {
-  const std::uint32_t* I = mesh.indices.data() + 3 * t0;
   for (int i = 0; i < n; ++i) {
     for (int c = 0; c < 3; ++c) {
       const std::size_t k = I[3 * i + c];
@@ -294,9 +300,8 @@ GSB_SCALAR_LOOP void scatterTriangles(const Mesh& mesh, std::size_t t0, int n, c
 #if GSB_HAVE_AVX2_CLONE
 // The same sums with one 256-bit add per corner: each lane is the same IEEE float
 // addition in the same order, so the sums are bit-identical to scatterTriangles'.
-GSB_TARGET_AVX2 void scatterTrianglesAvx2(const Mesh& mesh, std::size_t t0, int n, const VertexStage& s, float* __restrict acc,
+GSB_TARGET_AVX2 void scatterTrianglesAvx2(const std::uint32_t* I, int n, const VertexStage& s, float* __restrict acc,
                                           std::uint32_t* __restrict count) {
-  const std::uint32_t* I = mesh.indices.data() + 3 * t0;
   for (int i = 0; i < n; ++i) {
     const __m256 r = _mm256_load_ps(s.recAos[i]);
     for (int c = 0; c < 3; ++c) {
@@ -316,13 +321,16 @@ struct SumStage {
   alignas(64) int ok[kBlock];
 };
 
-GSB_SCALAR_LOOP void stageSums(const float* acc, const float* N, std::size_t v0, int from, int n, SumStage& s) {
+// N: the view's normals, ns bytes apart.
+GSB_SCALAR_LOOP void stageSums(const float* acc, const unsigned char* N, std::size_t ns, std::size_t v0, int from, int n, SumStage& s) {
   for (int i = from; i < n; ++i) {
     const std::size_t v = v0 + std::size_t(i);
     for (int j = 0; j < 8; ++j) s.a[j][i] = acc[8 * v + std::size_t(j)];
-    s.nx[i] = N[3 * v];
-    s.ny[i] = N[3 * v + 1];
-    s.nz[i] = N[3 * v + 2];
+    float q[3];
+    std::memcpy(q, N + ns * v, sizeof q);
+    s.nx[i] = q[0];
+    s.ny[i] = q[1];
+    s.nz[i] = q[2];
   }
 }
 
@@ -331,7 +339,7 @@ GSB_SCALAR_LOOP void emitVertices(const SumStage& s, int from, int n, glm::vec4*
 }
 
 #if GSB_HAVE_AVX2_CLONE
-GSB_TARGET_AVX2 int stageSumsAvx2(const float* acc, const float* N, std::size_t v0, int n, SumStage& s) {
+GSB_TARGET_AVX2 int stageSumsAvx2(const float* acc, const unsigned char* N, std::size_t ns, std::size_t v0, int n, SumStage& s) {
   int i = 0;
   for (; i + 8 <= n; i += 8) {
     __m256 r[8];
@@ -339,7 +347,7 @@ GSB_TARGET_AVX2 int stageSumsAvx2(const float* acc, const float* N, std::size_t 
     staging::transpose8(r);
     for (int j = 0; j < 8; ++j) _mm256_store_ps(&s.a[j][i], r[j]);
     const float* np[8];
-    for (int j = 0; j < 8; ++j) np[j] = N + 3 * (v0 + std::size_t(i + j));
+    for (int j = 0; j < 8; ++j) np[j] = reinterpret_cast<const float*>(N + ns * (v0 + std::size_t(i + j)));
     staging::transpose3(np, &s.nx[i], &s.ny[i], &s.nz[i]);
   }
   return i;
@@ -403,20 +411,23 @@ GSB_ALWAYS_INLINE void vertexKernel(SumStage& __restrict s, const std::uint32_t*
 }
 
 template <bool kAvx2>
-GSB_ALWAYS_INLINE FastTangentStats vertexDriver(const Mesh& mesh, glm::vec4* out, float* acc, std::uint32_t* count,
+GSB_ALWAYS_INLINE FastTangentStats vertexDriver(const MeshView& view, glm::vec4* out, float* acc, std::uint32_t* count,
                                                 std::vector<std::uint32_t>& redo) {
   // acc and count arrive zero (fastVertexTangents sees to it) and are left zero: each
   // block of sums is cleared as soon as it has been read, while it is in the cache, which
   // costs less than clearing the whole workspace in a pass of its own.
-  const std::size_t tris = mesh.triangleCount(), verts = mesh.vertexCount();
+  const std::size_t tris = view.triangleCount(), verts = view.vertexCount;
   VertexStage s;
+  alignas(64) std::uint32_t scratch[3 * kBlock];  // the block's indices where the view's are not aligned 32-bit ones
+  const staging::ViewArrays arrays(view);
   for (std::size_t t0 = 0; t0 < tris; t0 += kBlock) {
     const int n = int(std::min<std::size_t>(kBlock, tris - t0));
+    const std::uint32_t* I = staging::blockIndices(view, t0, n, scratch);
     int from = 0, done = 0;
 #if GSB_HAVE_AVX2_CLONE
-    if constexpr (kAvx2) from = staging::gatherCornersAvx2<false>(mesh, t0, n, s);
+    if constexpr (kAvx2) from = staging::gatherViewCornersAvx2<false>(arrays, I, n, s);
 #endif
-    staging::gatherCorners<false>(mesh, t0, from, n, s);
+    staging::gatherViewCorners<false>(arrays, I, from, n, s);
     triangleKernel(s, n);
 #if GSB_HAVE_AVX2_CLONE
     if constexpr (kAvx2) done = recordsToAosAvx2(s, n);
@@ -424,21 +435,21 @@ GSB_ALWAYS_INLINE FastTangentStats vertexDriver(const Mesh& mesh, glm::vec4* out
     recordsToAos(s, done, n);
 #if GSB_HAVE_AVX2_CLONE
     if constexpr (kAvx2) {
-      scatterTrianglesAvx2(mesh, t0, n, s, acc, count);
+      scatterTrianglesAvx2(I, n, s, acc, count);
       continue;
     }
 #endif
-    scatterTriangles(mesh, t0, n, s, acc, count);
+    scatterTriangles(I, n, s, acc, count);
   }
   SumStage q;
-  const float* N = &mesh.normals[0].x;
+  const unsigned char* N = arrays.n;
   for (std::size_t v0 = 0; v0 < verts; v0 += kBlock) {
     const int n = int(std::min<std::size_t>(kBlock, verts - v0));
     int from = 0, done = 0;
 #if GSB_HAVE_AVX2_CLONE
-    if constexpr (kAvx2) from = stageSumsAvx2(acc, N, v0, n, q);
+    if constexpr (kAvx2) from = stageSumsAvx2(acc, N, arrays.ns, v0, n, q);
 #endif
-    stageSums(acc, N, v0, from, n, q);
+    stageSums(acc, N, arrays.ns, v0, from, n, q);
     vertexKernel(q, count + v0, n);
     std::memset(acc + 8 * v0, 0, sizeof(float) * 8 * std::size_t(n));
     std::memset(count + v0, 0, sizeof(std::uint32_t) * std::size_t(n));
@@ -455,26 +466,26 @@ GSB_ALWAYS_INLINE FastTangentStats vertexDriver(const Mesh& mesh, glm::vec4* out
   return st;
 }
 
-FastTangentStats vertexPortable(const Mesh& mesh, glm::vec4* out, float* acc, std::uint32_t* count, std::vector<std::uint32_t>& redo) {
-  return vertexDriver<false>(mesh, out, acc, count, redo);
+FastTangentStats vertexPortable(const MeshView& view, glm::vec4* out, float* acc, std::uint32_t* count, std::vector<std::uint32_t>& redo) {
+  return vertexDriver<false>(view, out, acc, count, redo);
 }
 #if GSB_HAVE_AVX2_CLONE
-GSB_TARGET_AVX2 FastTangentStats vertexAvx2(const Mesh& mesh, glm::vec4* out, float* acc, std::uint32_t* count,
+GSB_TARGET_AVX2 FastTangentStats vertexAvx2(const MeshView& view, glm::vec4* out, float* acc, std::uint32_t* count,
                                             std::vector<std::uint32_t>& redo) {
-  return vertexDriver<true>(mesh, out, acc, count, redo);
+  return vertexDriver<true>(view, out, acc, count, redo);
 }
-GSB_TARGET_AVX512 FastTangentStats vertexAvx512(const Mesh& mesh, glm::vec4* out, float* acc, std::uint32_t* count,
+GSB_TARGET_AVX512 FastTangentStats vertexAvx512(const MeshView& view, glm::vec4* out, float* acc, std::uint32_t* count,
                                                 std::vector<std::uint32_t>& redo) {
-  return vertexDriver<true>(mesh, out, acc, count, redo);
+  return vertexDriver<true>(view, out, acc, count, redo);
 }
 #endif
 
 // The reference's code (smoothVertexTangentsOf) for the vertices in `redo`: the same
 // double sums in the same triangle order and the same fallback chain, so bit-identical to
 // smoothVertexTangents.
-void vertexFallback(const Mesh& mesh, const std::vector<std::uint32_t>& redo, glm::vec4* out, std::uint32_t* slotOf) {
+void vertexFallback(const MeshView& view, const std::vector<std::uint32_t>& redo, glm::vec4* out, std::uint32_t* slotOf) {
   // slotOf: the count array, no longer needed, as the reference's scratch.
-  smoothVertexTangentsOf(mesh, redo, slotOf, out);
+  smoothVertexTangentsOf(view, redo, slotOf, out);
 }
 
 // Which compilation runs: the one asked for where the CPU has it, else the best one
@@ -505,44 +516,47 @@ const char* fastTangentIsa(FastIsa isa) {
 std::size_t fastCornerStagingBytes() { return sizeof(CornerStage); }
 std::size_t fastVertexStagingBytes() { return sizeof(VertexStage) + sizeof(SumStage); }
 
-FastTangentStats fastCornerTangents(const Mesh& mesh, std::span<glm::vec4> out, std::span<int> flags, FastIsa isa) {
-  if (mesh.indices.empty()) return {};
-  return cornerRange(mesh, out.data(), flags.empty() ? nullptr : flags.data(), resolveIsa(isa), 0, mesh.triangleCount());
+namespace {
+
+// The generators on a view whose preconditions hold (the Mesh overloads' and the checked
+// entry points' one implementation).
+FastTangentStats cornerAll(const MeshView& view, glm::vec4* out, int* flags, FastIsa isa) {
+  if (view.triangleCount() == 0) return {};
+  return cornerRange(view, out, flags, resolveIsa(isa), 0, view.triangleCount());
 }
 
-FastTangentStats fastCornerTangentsParallel(const Mesh& mesh, std::span<glm::vec4> out, std::span<int> flags, unsigned threads,
-                                            FastIsa isa) {
-  const std::size_t tris = mesh.triangleCount();
+FastTangentStats cornerParallel(const MeshView& view, glm::vec4* out, int* flags, unsigned threads, FastIsa isa) {
+  const std::size_t tris = view.triangleCount();
   if (tris == 0) return {};
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   // Contiguous ranges of whole blocks, at least 64 blocks each (fewer threads below that).
   const std::size_t blocks = (tris + kBlock - 1) / kBlock;
   const std::size_t parts = std::max<std::size_t>(1, std::min<std::size_t>(threads, blocks / 64));
-  int* f = flags.empty() ? nullptr : flags.data();
   const FastIsa use = resolveIsa(isa);
   std::vector<FastTangentStats> st(parts);
   std::vector<std::thread> pool;
+  pool.reserve(parts - 1);
   const auto range = [&](std::size_t k) {
     const std::size_t b = blocks * k / parts * kBlock, e = std::min(tris, blocks * (k + 1) / parts * kBlock);
-    st[k] = cornerRange(mesh, out.data(), f, use, b, e);
+    st[k] = cornerRange(view, out, flags, use, b, e);
   };
-  for (std::size_t k = 1; k < parts; ++k) pool.emplace_back(range, k);
+  std::size_t started = 1;
+  try {
+    for (; started < parts; ++started) pool.emplace_back(range, started);
+  } catch (const std::system_error&) {
+    // No thread to be had: the calling thread takes the ranges left over (a range's
+    // results do not depend on the thread that computes it).
+  }
   range(0);
+  for (std::size_t k = started; k < parts; ++k) range(k);
   for (std::thread& t : pool) t.join();
   FastTangentStats sum;
   for (const FastTangentStats& s : st) sum.fastCount += s.fastCount, sum.fallbackCount += s.fallbackCount;
   return sum;
 }
 
-std::vector<glm::vec4> fastCornerTangents(const Mesh& mesh, std::vector<int>* flags, FastIsa isa) {
-  std::vector<glm::vec4> out(mesh.indices.size());
-  if (flags) flags->assign(mesh.indices.size(), kFlagNone);
-  fastCornerTangents(mesh, out, flags ? std::span<int>(*flags) : std::span<int>(), isa);
-  return out;
-}
-
-FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, FastVertexWorkspace& work, FastIsa isa) {
-  const std::size_t verts = mesh.vertexCount();
+FastTangentStats vertexAll(const MeshView& view, glm::vec4* out, FastVertexWorkspace& work, FastIsa isa) {
+  const std::size_t verts = view.vertexCount;
   if (verts == 0) return {};
   // 16 floats of slack so that the 32-byte records can start on a 64-byte boundary (a
   // record split across two cache lines forwards stores to the next load slowly).
@@ -561,19 +575,41 @@ FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, 
   FastTangentStats st;
 #if GSB_HAVE_AVX2_CLONE
   const FastIsa use = resolveIsa(isa);
-  if (use == FastIsa::kAvx512) st = vertexAvx512(mesh, out.data(), acc, work.count.data(), redo);
-  else if (use == FastIsa::kAvx2) st = vertexAvx2(mesh, out.data(), acc, work.count.data(), redo);
+  if (use == FastIsa::kAvx512) st = vertexAvx512(view, out, acc, work.count.data(), redo);
+  else if (use == FastIsa::kAvx2) st = vertexAvx2(view, out, acc, work.count.data(), redo);
   else
 #else
   (void)isa;
 #endif
-    st = vertexPortable(mesh, out.data(), acc, work.count.data(), redo);
+    st = vertexPortable(view, out, acc, work.count.data(), redo);
   if (!redo.empty()) {
-    vertexFallback(mesh, redo, out.data(), work.count.data());
+    vertexFallback(view, redo, out, work.count.data());
     std::fill(work.count.begin(), work.count.end(), 0u);  // the fallback's scratch
   }
   work.zero = true;
   return st;
+}
+
+}  // namespace
+
+FastTangentStats fastCornerTangents(const Mesh& mesh, std::span<glm::vec4> out, std::span<int> flags, FastIsa isa) {
+  return cornerAll(viewOf(mesh), out.data(), flags.empty() ? nullptr : flags.data(), isa);
+}
+
+FastTangentStats fastCornerTangentsParallel(const Mesh& mesh, std::span<glm::vec4> out, std::span<int> flags, unsigned threads,
+                                            FastIsa isa) {
+  return cornerParallel(viewOf(mesh), out.data(), flags.empty() ? nullptr : flags.data(), threads, isa);
+}
+
+std::vector<glm::vec4> fastCornerTangents(const Mesh& mesh, std::vector<int>* flags, FastIsa isa) {
+  std::vector<glm::vec4> out(mesh.indices.size());
+  if (flags) flags->assign(mesh.indices.size(), kFlagNone);
+  fastCornerTangents(mesh, out, flags ? std::span<int>(*flags) : std::span<int>(), isa);
+  return out;
+}
+
+FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, FastVertexWorkspace& work, FastIsa isa) {
+  return vertexAll(viewOf(mesh), out.data(), work, isa);
 }
 
 std::vector<glm::vec4> fastVertexTangents(const Mesh& mesh, FastIsa isa) {
@@ -581,6 +617,27 @@ std::vector<glm::vec4> fastVertexTangents(const Mesh& mesh, FastIsa isa) {
   FastVertexWorkspace work;
   fastVertexTangents(mesh, out, work, isa);
   return out;
+}
+
+Result<FastTangentStats> fastCornerTangents(const MeshView& view, std::span<glm::vec4> out, std::span<int> flags, FastIsa isa) {
+  if (Status s = checkGeneratorArgs("fastCornerTangents", view, TangentsPer::kCorner, out.size(), flags.size()); !s) return s;
+  return cornerAll(view, out.data(), flags.empty() ? nullptr : flags.data(), isa);
+}
+
+Result<FastTangentStats> fastCornerTangentsParallel(const MeshView& view, std::span<glm::vec4> out, std::span<int> flags, unsigned threads,
+                                                    FastIsa isa) {
+  if (Status s = checkGeneratorArgs("fastCornerTangentsParallel", view, TangentsPer::kCorner, out.size(), flags.size()); !s) return s;
+  return cornerParallel(view, out.data(), flags.empty() ? nullptr : flags.data(), threads, isa);
+}
+
+Result<FastTangentStats> fastVertexTangents(const MeshView& view, std::span<glm::vec4> out, FastVertexWorkspace& work, FastIsa isa) {
+  if (Status s = checkGeneratorArgs("fastVertexTangents", view, TangentsPer::kVertex, out.size(), 0); !s) return s;
+  return vertexAll(view, out.data(), work, isa);
+}
+
+Result<FastTangentStats> fastVertexTangents(const MeshView& view, std::span<glm::vec4> out, FastIsa isa) {
+  FastVertexWorkspace work;
+  return fastVertexTangents(view, out, work, isa);
 }
 
 // ---------------------------------------------------------------- agreement budgets (double)

@@ -1,5 +1,6 @@
 #include <gsbump/core/mesh_view.h>
 
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -23,10 +24,11 @@ namespace {
 
 Status fail(const std::string& what) { return makeError(ErrorCode::kInvalidInput, "mesh view: " + what); }
 
-Status checkArray(const void* p, std::size_t stride, std::size_t element, const char* name, const char* type, std::size_t vertices) {
+Status checkArray(const void* p, std::size_t stride, std::size_t element, const char* name, const char* strideName, const char* type,
+                  std::size_t vertices) {
   if (p == nullptr && vertices > 0) return fail(std::string(name) + " is null");
   if (stride != 0 && stride < element)
-    return fail(std::string(name) + "Stride " + std::to_string(stride) + " is smaller than a " + type + " (" + std::to_string(element) +
+    return fail(std::string(strideName) + " " + std::to_string(stride) + " is smaller than a " + type + " (" + std::to_string(element) +
                 " bytes)");
   const std::size_t step = stride ? stride : element;
   if (vertices > 0 && vertices - 1 > (std::numeric_limits<std::size_t>::max() - element) / step)
@@ -35,12 +37,28 @@ Status checkArray(const void* p, std::size_t stride, std::size_t element, const 
   return Status::ok();
 }
 
+template <class I>
+std::uint32_t largestOf(const unsigned char* p, std::size_t count) {
+  I m = 0;
+  for (std::size_t c = 0; c < count; ++c) {
+    I i;
+    std::memcpy(&i, p + sizeof(I) * c, sizeof(I));
+    m = i > m ? i : m;
+  }
+  return m;
+}
+
+std::uint32_t largestIndex(const MeshView& view) {
+  const auto* p = static_cast<const unsigned char*>(view.indices);
+  return view.indexType == IndexType::kUint16 ? largestOf<std::uint16_t>(p, view.indexCount) : largestOf<std::uint32_t>(p, view.indexCount);
+}
+
 }  // namespace
 
 Status checkMeshView(const MeshView& view) {
-  if (Status s = checkArray(view.positions, view.positionStride, 12, "positions", "vec3", view.vertexCount); !s) return s;
-  if (Status s = checkArray(view.normals, view.normalStride, 12, "normals", "vec3", view.vertexCount); !s) return s;
-  if (Status s = checkArray(view.texcoords, view.texcoordStride, 8, "texcoords", "vec2", view.vertexCount); !s) return s;
+  if (Status s = checkArray(view.positions, view.positionStride, 12, "positions", "positionStride", "vec3", view.vertexCount); !s) return s;
+  if (Status s = checkArray(view.normals, view.normalStride, 12, "normals", "normalStride", "vec3", view.vertexCount); !s) return s;
+  if (Status s = checkArray(view.texcoords, view.texcoordStride, 8, "texcoords", "texcoordStride", "vec2", view.vertexCount); !s) return s;
   if (view.vertexCount > std::numeric_limits<std::uint32_t>::max())
     return fail("vertexCount " + std::to_string(view.vertexCount) + " exceeds 2^32 - 1 (indices are 32-bit)");
   if (view.indexType == IndexType::kNone) {
@@ -52,7 +70,9 @@ Status checkMeshView(const MeshView& view) {
   if (view.cornerCount() % 3 != 0)
     return fail(std::string(view.indexType == IndexType::kNone ? "vertexCount " : "indexCount ") + std::to_string(view.cornerCount()) +
                 " is not a multiple of 3 (triangles)");
-  if (view.indexType != IndexType::kNone)
+  // The largest index first (a loop the compiler vectorises), the first offender only
+  // where there is one.
+  if (view.indexType != IndexType::kNone && view.indexCount > 0 && largestIndex(view) >= view.vertexCount)
     for (std::size_t c = 0; c < view.indexCount; ++c)
       if (const std::uint32_t i = view.index(c); i >= view.vertexCount)
         return fail("index " + std::to_string(c) + " is " + std::to_string(i) + ", not below vertexCount " +

@@ -4,18 +4,41 @@
 #include <cstring>
 #include <numbers>
 
+#include "core/view_checks.h"
+
 namespace gsb {
 
-CornerD cornerOf(const Mesh& mesh, std::size_t tri, int c) {
-  const std::uint32_t v = mesh.indices[3 * tri + std::size_t(c)];
-  return {glm::dvec3(mesh.positions[v]), glm::normalize(glm::dvec3(mesh.normals[v])), glm::dvec2(mesh.texcoords[v])};
+CornerD cornerOf(const MeshView& view, std::size_t tri, int c) {
+  const std::uint32_t v = view.index(3 * tri + std::size_t(c));
+  return {glm::dvec3(view.position(v)), glm::normalize(glm::dvec3(view.normal(v))), glm::dvec2(view.texcoord(v))};
 }
+
+CornerD cornerOf(const Mesh& mesh, std::size_t tri, int c) { return cornerOf(viewOf(mesh), tri, c); }
 
 namespace {
 
-TriangleDerivatives<double> derivativesOf(const Mesh& mesh, std::size_t tri) {
-  const CornerD a = cornerOf(mesh, tri, 0), b = cornerOf(mesh, tri, 1), c = cornerOf(mesh, tri, 2);
+TriangleDerivatives<double> derivativesOf(const MeshView& view, std::size_t tri) {
+  const CornerD a = cornerOf(view, tri, 0), b = cornerOf(view, tri, 1), c = cornerOf(view, tri, 2);
   return lengyelTriangle<double>(a.p, b.p, c.p, a.uv, b.uv, c.uv);
+}
+
+// cornerTangents on a view whose preconditions hold; out has 3 * triangleCount() entries,
+// normals and flags (if not null) as many.
+void cornerTangentsOf(const MeshView& view, Formulation f, glm::vec4* out, glm::vec3* normals, int* flags) {
+  for (std::size_t tri = 0; tri < view.triangleCount(); ++tri) {
+    if (f == Formulation::kNaive) {
+      const TriangleDerivatives<double> d = derivativesOf(view, tri);
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t k = 3 * tri + std::size_t(c);
+        const glm::dvec3 n = cornerOf(view, tri, c).n;
+        out[k] = glm::vec4(lengyelTangent<double>(n, d.sdir, d.tdir));
+        if (normals) normals[k] = glm::vec3(n);
+        if (flags) flags[k] = kFlagNone;
+      }
+      continue;
+    }
+    robustTriangleCorners(view, tri, &out[3 * tri], normals ? &normals[3 * tri] : nullptr, flags ? &flags[3 * tri] : nullptr);
+  }
 }
 
 }  // namespace
@@ -34,28 +57,27 @@ std::vector<glm::vec4> cornerTangents(const Mesh& mesh, Formulation f, std::vect
   std::vector<glm::vec4> out(mesh.indices.size());
   if (normals) normals->assign(mesh.indices.size(), glm::vec3(0));
   if (flags) flags->assign(mesh.indices.size(), kFlagNone);
-  for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
-    if (f == Formulation::kNaive) {
-      const TriangleDerivatives<double> d = derivativesOf(mesh, tri);
-      for (int c = 0; c < 3; ++c) {
-        const glm::dvec3 n = cornerOf(mesh, tri, c).n;
-        out[3 * tri + std::size_t(c)] = glm::vec4(lengyelTangent<double>(n, d.sdir, d.tdir));
-        if (normals) (*normals)[3 * tri + std::size_t(c)] = glm::vec3(n);
-      }
-      continue;
-    }
-    robustTriangleCorners(mesh, tri, &out[3 * tri], normals ? &(*normals)[3 * tri] : nullptr, flags ? &(*flags)[3 * tri] : nullptr);
-  }
+  cornerTangentsOf(viewOf(mesh), f, out.data(), normals ? normals->data() : nullptr, flags ? flags->data() : nullptr);
   return out;
 }
 
+Status cornerTangents(const MeshView& view, std::span<glm::vec4> out, Formulation f, std::span<int> flags, std::span<glm::vec3> normals) {
+  if (Status s = checkGeneratorArgs("cornerTangents", view, TangentsPer::kCorner, out.size(), flags.size(), normals.size()); !s) return s;
+  cornerTangentsOf(view, f, out.data(), normals.empty() ? nullptr : normals.data(), flags.empty() ? nullptr : flags.data());
+  return Status::ok();
+}
+
 void robustTriangleCorners(const Mesh& mesh, std::size_t tri, glm::vec4* tangents, glm::vec3* normals, int* flags) {
-  const auto raw = [&](int c) { return mesh.indices[3 * tri + std::size_t(c)]; };
-  const RobustTriangle<double> rt = robustTriangle<double>(glm::dvec3(mesh.positions[raw(0)]), glm::dvec3(mesh.positions[raw(1)]),
-                                                           glm::dvec3(mesh.positions[raw(2)]), glm::dvec2(mesh.texcoords[raw(0)]),
-                                                           glm::dvec2(mesh.texcoords[raw(1)]), glm::dvec2(mesh.texcoords[raw(2)]));
+  robustTriangleCorners(viewOf(mesh), tri, tangents, normals, flags);
+}
+
+void robustTriangleCorners(const MeshView& view, std::size_t tri, glm::vec4* tangents, glm::vec3* normals, int* flags) {
+  const std::uint32_t raw[3] = {view.index(3 * tri), view.index(3 * tri + 1), view.index(3 * tri + 2)};
+  const RobustTriangle<double> rt = robustTriangle<double>(glm::dvec3(view.position(raw[0])), glm::dvec3(view.position(raw[1])),
+                                                           glm::dvec3(view.position(raw[2])), glm::dvec2(view.texcoord(raw[0])),
+                                                           glm::dvec2(view.texcoord(raw[1])), glm::dvec2(view.texcoord(raw[2])));
   for (int c = 0; c < 3; ++c) {
-    const RobustCorner<double> rc = robustTangent<double>(glm::dvec3(mesh.normals[raw(c)]), rt);
+    const RobustCorner<double> rc = robustTangent<double>(glm::dvec3(view.normal(raw[c])), rt);
     tangents[c] = glm::vec4(rc.tangent);
     if (normals) normals[c] = glm::vec3(rc.normal);
     if (flags) flags[c] = rc.flags;
@@ -81,7 +103,7 @@ double norm1(glm::dvec3 v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z
 
 // smoothVertexTangents for `count` selected vertices (header: the fallback chain).
 template <class Map>
-void smoothTangentsImpl(const Mesh& mesh, std::size_t count, const Map& map, glm::vec4* out, int* flags, glm::vec3* normals) {
+void smoothTangentsImpl(const MeshView& view, std::size_t count, const Map& map, glm::vec4* out, int* flags, glm::vec3* normals) {
   // Per vertex: the sums of dP/ds and dP/dt and of their 1-norms, one cache line.
   struct Sums {
     glm::dvec3 s{0.0};
@@ -90,14 +112,14 @@ void smoothTangentsImpl(const Mesh& mesh, std::size_t count, const Map& map, glm
     double lt = 0;
   };
   std::vector<Sums> acc(count);
-  for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
-    const std::uint32_t* k = &mesh.indices[3 * tri];
+  for (std::size_t tri = 0; tri < view.triangleCount(); ++tri) {
+    const std::uint32_t k[3] = {view.index(3 * tri), view.index(3 * tri + 1), view.index(3 * tri + 2)};
     const std::size_t slots[3] = {map.slot(k[0]), map.slot(k[1]), map.slot(k[2])};
     if (!slots[0] && !slots[1] && !slots[2]) continue;
-    const glm::dvec2 w0(mesh.texcoords[k[0]]), w1(mesh.texcoords[k[1]]), w2(mesh.texcoords[k[2]]);
+    const glm::dvec2 w0(view.texcoord(k[0])), w1(view.texcoord(k[1])), w2(view.texcoord(k[2]));
     if (uvDegenerate<double>(w0, w1, w2)) continue;
-    const TriangleDerivatives<double> d = lengyelTriangle<double>(glm::dvec3(mesh.positions[k[0]]), glm::dvec3(mesh.positions[k[1]]),
-                                                                  glm::dvec3(mesh.positions[k[2]]), w0, w1, w2);
+    const TriangleDerivatives<double> d = lengyelTriangle<double>(glm::dvec3(view.position(k[0])), glm::dvec3(view.position(k[1])),
+                                                                  glm::dvec3(view.position(k[2])), w0, w1, w2);
     const double ls = norm1(d.sdir), lt = norm1(d.tdir);
     for (std::size_t slot : slots) {
       if (!slot) continue;
@@ -120,7 +142,7 @@ void smoothTangentsImpl(const Mesh& mesh, std::size_t count, const Map& map, glm
   std::vector<std::size_t> redo;  // slots that need the fallback chain
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint32_t v = map.vertex(i);
-    const glm::vec3 nf = mesh.normals[v];
+    const glm::vec3 nf = view.normal(v);
     // safeNormalize's test (largest component at least FLT_MIN, finite), without its work.
     const float m = std::max({std::abs(nf.x), std::abs(nf.y), std::abs(nf.z)});
     const Sums& a = acc[i];
@@ -142,15 +164,15 @@ void smoothTangentsImpl(const Mesh& mesh, std::size_t count, const Map& map, glm
   for (std::size_t r = 0; r < redo.size(); ++r) redoOf[redo[r]] = r + 1;
   std::vector<glm::dvec3> face(redo.size(), glm::dvec3(0));
   std::vector<std::size_t> incident(redo.size(), 0), degenerate(redo.size(), 0);
-  for (std::size_t tri = 0; tri < mesh.triangleCount(); ++tri) {
-    const std::uint32_t* k = &mesh.indices[3 * tri];
+  for (std::size_t tri = 0; tri < view.triangleCount(); ++tri) {
+    const std::uint32_t k[3] = {view.index(3 * tri), view.index(3 * tri + 1), view.index(3 * tri + 2)};
     std::size_t rs[3];
     for (int j = 0; j < 3; ++j) {
       const std::size_t slot = map.slot(k[j]);
       rs[j] = slot ? redoOf[slot - 1] : 0;
     }
     if (!rs[0] && !rs[1] && !rs[2]) continue;
-    const CornerD a = cornerOf(mesh, tri, 0), b = cornerOf(mesh, tri, 1), c = cornerOf(mesh, tri, 2);
+    const CornerD a = cornerOf(view, tri, 0), b = cornerOf(view, tri, 1), c = cornerOf(view, tri, 2);
     const glm::dvec3 f = glm::cross(b.p - a.p, c.p - a.p);
     const bool deg = uvDegenerate<double>(a.uv, b.uv, c.uv);
     for (std::size_t r : rs) {
@@ -163,7 +185,7 @@ void smoothTangentsImpl(const Mesh& mesh, std::size_t count, const Map& map, glm
   for (std::size_t r = 0; r < redo.size(); ++r) {
     const std::size_t i = redo[r];
     const std::uint32_t v = map.vertex(i);
-    const glm::dvec3 nIn(mesh.normals[v]);
+    const glm::dvec3 nIn(view.normal(v));
     int f = kFlagNone;
     glm::dvec3 n;
     if (safeNormalize<double>(nIn, n)) {
@@ -204,16 +226,29 @@ std::vector<glm::vec4> smoothVertexTangents(const Mesh& mesh, std::vector<int>* 
   std::vector<glm::vec4> out(mesh.vertexCount());
   if (flags) flags->assign(mesh.vertexCount(), kFlagNone);
   if (normals) normals->assign(mesh.vertexCount(), glm::vec3(0));
-  smoothTangentsImpl(mesh, mesh.vertexCount(), AllVertices{}, out.data(), flags ? flags->data() : nullptr,
+  smoothTangentsImpl(viewOf(mesh), mesh.vertexCount(), AllVertices{}, out.data(), flags ? flags->data() : nullptr,
                      normals ? normals->data() : nullptr);
   return out;
 }
 
+Status smoothVertexTangents(const MeshView& view, std::span<glm::vec4> out, std::span<int> flags, std::span<glm::vec3> normals) {
+  if (Status s = checkGeneratorArgs("smoothVertexTangents", view, TangentsPer::kVertex, out.size(), flags.size(), normals.size()); !s)
+    return s;
+  smoothTangentsImpl(view, view.vertexCount, AllVertices{}, out.data(), flags.empty() ? nullptr : flags.data(),
+                     normals.empty() ? nullptr : normals.data());
+  return Status::ok();
+}
+
 void smoothVertexTangentsOf(const Mesh& mesh, const std::vector<std::uint32_t>& vertices, std::uint32_t* slotScratch, glm::vec4* out,
                             int* flags, glm::vec3* normals) {
-  std::memset(slotScratch, 0, sizeof(std::uint32_t) * mesh.vertexCount());
+  smoothVertexTangentsOf(viewOf(mesh), vertices, slotScratch, out, flags, normals);
+}
+
+void smoothVertexTangentsOf(const MeshView& view, const std::vector<std::uint32_t>& vertices, std::uint32_t* slotScratch, glm::vec4* out,
+                            int* flags, glm::vec3* normals) {
+  std::memset(slotScratch, 0, sizeof(std::uint32_t) * view.vertexCount);
   for (std::size_t i = 0; i < vertices.size(); ++i) slotScratch[vertices[i]] = std::uint32_t(i + 1);
-  smoothTangentsImpl(mesh, vertices.size(), ListedVertices{slotScratch, &vertices}, out, flags, normals);
+  smoothTangentsImpl(view, vertices.size(), ListedVertices{slotScratch, &vertices}, out, flags, normals);
 }
 
 double uvJacobianCondition(const Mesh& mesh, std::size_t tri) {

@@ -84,6 +84,8 @@
 #include <glm/glm.hpp>
 
 #include <gsbump/core/mesh.h>
+#include <gsbump/core/mesh_view.h>
+#include <gsbump/core/status.h>
 
 namespace gsb {
 
@@ -132,6 +134,48 @@ struct FastVertexWorkspace {
 // input it never does), xyz within fastVertexTangentBounds.
 FastTangentStats fastVertexTangents(const Mesh& mesh, std::span<glm::vec4> out, FastVertexWorkspace& work, FastIsa isa = FastIsa::kAuto);
 std::vector<glm::vec4> fastVertexTangents(const Mesh& mesh, FastIsa isa = FastIsa::kAuto);
+
+// ---------------------------------------------------------------- on the caller's arrays
+//
+// The same generators reading a MeshView (core/mesh_view.h: the caller's own vertex and
+// index arrays, any byte stride, 16- or 32-bit indices or none) and writing into the
+// caller's buffers. The Mesh overloads above are these on viewOf(mesh): one
+// implementation, so a view of the same floats gives the same bits (tangents, flags and
+// counts), whatever its strides and index type.
+//
+// Arguments (each checked at entry, before anything is written; every violation is
+// kInvalidInput with a message that starts with the function's name):
+//   view     checkMeshView's preconditions: positions, normals and texcoords non-null
+//            (when vertexCount > 0), each stride 0 or at least its element's size, the
+//            corner count a multiple of 3, every index below vertexCount. Message:
+//            "fastCornerTangents: mesh view: ..." with checkMeshView's own text;
+//   out      per corner exactly 3 * view.triangleCount() entries ("... out has N
+//            tangents, not 3 * triangleCount = M"); per vertex exactly view.vertexCount
+//            ("... not vertexCount = M"). Any alignment: the streaming stores for large
+//            outputs are used only where out is 16-byte aligned;
+//   flags    (per corner) empty, or as many entries as out ("... flags has N entries,
+//            not 0 or M (one per tangent)"): FrameFlag bits per corner;
+//   threads  (Parallel) 0: std::thread::hardware_concurrency(); 1: the calling thread
+//            only; more: at most that many, each a contiguous range of at least 64
+//            blocks of 128 triangles (so a mesh of 16,256 triangles or fewer runs on the
+//            calling thread alone). Results are bit-identical for every count. Where the
+//            system gives no more threads, the calling thread computes the ranges left;
+//   work     (per vertex) scratch reused between calls (FastVertexWorkspace above);
+//   isa      which compilation of the kernel runs (bit-identical results).
+// The index check reads every index once (about 3 per triangle), before the generator
+// reads them again. The view's arrays are only read; the outputs must not overlap them.
+// Threads: apart from the Parallel entry point everything runs on the calling thread; no
+// shared state (calls on different outputs and workspaces may run at once). Memory: the
+// fixed staging (fastCornerStagingBytes, on the stack); per vertex the workspace and a
+// list of the vertices that fall back (std::bad_alloc propagates).
+[[nodiscard]] Result<FastTangentStats> fastCornerTangents(const MeshView& view, std::span<glm::vec4> out, std::span<int> flags = {},
+                                                          FastIsa isa = FastIsa::kAuto);
+[[nodiscard]] Result<FastTangentStats> fastCornerTangentsParallel(const MeshView& view, std::span<glm::vec4> out, std::span<int> flags,
+                                                                  unsigned threads, FastIsa isa = FastIsa::kAuto);
+[[nodiscard]] Result<FastTangentStats> fastVertexTangents(const MeshView& view, std::span<glm::vec4> out, FastVertexWorkspace& work,
+                                                          FastIsa isa = FastIsa::kAuto);
+// The same with a workspace of its own (allocated for the call: 36 bytes per vertex).
+[[nodiscard]] Result<FastTangentStats> fastVertexTangents(const MeshView& view, std::span<glm::vec4> out, FastIsa isa = FastIsa::kAuto);
 
 // Bytes of fixed-size structure-of-arrays staging (on the stack, independent of the
 // mesh) each generator uses beyond its output; per-vertex adds its workspace.

@@ -36,13 +36,16 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include <gsbump/core/mesh.h>
+#include <gsbump/core/mesh_view.h>
 #include <gsbump/core/shared_defs.h>
+#include <gsbump/core/status.h>
 
 namespace gsb {
 
@@ -457,12 +460,14 @@ RobustKilgardCorner<T> robustKilgardFrame(Vec3<T> nIn, const RobustTriangle<T>& 
 
 // ------------------------------------------------------------ mesh-level helpers
 
-// Corner c (0..2) of triangle tri, in double.
+// Corner c (0..2) of triangle tri, in double (the normal made unit). The view's
+// preconditions are not checked here (tri < triangleCount()).
 struct CornerD {
   glm::dvec3 p, n;
   glm::dvec2 uv;
 };
 CornerD cornerOf(const Mesh& mesh, std::size_t tri, int c);
+CornerD cornerOf(const MeshView& view, std::size_t tri, int c);
 
 // The `cpu` path: per triangle corner (3 per triangle, in index order), Lengyel's
 // triangle frame orthonormalised against that corner's normal, computed in double and
@@ -476,6 +481,26 @@ std::vector<glm::vec4> cornerTangents(const Mesh& mesh, Formulation f = Formulat
 // calls the same function, so their uncertified triangles are the reference's by
 // construction.
 void robustTriangleCorners(const Mesh& mesh, std::size_t tri, glm::vec4* tangents, glm::vec3* normals, int* flags);
+// The same on a view (unchecked: tri < triangleCount() of a view checkMeshView accepts).
+void robustTriangleCorners(const MeshView& view, std::size_t tri, glm::vec4* tangents, glm::vec3* normals, int* flags);
+
+// cornerTangents on the caller's own arrays, into the caller's buffers: the same code,
+// so the same bits as cornerTangents(mesh, f, ...) on a Mesh holding the same floats.
+//   view     checkMeshView's preconditions (positions, normals and texcoords all read);
+//   out      exactly 3 * view.triangleCount() entries (corner c of triangle i at 3i + c);
+//   f        kRobust (flags per corner, fallbacks) or kNaive (Lengyel as published: NaN
+//            or Inf where det = 0 or N is parallel to dP/ds; flags all 0);
+//   flags    empty, or 3 * triangleCount() entries: FrameFlag bits per corner;
+//   normals  empty, or 3 * triangleCount() entries: the unit normal each corner's frame is
+//            built around (the face normal where the vertex normal was unusable).
+// Returns kInvalidInput, naming the first failed precondition, before writing anything:
+//   "cornerTangents: mesh view: ..." (checkMeshView's message), "cornerTangents: out has
+//   N tangents, not 3 * triangleCount = M", "cornerTangents: flags has N entries, not 0
+//   or M (one per tangent)", the same for normals.
+// Threads: single-threaded, no shared state; calls on different outputs may run at once.
+// Memory: none beyond the outputs.
+[[nodiscard]] Status cornerTangents(const MeshView& view, std::span<glm::vec4> out, Formulation f = Formulation::kRobust,
+                                    std::span<int> flags = {}, std::span<glm::vec3> normals = {});
 
 // The UV test of robustTriangle on its own (the same code, so the same decision):
 // texcoord deltas pre-scaled, degenerate when |det| <= kDegenerateEps (|s1 t2| + |s2 t1|)
@@ -509,11 +534,29 @@ bool uvDegenerate(Vec2<T> w0, Vec2<T> w1, Vec2<T> w2) {
 // the unit normal each vertex's frame is built around (the face normal where the vertex
 // normal was unusable), as cornerTangents does.
 std::vector<glm::vec4> smoothVertexTangents(const Mesh& mesh, std::vector<int>* flags = nullptr, std::vector<glm::vec3>* normals = nullptr);
+// smoothVertexTangents on the caller's own arrays, into the caller's buffers: the same
+// code, so the same bits as on a Mesh holding the same floats.
+//   view     checkMeshView's preconditions (positions, normals and texcoords all read);
+//   out      exactly view.vertexCount entries (one per vertex, a vertex no triangle uses
+//            gets the basis-from-normal frame);
+//   flags    empty, or vertexCount entries: FrameFlag bits per vertex;
+//   normals  empty, or vertexCount entries: the unit normal each frame is built around.
+// Returns kInvalidInput, naming the first failed precondition, before writing anything:
+//   "smoothVertexTangents: mesh view: ...", "smoothVertexTangents: out has N tangents,
+//   not vertexCount = M", "... flags has N entries, not 0 or M (one per tangent)", the same
+//   for normals.
+// Threads: single-threaded, no shared state. Memory: 64 bytes per vertex of scratch (a
+// std::vector; std::bad_alloc propagates).
+[[nodiscard]] Status smoothVertexTangents(const MeshView& view, std::span<glm::vec4> out, std::span<int> flags = {},
+                                          std::span<glm::vec3> normals = {});
 // The same for the listed vertices only (each at most once), written to out[v] and, if
 // not null, flags[v] and normals[v]: the same sums in the same triangle order, so the
 // results are bit-identical to smoothVertexTangents'. `slotScratch` has vertexCount()
 // entries of scratch memory. The fast generator's fallback (fast_tangents.h) calls it.
 void smoothVertexTangentsOf(const Mesh& mesh, const std::vector<std::uint32_t>& vertices, std::uint32_t* slotScratch, glm::vec4* out,
+                            int* flags = nullptr, glm::vec3* normals = nullptr);
+// The same on a view (unchecked: a view checkMeshView accepts, vertices below vertexCount).
+void smoothVertexTangentsOf(const MeshView& view, const std::vector<std::uint32_t>& vertices, std::uint32_t* slotScratch, glm::vec4* out,
                             int* flags = nullptr, glm::vec3* normals = nullptr);
 
 // 2-norm condition number of the UV Jacobian [[s1, s2], [t1, t2]] of a triangle

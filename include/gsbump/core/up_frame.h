@@ -29,9 +29,12 @@
 // and the two remaining cross products add kUpFrameOps: see verify/error_budget.h.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include <gsbump/core/mesh.h>
+#include <gsbump/core/mesh_view.h>
+#include <gsbump/core/status.h>
 #include <gsbump/core/tangent_frame.h>
 
 namespace gsb {
@@ -86,5 +89,21 @@ glm::dvec3 upTangentNaive(glm::dvec3 n);
 // double, rounded once to float. `normals` (if not null) receives the unit normal each
 // corner's frame is built around, `flags` the FrameFlag bits per corner.
 std::vector<glm::vec4> cornerUpTangents(const Mesh& mesh, std::vector<glm::vec3>* normals = nullptr, std::vector<int>* flags = nullptr);
+
+// cornerUpTangents on the caller's own arrays, into the caller's buffers: the same code,
+// so the same bits as on a Mesh holding the same floats. Note the order: out, flags,
+// normals (as the other MeshView generators), not the Mesh overload's normals, flags.
+//   view     checkMeshView's preconditions (positions, normals and texcoords all read:
+//            the texcoords for the handedness and the degenerate-UV test);
+//   out      exactly 3 * view.triangleCount() entries (corner c of triangle i at 3i + c);
+//   flags    empty, or 3 * triangleCount() entries: FrameFlag bits per corner;
+//   normals  empty, or 3 * triangleCount() entries: the unit normal of each corner's frame.
+// Returns kInvalidInput, naming the first failed precondition, before writing anything:
+//   "cornerUpTangents: mesh view: ...", "cornerUpTangents: out has N tangents, not 3 *
+//   triangleCount = M", "... flags has N entries, not 0 or M (one per tangent)", the same
+//   for normals.
+// Threads: single-threaded, no shared state. Memory: none beyond the outputs.
+[[nodiscard]] Status cornerUpTangents(const MeshView& view, std::span<glm::vec4> out, std::span<int> flags = {},
+                                      std::span<glm::vec3> normals = {});
 
 }  // namespace gsb
