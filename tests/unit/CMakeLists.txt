@@ -10,6 +10,7 @@ add_executable(gsbump_unit_tests
   stability_test.cpp
   displacement_test.cpp
   fast_tangents_test.cpp
+  mesh_view_test.cpp
   placement_test.cpp
   up_frame_test.cpp
   mikktspace_test.cpp
