@@ -7,7 +7,7 @@ foreach(f IN LISTS files)
   file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"(scene|verify|check|render|platform|app)/")
   file(STRINGS ${f} public REGEX "^[ \t]*#[ \t]*include[ \t]*\"(core|io)/")
   foreach(l IN LISTS public)
-    if(NOT l MATCHES "core/simd_staging.h|io/file_bytes.h")  # the two internal headers
+    if(NOT l MATCHES "core/(simd_staging|view_staging|view_checks)\\.h|io/file_bytes\\.h")  # the internal headers
       list(APPEND lines "${l}")
     endif()
   endforeach()
