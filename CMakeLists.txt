@@ -76,6 +76,7 @@ add_library(gsbump_core STATIC
   src/core/status.cpp
   src/core/mesh.cpp
   src/core/mesh_view.cpp
+  src/core/gsbump_c.cpp
   src/core/path.cpp
   src/core/up_frame.cpp
   src/core/mikktspace.cpp

@@ -45,3 +45,12 @@ add_test(NAME unit.shared_defs_up_to_date
                  ${GSBUMP_GENERATED_DIR})
 add_test(NAME unit.shared_defs_refuses_malformed_tables
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_shared_defs.py refuses ${PROJECT_SOURCE_DIR})
+
+# The C API (include/gsbump/gsbump_c.h) from a C11 program. gsbump_core is a static C++
+# library, so the program links with the C++ compiler driver (libstdc++, libm): CMake
+# would pick it from gsbump_core's CXX link language anyway; LINKER_LANGUAGE says so.
+add_executable(gsbump_c_api_test c_api_test.c)
+set_target_properties(gsbump_c_api_test PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
+target_compile_options(gsbump_c_api_test PRIVATE -Wpedantic)
+target_link_libraries(gsbump_c_api_test PRIVATE gsbump_core gsbump_warnings)
+add_test(NAME unit.c_api COMMAND gsbump_c_api_test)
