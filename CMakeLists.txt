@@ -269,6 +269,10 @@ install(DIRECTORY include/gsbump DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_M
 install(FILES ${GSBUMP_GENERATED_DIR}/gsbump/core/shared_defs.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsbump/core)
 install(TARGETS gsbump RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT gsbumpTargets NAMESPACE gsbump:: FILE gsbumpTargets.cmake DESTINATION ${GSBUMP_CMAKE_DIR})
+# The C++ runtime a C consumer's C driver leaves out (libstdc++ and libm with GCC): the
+# config adds it to gsbump::core where the consumer enables C but not CXX (C API).
+set(GSBUMP_CXX_RUNTIME_LIBS ${CMAKE_CXX_IMPLICIT_LINK_LIBRARIES})
+list(REMOVE_ITEM GSBUMP_CXX_RUNTIME_LIBS ${CMAKE_C_IMPLICIT_LINK_LIBRARIES})
 configure_package_config_file(cmake/gsbumpConfig.cmake.in ${PROJECT_BINARY_DIR}/gsbumpConfig.cmake
                               INSTALL_DESTINATION ${GSBUMP_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/gsbumpConfigVersion.cmake COMPATIBILITY SameMinorVersion)

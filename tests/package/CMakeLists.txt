@@ -2,12 +2,14 @@
 # (package_test.cmake):
 #   package.install_consumer  `cmake --install` of this build tree into a temporary prefix,
 #       then consumer/ configured with find_package(gsbump CONFIG) against it, built and
-#       run (cornerTangents on a quad through <gsbump/gsbump.h>; gsbump::io linked too)
+#       run (cornerTangents on a quad through <gsbump/gsbump.h>; gsbump::io linked too),
+#       and consumer_c/, a C-only project, likewise (the C API, <gsbump/gsbump_c.h>)
 #   package.headless          gsbump configured with tests, benchmarks and the demo off in
 #       a temporary build dir, proving GoogleTest, Google Benchmark, GLFW and xvfb are not
 #       looked for, and gsbump_core built there
 set(GSBUMP_PACKAGE_ARGS
   -DMODE_BUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR} -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  -DCONSUMER_C=${CMAKE_CURRENT_SOURCE_DIR}/consumer_c
   -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DCXX=${CMAKE_CXX_COMPILER} -DC=${CMAKE_C_COMPILER}
   -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DSANITIZE=$<IF:$<OR:$<BOOL:${GSBUMP_SANITIZE}>,$<BOOL:${GSBUMP_FUZZ}>>,ON,OFF>)
 foreach(mode install_consumer headless)

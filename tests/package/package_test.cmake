@@ -1,5 +1,5 @@
 # cmake -DMODE=install_consumer|headless -DMODE_BUILD=<this build> -DSOURCE=<gsbump source>
-#       -DCONSUMER=<consumer dir> -DWORK=<scratch dir> -DCXX=.. -DC=.. -DBUILD_TYPE=.. -DSANITIZE=ON|OFF
+#       -DCONSUMER=<consumer dir> -DCONSUMER_C=<C consumer dir> -DWORK=<scratch dir> -DCXX=.. -DC=.. -DBUILD_TYPE=.. -DSANITIZE=ON|OFF
 #       -P package_test.cmake
 # Every step runs a fresh cmake in its own directory under WORK; any failure is fatal.
 cmake_minimum_required(VERSION 3.25)
@@ -18,9 +18,10 @@ set(compilers -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_C_COMPILER=${C} -DCMAKE_BUILD_
 if(MODE STREQUAL "install_consumer")
   set(prefix ${WORK}/install)
   set(cbuild ${WORK}/consumer-build)
-  file(REMOVE_RECURSE ${prefix} ${cbuild})
+  set(ccbuild ${WORK}/consumer-c-build)
+  file(REMOVE_RECURSE ${prefix} ${cbuild} ${ccbuild})
   step("cmake --install ${MODE_BUILD}" ${CMAKE_COMMAND} --install ${MODE_BUILD} --prefix ${prefix})
-  foreach(f include/gsbump/gsbump.h include/gsbump/core/mesh.h include/gsbump/io/asset.h bin/gsbump)
+  foreach(f include/gsbump/gsbump.h include/gsbump/gsbump_c.h include/gsbump/core/mesh.h include/gsbump/io/asset.h bin/gsbump)
     if(NOT EXISTS ${prefix}/${f})
       message(FATAL_ERROR "not installed: ${prefix}/${f}")
     endif()
@@ -46,6 +47,15 @@ if(MODE STREQUAL "install_consumer")
   message(STATUS "${step_output}")
   if(NOT step_output MATCHES "tangent 1 0 0 1")
     message(FATAL_ERROR "the consumer printed no tangent (1, 0, 0, +1):\n${step_output}")
+  endif()
+  # The C API from a project that enables C only: gsbump's config adds the C++ runtime that
+  # the C driver leaves out.
+  step("configure the C consumer" ${CMAKE_COMMAND} -S ${CONSUMER_C} -B ${ccbuild} ${compilers} -DCMAKE_PREFIX_PATH=${prefix} ${extra})
+  step("build the C consumer" ${CMAKE_COMMAND} --build ${ccbuild})
+  step("run the C consumer" ${ccbuild}/gsbump_consumer_c)
+  message(STATUS "${step_output}")
+  if(NOT step_output MATCHES "c tangent 1 0 0 1" OR NOT step_output MATCHES "refused: invalid-input: gsb_corner_tangents: tangent_count is 5")
+    message(FATAL_ERROR "the C consumer printed no tangent (1, 0, 0, +1) or no refusal:\n${step_output}")
   endif()
 elseif(MODE STREQUAL "headless")
   set(hbuild ${WORK}/headless-build)
