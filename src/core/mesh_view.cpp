@@ -37,20 +37,25 @@ Status checkArray(const void* p, std::size_t stride, std::size_t element, const 
   return Status::ok();
 }
 
+// Whether any of `count` indices of type I at p is at least `limit`: branch-free, so that
+// the compiler vectorises it (SSE2 has no unsigned max, but an unsigned compare it can
+// build).
 template <class I>
-std::uint32_t largestOf(const unsigned char* p, std::size_t count) {
-  I m = 0;
+bool anyAtLeast(const unsigned char* p, std::size_t count, std::uint32_t limit) {
+  std::uint32_t bad = 0;
   for (std::size_t c = 0; c < count; ++c) {
     I i;
     std::memcpy(&i, p + sizeof(I) * c, sizeof(I));
-    m = i > m ? i : m;
+    bad |= std::uint32_t(std::uint32_t(i) >= limit);
   }
-  return m;
+  return bad != 0;
 }
 
-std::uint32_t largestIndex(const MeshView& view) {
+bool anyIndexOutOfRange(const MeshView& view) {
   const auto* p = static_cast<const unsigned char*>(view.indices);
-  return view.indexType == IndexType::kUint16 ? largestOf<std::uint16_t>(p, view.indexCount) : largestOf<std::uint32_t>(p, view.indexCount);
+  const auto limit = std::uint32_t(view.vertexCount);  // below 2^32 (checked before)
+  return view.indexType == IndexType::kUint16 ? anyAtLeast<std::uint16_t>(p, view.indexCount, limit)
+                                              : anyAtLeast<std::uint32_t>(p, view.indexCount, limit);
 }
 
 }  // namespace
@@ -70,9 +75,9 @@ Status checkMeshView(const MeshView& view) {
   if (view.cornerCount() % 3 != 0)
     return fail(std::string(view.indexType == IndexType::kNone ? "vertexCount " : "indexCount ") + std::to_string(view.cornerCount()) +
                 " is not a multiple of 3 (triangles)");
-  // The largest index first (a loop the compiler vectorises), the first offender only
-  // where there is one.
-  if (view.indexType != IndexType::kNone && view.indexCount > 0 && largestIndex(view) >= view.vertexCount)
+  // Whether any index is out of range first (a loop the compiler vectorises), the first
+  // offender only where there is one.
+  if (view.indexType != IndexType::kNone && view.indexCount > 0 && anyIndexOutOfRange(view))
     for (std::size_t c = 0; c < view.indexCount; ++c)
       if (const std::uint32_t i = view.index(c); i >= view.vertexCount)
         return fail("index " + std::to_string(c) + " is " + std::to_string(i) + ", not below vertexCount " +

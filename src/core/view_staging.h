@@ -122,17 +122,20 @@ GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void gatherView2(const unsigned char* base, st
 template <bool kNormals, bool kPacked, class Stage>
 GSB_TARGET_AVX2 int gatherViewCornersAvx2(const ViewArrays& a, const std::uint32_t* I, int n, Stage& s) {
   constexpr std::size_t kP = kPacked ? 12 : 0, kN = kPacked ? 12 : 0, kW = kPacked ? 8 : 0;
+  // Locals, so that the pointers and strides stay in registers across the asm statements.
+  const unsigned char *P = a.p, *N = a.n, *W = a.w;
+  const std::size_t ps = a.ps, ns = a.ns, ws = a.ws;
   int i = 0;
   for (; i + 8 <= n; i += 8) {
     for (int c = 0; c < 3; ++c) {
       const std::uint32_t* idx = I + 3 * i + c;
-      gatherView3<kP>(a.p, a.ps, idx, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
+      gatherView3<kP>(P, ps, idx, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
       if constexpr (kNormals) {
         asm volatile("" ::: "memory");
-        gatherView3<kN>(a.n, a.ns, idx, &s.nx[c][i], &s.ny[c][i], &s.nz[c][i]);
+        gatherView3<kN>(N, ns, idx, &s.nx[c][i], &s.ny[c][i], &s.nz[c][i]);
       }
       asm volatile("" ::: "memory");
-      gatherView2<kW>(a.w, a.ws, idx, &s.u[c][i], &s.v[c][i]);
+      gatherView2<kW>(W, ws, idx, &s.u[c][i], &s.v[c][i]);
     }
   }
   return i;
