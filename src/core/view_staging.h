@@ -141,9 +141,38 @@ GSB_TARGET_AVX2 int gatherViewCornersAvx2(const ViewArrays& a, const std::uint32
   return i;
 }
 
+// One interleaved buffer (the three strides equal): each vertex's address computed once
+// per corner, the normals and texcoords at their fixed distance from the position.
+template <bool kNormals, class Stage>
+GSB_TARGET_AVX2 int gatherInterleavedCornersAvx2(const ViewArrays& a, const std::uint32_t* I, int n, Stage& s) {
+  const std::uintptr_t P = reinterpret_cast<std::uintptr_t>(a.p);
+  const std::uintptr_t dn = reinterpret_cast<std::uintptr_t>(a.n) - P, dw = reinterpret_cast<std::uintptr_t>(a.w) - P;
+  const std::size_t stride = a.ps;
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    for (int c = 0; c < 3; ++c) {
+      const std::uint32_t* idx = I + 3 * i + c;
+      std::uintptr_t row[8];
+      for (int j = 0; j < 8; ++j) row[j] = P + stride * std::size_t(idx[3 * j]);
+      const float* p[8];
+      for (int j = 0; j < 8; ++j) p[j] = reinterpret_cast<const float*>(row[j]);
+      transpose3(p, &s.px[c][i], &s.py[c][i], &s.pz[c][i]);
+      if constexpr (kNormals) {
+        for (int j = 0; j < 8; ++j) p[j] = reinterpret_cast<const float*>(row[j] + dn);
+        transpose3(p, &s.nx[c][i], &s.ny[c][i], &s.nz[c][i]);
+      }
+      for (int j = 0; j < 8; ++j) p[j] = reinterpret_cast<const float*>(row[j] + dw);
+      transpose2(p, &s.u[c][i], &s.v[c][i]);
+    }
+  }
+  return i;
+}
+
 template <bool kNormals, class Stage>
 GSB_TARGET_AVX2 int gatherViewCornersAvx2(const ViewArrays& a, const std::uint32_t* I, int n, Stage& s) {
-  return a.packed ? gatherViewCornersAvx2<kNormals, true>(a, I, n, s) : gatherViewCornersAvx2<kNormals, false>(a, I, n, s);
+  if (a.packed) return gatherViewCornersAvx2<kNormals, true>(a, I, n, s);
+  if (a.ps == a.ns && a.ps == a.ws) return gatherInterleavedCornersAvx2<kNormals>(a, I, n, s);
+  return gatherViewCornersAvx2<kNormals, false>(a, I, n, s);
 }
 #endif
 
