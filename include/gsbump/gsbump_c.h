@@ -12,9 +12,9 @@
  * as well as C (project(app LANGUAGES C CXX)): the imported target says that it needs
  * the C++ linker. docs/library.md, "Using gsbump from C", has an example.
  *
- * Each generator is the C++ function named in its comment (the headers in include/gsbump/core/, the
- * manual of the method), on a gsb_mesh_view: the same code, so the same bits as the C++
- * function on a gsb::Mesh holding the same floats.
+ * Each generator is the C++ function named in its comment (the headers in
+ * include/gsbump/core/ are the manual of each method), on a gsb_mesh_view: the same code,
+ * so the same bits as the C++ function on a gsb::Mesh holding the same floats.
  *
  * Layout of a mesh (gsb_mesh_view, the C mirror of gsb::MeshView, core/mesh_view.h):
  *   - positions and normals: 3 floats per vertex, texcoords: 2 floats per vertex; vertex v

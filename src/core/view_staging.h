@@ -6,9 +6,11 @@
 // Per block of triangles the generator takes the block's indices as 32-bit values
 // (blockIndices: the view's own array where it is 32-bit and 4-byte aligned, as a Mesh's
 // is, else converted into a scratch array) and the attribute arrays as byte pointers and
-// strides (ViewArrays). The gathers come in two compilations: kPacked, for the strides a
-// Mesh has (12, 12, 8 bytes: the address arithmetic of the Mesh gathers, shifts and adds),
-// and any stride (one multiply per vertex and array).
+// strides (ViewArrays). The vector gathers come in three forms: kPacked, for the strides
+// a Mesh has (12, 12, 8 bytes: the address arithmetic of the Mesh gathers, shifts and
+// adds); one interleaved buffer (three equal strides: one address per vertex, the other
+// attributes at fixed distances from it); and any strides (one multiply per vertex and
+// array).
 #pragma once
 
 #include <cstddef>
