@@ -4,6 +4,8 @@
 //   target_link_libraries(app PRIVATE gsbump::core)
 //   #include <gsbump/gsbump.h>
 //
+// C programs include <gsbump/gsbump_c.h> instead (the C API, C11; docs/library.md).
+//
 // Every public header lives in include/gsbump/ (core/ for gsbump::core, io/ for
 // gsbump::io) and is reached as <gsbump/...>, in the source tree as installed; the
 // oracles that verify the library (error budgets, reference shading, the frame check, the

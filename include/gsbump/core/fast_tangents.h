@@ -178,7 +178,9 @@ std::vector<glm::vec4> fastVertexTangents(const Mesh& mesh, FastIsa isa = FastIs
 [[nodiscard]] Result<FastTangentStats> fastVertexTangents(const MeshView& view, std::span<glm::vec4> out, FastIsa isa = FastIsa::kAuto);
 
 // Bytes of fixed-size structure-of-arrays staging (on the stack, independent of the
-// mesh) each generator uses beyond its output; per-vertex adds its workspace.
+// mesh) each generator uses beyond its output; per-vertex adds its workspace. Not
+// counted: the 1.5 KB (3 * 128 32-bit indices) on the stack into which a block's indices
+// are converted where a view's are 16-bit, absent or not 4-byte aligned.
 std::size_t fastCornerStagingBytes();
 std::size_t fastVertexStagingBytes();
 

@@ -1,5 +1,7 @@
 # A C program that uses an installed gsbump through its C API (<gsbump/gsbump_c.h>):
 # tests/package/package_test.cmake configures it with -DCMAKE_PREFIX_PATH=<install prefix>.
+# C only on purpose: gsbump's config adds the C++ runtime that the static gsbump_core needs
+# and the C driver leaves out (with CXX enabled too, CMake links with the C++ driver).
 cmake_minimum_required(VERSION 3.25)
 project(gsbump_consumer_c LANGUAGES C)
 
