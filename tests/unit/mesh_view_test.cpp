@@ -229,6 +229,29 @@ TEST(MeshView, UnalignedArraysGiveTheMeshBits) {
   expectSameAsMesh(s, m, "separate packed arrays at offset 1");
 }
 
+TEST(MeshView, ArraysOfDifferentStridesGiveTheMeshBits) {
+  // Positions as vec4s (16 bytes), normals 24 bytes apart, texcoords packed (stride 0):
+  // the gathers for any strides.
+  const Mesh m = awkwardMesh();
+  const std::size_t n = m.vertexCount();
+  std::vector<float> p4(4 * n, 9.0f), n6(6 * n, 9.0f);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::memcpy(&p4[4 * v], &m.positions[v], 12);
+    std::memcpy(&n6[6 * v], &m.normals[v], 12);
+  }
+  MeshView v;
+  v.positions = p4.data();
+  v.positionStride = 16;
+  v.normals = n6.data();
+  v.normalStride = 24;
+  v.texcoords = m.texcoords.data();
+  v.vertexCount = n;
+  v.indices = m.indices.data();
+  v.indexType = IndexType::kUint32;
+  v.indexCount = m.indices.size();
+  expectSameAsMesh(v, m, "strides 16, 24, 0");
+}
+
 TEST(MeshView, ViewOfAMeshGivesTheMeshBits) {
   const Mesh m = awkwardMesh();
   expectSameAsMesh(viewOf(m), m, "viewOf(mesh)");
