@@ -159,6 +159,17 @@ gsb_status gsb_vertex_tangents(const gsb_mesh_view* mesh, float* out_tangents, s
 gsb_status gsb_corner_up_tangents(const gsb_mesh_view* mesh, float* out_tangents, size_t tangent_count, int32_t* out_flags,
                                   size_t flag_count);
 
+/* MikkTSpace tangents per corner, as the reference implementation computes them
+ * (gsb::mikkTangents, core/mikktspace.h; the `mikktspace` method): vertices welded by their
+ * position, normal and texcoord, angle-weighted per orientation group. out_flags: per corner
+ * 0, 1 (a degenerate triangle's corner took a neighbour's frame) or 2 (no direction: the
+ * default tangent), or null. tangent_count: the corner count. threads: 0 =
+ * std::thread::hardware_concurrency(), 1 = the calling thread only; the results are
+ * bit-identical for every value. Memory: about 115 bytes per triangle of scratch, allocated
+ * for the call. */
+gsb_status gsb_mikk_tangents(const gsb_mesh_view* mesh, float* out_tangents, size_t tangent_count, uint8_t* out_flags, size_t flag_count,
+                             unsigned threads);
+
 #ifdef __cplusplus
 }
 #endif

@@ -5,6 +5,8 @@
 // included) never allocates.
 #include <gsbump/gsbump_c.h>
 
+#include <gsbump/core/mikktspace.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -172,7 +174,7 @@ enum class Per { kCorner, kVertex };
 
 // out_tangents and tangent_count, out_flags and flag_count (withFlags false: the function
 // has no flags output). tangent_count is the corner count (per corner) or vertex_count.
-gsb_status checkOutputs(const char* fn, const gsb::MeshView& v, Per per, const float* out, std::size_t count, const std::int32_t* flags,
+gsb_status checkOutputs(const char* fn, const gsb::MeshView& v, Per per, const float* out, std::size_t count, const void* flags,
                         std::size_t flagCount) {
   const std::size_t want = per == Per::kCorner ? v.cornerCount() : v.vertexCount;
   char what[256];
@@ -201,7 +203,7 @@ std::span<int> flagsOf(std::int32_t* flags, std::size_t count) { return {reinter
 
 // The checks every generator shares, then `run(view)` (a gsb::Status) guarded.
 template <class F>
-gsb_status generate(const char* fn, const gsb_mesh_view* mesh, Per per, const float* out, std::size_t count, const std::int32_t* flags,
+gsb_status generate(const char* fn, const gsb_mesh_view* mesh, Per per, const float* out, std::size_t count, const void* flags,
                     std::size_t flagCount, F&& run) noexcept {
   gsb::MeshView v;
   if (gsb_status s = viewOf(fn, mesh, v); s != GSB_OK) return s;
@@ -286,6 +288,15 @@ gsb_status gsb_corner_up_tangents(const gsb_mesh_view* mesh, float* out_tangents
                   [&](const gsb::MeshView& v) {
                     return gsb::cornerUpTangents(v, tangentsOf(out_tangents, tangent_count), flagsOf(out_flags, flag_count));
                   });
+}
+
+gsb_status gsb_mikk_tangents(const gsb_mesh_view* mesh, float* out_tangents, size_t tangent_count, uint8_t* out_flags, size_t flag_count,
+                             unsigned threads) {
+  return generate("gsb_mikk_tangents", mesh, Per::kCorner, out_tangents, tangent_count, out_flags, flag_count, [&](const gsb::MeshView& v) {
+    gsb::MikkWorkspace work;
+    return statusOfResult(
+        gsb::mikkTangents(v, tangentsOf(out_tangents, tangent_count), work, {out_flags, out_flags ? flag_count : 0}, {}, {}, threads));
+  });
 }
 
 }  // extern "C"

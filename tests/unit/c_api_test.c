@@ -105,6 +105,16 @@ static void everyGenerator(const char* layout, const gsb_mesh_view* view, size_t
   memset(flags, 0xff, sizeof flags);
   expectOk("gsb_corner_up_tangents", gsb_corner_up_tangents(view, corner, 6, flags, 6));
   expectAll("gsb_corner_up_tangents", corner, 6, 0, 1, 0, 1, flags, 0);
+
+  for (threads = 0; threads < 3; ++threads) {
+    uint8_t mikkFlags[6];
+    int c;
+    memset(corner, 0, sizeof corner);
+    memset(mikkFlags, 0xff, sizeof mikkFlags);
+    expectOk("gsb_mikk_tangents", gsb_mikk_tangents(view, corner, 6, mikkFlags, 6, threadCounts[threads]));
+    expectAll("gsb_mikk_tangents", corner, 6, 1, 0, 0, 1, NULL, 0);
+    for (c = 0; c < 6; ++c) CHECK(mikkFlags[c] == 0, "gsb_mikk_tangents: corner %d flags %d, not 0", c, mikkFlags[c]);
+  }
 }
 
 int main(void) {
