@@ -196,6 +196,11 @@ add_library(gsbump_gl STATIC
   src/render/compute_setup.cpp
   src/render/filled_buffer.cpp
   src/render/gl_debug.cpp
+  src/render/mesh_upload.cpp
+  src/render/scene_textures.cpp
+  src/render/draw_uniforms.cpp
+  src/render/compute_pass.cpp
+  src/render/frame_capture.cpp
   src/render/renderer.cpp
   src/render/debug_views.cpp
 )

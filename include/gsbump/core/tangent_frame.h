@@ -293,7 +293,7 @@ bool safeNormalize(Vec3<T> v, Vec3<T>& out) {
 // the tangent (w = +1). The shading uses the normal alone (no normal map), so any unit
 // tangent perpendicular to it serves; a fixed rule keeps every path's pixels the same
 // and lets the CPU reference interpolate the same tangent-space vectors. The renderer
-// uploads it in float (render/renderer.cpp flatMesh); referenceCorners evaluates it in
+// uploads it in float (render/mesh_upload.cpp flatMesh); referenceCorners evaluates it in
 // double.
 template <class T>
 struct FlatCorner {
