@@ -246,6 +246,7 @@ add_library(gsbump_app STATIC
   src/app/report_json.cpp
   src/app/session.cpp
   src/app/text.cpp
+  src/app/view_options.cpp
   src/app/demo.cpp
   src/app/study.cpp
 )

@@ -14,12 +14,12 @@
 #include <unistd.h>
 
 #include <gsbump/io/errors.h>
-#include "app/demo.h"
 #include "app/png_io.h"
 #include "app/report_json.h"
 #include "app/scene_options.h"
 #include "app/session.h"
 #include "app/text.h"
+#include "app/view_options.h"
 #include "check/bench.h"
 #include "check/bench_displacement.h"
 #include "check/stability.h"

@@ -1,5 +1,5 @@
-// gsbump app: the interactive demo (`gsbump demo`) and the view options it shares with
-// `gsbump render`.
+// gsbump app: the interactive demo (`gsbump demo`); the view options it shares with
+// `gsbump render` are app/view_options.h.
 //
 // The demo renders every frame with the same Renderer as `gsbump render` into its
 // RGBA32F target, so its screenshot is the headless render of the same view; the
@@ -21,33 +21,13 @@
 #include <gsbump/core/path.h>
 #include <gsbump/core/status.h>
 #include "app/args.h"
+#include "app/view_options.h"
 #include "scene/scene.h"
 
 namespace gsb {
 
 class Renderer;
 class DebugViews;
-
-// ------------------------------------------------------------------ view options (render and demo)
-
-// A camera on a sphere around the scene camera's target. Yaw turns about the camera's
-// up vector from the scene camera's own direction (yaw 0), pitch is the elevation above
-// the plane normal to up, in degrees; distance in scene units.
-struct Orbit {
-  float yawDeg = 0, pitchDeg = 0, distance = 1;
-};
-constexpr float kMaxPitchDeg = 89.0f;
-
-Orbit defaultOrbit(const Camera& base);  // the scene camera itself: yaw 0, its elevation and distance
-Camera orbitCamera(const Camera& base, const Orbit& orbit);
-
-// --orbit YAW,PITCH,DIST and --light X,Y,Z (world position of the scene's first light).
-struct ViewOptions {
-  std::optional<Orbit> orbit;
-  std::optional<glm::vec3> light;
-};
-Result<ViewOptions> viewOptionsOf(const Args& args);  // kUsage naming the option on bad values
-void applyView(Scene& scene, const ViewOptions& view);
 
 // ------------------------------------------------------------------ demo state and controls
 
