@@ -941,6 +941,26 @@ struct Loader {
       a.warnings.push_back(file + ": " + plural(tally.noTexcoords, "primitive lacks", "primitives lack") +
                            " the texture coordinates its material maps with (no-texcoords: " + tally.firstNoTexcoords +
                            "); drawn without bump mapping");
+    // What moves a mesh, read by nothing here yet: said once each, never dropped in silence.
+    const auto quoted = [](const std::string& name, std::size_t i) { return name.empty() ? std::to_string(i) : "'" + name + "'"; };
+    if (!model.skins.empty())
+      a.warnings.push_back(file + ": " + plural(int(model.skins.size()), "skin is", "skins are") + " not applied (unsupported: skin " +
+                           quoted(model.skins[0].name, 0) + ", " + plural(int(model.skins[0].joints.size()), "joint", "joints") +
+                           "); skinned meshes are drawn unskinned, as their vertices are stored");
+    int morphed = 0;
+    std::string firstMorphed;
+    for (std::size_t mi = 0; mi < model.meshes.size(); ++mi)
+      for (std::size_t pi = 0; pi < model.meshes[mi].primitives.size(); ++pi)
+        if (const std::size_t n = model.meshes[mi].primitives[pi].targets.size(); n && morphed++ == 0)
+          firstMorphed = "mesh " + quoted(model.meshes[mi].name, mi) + " primitive " + std::to_string(pi) + ", " + std::to_string(n) +
+                         (n == 1 ? " target" : " targets");
+    if (morphed)
+      a.warnings.push_back(file + ": " + plural(morphed, "primitive's", "primitives'") +
+                           " morph targets not applied (unsupported: " + firstMorphed + "); drawn with the base shape, weights ignored");
+    if (!model.animations.empty())
+      a.warnings.push_back(file + ": " + plural(int(model.animations.size()), "animation is", "animations are") +
+                           " not played (unsupported: animation " + quoted(model.animations[0].name, 0) + ", " +
+                           plural(int(model.animations[0].channels.size()), "channel", "channels") + "); drawn at rest");
     if (Status st = validateAsset(a); !st) return st;
     return a;
   }

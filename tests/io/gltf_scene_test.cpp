@@ -447,3 +447,43 @@ TEST(GltfNormals, ZeroNormalsFromTheFileAreRepaired) {
 
 }  // namespace
 }  // namespace gsb::io
+
+namespace gsb::io {
+namespace {
+
+// Skins, morph targets and animations are read by nothing yet: each is said in one line, whose
+// kind makes --strict an `unsupported` error, and the mesh is drawn as stored.
+TEST(GltfMotion, SkinsMorphTargetsAndAnimationsAreSaidOnceEach) {
+  GltfBuilder g;
+  const int dy = g.floats({0, 0.1f, 0, 0, 0.1f, 0, 0, 0.1f, 0, 0, 0.1f, 0}, "VEC3");
+  const std::string prim = quadPrimitive(g, true, false, ",\"targets\":[{\"POSITION\":" + std::to_string(dy) + "}]");
+  const int times = g.floats({0, 1}, "SCALAR");
+  const int turns = g.floats({0, 0, 0, 1, 0, 0, 0.7071f, 0.7071f}, "VEC4");
+  const std::string members =
+      "\"meshes\":[{\"name\":\"Tube\",\"primitives\":[" + prim +
+      "],\"weights\":[0.5]}],"
+      "\"nodes\":[{\"mesh\":0,\"skin\":0},{\"name\":\"root\",\"children\":[2]},{\"name\":\"tip\"}],"
+      "\"skins\":[{\"name\":\"Armature\",\"joints\":[1,2]}],\"scenes\":[{\"nodes\":[0,1]}],\"scene\":0,"
+      "\"animations\":[{\"name\":\"Bend\",\"channels\":[{\"sampler\":0,\"target\":{\"node\":2,\"path\":\"rotation\"}}],"
+      "\"samplers\":[{\"input\":" +
+      std::to_string(times) + ",\"output\":" + std::to_string(turns) + "}]}]";
+  auto a = load(g.json(members));
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  ASSERT_EQ(a->warnings.size(), 3u);
+  EXPECT_EQ(a->warnings[0],
+            "t.gltf: 1 skin is not applied (unsupported: skin 'Armature', 2 joints); skinned meshes are drawn unskinned, as their vertices "
+            "are stored");
+  EXPECT_EQ(a->warnings[1],
+            "t.gltf: 1 primitive's morph targets not applied (unsupported: mesh 'Tube' primitive 0, 1 target); drawn with the base shape, "
+            "weights ignored");
+  EXPECT_EQ(a->warnings[2], "t.gltf: 1 animation is not played (unsupported: animation 'Bend', 1 channel); drawn at rest");
+  const Status strict = io::warningAsError(a->file, a->warnings[0]);
+  EXPECT_NE(strict.message.find("unsupported"), std::string::npos) << strict.message;
+  EXPECT_EQ(strict.code, ErrorCode::kInvalidInput);
+  // Drawn as stored: the base quad, no target added.
+  ASSERT_EQ(a->parts.size(), 1u);
+  EXPECT_EQ(a->parts[0].mesh.positions[2], glm::vec3(1, 1, 0));
+}
+
+}  // namespace
+}  // namespace gsb::io
