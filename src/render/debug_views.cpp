@@ -7,6 +7,7 @@
 
 #include <gsbump/core/shared_defs.h>
 #include "render/gl_program.h"
+#include "render/scene_textures.h"
 #include "verify/reference_shading.h"
 #include "verify/shading.h"
 
@@ -66,20 +67,6 @@ struct DebugMesh {
   }
 };
 
-// Same sampling state as the shading passes (bilinear, no mipmaps, repeat).
-GLuint uploadTexture(const ImageRGBA8& img) {
-  GLuint id = 0;
-  glCreateTextures(GL_TEXTURE_2D, 1, &id);
-  glTextureStorage2D(id, 1, GL_RGBA8, img.width, img.height);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTextureSubImage2D(id, 0, 0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, img.data.data());
-  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  return id;
-}
-
 }  // namespace
 
 std::string noFrameView(Path p) {
@@ -120,8 +107,10 @@ Result<ImageF> DebugViews::render(const Scene& scene, DebugView view, Path frame
   if (!lines.isOk()) return lines.status();
   FloatTarget target(width, height, GL_RGBA32F);
   if (!target.complete()) return makeError(ErrorCode::kGlError, "debug view: RGBA32F framebuffer is incomplete");
-  std::vector<GLuint> textures;
-  for (const Material& m : scene.materials) textures.push_back(normalMap && m.normalMap ? uploadTexture(*m.normalMap) : 0);
+  // The shading passes' textures and sampling state (bilinear, no mipmaps, repeat).
+  std::vector<std::unique_ptr<GpuTexture>> textures;
+  for (const Material& m : scene.materials)
+    textures.push_back(normalMap && m.normalMap ? std::make_unique<GpuTexture>(*m.normalMap) : nullptr);
   std::vector<std::unique_ptr<DebugMesh>> meshes;
   for (const Mesh& m : scene.meshes) meshes.push_back(std::make_unique<DebugMesh>(m));
 
@@ -148,7 +137,7 @@ Result<ImageF> DebugViews::render(const Scene& scene, DebugView view, Path frame
     glUniformMatrix4fv(glGetUniformLocation(surface.value(), "u_mvp"), 1, GL_FALSE, glm::value_ptr(viewProj * d.model));
     const ObjectSpacePoints pts = objectSpacePoints(scene, d);
     glUniform3fv(glGetUniformLocation(surface.value(), "u_lightPosObj0"), 1, glm::value_ptr(pts.lights[0]));
-    if (textures[std::size_t(d.material)]) glBindTextureUnit(kUnitNormalMap, textures[std::size_t(d.material)]);
+    if (textures[std::size_t(d.material)]) glBindTextureUnit(kUnitNormalMap, textures[std::size_t(d.material)]->id());
     meshes[std::size_t(d.mesh)]->draw();
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
@@ -167,8 +156,6 @@ Result<ImageF> DebugViews::render(const Scene& scene, DebugView view, Path frame
   glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glUseProgram(0);
-  for (GLuint t : textures)
-    if (t) glDeleteTextures(1, &t);
   if (Status st = glErrors("debug view"); !st) return st;
   return out;
 }
