@@ -51,13 +51,13 @@ constexpr Setup setupOf(Path p) {
   switch (m.stage) {
     case SetupStage::kAttribute: return Setup::kAttribute;
     case SetupStage::kGeometry:
-      if (frameKernelOf(m.convention)) return Setup::kGeometryFrame;
+      if (hasFrameKernel(m.convention)) return Setup::kGeometryFrame;
       break;
     case SetupStage::kFragment:
       if (m.convention == FrameConvention::kDerivative) return Setup::kDerivative;
       break;
     case SetupStage::kCompute:
-      if (frameKernelOf(m.convention)) return Setup::kAttribute;
+      if (hasFrameKernel(m.convention)) return Setup::kAttribute;
       break;
   }
   unsupportedCombination("setupOf: no program variant for this method's (stage, convention)");

@@ -155,6 +155,14 @@ inline constexpr std::array<FrameKernel, 3> kFrameKernels = {{
      &upKernelCorner<double>, &upKernelCorner<float>},
 }};
 
+// Whether a convention has a kernel (a bool, not a pointer test: a constant expression under
+// every compiler option, -fsanitize=null's kept null checks included).
+constexpr bool hasFrameKernel(FrameConvention c) {
+  for (const FrameKernel& k : kFrameKernels)
+    if (k.convention == c) return true;
+  return false;
+}
+
 // The kernel of a convention, or nullptr where it has none (analytic, derivative).
 constexpr const FrameKernel* frameKernelOf(FrameConvention c) {
   for (const FrameKernel& k : kFrameKernels)
