@@ -87,16 +87,25 @@ typedef enum gsb_status {
   GSB_ERROR_SHADER_FAILED = 6,  /* not returned by the functions below */
   GSB_ERROR_GL = 7,             /* not returned by the functions below */
   GSB_ERROR_INTERNAL = 8,       /* a broken invariant or an unexpected failure inside gsbump */
-  GSB_ERROR_OUT_OF_MEMORY = 9   /* an allocation failed (std::bad_alloc) */
+  GSB_ERROR_OUT_OF_MEMORY = 9,  /* an allocation failed (std::bad_alloc) */
+  GSB_STATUS_MAX_ENUM = 0x7FFFFFFF
 } gsb_status;
 
 /* gsb::IndexType. */
-typedef enum gsb_index_type { GSB_INDEX_NONE = 0, GSB_INDEX_UINT16 = 1, GSB_INDEX_UINT32 = 2 } gsb_index_type;
+typedef enum gsb_index_type {
+  GSB_INDEX_NONE = 0,
+  GSB_INDEX_UINT16 = 1,
+  GSB_INDEX_UINT32 = 2,
+  GSB_INDEX_MAX_ENUM = 0x7FFFFFFF
+} gsb_index_type;
 
 /* gsb::Formulation of the Lengyel frame (core/tangent_frame.h). */
 typedef enum gsb_formulation {
   GSB_FORMULATION_ROBUST = 0, /* the default: scale-relative tests, flagged fallbacks */
-  GSB_FORMULATION_NAIVE = 1   /* Lengyel as published: NaN or Inf where det = 0; flags all 0 */
+  GSB_FORMULATION_NAIVE = 1,  /* Lengyel as published: NaN or Inf where det = 0; flags all 0 */
+  /* Not a value: makes the enumeration a 32-bit int in C and C++ alike, so that any int a
+   * caller passes is a value of the type, and an unknown one is refused by name. */
+  GSB_FORMULATION_MAX_ENUM = 0x7FFFFFFF
 } gsb_formulation;
 
 /* gsb::MeshView, field by field (see the layout above). Zero-initialise it, then set the

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include <glm/glm.hpp>
 
@@ -88,8 +89,13 @@ GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void transpose3(const float* const* p, float* 
 
 // 8 vertices' (u, v) -> two 8-float rows.
 GSB_TARGET_AVX2 GSB_ALWAYS_INLINE void transpose2(const float* const* p, float* u, float* v) {
+  // Each (u, v) as 8 bytes through memcpy: a caller's array (core/mesh_view.h) need not be
+  // 8-byte aligned, and a double* load of it would be undefined (the same movsd/movhpd).
   const auto pair = [](const float* a, const float* b) {
-    return _mm_castpd_ps(_mm_loadh_pd(_mm_load_sd(reinterpret_cast<const double*>(a)), reinterpret_cast<const double*>(b)));
+    double da, db;
+    std::memcpy(&da, a, sizeof da);
+    std::memcpy(&db, b, sizeof db);
+    return _mm_castpd_ps(_mm_set_pd(db, da));
   };
   const __m256 r0 = _mm256_insertf128_ps(_mm256_castps128_ps256(pair(p[0], p[1])), pair(p[4], p[5]), 1);  // u0 v0 u1 v1 | u4 v4 u5 v5
   const __m256 r1 = _mm256_insertf128_ps(_mm256_castps128_ps256(pair(p[2], p[3])), pair(p[6], p[7]), 1);  // u2 v2 u3 v3 | u6 v6 u7 v7

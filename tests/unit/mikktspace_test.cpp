@@ -94,10 +94,10 @@ MikkRun runMesh(const Mesh& m, bool withExtras, unsigned threads, MikkFault faul
 
 void expectSame(const MikkRun& a, const MikkRun& b, const char* what) {
   ASSERT_EQ(a.out.size(), b.out.size()) << what;
-  EXPECT_EQ(std::memcmp(a.out.data(), b.out.data(), a.out.size() * sizeof(glm::vec4)), 0) << what;
+  EXPECT_TRUE(a.out.empty() || std::memcmp(a.out.data(), b.out.data(), a.out.size() * sizeof(glm::vec4)) == 0) << what;
   EXPECT_EQ(a.flags, b.flags) << what;
   ASSERT_EQ(a.extras.size(), b.extras.size()) << what;
-  EXPECT_EQ(std::memcmp(a.extras.data(), b.extras.data(), a.extras.size() * sizeof(MikkExtras)), 0) << what;
+  EXPECT_TRUE(a.extras.empty() || std::memcmp(a.extras.data(), b.extras.data(), a.extras.size() * sizeof(MikkExtras)) == 0) << what;
   EXPECT_EQ(a.weld, b.weld) << what;
   EXPECT_EQ(a.st.weldedVertices, b.st.weldedVertices) << what;
   EXPECT_EQ(a.st.groups, b.st.groups) << what;
