@@ -35,6 +35,7 @@
 
 #include "core/mikktspace_fault.h"
 #include "core/simd_staging.h"
+#include "core/view_staging.h"
 
 namespace gsb {
 
@@ -57,55 +58,10 @@ inline bool vNotZero(glm::vec3 v) { return notZero(v.x) || notZero(v.y) || notZe
 // Bits of x with -0 made +0 (float == is bit equality on the rest, NaN aside).
 inline std::uint64_t bitsOf(float x) { return std::bit_cast<std::uint32_t>(x + 0.0f); }
 
-// The view's three arrays with their strides resolved (0: tightly packed).
-struct Arrays {
-  const unsigned char *p, *n, *t;
-  std::size_t ps, ns, ts;
-  explicit Arrays(const MeshView& v)
-      : p(static_cast<const unsigned char*>(v.positions)),
-        n(static_cast<const unsigned char*>(v.normals)),
-        t(static_cast<const unsigned char*>(v.texcoords)),
-        ps(v.positionStride ? v.positionStride : sizeof(glm::vec3)),
-        ns(v.normalStride ? v.normalStride : sizeof(glm::vec3)),
-        ts(v.texcoordStride ? v.texcoordStride : sizeof(glm::vec2)) {}
-  const float* pos(std::size_t v) const { return reinterpret_cast<const float*>(p + v * ps); }
-  const float* nrm(std::size_t v) const { return reinterpret_cast<const float*>(n + v * ns); }
-  const float* tex(std::size_t v) const { return reinterpret_cast<const float*>(t + v * ts); }
-  glm::vec3 position(std::size_t v) const {
-    glm::vec3 x;
-    std::memcpy(&x, p + v * ps, sizeof x);
-    return x;
-  }
-  glm::vec3 normal(std::size_t v) const {
-    glm::vec3 x;
-    std::memcpy(&x, n + v * ns, sizeof x);
-    return x;
-  }
-  glm::vec2 texcoord(std::size_t v) const {
-    glm::vec2 x;
-    std::memcpy(&x, t + v * ts, sizeof x);
-    return x;
-  }
-};
-
-// Corners c0 .. c0 + count - 1's vertices into ix (one switch per call, not per index).
-void cornerVertices(const MeshView& v, std::size_t c0, std::size_t count, std::uint32_t* ix) {
-  switch (v.indexType) {
-    case IndexType::kUint32: std::memcpy(ix, static_cast<const unsigned char*>(v.indices) + 4 * c0, 4 * count); return;
-    case IndexType::kUint16: {
-      const unsigned char* b = static_cast<const unsigned char*>(v.indices) + 2 * c0;
-      for (std::size_t k = 0; k < count; ++k) {
-        std::uint16_t i;
-        std::memcpy(&i, b + 2 * k, 2);
-        ix[k] = i;
-      }
-      return;
-    }
-    case IndexType::kNone:
-      for (std::size_t k = 0; k < count; ++k) ix[k] = std::uint32_t(c0 + k);
-      return;
-  }
-}
+// The view's three arrays with their strides resolved, and the corners' vertices as 32-bit
+// values: the fast generators' (core/view_staging.h).
+using Arrays = staging::ViewArrays;
+using staging::cornerIndices;
 
 std::uint32_t hashVertex(const Arrays& a, std::size_t v) {
   const glm::vec3 p = a.position(v), n = a.normal(v);
@@ -356,7 +312,7 @@ GSB_ALWAYS_INLINE void triangleDriver(const TriangleJob& job, std::size_t tBegin
   MikkStage s;
   for (std::size_t t0 = tBegin; t0 < tEnd; t0 += kBlock) {
     const int n = int(std::min<std::size_t>(kBlock, tEnd - t0));
-    cornerVertices(*job.view, 3 * t0, 3 * std::size_t(n), s.ix);
+    cornerIndices(*job.view, 3 * t0, 3 * std::size_t(n), s.ix);
     if (job.weld) {
       std::uint32_t* cid = w.cornerId.data() + 3 * t0;
       for (int k = 0; k < 3 * n; ++k) cid[k] = job.weld[s.ix[k]];
@@ -573,7 +529,7 @@ MikkStats mikkImpl(const MeshView& view, std::span<glm::vec4> outSpan, MikkWorks
     std::uint32_t ix[3 * kBlock];
     for (std::size_t c0 = 0; c0 < C; c0 += 3 * kBlock) {
       const std::size_t n = std::min<std::size_t>(3 * kBlock, C - c0);
-      cornerVertices(view, c0, n, ix);
+      cornerIndices(view, c0, n, ix);
       for (std::size_t k = 0; k < n; ++k) {
         const std::uint32_t id = w.weld[ix[k]];
         w.cornerId[c0 + k] = id != kNone ? id : ids++;

@@ -38,32 +38,53 @@ struct ViewArrays {
         ns(v.normalStride ? v.normalStride : 12),
         ws(v.texcoordStride ? v.texcoordStride : 8),
         packed(ps == 12 && ns == 12 && ws == 8) {}
+
+  // Vertex v's rows (for the vector transposes) and values (memcpy: nothing aligned).
+  const float* pos(std::size_t v) const { return reinterpret_cast<const float*>(p + v * ps); }
+  const float* nrm(std::size_t v) const { return reinterpret_cast<const float*>(n + v * ns); }
+  const float* tex(std::size_t v) const { return reinterpret_cast<const float*>(w + v * ws); }
+  glm::vec3 position(std::size_t v) const { return load<glm::vec3>(p + v * ps); }
+  glm::vec3 normal(std::size_t v) const { return load<glm::vec3>(n + v * ns); }
+  glm::vec2 texcoord(std::size_t v) const { return load<glm::vec2>(w + v * ws); }
+
+ private:
+  template <class V>
+  static V load(const unsigned char* at) {
+    V x;
+    std::memcpy(&x, at, sizeof x);
+    return x;
+  }
 };
+
+// The vertices of corners c0 .. c0 + count - 1 as 32-bit values into out (one switch per
+// call, not per index).
+inline void cornerIndices(const MeshView& v, std::size_t c0, std::size_t count, std::uint32_t* out) {
+  switch (v.indexType) {
+    case IndexType::kUint32: std::memcpy(out, static_cast<const unsigned char*>(v.indices) + 4 * c0, 4 * count); return;
+    case IndexType::kUint16: {
+      const unsigned char* src = static_cast<const unsigned char*>(v.indices) + 2 * c0;
+      for (std::size_t k = 0; k < count; ++k) {
+        std::uint16_t i;
+        std::memcpy(&i, src + 2 * k, 2);
+        out[k] = i;
+      }
+      return;
+    }
+    case IndexType::kNone: break;
+  }
+  for (std::size_t k = 0; k < count; ++k) out[k] = std::uint32_t(c0 + k);
+}
 
 // The indices of triangles t0 .. t0 + n - 1 (3 n values): a pointer into the view's own
 // array where it holds aligned 32-bit indices, else the values converted into scratch
 // (room for 3 n).
 inline const std::uint32_t* blockIndices(const MeshView& v, std::size_t t0, int n, std::uint32_t* scratch) {
   const std::size_t c0 = 3 * t0, count = 3 * std::size_t(n);
-  switch (v.indexType) {
-    case IndexType::kUint32: {
-      const unsigned char* src = static_cast<const unsigned char*>(v.indices) + 4 * c0;
-      if (reinterpret_cast<std::uintptr_t>(src) % alignof(std::uint32_t) == 0) return reinterpret_cast<const std::uint32_t*>(src);
-      std::memcpy(scratch, src, 4 * count);
-      return scratch;
-    }
-    case IndexType::kUint16: {
-      const unsigned char* src = static_cast<const unsigned char*>(v.indices) + 2 * c0;
-      for (std::size_t k = 0; k < count; ++k) {
-        std::uint16_t i;
-        std::memcpy(&i, src + 2 * k, 2);
-        scratch[k] = i;
-      }
-      return scratch;
-    }
-    case IndexType::kNone: break;
+  if (v.indexType == IndexType::kUint32) {
+    const unsigned char* src = static_cast<const unsigned char*>(v.indices) + 4 * c0;
+    if (reinterpret_cast<std::uintptr_t>(src) % alignof(std::uint32_t) == 0) return reinterpret_cast<const std::uint32_t*>(src);
   }
-  for (std::size_t k = 0; k < count; ++k) scratch[k] = std::uint32_t(c0 + k);
+  cornerIndices(v, c0, count, scratch);
   return scratch;
 }
 
