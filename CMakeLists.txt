@@ -102,6 +102,8 @@ add_library(gsbump_core STATIC
   src/core/image.cpp
   src/core/height_map.cpp
   src/core/placement.cpp
+  src/core/deformation.cpp
+  src/core/animation.cpp
   src/core/shader_kit.cpp
   ${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
 )
@@ -139,6 +141,8 @@ add_library(gsbump_io STATIC
   src/io/image_decode.cpp
   src/io/obj_loader.cpp
   src/io/gltf_loader.cpp
+  src/io/gltf_motion.cpp
+  src/io/pose.cpp
   src/io/gltf_writer.cpp
   src/io/tangent_export.cpp
   src/io/flatten.cpp

@@ -109,6 +109,15 @@ Result<float> parseFloat(const std::string& option, const std::string& text) {
   return v;
 }
 
+Result<double> parseDouble(const std::string& option, const std::string& text) {
+  double v = 0;
+  const char* end = text.data() + text.size();
+  auto [p, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || p != end || text.empty() || !std::isfinite(v))
+    return makeError(ErrorCode::kUsage, "--" + option + ": '" + text + "' is not a finite number");
+  return v;
+}
+
 Result<glm::vec3> parseFloatTriple(const std::string& option, const std::string& text) {
   const auto bad = [&] {
     return makeError(ErrorCode::kUsage, "--" + option + ": '" + text + "' is malformed (expected three finite numbers X,Y,Z)");

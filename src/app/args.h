@@ -67,6 +67,7 @@ Result<glm::ivec2> parseIntPair(const std::string& option, const std::string& te
 // An integer in 1..limit.
 Result<int> parseCount(const std::string& option, const std::string& text, int limit);
 Result<float> parseFloat(const std::string& option, const std::string& text);
+Result<double> parseDouble(const std::string& option, const std::string& text);
 // "X,Y,Z": three finite numbers (--orbit, --light).
 Result<glm::vec3> parseFloatTriple(const std::string& option, const std::string& text);
 

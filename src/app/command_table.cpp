@@ -60,6 +60,8 @@ const OptionSpec kFault{"fault", "NAME",
                         "build the gs path with a known bug (flip-bitangent, no-gram-schmidt, swap-texcoords, "
                         "no-normalize, displace-no-half-texel) to see the checks catch it"};
 const OptionSpec kScene{"scene", "S", "a scene of `gsbump scenes`"};
+const OptionSpec kTime{"time", "SECONDS", "a --mesh file's pose: its animation at this time (clamped to its keys)"};
+const OptionSpec kAnimation{"animation", "NAME|INDEX", "which of the file's animations --time plays (default 0)"};
 
 std::vector<OptionSpec> compareOptions(const char* scene) {
   return {{"scene", "S|all", scene},
@@ -74,6 +76,8 @@ std::vector<OptionSpec> compareOptions(const char* scene) {
           kDetailBump,
           kShadows,
           kStrict,
+          kTime,
+          kAnimation,
           kFormulation,
           kFault,
           kJson,
@@ -106,6 +110,8 @@ std::vector<CommandSpec> buildTable() {
                 kDetailBump,
                 kShadows,
                 kStrict,
+                kTime,
+                kAnimation,
                 kOrbit,
                 kLight,
                 kFormulation,
@@ -164,6 +170,8 @@ std::vector<CommandSpec> buildTable() {
                 kBumpStrength,
                 kOrbit,
                 kLight,
+                kTime,
+                kAnimation,
                 kGlDebug,
                 kVerbose},
                runDemo});
@@ -178,6 +186,8 @@ std::vector<CommandSpec> buildTable() {
                 kBackend,
                 kTess,
                 kStrict,
+                kTime,
+                kAnimation,
                 kGlDebug,
                 kVerbose},
                runStudy});
@@ -188,6 +198,8 @@ std::vector<CommandSpec> buildTable() {
                 {"out", "FILE", "the copy: FILE.glb a GLB, FILE.gltf (or FILE without extension) a .gltf"},
                 {"csv", "FILE", "also write one CSV row per corner or vertex (tangent, w, flags) to FILE"},
                 kStrict,
+                kTime,
+                kAnimation,
                 kBackend,
                 kGlDebug,
                 kVerbose},

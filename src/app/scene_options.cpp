@@ -27,6 +27,15 @@ Result<SceneOptions> sceneOptionsOf(const Args& args) {
   o.detailBump = args.has("detail-bump");
   o.shadows = args.has("shadows");
   o.strict = args.has("strict");
+  if (auto t = args.get("time")) {
+    auto v = parseDouble("time", *t);
+    if (!v.isOk()) return v.status();
+    o.time = v.value();
+  }
+  if (auto n = args.get("animation")) {
+    if (n->empty()) return makeError(ErrorCode::kUsage, "--animation: name an animation or give its index");
+    o.animation = *n;
+  }
   if (auto m = args.get("mesh")) {
     if (args.has("scene")) return makeError(ErrorCode::kUsage, "--mesh and --scene are exclusive (--mesh FILE is the scene)");
     o.meshFile = *m;
@@ -49,6 +58,7 @@ void printLoadMessages(const io::MeshScene& ms) {
   // Not a warning (nothing was wrong with the file, --strict lets it pass): what the
   // scene does not need is left out, and each such part says so.
   for (const std::string& line : ms.bumpLeftOut) std::fprintf(stderr, "gsbump: note: %s\n", line.c_str());
+  for (const std::string& line : ms.poseNotes) std::fprintf(stderr, "gsbump: note: %s\n", line.c_str());
 }
 
 }  // namespace gsb

@@ -16,6 +16,7 @@
 #include <gsbump/io/errors.h>
 #include <gsbump/io/flatten.h>
 #include <gsbump/io/gltf_writer.h>
+#include <gsbump/io/pose.h>
 #include <gsbump/io/tangent_export.h>
 #include "app/args.h"
 #include "app/png_io.h"
@@ -168,6 +169,20 @@ int runTangents(const Args& a) {
   // What the loader skipped or replaced: printed, or with --strict the error.
   if (a.has("strict") && !asset->warnings.empty()) return fail(io::warningAsError(asset->file, asset->warnings.front()));
   for (const std::string& w : asset->warnings) std::fprintf(stderr, "gsbump: warning: %s\n", w.c_str());
+  {
+    // --time/--animation: the posed mesh is what is exported (io/pose.h).
+    std::optional<double> time;
+    if (auto t = a.get("time")) {
+      auto v = parseDouble("time", *t);
+      if (!v.isOk()) return fail(v.status());
+      time = v.value();
+    }
+    std::vector<std::string> poseNotes;
+    auto posed = io::posedForOptions(std::move(asset.value()), a.get("animation").value_or(""), time, poseNotes);
+    if (!posed.isOk()) return fail(posed.status());
+    for (const std::string& n : poseNotes) std::fprintf(stderr, "gsbump: note: %s\n", n.c_str());
+    asset = std::move(posed);
+  }
   if (std::none_of(asset->parts.begin(), asset->parts.end(), [](const io::LoadedPart& p) { return p.hasTexcoords; }))
     return fail(io::badInput(asset->file, io::BadInput::kNoTexcoords,
                              "no part has texture coordinates; every tangent method builds its frames from them"));

@@ -9,6 +9,7 @@ constexpr BadInput kAll[] = {
     BadInput::kBadReference,  BadInput::kIndexRange,     BadInput::kNotTriangles, BadInput::kNonFinite,     BadInput::kAbsurdCount,
     BadInput::kBadTangent,    BadInput::kNoTexcoords,    BadInput::kUnsupported,  BadInput::kImageDecode,   BadInput::kImageEmpty,
     BadInput::kImageTooLarge, BadInput::kEmpty,          BadInput::kEncoding,
+    BadInput::kJointRange,    BadInput::kBadWeight,      BadInput::kBadKeyframes,
 };
 }  // namespace
 
@@ -37,6 +38,9 @@ const char* badInputName(BadInput kind) {
     case BadInput::kImageTooLarge: return "image-too-large";
     case BadInput::kEmpty: return "empty";
     case BadInput::kEncoding: return "encoding";
+    case BadInput::kJointRange: return "joint-range";
+    case BadInput::kBadWeight: return "bad-weight";
+    case BadInput::kBadKeyframes: return "bad-keyframes";
   }
   return "unknown";
 }

@@ -14,6 +14,8 @@
 #include <gsbump/io/image_decode.h>
 #include <gsbump/io/text_encoding.h>
 #include "io/file_bytes.h"
+#include "io/gltf_motion.h"
+#include "io/gltf_reader.h"
 
 namespace gsb::io {
 namespace fs = std::filesystem;
@@ -135,199 +137,7 @@ Status checkGlbContainer(const std::string& file, const std::string& b) {
   return Status::ok();
 }
 
-// ------------------------------------------------------------ accessors, checked
-
-const char* typeName(int t) {
-  switch (t) {
-    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
-    case TINYGLTF_TYPE_VEC2: return "VEC2";
-    case TINYGLTF_TYPE_VEC3: return "VEC3";
-    case TINYGLTF_TYPE_VEC4: return "VEC4";
-    default: return "a matrix or unknown type";
-  }
-}
-
-int componentBytes(int componentType) {
-  switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
-  }
-}
-
-bool isSmallInteger(int componentType) {
-  return componentType == TINYGLTF_COMPONENT_TYPE_BYTE || componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-         componentType == TINYGLTF_COMPONENT_TYPE_SHORT || componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-}
-
-// One component as glTF 2.0 decodes it: float as stored; normalised integers
-// c / 255, c / 65535, and max(c / 127, -1), max(c / 32767, -1) for the signed ones;
-// integers that are not normalised (KHR_mesh_quantization) are their value.
-double component(const unsigned char* p, int componentType, bool normalized) {
-  switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: {
-      std::int8_t c;
-      std::memcpy(&c, p, 1);
-      return normalized ? std::max(double(c) / 127.0, -1.0) : double(c);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? double(p[0]) / 255.0 : double(p[0]);
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      std::int16_t c;
-      std::memcpy(&c, p, 2);
-      return normalized ? std::max(double(c) / 32767.0, -1.0) : double(c);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      std::uint16_t c;
-      std::memcpy(&c, p, 2);
-      return normalized ? double(c) / 65535.0 : double(c);
-    }
-    default: {
-      float f;
-      std::memcpy(&f, p, 4);
-      return double(f);
-    }
-  }
-}
-
-// The vertex attributes gsbump reads. Component types: core glTF 2.0 allows float for
-// all, and normalised unsigned byte/short for TEXCOORD_n; KHR_mesh_quantization (only
-// when the file lists it in extensionsUsed) adds byte/unsigned byte/short/unsigned
-// short for POSITION and TEXCOORD_n, normalised or not, and normalised byte/short for
-// NORMAL and TANGENT.
-enum class Attr { kPosition, kNormal, kTangent, kTexcoord };
-
-constexpr const char* kQuantizationHint = " (integer forms need KHR_mesh_quantization in extensionsUsed)";
-
-struct Reader {
-  const std::string& file;
-  const tinygltf::Model& model;
-  bool quantized = false;  // KHR_mesh_quantization is in extensionsUsed
-
-  // The bytes of accessor `index`, checked: the element type, the allowed component
-  // types, the count against the limits and the buffer, the view against its buffer.
-  struct View {
-    const unsigned char* base = nullptr;
-    std::size_t count = 0, stride = 0;
-    int componentType = 0;
-    bool normalized = false;
-  };
-
-  Result<View> view(int index, const std::string& what, int type, const std::vector<int>& componentTypes, std::uint64_t maxCount,
-                    const char* typeHint = "") const {
-    const std::string acc = "accessor " + std::to_string(index) + " (" + what + ")";
-    if (index < 0 || std::size_t(index) >= model.accessors.size())
-      return badInput(file, BadInput::kBadReference, acc + " does not exist (there are " + std::to_string(model.accessors.size()) + ")");
-    const tinygltf::Accessor& a = model.accessors[std::size_t(index)];
-    if (a.sparse.isSparse) return badInput(file, BadInput::kUnsupported, acc + " is sparse");
-    if (a.type != type) return badInput(file, BadInput::kSchema, acc + " is " + typeName(a.type) + ", expected " + typeName(type));
-    bool okType = false;
-    for (int c : componentTypes) okType = okType || a.componentType == c;
-    if (!okType)
-      return badInput(file, BadInput::kSchema,
-                      acc + " has component type " + std::to_string(a.componentType) + ", not one " + what + " may have" +
-                          (isSmallInteger(a.componentType) ? typeHint : ""));
-    if (a.count < 1) return badInput(file, BadInput::kSchema, acc + " has count 0");
-    if (a.bufferView < 0) return badInput(file, BadInput::kUnsupported, acc + " has no buffer view (all zeros)");
-    if (std::size_t(a.bufferView) >= model.bufferViews.size())
-      return badInput(file, BadInput::kBadReference, acc + " uses buffer view " + std::to_string(a.bufferView) + ", which does not exist");
-    const tinygltf::BufferView& bv = model.bufferViews[std::size_t(a.bufferView)];
-    if (bv.buffer < 0 || std::size_t(bv.buffer) >= model.buffers.size())
-      return badInput(file, BadInput::kBadReference,
-                      "buffer view " + std::to_string(a.bufferView) + " uses buffer " + std::to_string(bv.buffer) +
-                          ", which does not exist");
-    const std::uint64_t bufferBytes = model.buffers[std::size_t(bv.buffer)].data.size();
-    if (std::uint64_t(bv.byteOffset) > bufferBytes || std::uint64_t(bv.byteLength) > bufferBytes - bv.byteOffset)
-      return badInput(file, BadInput::kBufferViewRange,
-                      "buffer view " + std::to_string(a.bufferView) + " spans bytes " + std::to_string(bv.byteOffset) + ".." +
-                          std::to_string(std::uint64_t(bv.byteOffset) + bv.byteLength) + " of buffer " + std::to_string(bv.buffer) +
-                          ", which has " + std::to_string(bufferBytes));
-    const int comps = type == TINYGLTF_TYPE_SCALAR ? 1 : type == TINYGLTF_TYPE_VEC2 ? 2 : type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
-    const std::uint64_t elem = std::uint64_t(comps) * std::uint64_t(componentBytes(a.componentType));
-    const std::uint64_t stride = bv.byteStride ? std::uint64_t(bv.byteStride) : elem;
-    if (bv.byteStride && (stride < elem || stride > 252 || stride % 4))
-      return badInput(file, BadInput::kSchema,
-                      "buffer view " + std::to_string(a.bufferView) + " byteStride " + std::to_string(stride) +
-                          " is not a multiple of 4 in " + std::to_string(elem) + "..252");
-    const std::uint64_t count = a.count;
-    if (count > maxCount)
-      return badInput(file, BadInput::kAbsurdCount,
-                      acc + " has count " + std::to_string(count) + "; the limit is " + std::to_string(maxCount));
-    const std::uint64_t needs = std::uint64_t(a.byteOffset) + stride * (count - 1) + elem;  // < 2^60: no overflow
-    if (std::uint64_t(a.byteOffset) > (std::uint64_t(1) << 40) || needs > bufferBytes)
-      return badInput(file, BadInput::kAbsurdCount,
-                      acc + " claims " + std::to_string(count) + " elements: needs " + std::to_string(needs) + " bytes, but buffer " +
-                          std::to_string(bv.buffer) + " holds only " + std::to_string(bufferBytes));
-    if (needs > bv.byteLength)
-      return badInput(file, BadInput::kAccessorRange,
-                      acc + " reads past the end of buffer view " + std::to_string(a.bufferView) + " (needs " + std::to_string(needs) +
-                          " bytes, has " + std::to_string(bv.byteLength) + ")");
-    View v;
-    v.base = model.buffers[std::size_t(bv.buffer)].data.data() + bv.byteOffset + a.byteOffset;
-    v.count = std::size_t(count);
-    v.stride = std::size_t(stride);
-    v.componentType = a.componentType;
-    v.normalized = a.normalized;
-    return v;
-  }
-
-  // A vertex attribute decoded to floats (see Attr for the component types allowed).
-  // Quantised normals and tangents are renormalised (xyz), as a viewer's shader would.
-  template <int N>
-  Result<std::vector<glm::vec<N, float>>> attribute(int index, const std::string& what, Attr kind) const {
-    constexpr int kB = TINYGLTF_COMPONENT_TYPE_BYTE, kUB = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, kS = TINYGLTF_COMPONENT_TYPE_SHORT,
-                  kUS = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-    std::vector<int> allowed{TINYGLTF_COMPONENT_TYPE_FLOAT};
-    if (kind == Attr::kTexcoord) allowed.insert(allowed.end(), {kUB, kUS});
-    if (quantized) {
-      if (kind == Attr::kPosition || kind == Attr::kTexcoord) allowed.insert(allowed.end(), {kB, kUB, kS, kUS});
-      else allowed.insert(allowed.end(), {kB, kS});
-    }
-    const int type = N == 2 ? TINYGLTF_TYPE_VEC2 : N == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4;
-    auto v = view(index, what, type, allowed, kMaxVertices, quantized ? "" : kQuantizationHint);
-    if (!v.isOk()) return v.status();
-    const bool integer = v->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
-    const bool unnormalizedAllowed = quantized && (kind == Attr::kPosition || kind == Attr::kTexcoord);
-    if (integer && !v->normalized && !unnormalizedAllowed)
-      return badInput(file, BadInput::kSchema,
-                      "accessor " + std::to_string(index) + " (" + what + ") has integer components that are not normalized" +
-                          (kind == Attr::kTexcoord && !quantized ? kQuantizationHint : ""));
-    const std::size_t bytes = std::size_t(componentBytes(v->componentType));
-    std::vector<glm::vec<N, float>> out(v->count);
-    for (std::size_t i = 0; i < v->count; ++i) {
-      const unsigned char* p = v->base + i * v->stride;
-      glm::dvec4 d(0.0);
-      for (int c = 0; c < N; ++c) d[c] = component(p + bytes * std::size_t(c), v->componentType, v->normalized);
-      if (integer && (kind == Attr::kNormal || kind == Attr::kTangent)) {
-        const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-        if (len > 0) d.x /= len, d.y /= len, d.z /= len;
-      }
-      for (int c = 0; c < N; ++c) out[i][c] = float(d[c]);
-    }
-    return out;
-  }
-
-  Result<std::vector<std::uint32_t>> indices(int index) const {
-    auto v = view(index, "indices", TINYGLTF_TYPE_SCALAR,
-                  {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
-                  kMaxIndices);
-    if (!v.isOk()) return v.status();
-    std::vector<std::uint32_t> out(v->count);
-    for (std::size_t i = 0; i < v->count; ++i) {
-      const unsigned char* p = v->base + i * v->stride;
-      if (v->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) out[i] = p[0];
-      else if (v->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
-        std::uint16_t s;
-        std::memcpy(&s, p, 2);
-        out[i] = s;
-      } else std::memcpy(&out[i], p, 4);
-    }
-    return out;
-  }
-};
+using namespace gltf_reader;
 
 // ------------------------------------------------------------ primitives
 
@@ -370,6 +180,7 @@ void unweldFlat(LoadedPart& part) {
   Mesh in = std::move(part.mesh);
   Mesh out;
   std::vector<glm::vec4> tangents;
+  std::vector<std::uint32_t> sources;  // the stored vertex each new one copies
   out.positions.reserve(in.indices.size());
   out.texcoords.reserve(in.indices.size());
   out.normals.reserve(in.indices.size());
@@ -384,11 +195,22 @@ void unweldFlat(LoadedPart& part) {
       out.texcoords.push_back(in.texcoords[i]);
       out.normals.push_back(n);
       if (part.tangents) tangents.push_back((*part.tangents)[i]);
+      sources.push_back(i);
       out.indices.push_back(std::uint32_t(t + std::size_t(c)));
     }
   }
   part.mesh = std::move(out);
   if (part.tangents) part.tangents = std::move(tangents);
+  // The skin and the morph targets follow their vertices.
+  const auto gather = [&](auto& arr) {
+    if (arr.empty()) return;
+    std::remove_reference_t<decltype(arr)> copy;
+    copy.reserve(sources.size());
+    for (std::uint32_t i : sources) copy.push_back(arr[i]);
+    arr = std::move(copy);
+  };
+  for (InfluenceSet& set : part.deformer.influences) gather(set.joints), gather(set.weights);
+  for (MorphTarget& t : part.deformer.targets) gather(t.positions), gather(t.normals), gather(t.tangents);
   part.normals = NormalSource::kComputedFlat;
 }
 
@@ -752,8 +574,8 @@ struct Loader {
   // ---------------------------------------------------------- meshes
 
   struct Tally {
-    int pointsOrLines = 0, noTriangles = 0, noTexcoords = 0;
-    std::string firstPointsOrLines, firstNoTexcoords;
+    int pointsOrLines = 0, noTriangles = 0, noTexcoords = 0, otherTargets = 0;
+    std::string firstPointsOrLines, firstNoTexcoords, firstOtherTarget;
   };
 
   // One part from mesh `mi` primitive `pi`, pushed onto a.parts; nothing for points,
@@ -832,6 +654,22 @@ struct Loader {
         if (std::abs(std::abs(w) - 1.0f) <= 1e-4f) w = w < 0 ? -1.0f : 1.0f;  // writers round; w is a sign
       }
       part.tangents = std::move(tt.value());
+    }
+    if (Status st = gltf_motion::readDeformer(r, prim, name, n, part.deformer); !st) return st;
+    if (!part.deformer.targets.empty()) {
+      if (!mesh.weights.empty() && mesh.weights.size() != part.deformer.targets.size())
+        return schema(name + " has " + std::to_string(part.deformer.targets.size()) + " morph targets, its mesh " +
+                      std::to_string(mesh.weights.size()) + " weights");
+      part.morphWeights.assign(part.deformer.targets.size(), 0.0f);
+      for (std::size_t k = 0; k < mesh.weights.size(); ++k) {
+        if (!std::isfinite(mesh.weights[k]))
+          return badInput(file, BadInput::kNonFinite, name + ": mesh weight " + std::to_string(k) + " is NaN or Inf");
+        part.morphWeights[k] = float(mesh.weights[k]);
+      }
+      for (std::size_t k = 0; k < prim.targets.size(); ++k)
+        for (const auto& [semantic, acc] : prim.targets[k])
+          if (semantic != "POSITION" && semantic != "NORMAL" && semantic != "TANGENT" && !tally.otherTargets++)
+            tally.firstOtherTarget = name + " morph target " + std::to_string(k) + " moves " + semantic.substr(0, 40);
     }
     std::vector<std::uint32_t> order;
     if (prim.indices >= 0) {
@@ -919,13 +757,13 @@ struct Loader {
     }
 
     if (noNodes) {
-      for (std::size_t i = 0; i < a.parts.size(); ++i) a.instances.push_back({int(i), glm::dmat4(1.0), ""});
+      for (std::size_t i = 0; i < a.parts.size(); ++i) a.instances.push_back({int(i), glm::dmat4(1.0), "", -1});
     } else {
       for (const Placement& p : placed.value())
         for (int part : partsOf[std::size_t(p.mesh)]) {
           if (a.instances.size() >= kMaxInstances)
             return badInput(file, BadInput::kAbsurdCount, "the scene places parts more than " + std::to_string(kMaxInstances) + " times");
-          a.instances.push_back({part, p.world, nodeName(p.node)});
+          a.instances.push_back({part, p.world, nodeName(p.node), p.node});
         }
     }
 
@@ -941,26 +779,12 @@ struct Loader {
       a.warnings.push_back(file + ": " + plural(tally.noTexcoords, "primitive lacks", "primitives lack") +
                            " the texture coordinates its material maps with (no-texcoords: " + tally.firstNoTexcoords +
                            "); drawn without bump mapping");
-    // What moves a mesh, read by nothing here yet: said once each, never dropped in silence.
-    const auto quoted = [](const std::string& name, std::size_t i) { return name.empty() ? std::to_string(i) : "'" + name + "'"; };
-    if (!model.skins.empty())
-      a.warnings.push_back(file + ": " + plural(int(model.skins.size()), "skin is", "skins are") + " not applied (unsupported: skin " +
-                           quoted(model.skins[0].name, 0) + ", " + plural(int(model.skins[0].joints.size()), "joint", "joints") +
-                           "); skinned meshes are drawn unskinned, as their vertices are stored");
-    int morphed = 0;
-    std::string firstMorphed;
-    for (std::size_t mi = 0; mi < model.meshes.size(); ++mi)
-      for (std::size_t pi = 0; pi < model.meshes[mi].primitives.size(); ++pi)
-        if (const std::size_t n = model.meshes[mi].primitives[pi].targets.size(); n && morphed++ == 0)
-          firstMorphed = "mesh " + quoted(model.meshes[mi].name, mi) + " primitive " + std::to_string(pi) + ", " + std::to_string(n) +
-                         (n == 1 ? " target" : " targets");
-    if (morphed)
-      a.warnings.push_back(file + ": " + plural(morphed, "primitive's", "primitives'") +
-                           " morph targets not applied (unsupported: " + firstMorphed + "); drawn with the base shape, weights ignored");
-    if (!model.animations.empty())
-      a.warnings.push_back(file + ": " + plural(int(model.animations.size()), "animation is", "animations are") +
-                           " not played (unsupported: animation " + quoted(model.animations[0].name, 0) + ", " +
-                           plural(int(model.animations[0].channels.size()), "channel", "channels") + "); drawn at rest");
+    if (tally.otherTargets)
+      a.warnings.push_back(file + ": " + plural(tally.otherTargets, "morph target attribute is", "morph target attributes are") +
+                           " not applied (unsupported: " + tally.firstOtherTarget + "); only POSITION, NORMAL and TANGENT deltas are");
+    // What moves a mesh: the node tree, skins and animations (io/pose.h poses them).
+    if (Status st = gltf_motion::readNodesSkinsAnimations(r, a); !st) return st;
+    if (Status st = gltf_motion::checkSkins(file, a); !st) return st;
     if (Status st = validateAsset(a); !st) return st;
     return a;
   }

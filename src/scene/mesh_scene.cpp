@@ -9,6 +9,7 @@
 #include <gsbump/io/errors.h>
 #include <gsbump/io/gltf_loader.h>
 #include <gsbump/io/obj_loader.h>
+#include <gsbump/io/pose.h>
 
 namespace gsb::io {
 namespace fs = std::filesystem;
@@ -154,6 +155,9 @@ Result<MeshScene> sceneFromAsset(std::shared_ptr<const LoadedAsset> asset, const
 
 Result<MeshScene> buildSceneOrMesh(const std::string& name, const SceneOptions& options) {
   if (options.meshFile.empty()) {
+    if (options.time || !options.animation.empty())
+      return makeError(ErrorCode::kUsage, std::string(options.time ? "--time" : "--animation") +
+                                              " applies to a --mesh file with animations; the built-in scenes do not move");
     Result<Scene> s = buildScene(name, options);
     if (!s.isOk()) return s.status();
     MeshScene ms;
@@ -166,9 +170,11 @@ Result<MeshScene> buildSceneOrMesh(const std::string& name, const SceneOptions& 
   Result<LoadedAsset> a = loadMesh(options.meshFile);
   if (!a.isOk()) return a.status();
   if (options.strict && !a->warnings.empty()) return warningAsError(a->file, a->warnings.front());
-  std::vector<std::string> warnings = a->warnings;
-  Result<MeshScene> ms = sceneFromAsset(std::make_shared<const LoadedAsset>(std::move(a.value())), options);
-  if (ms.isOk()) ms->warnings = std::move(warnings);
+  std::vector<std::string> warnings = a->warnings, poseNotes;
+  Result<LoadedAsset> posed = posedForOptions(std::move(a.value()), options.animation, options.time, poseNotes);
+  if (!posed.isOk()) return posed.status();
+  Result<MeshScene> ms = sceneFromAsset(std::make_shared<const LoadedAsset>(std::move(posed.value())), options);
+  if (ms.isOk()) ms->warnings = std::move(warnings), ms->poseNotes = std::move(poseNotes);
   return ms;
 }
 

@@ -36,6 +36,9 @@ struct MeshScene {
   // The loader's warnings (LoadedAsset::warnings: what was skipped or replaced), one
   // line each; every command prints them, with or without --verbose.
   std::vector<std::string> warnings;
+  // For a file with skins, morph targets or animations: the pose drawn (io/pose.h),
+  // one line; every command prints it.
+  std::vector<std::string> poseNotes;
 };
 
 Result<MeshScene> sceneFromAsset(std::shared_ptr<const LoadedAsset> asset, const SceneOptions& options);

@@ -99,6 +99,8 @@ struct SceneOptions {
   bool detailBump = false;                      // --detail-bump: keep the normal map on the displaced surface
   bool shadows = false;                         // --shadows: shadow map for light 0
   bool strict = false;                          // --strict: a mesh file's first load warning is an error (exit 2)
+  std::optional<double> time;                   // --time SECONDS: a mesh file's pose (io/pose.h)
+  std::string animation;                        // --animation NAME|INDEX: which of its animations
 };
 
 struct SceneInfo {

@@ -12,6 +12,7 @@
 #include <gsbump/io/errors.h>
 #include <gsbump/io/image_decode.h>
 #include "fixtures.h"
+#include "gltf_fixtures.h"
 #include "scene/mesh_scene.h"
 
 namespace gsb::io {
@@ -177,6 +178,24 @@ const std::vector<Case>& cases() {
          b.replace(128 + 12, 4, floatBits(0.5f));
          return put(d, "q.gltf", replaceOnce(quadJson("data"), io::base64(quadBuffer()), io::base64(b)));
        }},
+      {"joint_past_the_skin", BadInput::kJointRange, "uses joint 5, but the skin has 2",
+       [](const fs::path& d) {
+         GltfBuilder g;
+         const std::string m = skinnedQuadMembers(g, {0, 0, 0, 0, 0, 0, 0, 0, 5, 0, 0, 0, 1, 0, 0, 0});
+         return put(d, "s.gltf", g.json(m));
+       }},
+      {"weight_negative", BadInput::kBadWeight, "vertex 1 weight 0 is -0.5",
+       [](const fs::path& d) {
+         GltfBuilder g;
+         const std::string m = skinnedQuadMembers(g, {}, {1, 0, 0, 0, -0.5f, 1.5f, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});
+         return put(d, "s.gltf", g.json(m));
+       }},
+      {"keyframes_not_increasing", BadInput::kBadKeyframes, "input is not increasing at key 2",
+       [](const fs::path& d) {
+         GltfBuilder g;
+         const std::string anim = tipRotation(g, {0, 0.5f, 0.5f}, {0, 45, 90});
+         return put(d, "s.gltf", g.json(skinnedQuadMembers(g, {}, {}, anim)));
+       }},
       {"gltf_sparse", BadInput::kUnsupported, "sparse",
        [](const fs::path& d) {
          return gltfWith(d, "\"type\":\"VEC4\"}",
@@ -282,7 +301,7 @@ TEST(BadInputCatalogue, EveryKindHasAFile) {
   int n = 0;
   const BadInput* all = allBadInputs(&n);
   for (int i = 0; i < n; ++i) EXPECT_TRUE(covered.count(all[i])) << badInputName(all[i]) << " has no test file";
-  EXPECT_EQ(n, 23);
+  EXPECT_EQ(n, 26);
 }
 
 TEST(BadInputCatalogue, NamesAreDistinctAndMapToExit2) {

@@ -3,6 +3,7 @@
 // scenes, meshes and materials in JSON and parse the result with parseGltf.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -29,7 +30,7 @@ struct GltfBuilder {
   // `stride` bytes apart when given, zero-padded); returns the accessor index.
   template <class T>
   int add(const std::vector<T>& values, int componentType, const std::string& type, bool normalized = false, int stride = 0) {
-    const std::size_t comps = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : 4;
+    const std::size_t comps = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "MAT4" ? 16 : 4;
     const std::size_t count = values.size() / comps, elem = comps * sizeof(T);
     const std::size_t step = stride ? std::size_t(stride) : elem;
     std::string bytes;
@@ -73,6 +74,42 @@ inline std::string quadPrimitive(GltfBuilder& g, bool uv0 = true, bool uv1 = fal
   if (uv1) attrs += ",\"TEXCOORD_1\":" + std::to_string(g.floats({0.5f, 0.5f, 0.75f, 0.5f, 0.75f, 0.75f, 0.5f, 0.75f}, "VEC2"));
   const int idx = g.indices({0, 1, 2, 0, 2, 3});
   return "{\"attributes\":{" + attrs + "},\"indices\":" + std::to_string(idx) + extra + "}";
+}
+
+// The quad skinned to two joints: node 0 draws it with skin 0 (joints nodes 1 and 2,
+// node 2 a child of node 1 one unit up, inverse bind matrices their bind inverses), the
+// bottom corners to joint 0 and the top ones to joint 1 unless `joints`/`weights` say
+// otherwise (4 values per corner). `animation`, when given, is the JSON of
+// "animations" (its accessors added to `g` by the caller).
+inline std::string skinnedQuadMembers(GltfBuilder& g, std::vector<std::uint8_t> joints = {}, std::vector<float> weights = {},
+                                      const std::string& animation = "") {
+  if (joints.empty()) joints = {0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  if (weights.empty()) weights = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  const int j = g.add(joints, 5121, "VEC4");
+  const int w = g.floats(weights, "VEC4");
+  std::string attrs = quadPrimitive(g, true, false);
+  attrs.replace(attrs.find("\"attributes\":{") + 14, 0, "\"JOINTS_0\":" + std::to_string(j) + ",\"WEIGHTS_0\":" + std::to_string(w) + ",");
+  // Joint 0 at the origin, joint 1 at (0, 1, 0): inverse binds are the inverse translations.
+  const int ibm = g.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1}, "MAT4");
+  return "\"meshes\":[{\"name\":\"Quad\",\"primitives\":[" + attrs +
+         "]}],\"nodes\":[{\"name\":\"Skinned\",\"mesh\":0,\"skin\":0},{\"name\":\"root\",\"children\":[2]},"
+         "{\"name\":\"tip\",\"translation\":[0,1,0]}],\"skins\":[{\"name\":\"Armature\",\"joints\":[1,2],\"inverseBindMatrices\":" +
+         std::to_string(ibm) + "}],\"scenes\":[{\"nodes\":[0,1]}],\"scene\":0" + (animation.empty() ? "" : "," + animation);
+}
+
+// An animation rotating node 2 (the tip joint) about +Z from 0 to `degrees` over
+// `times` (LINEAR unless `interpolation` says otherwise), as "animations":[...].
+inline std::string tipRotation(GltfBuilder& g, const std::vector<float>& times, const std::vector<float>& degrees,
+                               const std::string& interpolation = "LINEAR") {
+  std::vector<float> q;
+  for (float d : degrees) {
+    const float h = d * 3.14159265358979f / 360.0f;
+    q.insert(q.end(), {0.0f, 0.0f, std::sin(h), std::cos(h)});
+  }
+  const int in = g.floats(times, "SCALAR"), out = g.floats(q, "VEC4");
+  return "\"animations\":[{\"name\":\"Bend\",\"channels\":[{\"sampler\":0,\"target\":{\"node\":2,\"path\":\"rotation\"}}],"
+         "\"samplers\":[{\"input\":" +
+         std::to_string(in) + ",\"output\":" + std::to_string(out) + ",\"interpolation\":\"" + interpolation + "\"}]}]";
 }
 
 // An image/texture pair for materials: a 2x2 flat normal map as a data URI.

@@ -451,9 +451,10 @@ TEST(GltfNormals, ZeroNormalsFromTheFileAreRepaired) {
 namespace gsb::io {
 namespace {
 
-// Skins, morph targets and animations are read by nothing yet: each is said in one line, whose
-// kind makes --strict an `unsupported` error, and the mesh is drawn as stored.
-TEST(GltfMotion, SkinsMorphTargetsAndAnimationsAreSaidOnceEach) {
+// A skinned node whose mesh has no JOINTS/WEIGHTS is drawn unskinned, said in one line
+// (--strict: unsupported); the morph target is read with the mesh's weight, the
+// animation with its sampler, and nothing is applied until the asset is posed.
+TEST(GltfMotion, SkinWithoutInfluencesIsSaidAndTheRestIsRead) {
   GltfBuilder g;
   const int dy = g.floats({0, 0.1f, 0, 0, 0.1f, 0, 0, 0.1f, 0, 0, 0.1f, 0}, "VEC3");
   const std::string prim = quadPrimitive(g, true, false, ",\"targets\":[{\"POSITION\":" + std::to_string(dy) + "}]");
@@ -469,20 +470,22 @@ TEST(GltfMotion, SkinsMorphTargetsAndAnimationsAreSaidOnceEach) {
       std::to_string(times) + ",\"output\":" + std::to_string(turns) + "}]}]";
   auto a = load(g.json(members));
   ASSERT_TRUE(a.isOk()) << a.status().message;
-  ASSERT_EQ(a->warnings.size(), 3u);
+  ASSERT_EQ(a->warnings.size(), 1u);
   EXPECT_EQ(a->warnings[0],
-            "t.gltf: 1 skin is not applied (unsupported: skin 'Armature', 2 joints); skinned meshes are drawn unskinned, as their vertices "
-            "are stored");
-  EXPECT_EQ(a->warnings[1],
-            "t.gltf: 1 primitive's morph targets not applied (unsupported: mesh 'Tube' primitive 0, 1 target); drawn with the base shape, "
-            "weights ignored");
-  EXPECT_EQ(a->warnings[2], "t.gltf: 1 animation is not played (unsupported: animation 'Bend', 1 channel); drawn at rest");
+            "t.gltf: 1 part is drawn by a skinned node but has no JOINTS/WEIGHTS (unsupported: part 0 'Tube' (drawn by node 0)); drawn "
+            "unskinned");
   const Status strict = io::warningAsError(a->file, a->warnings[0]);
   EXPECT_NE(strict.message.find("unsupported"), std::string::npos) << strict.message;
   EXPECT_EQ(strict.code, ErrorCode::kInvalidInput);
-  // Drawn as stored: the base quad, no target added.
   ASSERT_EQ(a->parts.size(), 1u);
-  EXPECT_EQ(a->parts[0].mesh.positions[2], glm::vec3(1, 1, 0));
+  EXPECT_EQ(a->parts[0].mesh.positions[2], glm::vec3(1, 1, 0));  // as stored until posed
+  ASSERT_EQ(a->parts[0].deformer.targets.size(), 1u);
+  EXPECT_EQ(a->parts[0].morphWeights, std::vector<float>{0.5f});
+  ASSERT_EQ(a->animations.size(), 1u);
+  EXPECT_EQ(a->animations[0].name, "Bend");
+  EXPECT_EQ(a->animations[0].end, 1.0);
+  ASSERT_EQ(a->skins.size(), 1u);
+  EXPECT_EQ(a->skins[0].joints, (std::vector<int>{1, 2}));
 }
 
 }  // namespace

@@ -17,6 +17,8 @@
 
 #include <glm/glm.hpp>
 
+#include <gsbump/core/animation.h>
+#include <gsbump/core/deformation.h>
 #include <gsbump/core/image.h>
 #include <gsbump/core/mesh.h>
 #include <gsbump/core/status.h>
@@ -55,6 +57,43 @@ struct LoadedPart {
   // Vertices whose normal in the file was zero-length or non-finite, replaced by the
   // normalised sum of their faces' normals (repairNormals); exports flag them.
   std::vector<std::uint32_t> repairedNormals;
+  // glTF JOINTS_n/WEIGHTS_n and morph targets (POSITION, NORMAL, TANGENT deltas), as
+  // stored; poseAsset (io/pose.h) applies them. Empty for OBJ and static glTF.
+  Deformer deformer;
+  std::vector<float> morphWeights;  // the mesh's default weights (glTF mesh.weights), else zeros
+};
+
+// A glTF node as stored, for posing (io/pose.h): its local transform (`matrix`, or T, R,
+// S, which animations replace channel by channel), parent, what it draws and with which
+// skin, and its morph weights.
+struct LoadedNode {
+  std::string name;  // the node's name, or "node N"
+  int parent = -1;
+  std::optional<glm::dmat4> matrix;  // set: the local matrix (not animatable)
+  glm::dvec3 translation{0.0};
+  glm::dquat rotation{1.0, 0.0, 0.0, 0.0};  // w, x, y, z (glm's order); unit
+  glm::dvec3 scale{1.0};
+  std::vector<double> weights;  // node.weights, overriding the mesh's; empty: the mesh's
+  int skin = -1;                // into LoadedAsset::skins
+};
+
+struct LoadedSkin {
+  std::string name;
+  std::vector<int> joints;              // node indices
+  std::vector<glm::dmat4> inverseBind;  // one per joint (identity when the file has none)
+};
+
+struct AnimationChannel {
+  int node = 0;
+  ChannelPath path = ChannelPath::kTranslation;
+  int sampler = 0;  // into LoadedAnimation::samplers
+};
+
+struct LoadedAnimation {
+  std::string name;  // the animation's name, or "animation N"
+  std::vector<AnimationSampler> samplers;
+  std::vector<AnimationChannel> channels;
+  double start = 0, end = 0;  // the first and last key time over all its samplers
 };
 
 // One placement of a part in the world: a glTF node that references the part's mesh
@@ -64,6 +103,7 @@ struct LoadedInstance {
   int part = 0;
   glm::dmat4 world{1.0};  // column-major, glTF's convention; any invertible affine matrix
   std::string node;       // the node's name, or "node N"; empty for OBJ
+  int nodeIndex = -1;     // into LoadedAsset::nodes; -1 for OBJ and node-less glTF
 };
 
 struct LoadedAsset {
@@ -76,6 +116,11 @@ struct LoadedAsset {
   // points, a missing MTL or texture, a texCoord set that is not there. Commands print
   // them; --strict turns the first into an error (exit 2).
   std::vector<std::string> warnings;
+  // What moves (glTF only; io/pose.h): the node tree, skins and animations. A posed asset
+  // (poseAsset) has none of them: its parts are the deformed meshes.
+  std::vector<LoadedNode> nodes;
+  std::vector<LoadedSkin> skins;
+  std::vector<LoadedAnimation> animations;
 
   std::size_t triangleCount() const;
   bool hasAuthoredTangents() const;

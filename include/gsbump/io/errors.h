@@ -35,6 +35,9 @@ enum class BadInput {
   kImageTooLarge,    // "image-too-large": a side over 16384
   kEmpty,            // "empty": no triangles at all
   kEncoding,         // "encoding": a text file (OBJ, MTL) that is UTF-16 or UTF-32, or holds NUL bytes
+  kJointRange,       // "joint-range": a JOINTS_n index past the skin's joints, or a skin joint that is not a node
+  kBadWeight,        // "bad-weight": a WEIGHTS_n weight that is negative, NaN or Inf
+  kBadKeyframes,     // "bad-keyframes": an animation sampler whose input is not increasing or not finite, or whose output does not fit it
 };
 
 const char* badInputName(BadInput kind);
