@@ -8,8 +8,8 @@ constexpr BadInput kAll[] = {
     BadInput::kTruncated,     BadInput::kParse,          BadInput::kSchema,       BadInput::kAccessorRange, BadInput::kBufferViewRange,
     BadInput::kBadReference,  BadInput::kIndexRange,     BadInput::kNotTriangles, BadInput::kNonFinite,     BadInput::kAbsurdCount,
     BadInput::kBadTangent,    BadInput::kNoTexcoords,    BadInput::kUnsupported,  BadInput::kImageDecode,   BadInput::kImageEmpty,
-    BadInput::kImageTooLarge, BadInput::kEmpty,          BadInput::kEncoding,
-    BadInput::kJointRange,    BadInput::kBadWeight,      BadInput::kBadKeyframes,
+    BadInput::kImageTooLarge, BadInput::kEmpty,          BadInput::kEncoding,     BadInput::kJointRange,    BadInput::kBadWeight,
+    BadInput::kBadKeyframes,
 };
 }  // namespace
 
