@@ -205,6 +205,7 @@ add_library(gsbump_gl STATIC
   src/render/scene_textures.cpp
   src/render/draw_uniforms.cpp
   src/render/compute_pass.cpp
+  src/render/deform_buffers.cpp
   src/render/frame_capture.cpp
   src/render/renderer.cpp
   src/render/debug_views.cpp

@@ -2,6 +2,8 @@
 // Passes object-space position, normal and texcoord to tangent_setup.geom.
 //   GSB_PLACE     then place it by the draw's placement (lib/placement.glsl): the
 //                 frame is built from the placed triangle.
+//   GSB_DEFORM    first morph and skin it by the draw's pose (lib/deform.glsl): the frame
+//                 is built from the deformed triangle
 //   GSB_DISPLACE  move the vertex along its normal by the height map first
 //                 (lib/displace.glsl); the geometry stage then builds the frame and the
 //                 normal of the displaced triangle.
@@ -13,6 +15,9 @@
 #endif
 #ifdef GSB_PLACE
 #include "lib/placement.glsl"
+#endif
+#ifdef GSB_DEFORM
+#include "lib/deform.glsl"
 #endif
 layout(location = kAttribPosition) in vec3 a_position;
 layout(location = kAttribNormal) in vec3 a_normal;
@@ -38,18 +43,22 @@ invariant gl_Position;
 #endif
 
 void main() {
+  vec3 position = a_position, normal = a_normal;
+#ifdef GSB_DEFORM
+  deformVertex(uint(gl_VertexID), position, normal);
+#endif
 #ifdef GSB_DISPLACE
-  vec3 p = displacedPosition(a_position, a_normal, a_texcoord);
+  vec3 p = displacedPosition(position, normal, a_texcoord);
 #else
-  vec3 p = a_position;
+  vec3 p = position;
 #endif
 #ifdef GSB_PLACE
   p = placedPosition(p);
 #endif
 #ifdef GSB_PLACE
-  vec3 n = placedNormal(a_normal);
+  vec3 n = placedNormal(normal);
 #else
-  vec3 n = a_normal;
+  vec3 n = normal;
 #endif
 #ifdef GSB_PACKED_INPUTS
   vs_packed.positionU = vec4(p, a_texcoord.x);

@@ -10,6 +10,7 @@
 //   GSB_DISPLACE  displace the corners first, as passthrough.vert does (lib/displace.glsl);
 //                 the normal is then the displaced triangle's face normal, as in the geometry stage
 //   GSB_PLACE     place the corners by the draw's placement, as passthrough.vert does
+//   GSB_DEFORM    morph and skin the corners first by the draw's pose, as passthrough.vert does
 //   GSB_CAPTURE   also write the capture record of every corner (the fields and offsets of
 //                 shaders/shared.defs' capture record, GSB_CAPTURE_* from captureLayout())
 // Defines from the renderer: GSB_VERTEX_FLOATS and GSB_VERTEX_{NORMAL,TEXCOORD,TANGENT}
@@ -21,6 +22,9 @@
 #endif
 #ifdef GSB_PLACE
 #include "lib/placement.glsl"
+#endif
+#ifdef GSB_DEFORM
+#include "lib/deform.glsl"
 #endif
 #ifdef GSB_CAPTURE
 #include "lib/tangent_space_outputs.glsl"
@@ -67,6 +71,9 @@ void main() {
   for (int c = 0; c < 3; ++c) {  // passthrough.vert, per corner
     uint v = setupIndex[3u * t + uint(c)];
     vec3 a_position = vertexVec3(v, 0), a_normal = vertexVec3(v, GSB_VERTEX_NORMAL);
+#ifdef GSB_DEFORM
+    deformVertex(v, a_position, a_normal);
+#endif
     uint w = v * uint(GSB_VERTEX_FLOATS) + uint(GSB_VERTEX_TEXCOORD);
     uv[c] = vec2(setupVertex[w], setupVertex[w + 1u]);
 #ifdef GSB_DISPLACE

@@ -58,7 +58,7 @@ const OptionSpec kVerboseTables{"verbose", nullptr,
 const OptionSpec kJson{"json", nullptr, "the results as JSON on stdout instead of the text report"};
 const OptionSpec kFault{"fault", "NAME",
                         "build the gs path with a known bug (flip-bitangent, no-gram-schmidt, swap-texcoords, "
-                        "no-normalize, displace-no-half-texel) to see the checks catch it"};
+                        "no-normalize, displace-no-half-texel, normal-unskinned, morph-weight-ignored) to see the checks catch it"};
 const OptionSpec kScene{"scene", "S", "a scene of `gsbump scenes`"};
 const OptionSpec kTime{"time", "SECONDS", "a --mesh file's pose: its animation at this time (clamped to its keys)"};
 const OptionSpec kAnimation{"animation", "NAME|INDEX", "which of the file's animations --time plays (default 0)"};

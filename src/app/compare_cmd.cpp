@@ -23,8 +23,8 @@ namespace {
 Result<Fault> faultOf(const Args& a) {
   const auto name = a.get("fault");
   if (!name) return Fault::kNone;
-  const Fault all[] = {Fault::kFlipBitangent, Fault::kNoGramSchmidt, Fault::kSwapTexcoords, Fault::kNoNormalize,
-                       Fault::kDisplaceNoHalfTexel};
+  const Fault all[] = {Fault::kFlipBitangent,       Fault::kNoGramSchmidt,   Fault::kSwapTexcoords,     Fault::kNoNormalize,
+                       Fault::kDisplaceNoHalfTexel, Fault::kNormalUnskinned, Fault::kMorphWeightIgnored};
   std::string known;
   for (Fault f : all) {
     if (*name == faultName(f)) return f;

@@ -91,12 +91,13 @@ StageRecipe stageRecipe(const Method& m, ShaderStage stage, std::uint32_t featur
   };
   switch (stage) {
     case ShaderStage::kVertex:
-      // Displacement and placement run in the vertex stage of the geometry-stage methods only:
+      // Deformation, displacement and placement run in the vertex stage of the geometry-stage methods only:
       // the others draw the surface the CPU displaced and placed. The shadow coordinate is made
       // where the tangent-space outputs are (here for attribute methods, else the geometry stage).
       r.entry = attribute ? "attrib_tangent.vert" : "passthrough.vert";
       when(geometry && (features & kFeatureDisplace), "GSB_DISPLACE");
       when(geometry && (features & kFeaturePlacement), "GSB_PLACE");
+      when(geometry && (features & kFeatureDeform), "GSB_DEFORM");
       when(attribute && (features & kFeatureShadow), "GSB_SHADOW");
       break;
     case ShaderStage::kGeometry:
@@ -126,7 +127,7 @@ Result<StageRecipe> setupStageRecipe(Path p, ShaderStage stage, std::uint32_t fe
   const Method& m = method(p);
   const std::string what = "shader kit: method '" + std::string(m.name) + "'";
   constexpr std::uint32_t kKnown = kFeatureNormalMap | kFeatureBaseTexture | kFeatureSpecular | kFeatureCubeNormalize | kFeatureDisplace |
-                                   kFeatureShadow | kFeaturePlacement | (7u << kLightCountShift);
+                                   kFeatureShadow | kFeaturePlacement | kFeatureDeform | (7u << kLightCountShift);
   if (features & ~kKnown) return makeError(ErrorCode::kUsage, what + ": unknown feature bits " + std::to_string(features & ~kKnown));
   if (const int n = lightCountOf(features); n < 1 || n > kMaxLights)
     return makeError(ErrorCode::kUsage, what + ": light count " + std::to_string(n) + " is outside 1.." + std::to_string(kMaxLights));

@@ -148,7 +148,7 @@ std::vector<DrawPose> instancePoses(const LoadedAsset& asset, const PoseRequest&
   return out;
 }
 
-Result<LoadedAsset> poseAsset(const LoadedAsset& asset, const PoseRequest& request) {
+Result<LoadedAsset> poseAsset(const LoadedAsset& asset, const PoseRequest& request, PoseOutput output) {
   LoadedAsset out;
   out.file = asset.file;
   out.format = asset.format;
@@ -181,10 +181,16 @@ Result<LoadedAsset> poseAsset(const LoadedAsset& asset, const PoseRequest& reque
     if (skinned) d.influences = part.deformer.influences;
     LoadedPart posed = part;
     posed.deformer = {};
-    posed.mesh = deformMesh(part.mesh, d, poses[i]);
+    const Mesh deformed = deformMesh(part.mesh, d, poses[i]);
     if (part.tangents) posed.tangents = deformTangents(*part.tangents, d, poses[i]);
-    for (std::size_t v = 0; v < posed.mesh.positions.size(); ++v) {
-      const glm::vec3 p = posed.mesh.positions[v], n = posed.mesh.normals[v];
+    if (output == PoseOutput::kDeformOnDraw) {
+      posed.deformer = std::move(d);
+      inst.pose = std::make_shared<const DrawPose>(poses[i]);
+    } else {
+      posed.mesh = deformed;
+    }
+    for (std::size_t v = 0; v < deformed.positions.size(); ++v) {
+      const glm::vec3 p = deformed.positions[v], n = deformed.normals[v];
       if (!std::isfinite(p.x + p.y + p.z) || !std::isfinite(n.x + n.y + n.z))
         return makeError(ErrorCode::kNonFinite, asset.file + ": non-finite: part '" + part.name + "' vertex " + std::to_string(v) +
                                                     " is NaN or Inf at " + poseLabel(asset, request) + " (" + inst.node + ")");
@@ -203,7 +209,7 @@ Result<LoadedAsset> poseAsset(const LoadedAsset& asset, const PoseRequest& reque
 }
 
 Result<LoadedAsset> posedForOptions(LoadedAsset asset, const std::string& animation, const std::optional<double>& time,
-                                    std::vector<std::string>& notes) {
+                                    std::vector<std::string>& notes, PoseOutput output) {
   if (!hasMotion(asset) && animation.empty() && !time) return asset;
   auto request = poseRequestOf(asset, animation, time);
   if (!request.isOk()) return request.status();
@@ -215,7 +221,7 @@ Result<LoadedAsset> posedForOptions(LoadedAsset asset, const std::string& animat
                     poseLabel(asset, {0, asset.animations[0].start}).substr(0, std::string::npos) +
                     (k > 1 ? " (--animation NAME|INDEX picks one of " + std::to_string(k) + ")" : ""));
   }
-  return poseAsset(asset, request.value());
+  return poseAsset(asset, request.value(), output);
 }
 
 std::string poseLabel(const LoadedAsset& asset, const PoseRequest& request) {

@@ -14,11 +14,12 @@ ComputedDraw::ComputedDraw(const MeshUpload& own, const Scene& scene, const Draw
     : setup(vertexBuffer(own, contextBufferStore()), indexBuffer(own.indices, contextBufferStore()), own.indices.size(),
             contextBufferStore()),
       mesh(setup.cornerVertices(), setup.cornerCount(), true),
-      ranWith(scene, d) {}
+      ranWith(scene, d),
+      deform(deformBuffersFor(scene, d, true)) {}
 
 void ComputedDraw::run(const Program& p, const Scene& scene, const Draw& d, GLuint capture, std::size_t first, std::size_t count) {
   glUseProgram(p.id);
-  setSurfaceUniforms(p, scene, d, true);
+  setSurfaceUniforms(p, scene, d, true, deform.get());
   const ObjectSpacePoints pts = objectSpacePoints(scene, d);  // for the capture record's view and light vectors
   setVec3(p.uniform("u_eyePosObj"), pts.eye);
   if (GLint loc = p.uniform("u_lightPosObj"); loc >= 0) glUniform3fv(loc, GLsizei(scene.lights.size()), glm::value_ptr(pts.lights[0]));
@@ -28,7 +29,7 @@ void ComputedDraw::run(const Program& p, const Scene& scene, const Draw& d, GLui
 }
 
 VariantKey computeKey(const Scene& scene, const SetupOptions& setup, bool capture) {
-  const std::uint32_t bits = scene.features & (kFeatureDisplace | kFeaturePlacement | (7u << kLightCountShift));
+  const std::uint32_t bits = scene.features & (kFeatureDisplace | kFeaturePlacement | kFeatureDeform | (7u << kLightCountShift));
   return {
       Setup::kComputeFrames, bits, capture, Fault::kNone, setup.formulation == Formulation::kNaive, 0, method(Path::kCompute).convention};
 }

@@ -13,6 +13,7 @@
 
 #include <gsbump/core/status.h>
 #include "render/compute_setup.h"
+#include "render/deform_buffers.h"
 #include "render/mesh_upload.h"
 #include "render/program_cache.h"
 #include "render/renderer.h"
@@ -27,10 +28,12 @@ struct GeometryKey {
   float amount = 0;
   const ImageF* height = nullptr;
   glm::mat4 placement{1.0f};
+  const DrawPose* pose = nullptr;  // a new pose is a new object: the setup runs again
   GeometryKey(const Scene& scene, const Draw& d)
       : amount(scene.displacement ? scene.displacement->amount : 0.0f),
         height(scene.displacement ? scene.displacement->height.get() : nullptr),
-        placement(d.placement) {}
+        placement(d.placement),
+        pose(d.pose.get()) {}
   bool operator==(const GeometryKey&) const = default;
 };
 
@@ -41,6 +44,7 @@ struct ComputedDraw {
   GpuMesh mesh;
   GeometryKey ranWith;
   std::size_t runs = 0;
+  std::unique_ptr<DeformBuffers> deform;  // where the draw is deformed
   ComputedDraw(const MeshUpload& own, const Scene& scene, const Draw& d);
   // Runs `p` (kComputeFrames) for the draw; the height map, where displaced, is bound by the caller.
   // `capture`, `first`, `count`: ComputeSetup::run's.

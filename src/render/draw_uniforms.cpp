@@ -30,7 +30,11 @@ void setSceneUniforms(const Program& p, const Scene& scene) {
   if (GLint loc = p.uniform("u_ambient"); loc >= 0) glUniform1f(loc, scene.ambient);
 }
 
-void setSurfaceUniforms(const Program& p, const Scene& scene, const Draw& d, bool onGpu) {
+void setSurfaceUniforms(const Program& p, const Scene& scene, const Draw& d, bool onGpu, const DeformBuffers* deform) {
+  if (p.uniform("u_influenceSets") >= 0 || p.uniform("u_morphTargets") >= 0) {
+    if (onGpu && deform && d.pose) deform->bind(p, *d.pose);
+    else DeformBuffers::bindNone(p);
+  }
   if (GLint loc = p.uniform("u_displaceAmount"); loc >= 0) glUniform1f(loc, onGpu ? scene.displacement->amount : 0.0f);
   const glm::mat4 placement = onGpu ? d.placement : glm::mat4(1.0f);
   if (GLint loc = p.uniform("u_placement"); loc >= 0) glUniformMatrix4fv(loc, 1, GL_FALSE, glm::value_ptr(placement));
@@ -40,11 +44,12 @@ void setSurfaceUniforms(const Program& p, const Scene& scene, const Draw& d, boo
   }
 }
 
-void setDrawUniforms(const Program& p, const Scene& scene, const Draw& d, const glm::mat4& viewProj, bool onGpu) {
+void setDrawUniforms(const Program& p, const Scene& scene, const Draw& d, const glm::mat4& viewProj, bool onGpu,
+                     const DeformBuffers* deform) {
   const Material& mat = scene.materials[std::size_t(d.material)];
   const glm::mat4 mvp = viewProj * d.model;
   glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
-  setSurfaceUniforms(p, scene, d, onGpu);
+  setSurfaceUniforms(p, scene, d, onGpu, deform);
   if (GLint loc = p.uniform("u_shadowMvp"); loc >= 0) {
     const glm::mat4 shadowMvp = kClipToTexture * shadowViewProjection(scene) * d.model;
     glUniformMatrix4fv(loc, 1, GL_FALSE, glm::value_ptr(shadowMvp));

@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "render/deform_buffers.h"
 #include "render/gl.h"
 #include "render/gl_program.h"
 #include "render/program_cache.h"
@@ -21,9 +22,12 @@ void setSceneUniforms(const Program& p, const Scene& scene);
 
 // The vertex stage's surface uniforms: the draw's displacement and placement when it
 // draws the scene's own mesh (`onGpu`), else none (0 and the identity are exact).
-void setSurfaceUniforms(const Program& p, const Scene& scene, const Draw& d, bool onGpu);
+// Under GSB_DEFORM also the draw's pose, from `deform` (render/deform_buffers.h; null or
+// not `onGpu`: nothing deforms).
+void setSurfaceUniforms(const Program& p, const Scene& scene, const Draw& d, bool onGpu, const DeformBuffers* deform = nullptr);
 
-void setDrawUniforms(const Program& p, const Scene& scene, const Draw& d, const glm::mat4& viewProj, bool onGpu);
+void setDrawUniforms(const Program& p, const Scene& scene, const Draw& d, const glm::mat4& viewProj, bool onGpu,
+                     const DeformBuffers* deform = nullptr);
 
 // Binds `target` at width x height, clears it to kClearColor and depth 1, depth test on,
 // no culling, `p` current.

@@ -85,7 +85,8 @@ Status Renderer::streamCapture(const Scene& scene, Path path, const CaptureSink&
     const Draw& d = scene.draws[di];
     if (!d.bump) continue;  // no geometry stage for it on any path: nothing to capture
     const Mesh& m = scene.meshes[std::size_t(d.mesh)];
-    setDrawUniforms(p, scene, d, viewProj, true);
+    const std::unique_ptr<DeformBuffers> deform = deformBuffersFor(scene, d, gpuSurface(path, d));
+    setDrawUniforms(p, scene, d, viewProj, true, deform.get());
     textures.bind(d.material);
     // Captured in chunks, so that the feedback buffer stays small on million-triangle
     // meshes; each chunk is handed to the sink from a mapping of the buffer, not a copy.

@@ -28,6 +28,8 @@ const char* faultName(Fault f) {
     case Fault::kSwapTexcoords: return "swap-texcoords";
     case Fault::kNoNormalize: return "no-normalize";
     case Fault::kDisplaceNoHalfTexel: return "displace-no-half-texel";
+    case Fault::kNormalUnskinned: return "normal-unskinned";
+    case Fault::kMorphWeightIgnored: return "morph-weight-ignored";
   }
   return "?";
 }
@@ -65,6 +67,7 @@ std::string describeVariant(const VariantKey& key) {
   if (key.features & kFeatureDisplace) add("displace");
   if (key.features & kFeatureShadow) add("shadow");
   if (key.features & kFeaturePlacement) add("placement");
+  if (key.features & kFeatureDeform) add("deform");
   add("lights=" + std::to_string(lightCountOf(key.features)));
   if (key.capture) add("capture");
   if (key.naive) add("naive");
@@ -121,13 +124,16 @@ void append(std::vector<std::string>& to, const std::vector<std::string>& more) 
 
 // A method's stages are the kit's recipe (core/shader_kit.h: scene-reachable defines); the
 // renderer adds only test-only ones (capture, faults, interface variants). The shadow pass
-// displaces and places like the gs vertex stage.
+// deforms, displaces and places like the gs vertex stage.
 std::vector<std::string> vertexDefines(const VariantKey& key) {
   std::vector<std::string> d{lightDefine(key)};
   if (methodOf(key)) d = recipeOf(key, ShaderStage::kVertex).defines;
   if (key.setup == Setup::kShadowDepth && (key.features & kFeatureDisplace)) d.push_back("GSB_DISPLACE");
   if (key.setup == Setup::kShadowDepth && (key.features & kFeaturePlacement)) d.push_back("GSB_PLACE");
+  if (key.setup == Setup::kShadowDepth && (key.features & kFeatureDeform)) d.push_back("GSB_DEFORM");
   if (key.fault == Fault::kDisplaceNoHalfTexel) d.push_back("GSB_FAULT_DISPLACE_NO_HALF_TEXEL");
+  if (key.fault == Fault::kNormalUnskinned) d.push_back("GSB_FAULT_NORMAL_UNSKINNED");
+  if (key.fault == Fault::kMorphWeightIgnored) d.push_back("GSB_FAULT_MORPH_WEIGHT_IGNORED");
   append(d, gsStageDefines(key.gsStage, kGsPackedInputs | kGsClipInGs));
   return d;
 }
@@ -142,7 +148,9 @@ std::vector<std::string> geometryDefines(const VariantKey& key) {
     case Fault::kNoGramSchmidt: d.push_back("GSB_FAULT_NO_GRAM_SCHMIDT"); break;
     case Fault::kSwapTexcoords: d.push_back("GSB_FAULT_SWAP_TEXCOORDS"); break;
     case Fault::kNoNormalize: d.push_back("GSB_FAULT_NO_NORMALIZE"); break;
-    case Fault::kDisplaceNoHalfTexel: break;  // a vertex-stage fault
+    case Fault::kDisplaceNoHalfTexel:
+    case Fault::kNormalUnskinned:
+    case Fault::kMorphWeightIgnored: break;  // vertex-stage faults
   }
   return d;
 }
@@ -164,6 +172,7 @@ std::vector<std::string> computeDefines(const VariantKey& key) {
                              frameKernelDefine(key.convention)};
   if (key.features & kFeatureDisplace) d.push_back("GSB_DISPLACE");
   if (key.features & kFeaturePlacement) d.push_back("GSB_PLACE");
+  if (key.features & kFeatureDeform) d.push_back("GSB_DEFORM");
   if (key.naive) d.push_back("GSB_NAIVE");
   if (key.capture) {
     const CaptureLayout c = captureLayout(std::size_t(lightCountOf(key.features)));  // shaders/shared.defs' record

@@ -29,7 +29,7 @@ namespace gsb {
 // kShadowDepth is the light-0 shadow-map pass (depth only); its features carry only
 // kFeatureDisplace, set when the vertex stage displaces (the gs paths' geometry).
 // kComputeFrames is the compute method's setup program (tangent_setup.comp, a compute stage
-// alone); its features carry only kFeatureDisplace and kFeaturePlacement, and the light count
+// alone); its features carry only kFeatureDisplace, kFeaturePlacement and kFeatureDeform, and the light count
 // for the capture record. The compute method draws with kAttribute, cpu's program.
 enum class Setup : std::uint32_t {
   kGeometryFrame = 1,
@@ -79,6 +79,8 @@ enum class Fault : std::uint32_t {
   kSwapTexcoords,        // corners 1 and 2 exchange texcoords in the setup
   kNoNormalize,          // T = dP/ds - N (N.dP/ds), not normalised
   kDisplaceNoHalfTexel,  // displaced scenes: the height map sampled without GL's half-texel offset
+  kNormalUnskinned,      // deformed scenes: the vertex stage skins the position but leaves the normal as stored
+  kMorphWeightIgnored,   // deformed scenes: the vertex stage ignores morph target 0's weight
 };
 const char* faultName(Fault f);
 
@@ -133,11 +135,10 @@ constexpr bool everyKernelConventionFits() {
 static_assert(everyKernelConventionFits(), "VariantKey::packed: a frame kernel's FrameConvention does not fit its field");
 }  // namespace registry_checks
 static_assert(kGsStageAll < (1u << VariantKey::kGsStageBits), "VariantKey::packed: the geometry-stage bits do not fit their field");
-static_assert((kFeaturePlacement | lightCountBits(kMaxLights)) < (1u << VariantKey::kFeatureBits) &&
-                  kFeaturePlacement < (1u << kLightCountShift),
+static_assert((kFeatureDeform | lightCountBits(kMaxLights)) < (1u << VariantKey::kFeatureBits) && kFeatureDeform < (1u << kLightCountShift),
               "VariantKey::packed: the feature bits and the light count do not fit their field");
 static_assert(std::uint32_t(Setup::kComputeFrames) < (1u << VariantKey::kSetupBits), "VariantKey::packed: a Setup does not fit its field");
-static_assert(std::uint32_t(Fault::kDisplaceNoHalfTexel) < (1u << VariantKey::kFaultBits),
+static_assert(std::uint32_t(Fault::kMorphWeightIgnored) < (1u << VariantKey::kFaultBits),
               "VariantKey::packed: a Fault does not fit its field");
 
 // "gs + normal-map,base-texture,specular,lights=1"

@@ -67,9 +67,10 @@ struct PreparedPass::Impl {
   // Draws without bump mapping use `flatProgram` (the attribute variant without the
   // normal map), whatever the path.
   const Program* flatProgram = nullptr;
-  std::vector<std::unique_ptr<GpuMesh>> owned;  // the gs paths share one per mesh, the others have one per draw
-  std::vector<const GpuMesh*> meshes;           // one per draw
-  std::vector<bool> onGpu;                      // per draw: gpuSurface()
+  std::vector<std::unique_ptr<GpuMesh>> owned;          // the gs paths share one per mesh, the others have one per draw
+  std::vector<const GpuMesh*> meshes;                   // one per draw
+  std::vector<bool> onGpu;                              // per draw: gpuSurface()
+  std::vector<std::unique_ptr<DeformBuffers>> deforms;  // per draw: where its vertex stage deforms it, else null
   glm::mat4 viewProj{1.0f};
   const Program* shadowProgram = nullptr;  // set when the scene asks for shadows
   std::unique_ptr<ShadowMap> shadow;
@@ -97,7 +98,7 @@ void PreparedPass::Impl::drawShadowPass() const {
   for (std::size_t d = 0; d < i.scene->draws.size(); ++d) {
     const Draw& draw = i.scene->draws[d];
     glUniformMatrix4fv(p.uniform("u_mvp"), 1, GL_FALSE, glm::value_ptr(lightViewProj * draw.model));
-    setSurfaceUniforms(p, *i.scene, draw, i.onGpu[d]);
+    setSurfaceUniforms(p, *i.scene, draw, i.onGpu[d], i.deforms[d].get());
     i.textures->bind(draw.material);
     i.meshes[d]->draw();
   }
@@ -120,7 +121,7 @@ void PreparedPass::draw() const {
     for (std::size_t d = 0; d < i.scene->draws.size(); ++d) {
       const Draw& draw = i.scene->draws[d];
       if ((p == i.flatProgram) == draw.bump) continue;
-      setDrawUniforms(*p, *i.scene, draw, i.viewProj, i.onGpu[d]);
+      setDrawUniforms(*p, *i.scene, draw, i.viewProj, i.onGpu[d], i.deforms[d].get());
       i.textures->bind(draw.material);
       i.meshes[d]->draw();
     }
@@ -170,7 +171,7 @@ Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path
   if (!compute.isOk()) return compute.status();
   i.compute = std::move(compute.value());
   if (scene.features & kFeatureShadow) {
-    const std::uint32_t surface = usesGeometryStage(path) ? (scene.features & (kFeatureDisplace | kFeaturePlacement)) : 0u;
+    const std::uint32_t surface = usesGeometryStage(path) ? (scene.features & (kFeatureDisplace | kFeaturePlacement | kFeatureDeform)) : 0u;
     Result<const Program*> sp = programs_.get({Setup::kShadowDepth, surface});
     if (!sp.isOk()) return sp.status();
     i.shadowProgram = sp.value();
@@ -180,6 +181,7 @@ Result<std::unique_ptr<PreparedPass>> Renderer::prepare(const Scene& scene, Path
   std::map<int, const GpuMesh*> shared;  // by mesh index: the gs paths' placement is a uniform
   for (const Draw& d : scene.draws) {
     i.onGpu.push_back(gpuSurface(path, d));
+    i.deforms.push_back(deformBuffersFor(scene, d, i.onGpu.back()));
     if (!d.bump && !i.flatProgram) {
       Result<const Program*> fp = programs_.get({Setup::kAttribute, drawFeatures(scene, d)});
       if (!fp.isOk()) return fp.status();

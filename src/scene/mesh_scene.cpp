@@ -83,9 +83,16 @@ Result<MeshScene> sceneFromAsset(std::shared_ptr<const LoadedAsset> asset, const
   // One scene mesh per part, plus one with reversed winding for the parts that a
   // mirroring node places (core/placement.h), shared by all such nodes.
   std::vector<int> meshOf(asset->parts.size(), -1), mirroredMeshOf(asset->parts.size(), -1);
+  bool deforms = false;
+  for (const LoadedInstance& inst : asset->instances) deforms = deforms || inst.pose;
+  const auto addMesh = [&](Mesh m, const LoadedPart& p) {
+    s.meshes.push_back(std::move(m));
+    if (deforms)
+      s.deformers.push_back(p.deformer.skinned() || !p.deformer.targets.empty() ? std::make_shared<const Deformer>(p.deformer) : nullptr);
+  };
   for (std::size_t i = 0; i < asset->parts.size(); ++i) {
     meshOf[i] = int(s.meshes.size());
-    s.meshes.push_back(asset->parts[i].mesh);
+    addMesh(asset->parts[i].mesh, asset->parts[i]);
   }
   glm::dvec3 lo(INFINITY), hi(-INFINITY);
   bool placed = false;
@@ -100,7 +107,7 @@ Result<MeshScene> sceneFromAsset(std::shared_ptr<const LoadedAsset> asset, const
     if (glm::determinant(glm::dmat3(inst.world)) < 0) {
       if (mirroredMeshOf[std::size_t(inst.part)] < 0) {
         mirroredMeshOf[std::size_t(inst.part)] = int(s.meshes.size());
-        s.meshes.push_back(reversedWinding(p.mesh));
+        addMesh(reversedWinding(p.mesh), p);
       }
       mesh = mirroredMeshOf[std::size_t(inst.part)];
     }
@@ -111,10 +118,12 @@ Result<MeshScene> sceneFromAsset(std::shared_ptr<const LoadedAsset> asset, const
     d.bump = p.hasTexcoords;
     d.name = "part " + std::to_string(inst.part) + (p.name.empty() ? "" : " '" + p.name + "'") +
              (inst.node.empty() ? "" : ", node '" + inst.node + "'");
+    d.pose = inst.pose;
     placed = placed || !isIdentity(placement);
     s.draws.push_back(d);
     ms.drawPart.push_back(inst.part);
-    for (const glm::vec3& v : p.mesh.positions) {
+    const Mesh shape = inst.pose ? deformMesh(p.mesh, p.deformer, *inst.pose) : Mesh{};
+    for (const glm::vec3& v : (inst.pose ? shape : p.mesh).positions) {
       const glm::dvec3 w(placedPosition(v, placement));
       lo = glm::min(lo, w), hi = glm::max(hi, w);
     }
@@ -147,7 +156,7 @@ Result<MeshScene> sceneFromAsset(std::shared_ptr<const LoadedAsset> asset, const
   s.lights.push_back({glm::vec3(centre + glm::dvec3(1.2, 1.6, 2.4) * radius), {1.0f, 1.0f, 0.97f}});
   // Leave out what no draw needs: without a part that has texcoords, no normal map and
   // no base texture are compiled at all.
-  s.features = kFeatureSpecular | lightCountBits(1) | (placed ? kFeaturePlacement : 0u);
+  s.features = kFeatureSpecular | lightCountBits(1) | (placed ? kFeaturePlacement : 0u) | (deforms ? kFeatureDeform : 0u);
   if (anyBump) s.features |= kFeatureNormalMap | (anyBase ? kFeatureBaseTexture : 0u);
   if (Status st = validateScene(s); !st) return badInput(asset->file, BadInput::kSchema, st.message);
   return ms;
@@ -171,7 +180,7 @@ Result<MeshScene> buildSceneOrMesh(const std::string& name, const SceneOptions& 
   if (!a.isOk()) return a.status();
   if (options.strict && !a->warnings.empty()) return warningAsError(a->file, a->warnings.front());
   std::vector<std::string> warnings = a->warnings, poseNotes;
-  Result<LoadedAsset> posed = posedForOptions(std::move(a.value()), options.animation, options.time, poseNotes);
+  Result<LoadedAsset> posed = posedForOptions(std::move(a.value()), options.animation, options.time, poseNotes, PoseOutput::kDeformOnDraw);
   if (!posed.isOk()) return posed.status();
   Result<MeshScene> ms = sceneFromAsset(std::make_shared<const LoadedAsset>(std::move(posed.value())), options);
   if (ms.isOk()) ms->warnings = std::move(warnings), ms->poseNotes = std::move(poseNotes);

@@ -290,6 +290,33 @@ Status validateScene(const Scene& s) {
   }
   if (placed != bool(s.features & kFeaturePlacement))
     return makeError(ErrorCode::kInternal, "scene '" + s.name + "': placement feature bit and draws disagree");
+  if (!s.deformers.empty() && s.deformers.size() != s.meshes.size())
+    return makeError(ErrorCode::kInternal, "scene '" + s.name + "': deformers and meshes differ in number");
+  bool deformed = false;
+  for (const Draw& d : s.draws) {
+    if (!d.pose) continue;
+    deformed = true;
+    const Deformer* def = deformerOf(s, d);
+    if (!def) return makeError(ErrorCode::kInternal, "scene '" + s.name + "': a draw with a pose has no deformer");
+    if (def->skinned() && d.pose->joints.empty())
+      return makeError(ErrorCode::kInternal, "scene '" + s.name + "': a skinned draw has no joint matrices");
+    if (d.pose->joints.size() != d.pose->jointNormals.size() || d.pose->weights.size() != def->targets.size())
+      return makeError(ErrorCode::kInternal, "scene '" + s.name + "': a draw's pose does not fit its deformer");
+    if (std::string e = checkDeformer(*def, s.meshes[std::size_t(d.mesh)], def->skinned() ? d.pose->joints.size() : 0); !e.empty())
+      return makeError(ErrorCode::kInvalidInput, "scene '" + s.name + "': " + e);
+    for (const glm::mat4& j : d.pose->joints)
+      for (int c = 0; c < 4; ++c)
+        if (!std::isfinite(j[c].x + j[c].y + j[c].z + j[c].w))
+          return makeError(ErrorCode::kNonFinite, "scene '" + s.name + "': a joint matrix is not finite");
+    for (const glm::mat3& k : d.pose->jointNormals)
+      for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(k[c].x + k[c].y + k[c].z))
+          return makeError(ErrorCode::kNonFinite, "scene '" + s.name + "': a joint's normal matrix is not finite (a joint scaled to 0)");
+    for (float w : d.pose->weights)
+      if (!std::isfinite(w)) return makeError(ErrorCode::kNonFinite, "scene '" + s.name + "': a morph weight is not finite");
+  }
+  if (deformed != bool(s.features & kFeatureDeform))
+    return makeError(ErrorCode::kInternal, "scene '" + s.name + "': deformation feature bit and draws disagree");
   for (const Material& m : s.materials) {
     if (!(std::isfinite(m.shininess) && m.shininess >= 1.0f))
       return makeError(ErrorCode::kInvalidInput, "material '" + m.name + "': shininess must be a finite number >= 1");
@@ -333,12 +360,26 @@ std::uint32_t drawFeatures(const Scene& scene, const Draw& draw) {
   return draw.bump ? scene.features : scene.features & ~std::uint32_t(kFeatureNormalMap | kFeatureBaseTexture);
 }
 
+const Deformer* deformerOf(const Scene& scene, const Draw& draw) {
+  if (!draw.pose || std::size_t(draw.mesh) >= scene.deformers.size()) return nullptr;
+  return scene.deformers[std::size_t(draw.mesh)].get();
+}
+
 const Mesh& surfaceMesh(const Scene& scene, const Draw& draw, Mesh& scratch) {
-  const Mesh& base = scene.meshes[std::size_t(draw.mesh)];
-  if (isIdentity(draw.placement)) return scene.displacement ? (scratch = displaceMesh(base, *scene.displacement)) : base;
+  const Mesh* base = &scene.meshes[std::size_t(draw.mesh)];
+  Mesh deformed;
+  if (const Deformer* d = deformerOf(scene, draw)) {
+    deformed = deformMesh(*base, *d, *draw.pose);
+    base = &deformed;
+  }
+  if (isIdentity(draw.placement)) {
+    if (scene.displacement) return scratch = displaceMesh(*base, *scene.displacement);
+    if (base == &deformed) return scratch = std::move(deformed);
+    return *base;
+  }
   Mesh& m = scratch;
-  if (!scene.displacement) return m = placeMesh(base, draw.placement);
-  m = placeMesh(displaceMesh(base, *scene.displacement), draw.placement);
+  if (!scene.displacement) return m = placeMesh(*base, draw.placement);
+  m = placeMesh(displaceMesh(*base, *scene.displacement), draw.placement);
   for (std::size_t c = 0; c + 2 < m.indices.size(); c += 3) {
     const glm::vec3 n = faceNormal(m.positions[m.indices[c]], m.positions[m.indices[c + 1]], m.positions[m.indices[c + 2]]);
     for (std::size_t k = 0; k < 3; ++k) m.normals[m.indices[c + k]] = n;
@@ -348,21 +389,23 @@ const Mesh& surfaceMesh(const Scene& scene, const Draw& draw, Mesh& scratch) {
 
 Scene surfaceScene(const Scene& scene) {
   Scene s = scene;
-  const bool placed = (scene.features & kFeaturePlacement) != 0;
+  const bool placed = (scene.features & (kFeaturePlacement | kFeatureDeform)) != 0;
   if (!scene.displacement && !placed) return s;
   if (placed) {
     s.meshes.clear();
     s.meshes.reserve(scene.draws.size());
+    s.deformers.clear();
     for (Draw& d : s.draws) {
       Mesh scratch;
       s.meshes.push_back(surfaceMesh(scene, d, scratch));
       d.mesh = int(s.meshes.size()) - 1;
       d.placement = glm::mat4(1.0f);
+      d.pose.reset();
     }
   } else {
     for (Mesh& m : s.meshes) m = displaceMesh(m, *scene.displacement);
   }
-  s.features &= ~std::uint32_t(kFeatureDisplace | kFeaturePlacement);
+  s.features &= ~std::uint32_t(kFeatureDisplace | kFeaturePlacement | kFeatureDeform);
   if (scene.displacement) s.torus.reset();  // the analytic frame is the undisplaced torus's
   s.displacement.reset();
   return s;
@@ -374,7 +417,9 @@ glm::mat4 shadowViewProjection(const Scene& scene) {
   for (const Draw& d : scene.draws) {
     const float scale = glm::length(glm::vec3(d.model[0]));
     if (scene.displacement) grow = std::max(grow, std::abs(scene.displacement->amount) * scale);
-    for (const glm::vec3& p : scene.meshes[std::size_t(d.mesh)].positions) {
+    Mesh deformed;
+    if (const Deformer* def = deformerOf(scene, d)) deformed = deformMesh(scene.meshes[std::size_t(d.mesh)], *def, *d.pose);
+    for (const glm::vec3& p : (d.pose ? deformed : scene.meshes[std::size_t(d.mesh)]).positions) {
       const glm::vec3 w(d.model * glm::vec4(placedPosition(p, d.placement), 1.0f));
       lo = glm::min(lo, w), hi = glm::max(hi, w);
     }

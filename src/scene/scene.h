@@ -16,6 +16,7 @@
 
 #include <glm/glm.hpp>
 
+#include <gsbump/core/deformation.h>
 #include <gsbump/core/image.h>
 #include <gsbump/core/mesh.h>
 #include <gsbump/core/path.h>
@@ -56,6 +57,12 @@ struct Draw {
   // affine matrix, e.g. a glTF node's world matrix. Frames live in the placed space,
   // which `model` then maps to the world. Not the identity -> kFeaturePlacement.
   glm::mat4 placement{1.0f};
+  // Set: the draw's mesh is deformed by Scene::deformers[mesh] in this pose before it is
+  // placed (core/deformation.h; a skinned draw's placement is the identity, its joints
+  // carry it to the world). Every path builds its frames from the deformed triangles:
+  // the gs paths deform in the vertex stage, the others on the CPU (surfaceMesh), to the
+  // bit alike. Any set -> kFeatureDeform.
+  std::shared_ptr<const DrawPose> pose{};
   // False for a part without texture coordinates: it cannot carry a normal map, so it is
   // drawn on every path by one variant without tangent setup, shaded with its
   // interpolated normal (no normal map, no base texture; see drawFeatures).
@@ -83,6 +90,9 @@ struct Scene {
   std::optional<TorusParams> torus;                              // set when meshes[0] is the analytic torus
   std::shared_ptr<const std::vector<ImageRGBA8>> normalizeCube;  // required when kFeatureCubeNormalize
   std::optional<Displacement> displacement;                      // required when kFeatureDisplace (src/scene/displacement.h)
+  // Per mesh (empty, or one per mesh; null: not deformable): the skin influences and morph
+  // targets the draws with a pose deform it by.
+  std::vector<std::shared_ptr<const Deformer>> deformers;
 };
 
 // "draw 3 (part 2 'roof')" or "draw 3": how a report names draw `d` of `scene`.
@@ -122,8 +132,11 @@ Scene makeCaseScene(const std::string& name, const Mesh& mesh, bool zeroTexelMap
 // texture when the draw has no bump mapping (Draw::bump false).
 std::uint32_t drawFeatures(const Scene& scene, const Draw& draw);
 
+// The deformer of a draw with a pose, else null.
+const Deformer* deformerOf(const Scene& scene, const Draw& draw);
+
 // The triangles of one draw as the attribute paths and every CPU reference see them:
-// the draw's mesh, displaced (displaceMesh) when the scene displaces, then placed
+// the draw's mesh, deformed (deformMesh) when the draw has a pose, displaced (displaceMesh) when the scene displaces, then placed
 // (placeMesh; a displaced mesh's face normals are then taken from the placed corners,
 // as the geometry stage takes them). Returns the scene's own mesh where neither applies
 // (no copy), else `scratch`, which it fills.

@@ -8,6 +8,7 @@ add_executable(gsbump_gpu_tests
   displacement_test.cpp
   texture_filter_test.cpp
   placement_test.cpp
+  deformation_test.cpp
   gltf_scene_test.cpp
   up_method_test.cpp
   twin_test.cpp

@@ -12,6 +12,8 @@ add_executable(gsbump_unit_tests
   fast_tangents_test.cpp
   mesh_view_test.cpp
   placement_test.cpp
+  animation_test.cpp
+  deformation_test.cpp
   up_frame_test.cpp
   mikktspace_test.cpp
   median_interval_test.cpp

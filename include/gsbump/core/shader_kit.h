@@ -41,6 +41,7 @@ enum Feature : std::uint32_t {
   kFeatureDisplace = 1u << 4,       // vertices move along the normal by the height map; per-face normals
   kFeatureShadow = 1u << 5,         // a shadow-map pass for light 0, looked up by every path
   kFeaturePlacement = 1u << 6,      // some draw has a placement (core/placement.h): the gs vertex stage places
+  kFeatureDeform = 1u << 7,         // some draw is skinned or morphed (core/deformation.h): the gs vertex stage deforms
 };
 constexpr int kMaxLights = 4;
 constexpr std::uint32_t kLightCountShift = 8;

@@ -104,6 +104,9 @@ struct LoadedInstance {
   glm::dmat4 world{1.0};  // column-major, glTF's convention; any invertible affine matrix
   std::string node;       // the node's name, or "node N"; empty for OBJ
   int nodeIndex = -1;     // into LoadedAsset::nodes; -1 for OBJ and node-less glTF
+  // Set in an asset posed for drawing (poseAsset with kDeformOnDraw): the part's mesh is
+  // the bind shape and this pose deforms it by the part's deformer when it is drawn.
+  std::shared_ptr<const DrawPose> pose{};
 };
 
 struct LoadedAsset {

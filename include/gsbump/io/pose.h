@@ -52,16 +52,25 @@ std::vector<glm::dmat4> nodeWorlds(const LoadedAsset& asset, const PoseRequest& 
 // weights empty when it has no morph targets): what the vertex stage would be given.
 std::vector<DrawPose> instancePoses(const LoadedAsset& asset, const PoseRequest& request);
 
-// The static asset drawn at the pose (see above). Fails naming the part when a deformed
+// How a posed asset carries its deformation:
+// - kDeformed: each deformed part's mesh is the deformed mesh (for export and for
+//   anything that reads the parts' vertices);
+// - kDeformOnDraw: each deformed part keeps its stored mesh and its deformer (the
+//   influences only when the instance is skinned), and its instance carries the pose,
+//   so that a renderer deforms it per draw (Draw::pose: the gs vertex stage on the GPU,
+//   surfaceMesh on the CPU). deformMesh of the one is the other, to the bit.
+enum class PoseOutput { kDeformed, kDeformOnDraw };
+
+// The asset drawn at the pose (see above). Fails naming the part when a deformed
 // position or normal is not finite.
-Result<LoadedAsset> poseAsset(const LoadedAsset& asset, const PoseRequest& request);
+Result<LoadedAsset> poseAsset(const LoadedAsset& asset, const PoseRequest& request, PoseOutput output = PoseOutput::kDeformed);
 
 // What every command calls after loading (--animation NAME|INDEX, --time SECONDS): the
 // asset unchanged when nothing in it moves and neither option is given, else posed by
 // poseRequestOf's request. One line in `notes` says what was drawn: the animation and
 // time, or the rest pose and how to play the animation the file carries.
 Result<LoadedAsset> posedForOptions(LoadedAsset asset, const std::string& animation, const std::optional<double>& time,
-                                    std::vector<std::string>& notes);
+                                    std::vector<std::string>& notes, PoseOutput output = PoseOutput::kDeformed);
 
 // One line for the commands: "animation 'Bend' at 0.5 s (keys 0 .. 1 s)", or "rest pose".
 std::string poseLabel(const LoadedAsset& asset, const PoseRequest& request);
