@@ -8,6 +8,7 @@
 #include <memory>
 
 #include <gsbump/core/height_map.h>
+#include <gsbump/io/pose.h>
 #include "app/png_io.h"
 #include "app/scene_options.h"
 #include "app/session.h"
@@ -68,7 +69,8 @@ Result<Scene> buildDemoScene(const DemoState& st, const SceneOptions& fileOption
   SceneOptions o;
   const bool mesh = st.scene == "mesh";
   if (!mesh) o.tess = fileOptions.tess;  // a file's mesh takes no tessellation
-  if (mesh) o.meshFile = fileOptions.meshFile, o.strict = fileOptions.strict;
+  if (mesh) o.meshFile = fileOptions.meshFile, o.strict = fileOptions.strict, o.meshAsset = fileOptions.meshAsset;
+  if (mesh && st.animated) o.time = st.time, o.animation = fileOptions.animation;
   o.bumpStrength = st.strength;
   switch (st.bump) {
     case BumpChoice::kScene: break;
@@ -222,6 +224,16 @@ bool demoKey(DemoState& s, int key, int mods) {
       return true;
     }
     case 'R': s.view3d = {}; return true;
+    case ' ':
+      if (!s.animated) return true;
+      s.playing = !s.playing;
+      return true;
+    case ',':
+    case '.':
+      if (!s.animated) return true;
+      s.playing = false;
+      s.time = std::clamp(s.time + (key == '.' ? 1 : -1) * demoScrubStep(s), s.animStart, s.animEnd);
+      return true;
     default: return false;
   }
 }
@@ -242,6 +254,14 @@ void demoDrag(DemoState& s, double dx, double dy, int button, int mods) {
 
 void demoScroll(DemoState& s, double dy) { zoom(s, std::pow(0.9f, float(dy))); }
 
+double demoScrubStep(const DemoState& s) { return s.animEnd > s.animStart ? (s.animEnd - s.animStart) / 24.0 : kDemoFrameSeconds; }
+
+void advanceAnimation(DemoState& s) {
+  if (!s.animated || !s.playing) return;
+  s.time += kDemoFrameSeconds;
+  if (s.time > s.animEnd + 1e-9) s.time = s.animStart;
+}
+
 std::vector<std::string> demoHelpLines() {
   return {
       "keys:",
@@ -254,6 +274,8 @@ std::vector<std::string> demoHelpLines() {
       "               handedness, difference, fallback",
       " drag, arrows  orbit;  scroll, = -  zoom",
       " ctrl+drag, right drag, J L I K U O  move the light",
+      " Space         play / pause a --mesh file's animation",
+      " , .           scrub it back / forward (1/24 of it)",
       " R reset view   T overlay   H help   Q quit",
   };
 }
@@ -298,6 +320,8 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text) {
     } else if (t.rfind("scroll:", 0) == 0) {
       if (!numbers(t.substr(7), 1, v)) return bad("is malformed (expected scroll:N)");
       st.kind = ScriptStep::kScroll, st.dy = v[0];
+    } else if (t == "space") {
+      st.key = ' ';
     } else if (t == "left" || t == "right" || t == "up" || t == "down" || t == "esc" || t == "pageup" || t == "pagedown") {
       st.key = t == "left"     ? kKeyLeft
                : t == "right"  ? kKeyRight
@@ -414,10 +438,18 @@ int runDemo(const Args&) { return fail(makeError(ErrorCode::kUsage, "this build 
 #else
 namespace {
 
-std::string sceneKey(const DemoState& s) {
+// The scene and its bump map: what a new camera and light are framed for.
+std::string shotKey(const DemoState& s) {
   char b[64];
   std::snprintf(b, sizeof b, "|%d|%.9g|", int(s.bump), s.strength ? double(*s.strength) : -1.0);
   return s.scene + b;
+}
+
+// ... and the pose: what the scene is built for.
+std::string sceneKey(const DemoState& s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g|", s.animated ? s.time : -1.0);
+  return shotKey(s) + b;
 }
 
 std::string viewKey(const DemoState& s) {
@@ -513,6 +545,22 @@ Result<DemoRun> demoRunOf(const Args& a) {
   st.hasMesh = !d.fileOpts.meshFile.empty();
   if (st.hasMesh) st.scene = "mesh";
   if (st.fileBump) st.bump = BumpChoice::kFile;
+  if (st.hasMesh) {
+    // Loaded once: an animation is posed again from it at each frame.
+    auto loaded = io::loadMesh(d.fileOpts.meshFile);
+    if (!loaded.isOk()) return loaded.status();
+    auto request = io::poseRequestOf(loaded.value(), d.fileOpts.animation, d.fileOpts.time);
+    if (!request.isOk()) return request.status();
+    if (!loaded->animations.empty()) {
+      const int which = request->animation >= 0 ? request->animation : 0;
+      const io::LoadedAnimation& an = loaded->animations[std::size_t(which)];
+      st.animated = true;
+      st.animStart = an.start, st.animEnd = an.end;
+      st.time = request->animation >= 0 ? request->time : an.start;
+      if (d.fileOpts.animation.empty()) d.fileOpts.animation = std::to_string(which);
+    }
+    d.fileOpts.meshAsset = std::make_shared<const io::LoadedAsset>(std::move(loaded.value()));
+  }
   DemoState plain = st;
   plain.view3d = {};
   auto first = buildDemoScene(plain, d.fileOpts);
@@ -534,7 +582,7 @@ struct DemoLoop {
   DebugViews debugViews;
   ScreenPresenter presenter;
   Scene scene, baseScene;
-  std::string baseKey, builtKey, liveKey;
+  std::string baseKey, baseShot, builtKey, liveKey;
   double liveMax = 0, liveTol = 0;
   PairJudgement livePixels;
   ImageF viewImage, previous;
@@ -563,7 +611,7 @@ void printEverySecond(DemoLoop& l, const std::string& line) {
 // Interactive only: true when nothing changed since the frame shown (after waiting up to
 // a second for input) and the window stays open, so there is nothing to draw.
 bool nothingChanged(DemoLoop& l, int frame) {
-  if (!l.interactive()) return false;
+  if (!l.interactive() || l.run.st.playing) return false;
   const glm::ivec2 fb = l.win.framebufferSize();
   const std::string key = viewKey(l.run.st) + describeState(l.run.st) + std::to_string(fb.x) + "x" + std::to_string(fb.y);
   if (frame > 0 && key == l.shownKey && !l.win.takeDamage()) {
@@ -584,9 +632,16 @@ Status updateScene(DemoLoop& l) {
     noView.view3d = {};
     auto s = buildDemoScene(noView, l.run.fileOpts);
     if (!s.isOk()) return s.status();
+    // A new time of the same animation keeps the camera and light it started with, so
+    // the mesh moves in a still view (each pose alone would be framed to its own bounds).
+    if (st.animated && shotKey(st) == l.baseShot) {
+      s->camera = l.baseScene.camera;
+      s->lights = l.baseScene.lights;
+    }
     l.baseScene = std::move(s.value());
     syncWithScene(st, l.baseScene);
     l.baseKey = sceneKey(st);
+    l.baseShot = shotKey(st);
   }
   if (viewKey(st) != l.builtKey) {
     l.scene = l.baseScene;
@@ -620,9 +675,11 @@ Status updateLiveDifference(DemoLoop& l, glm::ivec2 fb) {
 std::vector<std::string> statusLines(DemoLoop& l, const std::string& note, double frameMs) {
   const DemoState& st = l.run.st;
   char status[256];
-  std::snprintf(status, sizeof status, "%s | %s | %s | bump %s%s | %.1f ms", st.scene.c_str(), std::string(pathName(st.path)).c_str(),
+  char anim[64] = "";
+  if (st.animated) std::snprintf(anim, sizeof anim, " | t %.3f s%s", st.time, st.playing ? " >" : "");
+  std::snprintf(status, sizeof status, "%s | %s | %s | bump %s%s%s | %.1f ms", st.scene.c_str(), std::string(pathName(st.path)).c_str(),
                 std::string(demoViewName(st.view)).c_str(), std::string(bumpName(st.bump)).c_str(),
-                st.strength ? (" x" + sci(*st.strength)).c_str() : "", frameMs);
+                st.strength ? (" x" + sci(*st.strength)).c_str() : "", anim, frameMs);
   char ratio[32];
   std::snprintf(ratio, sizeof ratio, "%.3f", l.livePixels.maxOverBudget);
   const std::string live = "gs vs cpu max " + sci(l.liveMax) + ": " + verdictName(l.livePixels.verdict()) + ", " +
@@ -688,6 +745,7 @@ Status runFrames(DemoLoop& l) {
     if (nothingChanged(l, frame)) continue;
     if (l.win.shouldClose() || d.st.quit) break;
     const ScriptStep* step = nullptr;
+    if (frame > 0) advanceAnimation(d.st);
     if (frame > 0 && l.scriptAt < d.script.size()) {
       step = &d.script[l.scriptAt++];
       applyStep(d.st, *step);

@@ -56,7 +56,18 @@ struct DemoState {
   bool hasAnalytic = false;  // the current scene has an analytic frame
   Camera baseCamera{};
   glm::vec3 baseLight{0.0f};
+  // A --mesh file's animation (io/pose.h): the time shown, whether it plays (Space), and
+  // the animation's first and last key; `animated` false: there is none.
+  bool animated = false, playing = false;
+  double time = 0, animStart = 0, animEnd = 0;
 };
+
+// The demo's step of an animation per frame while it plays (frames, not wall time, so a
+// scripted run shows the same poses on any machine), and per scrub key (, and .).
+constexpr double kDemoFrameSeconds = 1.0 / 30.0;
+double demoScrubStep(const DemoState& s);
+// One frame on: the next time, wrapping from the last key to the first.
+void advanceAnimation(DemoState& s);
 
 // The scene a state shows: built with its bump map and strength, its camera and light.
 // `fileOptions` carries --tess, --mesh and the loaded --normal-map / --height-map.

@@ -176,7 +176,7 @@ Result<MeshScene> buildSceneOrMesh(const std::string& name, const SceneOptions& 
   if (options.tess) return makeError(ErrorCode::kUsage, "--tess does not apply to --mesh (a file's mesh has its own tessellation)");
   if (options.bumpStrength && !(std::isfinite(*options.bumpStrength) && *options.bumpStrength >= 0.0f))
     return makeError(ErrorCode::kUsage, "--bump-strength: must be a finite number >= 0");
-  Result<LoadedAsset> a = loadMesh(options.meshFile);
+  Result<LoadedAsset> a = options.meshAsset ? Result<LoadedAsset>(*options.meshAsset) : loadMesh(options.meshFile);
   if (!a.isOk()) return a.status();
   if (options.strict && !a->warnings.empty()) return warningAsError(a->file, a->warnings.front());
   std::vector<std::string> warnings = a->warnings, poseNotes;

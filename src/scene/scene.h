@@ -26,6 +26,9 @@
 #include "scene/displacement.h"
 
 namespace gsb {
+namespace io {
+struct LoadedAsset;
+}
 
 // Feature bits (kFeature*, lightCountBits, kMaxLights): core/shader_kit.h.
 
@@ -111,6 +114,9 @@ struct SceneOptions {
   bool strict = false;                          // --strict: a mesh file's first load warning is an error (exit 2)
   std::optional<double> time;                   // --time SECONDS: a mesh file's pose (io/pose.h)
   std::string animation;                        // --animation NAME|INDEX: which of its animations
+  // The mesh file as already loaded (the demo poses it again at each frame of an
+  // animation without reading the file again); null: io::buildSceneOrMesh loads meshFile.
+  std::shared_ptr<const io::LoadedAsset> meshAsset;
 };
 
 struct SceneInfo {
