@@ -248,8 +248,9 @@ Result<ComparisonReport> runComparison(Renderer& renderer, const Scene& scene, i
       if (!p.reported || p.a != m.id) continue;
       const Method& ref = method(p.b);
       if (ref.capture) unsupportedCombination("compare: a captured reference (" + std::string(ref.name) + ")");
-      if (!references.count(ref.id)) references[ref.id] = methodCorners(ref, surface, setupFor(ref, options).formulation, nullptr);
-      agreement[{p.a, p.b}] = compareCorners(methodCorners(m, surface, setupFor(m, options).formulation, captured), references.at(ref.id));
+      if (!references.count(ref.id)) references[ref.id] = methodCorners(ref, surface, setupFor(ref, options).formulation, nullptr, scene);
+      agreement[{p.a, p.b}] = compareCorners(methodCorners(m, surface, setupFor(m, options).formulation, captured, scene),
+                                             references.at(ref.id));
     }
   };
   BudgetOutputs outputs{[&](const Method& m, const Captured& c) { agree(m, &c); }, {}, {}, std::nullopt};

@@ -48,7 +48,7 @@ std::vector<CornerFrame> generatedCorners(const Method& method, const Mesh& m, F
 }  // namespace
 
 MethodCorners methodCorners(const Method& m, const Scene& surface, Formulation formulation,
-                            const std::vector<std::vector<CapturedCorner>>* captured) {
+                            const std::vector<std::vector<CapturedCorner>>* captured, const Scene& scene) {
   if (!hasCornerFrames(m)) unsupportedCombination("compare: method " + std::string(m.name) + " has no corner frames");
   MethodCorners out(surface.draws.size());
   for (std::size_t d = 0; d < surface.draws.size(); ++d) {
@@ -58,6 +58,14 @@ MethodCorners methodCorners(const Method& m, const Scene& surface, Formulation f
     if (m.capture) {
       if (!captured || d >= captured->size()) unsupportedCombination("compare: " + std::string(m.name) + "'s frames were not captured");
       out[d] = capturedCorners((*captured)[d]);
+    } else if (m.upload == Upload::kCarriedMikkTangents && d < scene.draws.size()) {
+      const Draw& sd = scene.draws[d];
+      const MethodTangents t = carriedMikkTangents(scene.meshes[std::size_t(sd.mesh)], deformerOf(scene, sd), sd.pose.get(), sd.placement);
+      out[d].resize(t.tangents.size());
+      for (std::size_t c = 0; c < t.tangents.size(); ++c) {
+        const glm::vec4 v = t.tangents[c];
+        out[d][c] = {glm::vec3(v), v.w < 0 ? -1.0f : 1.0f, finite(glm::vec3(v)) && !(t.flags[c] & kFlagMikkDefault)};
+      }
     } else {
       // The analytic frame is the torus's, mesh 0's (Scene::torus).
       const TorusParams* torus = surface.torus && draw.mesh == 0 ? &*surface.torus : nullptr;

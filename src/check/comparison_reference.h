@@ -48,9 +48,11 @@ using MethodCorners = std::vector<std::vector<CornerFrame>>;
 
 // The frames of `m`: from `captured` (Renderer::captureFrames of `surface`'s scene, one
 // vector per draw) where the method is captured, else from its CPU generator. A method with
-// neither (a per-pixel frame) has no corner frames: unsupportedCombination.
+// neither (a per-pixel frame) has no corner frames: unsupportedCombination. The carried
+// frames (mikk-carried) are built from `scene`'s bind shapes and poses, the scene
+// `surface` was made from (surfaceScene), draw for draw.
 MethodCorners methodCorners(const Method& m, const Scene& surface, Formulation formulation,
-                            const std::vector<std::vector<CapturedCorner>>* captured);
+                            const std::vector<std::vector<CapturedCorner>>* captured, const Scene& scene);
 
 // `a` against the reference `ref` (same surface, same layout).
 CornerAgreement compareCorners(const MethodCorners& a, const MethodCorners& ref);

@@ -85,13 +85,15 @@ Mesh deformMesh(const Mesh& mesh, const Deformer& d, const DrawPose& pose) {
   return out;
 }
 
+glm::vec4 carriedTangent(glm::vec4 tangent, const Deformer& d, const DrawPose& pose, std::size_t vertex) {
+  glm::vec3 t = morphed3(glm::vec3(tangent), d.targets, pose.weights, &MorphTarget::tangents, vertex);
+  if (d.skinned()) t = skinnedVector(t, glm::mat3(skinMatrix(d, pose, vertex)));
+  return glm::vec4(t, tangent.w);
+}
+
 std::vector<glm::vec4> deformTangents(const std::vector<glm::vec4>& tangents, const Deformer& d, const DrawPose& pose) {
   std::vector<glm::vec4> out(tangents.size());
-  for (std::size_t v = 0; v < tangents.size(); ++v) {
-    glm::vec3 t = morphed3(glm::vec3(tangents[v]), d.targets, pose.weights, &MorphTarget::tangents, v);
-    if (d.skinned()) t = skinnedVector(t, glm::mat3(skinMatrix(d, pose, v)));
-    out[v] = glm::vec4(t, tangents[v].w);
-  }
+  for (std::size_t v = 0; v < tangents.size(); ++v) out[v] = carriedTangent(tangents[v], d, pose, v);
   return out;
 }
 

@@ -72,6 +72,7 @@ Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh,
       t.perCorner = true;
       t.tangents = cornerUpTangents(mesh, &t.normals, &t.flags);
       return t;
+    case Upload::kCarriedMikkTangents: return carriedMikkTangents(mesh, nullptr, nullptr, glm::mat4(1.0f));
     case Upload::kCornerMikkTangents: {
       t.perCorner = true;
       resizeFresh(t.tangents, mesh.indices.size());
@@ -90,6 +91,27 @@ Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh,
     case Upload::kIndexedNoTangent: break;
   }
   return makeError(ErrorCode::kUsage, "method '" + std::string(method.name) + "' has no CPU tangents for this mesh");
+}
+
+MethodTangents carriedMikkTangents(const Mesh& bind, const Deformer* deformer, const DrawPose* pose, const glm::mat4& placement) {
+  MethodTangents t;
+  t.perCorner = true;
+  resizeFresh(t.tangents, bind.indices.size());
+  std::vector<std::uint8_t> mikk(bind.indices.size());
+  MikkWorkspace work;
+  mikkTangents(bind, t.tangents, work, mikk);
+  resizeFresh(t.flags, mikk.size());
+  for (std::size_t k = 0; k < mikk.size(); ++k) t.flags[k] = (mikk[k] & kMikkDefault) ? kFlagMikkDefault : kFlagNone;
+  const bool placed = placement != glm::mat4(1.0f);
+  const glm::mat3 linear(placement);
+  const float mirror = glm::determinant(glm::dmat3(linear)) < 0 ? -1.0f : 1.0f;
+  for (std::size_t c = 0; c < t.tangents.size(); ++c) {
+    glm::vec4 x = t.tangents[c];
+    if (deformer && pose) x = carriedTangent(x, *deformer, *pose, bind.indices[c]);
+    if (placed) x = glm::vec4(skinnedVector(glm::vec3(x), linear), x.w * mirror);
+    t.tangents[c] = x;
+  }
+  return t;
 }
 
 }  // namespace gsb

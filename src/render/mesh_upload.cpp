@@ -83,7 +83,11 @@ MeshUpload meshFor(const Scene& scene, const Draw& draw, Path path, Formulation 
   if (!draw.bump || method(path).upload == Upload::kIndexedNoTangent) return up;  // the derivative path: the frame is built per pixel
   // The method's CPU generator (its row's upload). Per corner: de-indexed, every triangle
   // corner carries its own triangle's frame and the normal that frame was built around.
-  Result<MethodTangents> t = attributeTangents(method(path), m, formulation, scene.torus ? &*scene.torus : nullptr);
+  // The carried frames come from the bind shape and the pose, not from the deformed surface.
+  Result<MethodTangents> t = method(path).upload == Upload::kCarriedMikkTangents
+                                 ? Result<MethodTangents>(carriedMikkTangents(scene.meshes[std::size_t(draw.mesh)], deformerOf(scene, draw),
+                                                                              draw.pose.get(), draw.placement))
+                                 : attributeTangents(method(path), m, formulation, scene.torus ? &*scene.torus : nullptr);
   if (!t.isOk()) unsupportedCombination("meshFor: " + t.status().message + " (pathAvailable admits no such scene)");
   source->tangents = std::move(t.value());
   const MethodTangents& mt = source->tangents;

@@ -72,6 +72,9 @@ glm::vec3 skinnedVector(glm::vec3 v, const glm::mat3& m);
 // is empty and pose.joints covers every joint index the influences use.
 Mesh deformMesh(const Mesh& mesh, const Deformer& d, const DrawPose& pose);
 
+// One tangent (xyz, w) of `vertex` carried by the pose, as deformTangents does.
+glm::vec4 carriedTangent(glm::vec4 tangent, const Deformer& d, const DrawPose& pose, std::size_t vertex);
+
 // Tangents (xyz, w) carried by the same pose: morphed by the targets' tangent deltas
 // (a target without them leaves the tangent as it is), then by M's 3x3; w unchanged.
 std::vector<glm::vec4> deformTangents(const std::vector<glm::vec4>& tangents, const Deformer& d, const DrawPose& pose);

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include <gsbump/core/deformation.h>
 #include <gsbump/core/mesh.h>
 #include <gsbump/core/path.h>
 #include <gsbump/core/status.h>
@@ -38,6 +39,17 @@ enum class CornerNormals { kWanted, kSkipped };
 // kUsage naming the method.
 Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh, Formulation formulation, const TorusParams* torus,
                                          CornerNormals cornerNormals = CornerNormals::kWanted);
+
+// kCarriedMikkTangents, the skinned engine's tangents: mikkTangents of the bind shape
+// `bind` (the mesh as stored, per corner, with kFlagMikkDefault where MikkTSpace gave its
+// default frame), each corner's tangent then carried as the engine carries a stored
+// tangent: morphed by the targets' TANGENT deltas (a target without them leaves it as it
+// is), turned by its vertex's skin matrix (core/deformation.h carriedTangent), then by
+// `placement`'s 3x3, w mirrored with a placement of negative determinant. Not normalised:
+// the vertex stage orthonormalises it against the deformed normal (lengyelFrame). With no
+// deformer or pose only the placement carries it. attributeTangents on a mesh alone gives
+// the bind shape's own frames (as for a mesh at rest).
+MethodTangents carriedMikkTangents(const Mesh& bind, const Deformer* deformer, const DrawPose* pose, const glm::mat4& placement);
 
 // The unit normal each corner's robust Lengyel frame is built around, bit-equal to the
 // `normals` of cornerTangents(mesh, kRobust): the vertex normal made unit in double and

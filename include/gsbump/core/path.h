@@ -56,27 +56,29 @@ namespace gsb {
 
 // The id of a method: the row index in kMethods.
 enum class Path : std::uint8_t {
-  kGs,          // geometry shader, Lengyel's convention
-  kGsKilgard,   // geometry shader, Kilgard 2007
-  kCpu,         // CPU Lengyel per triangle corner (double), uploaded as attributes
-  kCpuSmooth,   // CPU Lengyel per vertex, accumulated over shared vertices
-  kAnalytic,    // analytic frame as attributes (torus only)
-  kDerivative,  // per-pixel cotangent frame from screen-space derivatives (Schüler 2013)
-  kUp,          // geometry shader, the lecture's 'tangent = up' rule (core/up_frame.h)
-  kCpuUp,       // CPU 'tangent = up' per triangle corner (double), uploaded as attributes
-  kMikktspace,  // CPU MikkTSpace per corner (core/mikktspace.h), uploaded as attributes
-  kCompute,     // compute shader, gs's frames once into a per-corner buffer, drawn as cpu draws
+  kGs,           // geometry shader, Lengyel's convention
+  kGsKilgard,    // geometry shader, Kilgard 2007
+  kCpu,          // CPU Lengyel per triangle corner (double), uploaded as attributes
+  kCpuSmooth,    // CPU Lengyel per vertex, accumulated over shared vertices
+  kAnalytic,     // analytic frame as attributes (torus only)
+  kDerivative,   // per-pixel cotangent frame from screen-space derivatives (Schüler 2013)
+  kUp,           // geometry shader, the lecture's 'tangent = up' rule (core/up_frame.h)
+  kCpuUp,        // CPU 'tangent = up' per triangle corner (double), uploaded as attributes
+  kMikktspace,   // CPU MikkTSpace per corner (core/mikktspace.h), uploaded as attributes
+  kCompute,      // compute shader, gs's frames once into a per-corner buffer, drawn as cpu draws
+  kMikkCarried,  // CPU MikkTSpace at the bind shape, carried by the skin and the morph targets (the engine's way)
 };
 
 enum class SetupStage : std::uint8_t { kAttribute, kGeometry, kFragment, kCompute };
 enum class FrameConvention : std::uint8_t { kLengyel, kKilgard, kAnalytic, kDerivative, kUp };
 enum class Upload : std::uint8_t {
-  kIndexedNoTangent,    // indexed P, N, uv: the frame is built on the GPU
-  kCornerTangents,      // de-indexed, fastCornerTangents (core/fast_tangents.h; naive: cornerTangents)
-  kVertexTangents,      // indexed, smoothVertexTangents
-  kAnalyticTangents,    // indexed, torusAnalyticTangents
-  kCornerUpTangents,    // de-indexed, cornerUpTangents (core/up_frame.h)
-  kCornerMikkTangents,  // de-indexed, mikkTangents (core/mikktspace.h)
+  kIndexedNoTangent,     // indexed P, N, uv: the frame is built on the GPU
+  kCornerTangents,       // de-indexed, fastCornerTangents (core/fast_tangents.h; naive: cornerTangents)
+  kVertexTangents,       // indexed, smoothVertexTangents
+  kAnalyticTangents,     // indexed, torusAnalyticTangents
+  kCornerUpTangents,     // de-indexed, cornerUpTangents (core/up_frame.h)
+  kCornerMikkTangents,   // de-indexed, mikkTangents (core/mikktspace.h)
+  kCarriedMikkTangents,  // de-indexed, carriedMikkTangents (core/method_tangents.h): mikkTangents of the bind shape, carried
 };
 enum class PairExpectation : std::uint8_t { kNone, kEqual, kEqualUnderCondition, kDiffersByDesign, kReported };
 
@@ -130,7 +132,7 @@ inline constexpr std::uint8_t kTexNorm = kNeedsTexcoords | kNeedsNormals;
 inline constexpr Pairing kAgainstBaker{Path::kMikktspace, PairExpectation::kReported, "the frames a MikkTSpace-baked normal map expects"};
 
 // The registry. Row i is Path(i) (checked below).
-inline constexpr std::array<Method, 10> kMethods = {{
+inline constexpr std::array<Method, 11> kMethods = {{
     {.id = Path::kGs,
      .name = "gs",
      .summary = "geometry shader, Lengyel's dP/ds, dP/dt and Gram-Schmidt per corner",
@@ -277,6 +279,22 @@ inline constexpr std::array<Method, 10> kMethods = {{
      .frameShownAs = Path::kGs,
      .pairs = {{{Path::kGs, PairExpectation::kEqual}, {Path::kCpu, PairExpectation::kEqual}}},
      .available = kInRender | kInCompare | kInBench | kInTangents | kInDemo},
+    {.id = Path::kMikkCarried,
+     .name = "mikk-carried",
+     .summary = "CPU MikkTSpace once at the bind shape, carried by the joints and TANGENT deltas (skinned engines)",
+     .stage = SetupStage::kAttribute,
+     .convention = FrameConvention::kLengyel,
+     .upload = Upload::kCarriedMikkTangents,
+     .naive = false,
+     .faults = false,
+     .needs = kTexNorm,
+     .notDisplacedWhy = "",
+     .capture = false,
+     .frameShownAs = std::nullopt,
+     // Differs by design on a moving mesh (the frame is not re-derived): reported, per pose,
+     // against MikkTSpace re-derived on the posed mesh; equal to it on a mesh at rest.
+     .pairs = {{{Path::kMikktspace, PairExpectation::kReported, "MikkTSpace re-derived on the posed mesh"}}},
+     .available = kInRender | kInCompare | kInBench | kInDemo},
 }};
 
 constexpr const Method& method(Path p) { return kMethods[std::size_t(p)]; }
