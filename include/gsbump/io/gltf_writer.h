@@ -13,6 +13,37 @@
 // texcoords (LoadedPart::hasTexcoords false) has no TEXCOORD_0 and, when its material
 // has textures, uses an untextured twin of it ("NAME (untextured)", appended after the
 // materials), since a texture needs coordinates.
+//
+// An asset with nodes (LoadedAsset::nodes, as the glTF loader reads them) is written with
+// its motion instead, so that it loads back as it was:
+// - nodes: every LoadedNode in order, with its name, children (from the parent links),
+//   `matrix` when set, else translation, rotation and scale where they are not the
+//   defaults (doubles, written with 17 significant digits: they read back exactly),
+//   weights and skin; scene 0 lists the nodes without a parent. An instance that names no
+//   node (nodeIndex -1) gets a root node of its own, appended after them, with its world
+//   matrix; the world matrices of the others follow from the tree.
+// - meshes: one per distinct set of parts a node draws (instances[i].nodeIndex), its
+//   primitives those parts in ascending order, the meshes ordered by their part lists (so
+//   the parts load back in their order), named after the part, or "NAME" for parts named
+//   "NAME#0", "NAME#1", ... as the loader names them; mesh.weights from the first part's
+//   morphWeights unless they are all zero (glTF's default). Parts no instance draws are
+//   left out.
+// - per primitive, besides the attributes above: TANGENT from `tangents` or else from
+//   LoadedPart::tangents; JOINTS_n (UNSIGNED_BYTE VEC4 when every joint index of the set
+//   is below 256, else UNSIGNED_SHORT: joint indices must be below 65536) and WEIGHTS_n
+//   (FLOAT VEC4) per influence set; morph targets with POSITION (with min and max),
+//   NORMAL and TANGENT float VEC3 deltas where the target has them (TANGENT deltas only
+//   when the primitive has a TANGENT; a target with none of them gets zero POSITION
+//   deltas, since glTF needs one attribute). These views are vertex attributes (34962).
+// - skins: joints and an inverseBindMatrices accessor (MAT4 float).
+// - animations: per sampler an input accessor (SCALAR float, with min and max) and an
+//   output accessor (float; VEC3 for translation and scale, VEC4 for rotation, SCALAR
+//   with one value per target for weights, by the channels that use it; an unused
+//   sampler by its width), its interpolation, and the channels {sampler, target {node,
+//   path}}. An animation without channels or samplers is left out (glTF requires both).
+//   Their views, and the inverse bind matrices', have no target.
+// Key times, values and inverse bind matrices are rounded to float32, as glTF stores them.
+// Without nodes the output is the layout above, whatever the parts' deformers hold.
 #pragma once
 
 #include <optional>
