@@ -8,6 +8,9 @@
 #          screenshot of it
 #   export/ gsbump tangents on third-party-shaped glTF/GLB/OBJ fixtures: every output
 #          checked by the Khronos glTF-Validator (npm, tests/package.json) and its accessors
+#   motion/ skinned and morphed fixtures gsbump makes itself (make_motion_fixtures), each
+#          written with its motion by the glTF writer, checked by the glTF-Validator and
+#          loaded back
 #   corpus/ compare over a corpus of files shaped like other tools' output (made by
 #          tests/corpus/make_corpus.py): every file passes, quirk by quirk, at three sizes
 #   package/ the installed CMake package (cmake --install, then a consumer project built
@@ -26,3 +29,4 @@ add_subdirectory(export)
 add_subdirectory(package)
 add_subdirectory(mikktspace)
 add_subdirectory(corpus)
+add_subdirectory(motion)
