@@ -21,3 +21,10 @@ if(NOT GSBUMP_NODE)
 endif()
 add_test(NAME motion.fixtures_validate
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures_validate.py $<TARGET_FILE:make_motion_fixtures> ${GSBUMP_NODE})
+# Pose by pose: compare at several times of every fixture on each backend, the faults of a
+# skinning vertex stage caught, and `gsbump tangents --time` exports checked by the validator.
+foreach(group egl osmesa export)
+  add_test(NAME motion.posed_${group}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/posed_compare.py $<TARGET_FILE:gsbump> $<TARGET_FILE:make_motion_fixtures>
+                   ${group} ${GSBUMP_NODE})
+endforeach()
