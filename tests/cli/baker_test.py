@@ -28,7 +28,7 @@ import tempfile
 
 BIN, GROUP = sys.argv[1], sys.argv[2]
 HERE = os.path.dirname(os.path.abspath(__file__))
-METHODS = ["gs", "gs-kilgard", "cpu", "cpu-smooth"]
+METHODS = ["gs", "gs-kilgard", "cpu", "cpu-smooth", "mikk-carried"]
 failures = []
 
 

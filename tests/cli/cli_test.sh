@@ -26,7 +26,7 @@ case "$group" in
   bad_arguments)
     expect 2 "unknown scene 'nope'" render --scene nope --path gs --out a.png
     expect 2 "unknown path 'warp'" render --scene torus --path warp --out a.png
-    expect 2 "(known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative, up, cpu-up, mikktspace, compute)" render --scene torus --path warp --out a.png
+    expect 2 "(known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative, up, cpu-up, mikktspace, compute, mikk-carried)" render --scene torus --path warp --out a.png
     expect 2 "method 'up' has no naive formulation" render --scene torus --path up --formulation naive --out a.png
     expect 0 "" render --scene torus --path up --size 32x32 --out up.png
     expect 0 "" render --scene torus --path cpu-up --size 32x32 --out cpu-up.png

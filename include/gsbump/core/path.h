@@ -294,7 +294,8 @@ inline constexpr std::array<Method, 11> kMethods = {{
      // Differs by design on a moving mesh (the frame is not re-derived): reported, per pose,
      // against MikkTSpace re-derived on the posed mesh; equal to it on a mesh at rest.
      .pairs = {{{Path::kMikktspace, PairExpectation::kReported, "MikkTSpace re-derived on the posed mesh"}}},
-     .available = kInRender | kInCompare | kInBench | kInDemo},
+     // Not in the static bench (it is mikktspace there); the moving bench times it.
+     .available = kInRender | kInCompare | kInDemo},
 }};
 
 constexpr const Method& method(Path p) { return kMethods[std::size_t(p)]; }
