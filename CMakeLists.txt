@@ -234,6 +234,7 @@ add_library(gsbump_check STATIC
   src/check/authored_check.cpp
   src/check/bench.cpp
   src/check/bench_displacement.cpp
+  src/check/bench_motion.cpp
   src/check/bench_ratios.cpp
 )
 target_link_libraries(gsbump_check PUBLIC gsbump_gl gsbump_io PRIVATE gsbump_warnings)

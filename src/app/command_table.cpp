@@ -135,10 +135,11 @@ std::vector<CommandSpec> buildTable() {
                {kBackendBoth, kMeshCase, kStrict, kJson, kVerbose, kGlDebug},
                cmdStability});
   t.push_back({"bench",
-               "[--quick] [--headline] [--runs N] [--ci-budget S] [--out-dir DIR] [--quiet] [--mesh FILE]",
+               "[--quick] [--headline|--motion] [--runs N] [--ci-budget S] [--out-dir DIR] [--quiet] [--mesh FILE]",
                "error against run time: CSV, table and log-log plots; ratios of frame times with 95% intervals",
                {{"quick", nullptr, "the small sweep CI runs"},
-                {"headline", nullptr, "only the geometry-bound and fragment-bound headline cases (no displacement)"},
+                {"headline", nullptr, "only the geometry-bound and fragment-bound headline cases (no displacement, no motion)"},
+                {"motion", nullptr, "only the moving mesh: a skinned tube bent anew each round, and the carried tangents' error"},
                 {"runs", "N", "rounds per case before any are added, 1..1000 (default 7)"},
                 {"ci-budget", "S",
                  "seconds of added rounds per case while an interval is wider than ±10%, 0..3600 "

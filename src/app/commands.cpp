@@ -22,6 +22,7 @@
 #include "app/view_options.h"
 #include "check/bench.h"
 #include "check/bench_displacement.h"
+#include "check/bench_motion.h"
 #include "check/stability.h"
 #include "scene/mesh_scene.h"
 
@@ -234,6 +235,19 @@ Result<BenchOptions> benchOptionsOf(const Args& a) {
   return o;
 }
 
+// A moving mesh (src/check/bench_motion.h): table, CSVs and plot.
+Status benchMotion(Renderer& renderer, const BenchOptions& o, const fs::path& dir, std::string& files) {
+  auto motion = runMotionBench(renderer, o);
+  if (!motion.isOk()) return motion.status();
+  std::printf("\n%s", motionTable(motion.value()).c_str());
+  const fs::path csv = dir / "motion.csv", err = dir / "motion-error.csv", svg = dir / "motion-error.svg";
+  if (Status st = writeTextFile(csv.string(), motionCsv(motion.value())); !st) return st;
+  if (Status st = writeTextFile(err.string(), motionErrorCsv(motion.value())); !st) return st;
+  if (Status st = writeTextFile(svg.string(), motionErrorPlotSvg(motion.value())); !st) return st;
+  files += (files.empty() ? "" : ", ") + csv.string() + ", " + err.string() + ", " + svg.string();
+  return Status::ok();
+}
+
 // Displacement against bump mapping (src/check/bench_displacement.h): table, CSV and plot.
 Status benchDisplacement(Renderer& renderer, const BenchOptions& o, const fs::path& dir, std::string& files) {
   auto disp = runDisplacementBench(renderer, o);
@@ -274,6 +288,13 @@ int cmdBench(const Args& a) {
   }
   auto session = openSession(backend.value(), a);
   if (!session.isOk()) return fail(session.status());
+  if (a.has("motion")) {  // the moving mesh alone
+    std::string files;
+    if (Status st = benchMotion(*session->renderer, o, dir.value(), files); !st) return fail(st);
+    std::printf("backend %s (%s); wrote %s\n", std::string(backendName(backend.value())).c_str(),
+                session->renderer->info().renderer.c_str(), files.c_str());
+    return 0;
+  }
   auto result = runBench(*session->renderer, o);
   if (!result.isOk()) return fail(result.status());
   std::fputs(benchTable(result->rows).c_str(), stdout);
@@ -283,8 +304,10 @@ int cmdBench(const Args& a) {
   if (Status st = writeBenchFiles(dir.value(), result.value(), o, files); !st) return fail(st);
   // A file's mesh and the headline cases: their tables and CSVs only (the plots and
   // displacement are the sweep's torus and the wall's).
-  if (!o.scene && !o.headlineOnly)
+  if (!o.scene && !o.headlineOnly) {
     if (Status st = benchDisplacement(*session->renderer, o, dir.value(), files); !st) return fail(st);
+    if (Status st = benchMotion(*session->renderer, o, dir.value(), files); !st) return fail(st);
+  }
   std::printf("load average (1, 5, 15 min): %s at the start, %s at the end\n", loadText(result->loadStart).c_str(),
               loadText(result->loadEnd).c_str());
   std::printf("backend %s (%s); medians over interleaved rounds (per case: the rounds column); wrote %s\n",

@@ -61,10 +61,14 @@ MethodCorners methodCorners(const Method& m, const Scene& surface, Formulation f
     } else if (m.upload == Upload::kCarriedMikkTangents && d < scene.draws.size()) {
       const Draw& sd = scene.draws[d];
       const MethodTangents t = carriedMikkTangents(scene.meshes[std::size_t(sd.mesh)], deformerOf(scene, sd), sd.pose.get(), sd.placement);
+      // As the vertex stage takes them: made orthogonal to the deformed normal (lengyelFrame).
+      const Mesh& posed = surface.meshes[std::size_t(draw.mesh)];
       out[d].resize(t.tangents.size());
       for (std::size_t c = 0; c < t.tangents.size(); ++c) {
         const glm::vec4 v = t.tangents[c];
-        out[d][c] = {glm::vec3(v), v.w < 0 ? -1.0f : 1.0f, finite(glm::vec3(v)) && !(t.flags[c] & kFlagMikkDefault)};
+        const glm::dvec3 n = glm::normalize(glm::dvec3(posed.normals[posed.indices[c]]));
+        const glm::vec3 along(glm::dvec3(v) - n * glm::dot(n, glm::dvec3(v)));
+        out[d][c] = {along, v.w < 0 ? -1.0f : 1.0f, finite(along) && glm::length(along) > 0 && !(t.flags[c] & kFlagMikkDefault)};
       }
     } else {
       // The analytic frame is the torus's, mesh 0's (Scene::torus).

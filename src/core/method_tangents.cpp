@@ -93,15 +93,21 @@ Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh,
   return makeError(ErrorCode::kUsage, "method '" + std::string(method.name) + "' has no CPU tangents for this mesh");
 }
 
-MethodTangents carriedMikkTangents(const Mesh& bind, const Deformer* deformer, const DrawPose* pose, const glm::mat4& placement) {
+MethodTangents carriedMikkTangents(const Mesh& bind, const Deformer* deformer, const DrawPose* pose, const glm::mat4& placement,
+                                   const MethodTangents* bindTangents) {
   MethodTangents t;
   t.perCorner = true;
-  resizeFresh(t.tangents, bind.indices.size());
-  std::vector<std::uint8_t> mikk(bind.indices.size());
-  MikkWorkspace work;
-  mikkTangents(bind, t.tangents, work, mikk);
-  resizeFresh(t.flags, mikk.size());
-  for (std::size_t k = 0; k < mikk.size(); ++k) t.flags[k] = (mikk[k] & kMikkDefault) ? kFlagMikkDefault : kFlagNone;
+  if (bindTangents) {
+    t.tangents = bindTangents->tangents;
+    t.flags = bindTangents->flags;
+  } else {
+    resizeFresh(t.tangents, bind.indices.size());
+    std::vector<std::uint8_t> mikk(bind.indices.size());
+    MikkWorkspace work;
+    mikkTangents(bind, t.tangents, work, mikk);
+    resizeFresh(t.flags, mikk.size());
+    for (std::size_t k = 0; k < mikk.size(); ++k) t.flags[k] = (mikk[k] & kMikkDefault) ? kFlagMikkDefault : kFlagNone;
+  }
   const bool placed = placement != glm::mat4(1.0f);
   const glm::mat3 linear(placement);
   const float mirror = glm::determinant(glm::dmat3(linear)) < 0 ? -1.0f : 1.0f;

@@ -86,7 +86,10 @@ MeshUpload meshFor(const Scene& scene, const Draw& draw, Path path, Formulation 
   // The carried frames come from the bind shape and the pose, not from the deformed surface.
   Result<MethodTangents> t = method(path).upload == Upload::kCarriedMikkTangents
                                  ? Result<MethodTangents>(carriedMikkTangents(scene.meshes[std::size_t(draw.mesh)], deformerOf(scene, draw),
-                                                                              draw.pose.get(), draw.placement))
+                                                                              draw.pose.get(), draw.placement,
+                                                                              std::size_t(draw.mesh) < scene.bindTangents.size()
+                                                                                  ? scene.bindTangents[std::size_t(draw.mesh)].get()
+                                                                                  : nullptr))
                                  : attributeTangents(method(path), m, formulation, scene.torus ? &*scene.torus : nullptr);
   if (!t.isOk()) unsupportedCombination("meshFor: " + t.status().message + " (pathAvailable admits no such scene)");
   source->tangents = std::move(t.value());

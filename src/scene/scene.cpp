@@ -395,6 +395,7 @@ Scene surfaceScene(const Scene& scene) {
     s.meshes.clear();
     s.meshes.reserve(scene.draws.size());
     s.deformers.clear();
+    s.bindTangents.clear();
     for (Draw& d : s.draws) {
       Mesh scratch;
       s.meshes.push_back(surfaceMesh(scene, d, scratch));

@@ -19,6 +19,7 @@
 #include <gsbump/core/deformation.h>
 #include <gsbump/core/image.h>
 #include <gsbump/core/mesh.h>
+#include <gsbump/core/method_tangents.h>
 #include <gsbump/core/path.h>
 #include <gsbump/core/shader_kit.h>
 #include <gsbump/core/status.h>
@@ -96,6 +97,10 @@ struct Scene {
   // Per mesh (empty, or one per mesh; null: not deformable): the skin influences and morph
   // targets the draws with a pose deform it by.
   std::vector<std::shared_ptr<const Deformer>> deformers;
+  // Per mesh (empty, or one per mesh; null: not kept): mikk-carried's frames of the bind
+  // shape (carriedMikkTangents with no pose), kept by whoever draws a mesh in many poses
+  // (the moving bench), as an engine bakes them once; absent, mikk-carried computes them.
+  std::vector<std::shared_ptr<const MethodTangents>> bindTangents;
 };
 
 // "draw 3 (part 2 'roof')" or "draw 3": how a report names draw `d` of `scene`.

@@ -49,7 +49,10 @@ Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh,
 // the vertex stage orthonormalises it against the deformed normal (lengyelFrame). With no
 // deformer or pose only the placement carries it. attributeTangents on a mesh alone gives
 // the bind shape's own frames (as for a mesh at rest).
-MethodTangents carriedMikkTangents(const Mesh& bind, const Deformer* deformer, const DrawPose* pose, const glm::mat4& placement);
+// `bindTangents`, when given, is mikkTangents(bind) already computed (per corner), and
+// `bindFlags` its flags: what an engine bakes once and keeps.
+MethodTangents carriedMikkTangents(const Mesh& bind, const Deformer* deformer, const DrawPose* pose, const glm::mat4& placement,
+                                   const MethodTangents* bindTangents = nullptr);
 
 // The unit normal each corner's robust Lengyel frame is built around, bit-equal to the
 // `normals` of cornerTangents(mesh, kRobust): the vertex normal made unit in double and
