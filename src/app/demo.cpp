@@ -477,7 +477,10 @@ std::string describeState(const DemoState& s) {
                 s.scene.c_str(), std::string(pathName(s.path)).c_str(), std::string(pathName(s.diffPath)).c_str(),
                 std::string(bumpName(s.bump)).c_str(), s.strength ? sci(*s.strength).c_str() : "default",
                 std::string(demoViewName(s.view)).c_str(), o.yawDeg, o.pitchDeg, o.distance, l.x, l.y, l.z, int(s.help), int(s.overlay));
-  return b;
+  if (!s.animated) return b;
+  char t[64];
+  std::snprintf(t, sizeof t, " t=%.3f%s", s.time, s.playing ? " playing" : "");
+  return b + std::string(t);
 }
 
 // What `gsbump demo` was asked for. Every option is checked, and the first scene built,
@@ -545,6 +548,9 @@ Result<DemoRun> demoRunOf(const Args& a) {
   st.hasMesh = !d.fileOpts.meshFile.empty();
   if (st.hasMesh) st.scene = "mesh";
   if (st.fileBump) st.bump = BumpChoice::kFile;
+  if (!st.hasMesh && (d.fileOpts.time || !d.fileOpts.animation.empty()))
+    return makeError(ErrorCode::kUsage, std::string(d.fileOpts.time ? "--time" : "--animation") +
+                                            " applies to a --mesh file with animations; the built-in scenes do not move");
   if (st.hasMesh) {
     // Loaded once: an animation is posed again from it at each frame.
     auto loaded = io::loadMesh(d.fileOpts.meshFile);

@@ -3,7 +3,7 @@
 # xvfb is not looked for); demo.not_built checks what `gsbump demo` says instead.
 if(GSBUMP_BUILD_DEMO)
   find_program(XVFB_RUN xvfb-run REQUIRED)  # xvfb and xauth: scripts/bootstrap.sh installs them
-  set(GSBUMP_DEMO_GROUPS no_display bad_arguments screenshot controls study)
+  set(GSBUMP_DEMO_GROUPS no_display bad_arguments screenshot controls animation study)
 else()
   set(XVFB_RUN none)  # the study group never starts an X server
   set(GSBUMP_DEMO_GROUPS study)
@@ -15,11 +15,12 @@ add_executable(demo_check demo_check.cpp)
 target_link_libraries(demo_check PRIVATE gsbump_verify gsbump_warnings)  # reads PNGs by the io loader; no GL
 foreach(group IN LISTS GSBUMP_DEMO_GROUPS)
   add_test(NAME demo.${group}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:gsbump> $<TARGET_FILE:demo_check> ${XVFB_RUN} ${group})
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:gsbump> $<TARGET_FILE:demo_check> ${XVFB_RUN} ${group}
+                   $<TARGET_FILE:make_motion_fixtures>)
 endforeach()
 # xvfb-run -a picks a free display number, but two starting at once can pick the same one.
 if(GSBUMP_BUILD_DEMO)
-  set_tests_properties(demo.screenshot demo.controls PROPERTIES RESOURCE_LOCK xvfb)
+  set_tests_properties(demo.screenshot demo.controls demo.animation PROPERTIES RESOURCE_LOCK xvfb)
 endif()
 add_test(NAME demo.study_quotes_match_shaders
          COMMAND ${GSBUMP_PYTHON} ${PROJECT_SOURCE_DIR}/docs/study/quotes.py --check ${PROJECT_SOURCE_DIR})

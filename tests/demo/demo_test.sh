@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # gsbump demo and gsbump study, end to end.
-#   demo_test.sh GSBUMP DEMO_CHECK XVFB_RUN GROUP
+#   demo_test.sh GSBUMP DEMO_CHECK XVFB_RUN GROUP [MAKE_MOTION_FIXTURES]
 # The demo runs under xvfb-run (a virtual X server, GLX on Mesa llvmpipe).
 set -u
-bin="$1"; check="$2"; xvfb="$3"; group="$4"
+bin="$1"; check="$2"; xvfb="$3"; group="$4"; fixtures="${5:-}"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 cd "$work"
 failures=0
@@ -70,6 +70,29 @@ case "$group" in
     # --verbose prints the status line (path, scene, frame time, live gs-vs-cpu) to stdout.
     x "$bin" demo --size 128x128 --frames 2 --verbose >v.txt 2>&1 || fail "demo --verbose"
     grep -q "demo: torus | gs | shaded | bump scene | .* ms | gs vs cpu max .*: pass, 0 px over the pair budget (max 0\.[0-9]* of it)" v.txt || fail "--verbose lacks the status line: $(cat v.txt)"
+    ;;
+  animation)
+    # A --mesh file's animation: the demo at --time T draws what `gsbump render --time T`
+    # draws; Space plays it (the tube moves), scrubbing forward and back returns to the
+    # same picture; the options are refused where nothing moves.
+    "$fixtures" fx >/dev/null || fail "make_motion_fixtures"
+    view="--size 160x160 --orbit 10,20,3 --light 1,2,3"
+    x "$bin" demo --mesh fx/tube.gltf $view --time 0.5 --frames 3 --screenshot d.png >out.txt 2>&1 || fail "demo --time: $(cat out.txt)"
+    "$bin" render --mesh fx/tube.gltf $view --time 0.5 --path gs --out r.png 2>/dev/null || fail "render --time"
+    cmp -s d.png r.png && echo "ok: demo at 0.5 s is render --time 0.5" || fail "the demo at 0.5 s differs from gsbump render --time 0.5"
+    x "$bin" demo --mesh fx/tube.gltf $view --frames 10 --screenshot still.png >/dev/null 2>&1 || fail "demo still"
+    x "$bin" demo --mesh fx/tube.gltf $view --frames 10 --script "space" --screenshot played.png >/dev/null 2>&1 || fail "demo space"
+    cmp -s still.png played.png && fail "Space did not play the animation" || echo "ok: Space plays"
+    x "$bin" demo --mesh fx/tube.gltf $view --frames 6 --script ". . , ," --screenshot scrubbed.png >/dev/null 2>&1 || fail "demo scrub"
+    cmp -s still.png scrubbed.png && echo "ok: scrubbing back and forth returns" || fail "scrubbing forward and back changed the picture"
+    x "$bin" demo --mesh fx/tube.gltf $view --script ". space space" >scrub.txt 2>&1 || fail "demo scrub script"
+    grep -q "^script: \. .* t=0.042\$" scrub.txt || fail "'.' did not scrub to 1/24 of the animation: $(cat scrub.txt)"
+    # Space starts it (the frame of the key shows the same pose), the next frame is 1/30 s on,
+    # and the second Space pauses it there.
+    grep -q "^script: space .* t=0.042 playing\$" scrub.txt || fail "Space did not start the animation: $(cat scrub.txt)"
+    grep -q "^script: space .* view_changed_pixels=[1-9].* t=0.075\$" scrub.txt || fail "the animation did not play on 1/30 s and pause: $(cat scrub.txt)"
+    expect 2 "no such animation (it has 0 'Bend'" "$bin" demo --mesh fx/tube.gltf --animation Walk
+    expect 2 "--time applies to a --mesh file with animations" "$bin" demo --time 1
     ;;
   controls)
     # Every control through the handlers the window's callbacks call, one token per frame.

@@ -17,7 +17,9 @@
 // baseColorTexture.texCoord), with KHR_texture_transform baked into those texcoords and
 // KHR_mesh_quantization's integer attributes when the file lists it; each primitive's
 // material (normalTexture and its scale, pbrMetallicRoughness.baseColorTexture and
-// baseColorFactor). Skins, morph targets, animations and cameras are ignored. A
+// baseColorFactor); skins, morph targets and animations (io/gltf_motion.cpp reads them into
+// LoadedAsset's nodes, skins, animations and each part's deformer; io/pose.h applies them).
+// Cameras are ignored. A
 // primitive without NORMAL gets flat normals, as the glTF specification requires (its
 // triangles are unwelded: three vertices each, with the face normal); normals from the
 // file go through repairNormals.
