@@ -8,6 +8,7 @@
 #include <gsbump/io/asset.h>
 #include <gsbump/io/gltf_writer.h>
 #include "fixtures.h"
+#include "gltf_fixtures.h"
 
 namespace fs = std::filesystem;
 using namespace gsb::fixtures;
@@ -29,6 +30,13 @@ int main(int argc, char** argv) {
   writeFile(out / "gltf/quad-material.gltf", quadJson("data", true, "data:image/png;base64," + gsb::io::base64(png(2, 2, 128, 128, 255))));
   writeFile(out / "gltf/quad.glb", quadGlb());
   writeFile(out / "gltf/no-normals.gltf", replaceOnce(quadJson("data"), "\"NORMAL\":1,", ""));
+  for (const char* interpolation : {"LINEAR", "STEP", "CUBICSPLINE"}) {  // a skinned quad and its animation
+    GltfBuilder g;
+    const std::string c = interpolation;
+    const std::vector<float> degrees = c == "CUBICSPLINE" ? std::vector<float>{0, 0, 0, 0, 90, 0} : std::vector<float>{0, 90};
+    const std::string anim = tipRotation(g, {0, 1}, degrees, interpolation);
+    writeFile(out / ("gltf/skinned-" + c + ".gltf"), g.json(skinnedQuadMembers(g, {}, {}, anim)));
+  }
   {
     gsb::io::LoadedAsset a;
     gsb::io::LoadedPart p;

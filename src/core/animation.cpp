@@ -1,5 +1,7 @@
 #include <gsbump/core/animation.h>
 
+#include "core/animation_fault.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -77,6 +79,10 @@ void normaliseQuat(double* q) {
 }  // namespace
 
 void sampleAnimation(const AnimationSampler& s, double time, bool rotation, double* out) {
+  sampleAnimationWithFault(s, time, rotation, out, SamplerFault::kNone);
+}
+
+void sampleAnimationWithFault(const AnimationSampler& s, double time, bool rotation, double* out, SamplerFault fault) {
   const std::size_t w = std::size_t(s.width), n = s.times.size();
   const bool cubic = s.interpolation == Interpolation::kCubicSpline;
   // Value k (the middle of the three for CUBICSPLINE), in-tangent and out-tangent.
@@ -96,6 +102,10 @@ void sampleAnimation(const AnimationSampler& s, double time, bool rotation, doub
   switch (s.interpolation) {
     case Interpolation::kStep: return copyKey(k);
     case Interpolation::kLinear:
+      if (rotation && fault == SamplerFault::kLerpRotations) {  // the fault: componentwise, then normalised
+        for (std::size_t c = 0; c < w; ++c) out[c] = value(k)[c] * (1 - u) + value(k + 1)[c] * u;
+        return normaliseQuat(out);
+      }
       if (rotation) return storeQuat(slerpShorter(quatAt(value(k)), quatAt(value(k + 1)), u), out);
       for (std::size_t c = 0; c < w; ++c) out[c] = value(k)[c] * (1 - u) + value(k + 1)[c] * u;
       return;

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <map>
 
+#include <gsbump/io/errors.h>
+
 namespace gsb::io {
 namespace {
 
@@ -182,7 +184,16 @@ Result<LoadedAsset> poseAsset(const LoadedAsset& asset, const PoseRequest& reque
     LoadedPart posed = part;
     posed.deformer = {};
     const Mesh deformed = deformMesh(part.mesh, d, poses[i]);
-    if (part.tangents) posed.tangents = deformTangents(*part.tangents, d, poses[i]);
+    if (part.tangents) {
+      posed.tangents = deformTangents(*part.tangents, d, poses[i]);
+      for (std::size_t v = 0; v < posed.tangents->size(); ++v) {
+        const glm::vec4 t = (*posed.tangents)[v];
+        if (!std::isfinite(t.x + t.y + t.z))
+          return badInput(asset.file, BadInput::kNonFinite,
+                          "part '" + part.name + "' vertex " + std::to_string(v) + " tangent is NaN or Inf at " +
+                              poseLabel(asset, request));
+      }
+    }
     if (output == PoseOutput::kDeformOnDraw) {
       posed.deformer = std::move(d);
       inst.pose = std::make_shared<const DrawPose>(poses[i]);
@@ -192,8 +203,9 @@ Result<LoadedAsset> poseAsset(const LoadedAsset& asset, const PoseRequest& reque
     for (std::size_t v = 0; v < deformed.positions.size(); ++v) {
       const glm::vec3 p = deformed.positions[v], n = deformed.normals[v];
       if (!std::isfinite(p.x + p.y + p.z) || !std::isfinite(n.x + n.y + n.z))
-        return makeError(ErrorCode::kNonFinite, asset.file + ": non-finite: part '" + part.name + "' vertex " + std::to_string(v) +
-                                                    " is NaN or Inf at " + poseLabel(asset, request) + " (" + inst.node + ")");
+        return badInput(asset.file, BadInput::kNonFinite,
+                        "part '" + part.name + "' vertex " + std::to_string(v) + " is NaN or Inf at " + poseLabel(asset, request) + " (" +
+                            inst.node + ")");
     }
     if (skinned) {
       inst.world = glm::dmat4(1.0);

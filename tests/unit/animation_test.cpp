@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include <gsbump/core/animation.h>
+#include "core/animation_fault.h"
 
 namespace gsb {
 namespace {
@@ -82,6 +83,24 @@ TEST(AnimationSampler, LinearRotationsSlerpOnTheShorterArc) {
   sampleAnimation(s, 0.5, true, q);
   const double deg = angleAboutZ(q);
   EXPECT_NEAR(std::remainder(deg, 360.0), 60.0, 1e-9) << deg;
+}
+
+// The fault a viewer is known for, normalised lerp instead of slerp: the constant-rate
+// check above must see it (27.4 degrees at a quarter of 0 to 120, not 30).
+TEST(AnimationSampler, LerpedRotationsAreCaughtByTheConstantRateCheck) {
+  AnimationSampler s;
+  s.interpolation = Interpolation::kLinear;
+  s.times = {0, 1};
+  s.width = 4;
+  const glm::dquat a = aboutZ(0), b = aboutZ(120);
+  s.values = {a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w};
+  double q[4];
+  sampleAnimationWithFault(s, 0.25, true, q, SamplerFault::kLerpRotations);
+  EXPECT_GT(std::abs(angleAboutZ(q) - 30.0), 1.0) << angleAboutZ(q);
+  sampleAnimationWithFault(s, 0.5, true, q, SamplerFault::kLerpRotations);
+  EXPECT_NEAR(angleAboutZ(q), 60.0, 1e-9);  // the midpoint: where nlerp and slerp agree, and a check there would not see it
+  sampleAnimationWithFault(s, 0.25, true, q, SamplerFault::kNone);
+  EXPECT_NEAR(angleAboutZ(q), 30.0, 1e-9);
 }
 
 TEST(AnimationSampler, CubicSplineIsHermiteWithTangentsScaledByTheInterval) {
