@@ -198,7 +198,8 @@ TEST(MethodRegistry, UnknownOrUnofferedMethodIsAnErrorNamingIt) {
   const MethodLookup unknown = findMethod("sideways", kInRender, "--path");
   EXPECT_FALSE(unknown.path);
   EXPECT_NE(unknown.error.find("--path: unknown path 'sideways'"), std::string::npos) << unknown.error;
-  EXPECT_NE(unknown.error.find("(known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative, up, cpu-up, mikktspace, compute, mikk-carried)"),
+  EXPECT_NE(unknown.error.find(
+                "(known: gs, gs-kilgard, cpu, cpu-smooth, analytic, derivative, up, cpu-up, mikktspace, compute, mikk-carried)"),
             std::string::npos)
       << unknown.error;
   const MethodLookup offered = findMethod("analytic", kInTangents, "--method", "method");
