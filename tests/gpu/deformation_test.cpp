@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "check/comparison.h"
 #include "gpu_fixture.h"
@@ -67,6 +69,8 @@ TEST_F(GpuTest, GpuDeformationIsBitEqualToTheCpu) {
         bad += cap.value()[0][c].position == m.positions[m.indices[c]] ? 0 : 1;
         moved += m.positions[m.indices[c]] == base.meshes[0].positions[m.indices[c]] ? 0 : 1;
       }
+      std::printf("deformation %s at %.0f degrees: %zu corners, %zu positions differ from the CPU's, %zu moved\n",
+                  std::string(method(path).name).c_str(), deg, m.indices.size(), bad, moved);
       EXPECT_EQ(bad, 0u) << method(path).name << " at " << deg << " degrees, of " << m.indices.size() << " corners";
       EXPECT_GT(moved, m.indices.size() / 2) << "the deformation moves the mesh";
     }

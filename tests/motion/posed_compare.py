@@ -11,7 +11,7 @@ row against MikkTSpace re-derived on the posed mesh (0 degrees at rest, more onc
 The fault runs (--fault normal-unskinned, morph-weight-ignored) must exit 1 with FAIL.
 GROUP export: `gsbump tangents FILE --method gs --time T` writes the posed mesh; each file
 must pass the glTF-Validator (NODE, tests/export/validate.mjs) without errors or warnings
-and hold the deformed positions, not the stored ones.
+and hold the deformed positions at 0.5 s, not the stored ones.
 """
 import json, os, re, struct, subprocess, sys, tempfile
 
@@ -93,11 +93,12 @@ def export_group(gsbump, work, node):
                 fail("tangents %s --time %s: exit %d %s" % (name, t, p.returncode, p.stderr.strip()[-300:]))
                 continue
             written.append(out)
-        rest, bent = (os.path.join(work, "%s-%s.glb" % (name.split(".")[0], t)) for t in ("0", "1"))
+        # At 0.5 s the tube is bent 60 degrees and the plane at its morph's peak (it returns to rest at 1 s).
+        rest, bent = (os.path.join(work, "%s-%s.glb" % (name.split(".")[0], t)) for t in ("0", "0.5"))
         if os.path.isfile(rest) and os.path.isfile(bent):
             moved = max(abs(a - b) for pa, pb in zip(positions(rest), positions(bent)) for a, b in zip(pa, pb))
             if moved < 0.05:
-                fail("tangents %s: the export at 1 s is the rest shape (largest move %.3g)" % (name, moved))
+                fail("tangents %s: the export at 0.5 s is the rest shape (largest move %.3g)" % (name, moved))
             else:
                 print("ok: tangents %s: posed export moves up to %.3f" % (name, moved))
     p = run([node, VALIDATE] + written)
