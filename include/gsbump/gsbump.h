@@ -23,5 +23,7 @@
 #include <gsbump/core/method_tangents.h>  // an attribute method's CPU tangents (attributeTangents)
 #include <gsbump/core/fast_tangents.h>  // the fast float tangent generators
 #include <gsbump/core/placement.h>      // placeMesh, placed positions and normals
+#include <gsbump/core/animation.h>      // glTF animation samplers (STEP, LINEAR with slerp, CUBICSPLINE)
+#include <gsbump/core/deformation.h>    // morph targets and skins: deformMesh, the twin of lib/deform.glsl
 #include <gsbump/core/mikktspace.h>     // MikkTSpace tangents, as the reference computes them
 // clang-format on

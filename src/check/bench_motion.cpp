@@ -139,30 +139,38 @@ Result<MotionBenchResult> runMotionBench(Renderer& renderer, const BenchOptions&
   // What an engine bakes once: the bind shape's MikkTSpace frames (not timed).
   const auto bind = std::make_shared<const MethodTangents>(carriedMikkTangents(s.meshes[0], nullptr, nullptr, glm::mat4(1.0f)));
   s.bindTangents = {bind};
-  const std::vector<std::pair<const char*, Path>> methods = {{"gs", Path::kGs},
-                                                             {"compute", Path::kCompute},
-                                                             {"cpu", Path::kCpu},
-                                                             {"mikk-carried", Path::kMikkCarried}};
+  const std::vector<std::pair<const char*, Path>> methods = {
+      {"gs", Path::kGs}, {"compute", Path::kCompute}, {"cpu", Path::kCpu}, {"mikk-carried", Path::kMikkCarried}, {"gs-static", Path::kGs}};
   auto gsPass = renderer.prepare(s, Path::kGs, out.width, out.height);
   if (!gsPass.isOk()) return gsPass.status();
+  // The baseline: the same tube drawn by gs as a static mesh (no deformation in its vertex stage).
+  Scene still = s;
+  still.deformers.clear();
+  still.bindTangents.clear();
+  still.draws[0].pose.reset();
+  still.features &= ~std::uint32_t(kFeatureDeform);
+  auto staticPass = renderer.prepare(still, Path::kGs, out.width, out.height);
+  if (!staticPass.isOk()) return staticPass.status();
   auto computePass = renderer.prepare(s, Path::kCompute, out.width, out.height);
   if (!computePass.isOk()) return computePass.status();
-  const auto frame = [&](Path p) -> Result<double> {
+  const auto frame = [&](std::size_t i) -> Result<double> {
+    const Path p = methods[i].second;
+    if (i == 4) return staticPass.value()->timedDraw();
     if (p == Path::kGs) return gsPass.value()->timedDraw();
     if (p == Path::kCompute) return computePass.value()->timedDraw();
     auto pass = renderer.prepare(s, p, out.width, out.height);  // deform, derive or carry, upload
     if (!pass.isOk()) return pass.status();
     return pass.value()->setupMs - pass.value()->sharedMs + pass.value()->timedDraw();
   };
-  for (const auto& m : methods)  // warm-up
-    if (auto t = frame(m.second); !t.isOk()) return t.status();
+  for (std::size_t i = 0; i < methods.size(); ++i)  // warm-up
+    if (auto t = frame(i); !t.isOk()) return t.status();
   std::vector<std::vector<double>> times(methods.size());
   out.loadStart = readLoadAverage();
   for (int r = 0; r < out.rounds; ++r) {
     s.draws[0].pose = tubePose(kMaxBendDeg * double(r % kPoseCycle) / double(kPoseCycle - 1));
     for (std::size_t k = 0; k < methods.size(); ++k) {
       const std::size_t i = (k + std::size_t(r)) % methods.size();
-      auto t = frame(methods[i].second);
+      auto t = frame(i);
       if (!t.isOk()) return t.status();
       times[i].push_back(t.value());
     }
@@ -175,7 +183,7 @@ Result<MotionBenchResult> runMotionBench(Renderer& renderer, const BenchOptions&
     for (std::size_t r = 0; r < times[a].size(); ++r) q.push_back(times[a][r] / times[b][r]);
     out.ratios.push_back({methods[a].first, methods[b].first, medianInterval(q)});
   };
-  ratio(0, 2), ratio(1, 2), ratio(3, 2), ratio(0, 3), ratio(1, 0);
+  ratio(0, 2), ratio(1, 2), ratio(3, 2), ratio(0, 3), ratio(1, 0), ratio(0, 4);
   // The carried frames' error, on the CPU, on a tube of the quick size.
   Scene small = skinnedTubeScene(64, 128, 0.0);
   const MethodTangents smallBind = carriedMikkTangents(small.meshes[0], nullptr, nullptr, glm::mat4(1.0f));

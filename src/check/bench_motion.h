@@ -16,6 +16,9 @@
 //                 are not counted: setupMs - sharedMs + the frame)
 //   mikk-carried  deform on the CPU, carry the bind pose's MikkTSpace tangents (computed
 //                 once, outside the timing, as an engine bakes them), upload, draw
+//   gs-static     the baseline: the tube at rest drawn by gs as a static mesh (no
+//                 deformation in its vertex stage); gs / gs-static is what skinning in
+//                 the vertex stage costs
 // Frame times get 95% intervals over rounds and the ratios are taken per round
 // (check/bench_ratios.h's method). Separately, on the CPU alone, the carried tangents
 // against MikkTSpace re-derived on the posed tube, per bend angle (10 to 120 degrees):

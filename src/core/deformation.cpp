@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <gsbump/core/placement.h>
+
 namespace gsb {
 
 void jointMatricesOf(const std::vector<glm::dmat4>& jointWorld, const std::vector<glm::dmat4>& inverseBind, DrawPose& pose) {
@@ -49,21 +51,9 @@ Mat blend(const Deformer& d, const std::vector<Mat>& mats, std::size_t vertex) {
 glm::mat4 skinMatrix(const Deformer& d, const DrawPose& pose, std::size_t vertex) { return blend(d, pose.joints, vertex); }
 glm::mat3 skinNormalMatrix(const Deformer& d, const DrawPose& pose, std::size_t vertex) { return blend(d, pose.jointNormals, vertex); }
 
-glm::vec3 skinnedPosition(glm::vec3 p, const glm::mat4& m) {
-  const glm::vec3 a = glm::vec3(m[0]) * p.x;
-  const glm::vec3 b = glm::vec3(m[1]) * p.y;
-  const glm::vec3 c = glm::vec3(m[2]) * p.z;
-  const glm::vec3 q = ((a + b) + c) + glm::vec3(m[3]);
-  return q;
-}
-
-glm::vec3 skinnedVector(glm::vec3 v, const glm::mat3& m) {
-  const glm::vec3 a = m[0] * v.x;
-  const glm::vec3 b = m[1] * v.y;
-  const glm::vec3 c = m[2] * v.z;
-  const glm::vec3 q = (a + b) + c;
-  return q;
-}
+// The placement's operations exactly (core/placement.h), with the skin matrix for P.
+glm::vec3 skinnedPosition(glm::vec3 p, const glm::mat4& m) { return placedPosition(p, m); }
+glm::vec3 skinnedVector(glm::vec3 v, const glm::mat3& m) { return placedNormal(v, m); }
 
 Mesh deformMesh(const Mesh& mesh, const Deformer& d, const DrawPose& pose) {
   Mesh out;

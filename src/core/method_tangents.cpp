@@ -48,6 +48,23 @@ void cornerNormalsOf(const Mesh& mesh, const std::vector<int>& flags, std::vecto
   }
 }
 
+namespace {
+
+// mikkTangents per corner, with kFlagMikkDefault where it gave its default frame.
+MethodTangents mikkCornerTangents(const Mesh& mesh) {
+  MethodTangents t;
+  t.perCorner = true;
+  resizeFresh(t.tangents, mesh.indices.size());
+  std::vector<std::uint8_t> mikk(mesh.indices.size());
+  MikkWorkspace work;
+  mikkTangents(mesh, t.tangents, work, mikk);
+  resizeFresh(t.flags, mikk.size());
+  for (std::size_t k = 0; k < mikk.size(); ++k) t.flags[k] = (mikk[k] & kMikkDefault) ? kFlagMikkDefault : kFlagNone;
+  return t;
+}
+
+}  // namespace
+
 Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh, Formulation formulation, const TorusParams* torus,
                                          CornerNormals cornerNormals) {
   MethodTangents t;
@@ -73,16 +90,7 @@ Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh,
       t.tangents = cornerUpTangents(mesh, &t.normals, &t.flags);
       return t;
     case Upload::kCarriedMikkTangents: return carriedMikkTangents(mesh, nullptr, nullptr, glm::mat4(1.0f));
-    case Upload::kCornerMikkTangents: {
-      t.perCorner = true;
-      resizeFresh(t.tangents, mesh.indices.size());
-      std::vector<std::uint8_t> mikk(mesh.indices.size());
-      MikkWorkspace work;
-      mikkTangents(mesh, t.tangents, work, mikk);
-      resizeFresh(t.flags, mikk.size());
-      for (std::size_t k = 0; k < mikk.size(); ++k) t.flags[k] = (mikk[k] & kMikkDefault) ? kFlagMikkDefault : kFlagNone;
-      return t;
-    }
+    case Upload::kCornerMikkTangents: return mikkCornerTangents(mesh);
     case Upload::kVertexTangents: t.tangents = smoothVertexTangents(mesh, &t.flags); return t;
     case Upload::kAnalyticTangents:
       if (!torus) break;
@@ -95,19 +103,7 @@ Result<MethodTangents> attributeTangents(const Method& method, const Mesh& mesh,
 
 MethodTangents carriedMikkTangents(const Mesh& bind, const Deformer* deformer, const DrawPose* pose, const glm::mat4& placement,
                                    const MethodTangents* bindTangents) {
-  MethodTangents t;
-  t.perCorner = true;
-  if (bindTangents) {
-    t.tangents = bindTangents->tangents;
-    t.flags = bindTangents->flags;
-  } else {
-    resizeFresh(t.tangents, bind.indices.size());
-    std::vector<std::uint8_t> mikk(bind.indices.size());
-    MikkWorkspace work;
-    mikkTangents(bind, t.tangents, work, mikk);
-    resizeFresh(t.flags, mikk.size());
-    for (std::size_t k = 0; k < mikk.size(); ++k) t.flags[k] = (mikk[k] & kMikkDefault) ? kFlagMikkDefault : kFlagNone;
-  }
+  MethodTangents t = bindTangents ? *bindTangents : mikkCornerTangents(bind);
   const bool placed = placement != glm::mat4(1.0f);
   const glm::mat3 linear(placement);
   const float mirror = glm::determinant(glm::dmat3(linear)) < 0 ? -1.0f : 1.0f;
