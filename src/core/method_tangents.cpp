@@ -107,9 +107,21 @@ MethodTangents carriedMikkTangents(const Mesh& bind, const Deformer* deformer, c
   const bool placed = placement != glm::mat4(1.0f);
   const glm::mat3 linear(placement);
   const float mirror = glm::determinant(glm::dmat3(linear)) < 0 ? -1.0f : 1.0f;
+  // carriedTangent per corner, its skin matrix made once per vertex (the same operations).
+  const bool deformed = deformer && pose;
+  std::vector<glm::mat3> skin;
+  if (deformed && deformer->skinned()) {
+    skin.resize(bind.vertexCount());
+    for (std::size_t v = 0; v < skin.size(); ++v) skin[v] = glm::mat3(skinMatrix(*deformer, *pose, v));
+  }
   for (std::size_t c = 0; c < t.tangents.size(); ++c) {
     glm::vec4 x = t.tangents[c];
-    if (deformer && pose) x = carriedTangent(x, *deformer, *pose, bind.indices[c]);
+    if (deformed) {
+      const std::size_t v = bind.indices[c];
+      glm::vec3 m = morphed3(glm::vec3(x), deformer->targets, pose->weights, &MorphTarget::tangents, v);
+      if (!skin.empty()) m = skinnedVector(m, skin[v]);
+      x = glm::vec4(m, x.w);
+    }
     if (placed) x = glm::vec4(skinnedVector(glm::vec3(x), linear), x.w * mirror);
     t.tangents[c] = x;
   }

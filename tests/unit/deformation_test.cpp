@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include <gsbump/core/deformation.h>
+#include <gsbump/core/method_tangents.h>
+#include <gsbump/core/mikktspace.h>
 
 namespace gsb {
 namespace {
@@ -118,6 +120,29 @@ TEST(Deformation, TangentsMorphThenFollowTheSkinAsVectors) {
   // A target without tangent deltas leaves the tangent unchanged before skinning.
   d.targets[0].tangents.clear();
   EXPECT_NEAR(deformTangents({{1, 0, 0, 1}}, d, pose)[0].y, 2.0f, 1e-6f);
+}
+
+// mikk-carried's tangents: MikkTSpace of the bind shape, each corner carried by
+// carriedTangent (the per-vertex skin matrices made once are the same operations).
+TEST(Deformation, CarriedMikkTangentsAreTheBindFramesCarriedCornerByCorner) {
+  Mesh m = triangle();
+  Deformer d;
+  d.influences.resize(1);
+  d.influences[0].joints = {{0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
+  d.influences[0].weights = {{0.5f, 0.5f, 0, 0}, {1, 0, 0, 0}, {0.25f, 0.75f, 0, 0}};
+  d.targets.resize(1);
+  d.targets[0].tangents = {{0, 0.5f, 0}, {0, 0, 0.25f}, {0.1f, 0, 0}};
+  DrawPose pose;
+  jointMatricesOf({trs({0, 0, 0}, 10, {1, 1, 1}), trs({1, 0, 0}, 70, {1.5, 1, 1})}, {glm::dmat4(1.0), glm::dmat4(1.0)}, pose);
+  pose.weights = {0.6f};
+  const MethodTangents carried = carriedMikkTangents(m, &d, &pose, glm::mat4(1.0f));
+  std::vector<std::uint8_t> flags;
+  const std::vector<glm::vec4> bind = mikkTangents(m, &flags);
+  ASSERT_EQ(carried.tangents.size(), bind.size());
+  for (std::size_t c = 0; c < bind.size(); ++c) EXPECT_EQ(carried.tangents[c], carriedTangent(bind[c], d, pose, m.indices[c])) << c;
+  // At rest (no pose) they are MikkTSpace's own.
+  const MethodTangents rest = carriedMikkTangents(m, nullptr, nullptr, glm::mat4(1.0f));
+  for (std::size_t c = 0; c < bind.size(); ++c) EXPECT_EQ(rest.tangents[c], bind[c]) << c;
 }
 
 TEST(Deformation, CheckNamesTheBadWeightAndTheJointPastTheSkin) {
