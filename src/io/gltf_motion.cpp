@@ -22,10 +22,10 @@ Result<std::vector<double>> numbers(const Reader& r, int index, const std::strin
   const int comps = type == TINYGLTF_TYPE_SCALAR ? 1 : type == TINYGLTF_TYPE_VEC3 ? 3 : type == TINYGLTF_TYPE_VEC4 ? 4 : 16;
   const std::size_t bytes = std::size_t(componentBytes(v->componentType));
   std::vector<double> out(v->count * std::size_t(comps));
-  for (std::size_t i = 0; i < v->count; ++i)
+  v->forEach([&](std::size_t i, const unsigned char* p) {
     for (int c = 0; c < comps; ++c)
-      out[i * std::size_t(comps) + std::size_t(c)] = component(v->base + i * v->stride + bytes * std::size_t(c), v->componentType,
-                                                               v->normalized);
+      out[i * std::size_t(comps) + std::size_t(c)] = p ? component(p + bytes * std::size_t(c), v->componentType, v->normalized) : 0.0;
+  });
   if (countOut) *countOut = v->count;
   return out;
 }

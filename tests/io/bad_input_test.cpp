@@ -196,11 +196,23 @@ const std::vector<Case>& cases() {
          const std::string anim = tipRotation(g, {0, 0.5f, 0.5f}, {0, 45, 90});
          return put(d, "s.gltf", g.json(skinnedQuadMembers(g, {}, {}, anim)));
        }},
-      {"gltf_sparse", BadInput::kUnsupported, "sparse",
+      {"gltf_sparse_indices", BadInput::kUnsupported, "accessor 4 (indices) is sparse",
        [](const fs::path& d) {
-         return gltfWith(d, "\"type\":\"VEC4\"}",
-                         "\"type\":\"VEC4\",\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":4,\"componentType\":5123},\"values\":{"
-                         "\"bufferView\":3}}}");
+         return gltfWith(d, "\"type\":\"SCALAR\"}",
+                         "\"type\":\"SCALAR\",\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":4,\"componentType\":5123},"
+                         "\"values\":{\"bufferView\":4}}}");
+       }},
+      {"gltf_sparse_index_past_the_end", BadInput::kIndexRange, "sparse index 0 is 9 but there are 4 elements",
+       [](const fs::path& d) {
+         // TANGENT with one element replaced: its sparse index (from the index buffer view, 0 0 0 ...) made 9.
+         GltfBuilder g;
+         const int ix = g.add(std::vector<std::uint16_t>{9, 0}, 5123, "SCALAR");
+         const std::string prim = quadPrimitive(g, true, false);
+         std::string j = g.json("\"meshes\":[{\"primitives\":[" + prim + "]}]");
+         j = replaceOnce(j, "\"count\":4,\"type\":\"VEC3\"}",
+                         "\"count\":4,\"type\":\"VEC3\",\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":" + std::to_string(ix) +
+                             ",\"componentType\":5123},\"values\":{\"bufferView\":1}}}");
+         return put(d, "s.gltf", j);
        }},
       {"gltf_required_extension", BadInput::kUnsupported, "KHR_draco_mesh_compression",
        [](const fs::path& d) {

@@ -115,6 +115,39 @@ TEST(Pose, MorphWeightsComeFromTheAnimationThenTheNodeThenTheMesh) {
   EXPECT_EQ(z(",\"weights\":[0.5]", {0, 0.75}), 0.75f);  // the animation's overrides both
 }
 
+// Morph targets as exporters write them (Blender's shape keys): sparse accessors without a
+// buffer view, zeros but for the vertices a key moves; and a sparse POSITION over a view.
+TEST(Pose, SparseMorphTargetsAndSparseAttributesAreRead) {
+  GltfBuilder g;
+  const int idx = g.add(std::vector<std::uint16_t>{2, 3}, 5123, "SCALAR");
+  const int val = g.floats({0, 0, 1, 0, 0, 2}, "VEC3");  // +1 and +2 in z for vertices 2 and 3
+  const std::string prim = quadPrimitive(g, true, false, ",\"targets\":[{\"POSITION\":%T}]");
+  std::string members = "\"meshes\":[{\"primitives\":[" + prim +
+                        "],\"weights\":[0.5]}],\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]";
+  std::string json = g.json(members);
+  // The target: accessor N+1, appended, with no buffer view.
+  const std::string sparse = "{\"componentType\":5126,\"count\":4,\"type\":\"VEC3\",\"sparse\":{\"count\":2,\"indices\":{\"bufferView\":" +
+                             std::to_string(idx) + ",\"componentType\":5123},\"values\":{\"bufferView\":" + std::to_string(val) + "}}}";
+  const std::size_t end = json.rfind("]}");
+  const int target = int(g.accessors.size());
+  json = json.substr(0, end) + "," + sparse + json.substr(end);
+  json = replaceOnce(json, "%T", std::to_string(target));
+  auto a = load(json);
+  ASSERT_TRUE(a.isOk()) << a.status().message;
+  ASSERT_EQ(a->parts[0].deformer.targets.size(), 1u);
+  EXPECT_EQ(a->parts[0].deformer.targets[0].positions, (std::vector<glm::vec3>{{0, 0, 0}, {0, 0, 0}, {0, 0, 1}, {0, 0, 2}}));
+  auto posed = poseAsset(a.value(), {});
+  ASSERT_TRUE(posed.isOk());
+  EXPECT_EQ(posed->parts[0].mesh.positions[3], glm::vec3(0, 1, 1));  // (0, 1, 0) + 0.5 * (0, 0, 2)
+  // A sparse POSITION over its buffer view: the view's elements, two replaced.
+  const std::string over = "\"type\":\"VEC3\",\"sparse\":{\"count\":2,\"indices\":{\"bufferView\":" + std::to_string(idx) +
+                           ",\"componentType\":5123},\"values\":{\"bufferView\":" + std::to_string(val) + "}}";
+  const std::string position = g.accessors[2];  // quadPrimitive's POSITION (after idx and val)
+  auto b = load(replaceOnce(json, position, replaceOnce(position, "\"type\":\"VEC3\"", over)));
+  ASSERT_TRUE(b.isOk()) << b.status().message;
+  EXPECT_EQ(b->parts[0].mesh.positions, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 0, 1}, {0, 0, 2}}));
+}
+
 TEST(Pose, OptionsNameTheAnimationAndRefuseWhatIsNotThere) {
   const LoadedAsset a = bendingQuad();
   std::vector<std::string> notes;

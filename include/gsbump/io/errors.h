@@ -29,7 +29,7 @@ enum class BadInput {
   kAbsurdCount,      // "absurd-count": more elements than the file could hold, or over the limits
   kBadTangent,       // "bad-tangent": TANGENT w is not +-1
   kNoTexcoords,      // "no-texcoords": `tangents` (or stability --mesh) on a mesh with no texture coordinates at all
-  kUnsupported,      // "unsupported": valid glTF that gsbump does not handle (sparse accessors, a required extension such as Draco)
+  kUnsupported,      // "unsupported": valid glTF that gsbump does not handle (sparse index accessors, a required extension such as Draco)
   kImageDecode,      // "image-decode": the image data does not decode
   kImageEmpty,       // "image-empty": 0x0
   kImageTooLarge,    // "image-too-large": a side over 16384
