@@ -46,32 +46,24 @@ mat3 jointNormalMatrix(uint j) {
   return mat3(deformPose[at].xyz, deformPose[at + 1u].xyz, deformPose[at + 2u].xyz);
 }
 
-mat4 skinMatrix(uint v) {
-  precise mat4 m = mat4(0.0);
+// C++: skinMatrix() and skinNormalMatrix(), both sums in one pass over the influences
+// (each accumulated in the same order as its twin).
+void skinMatrices(uint v, out mat4 m, out mat3 k) {
+  precise mat4 ms = mat4(0.0);
+  precise mat3 ks = mat3(0.0);
   for (int s = 0; s < u_influenceSets; ++s) {
     uint at = 2u * (v * uint(u_influenceSets) + uint(s));
     uvec4 joints = deformMesh[at];
     vec4 weights = uintBitsToFloat(deformMesh[at + 1u]);
     for (int i = 0; i < 4; ++i) {
       precise mat4 term = jointMatrix(joints[i]) * weights[i];
-      m = m + term;
+      ms = ms + term;
+      precise mat3 normalTerm = jointNormalMatrix(joints[i]) * weights[i];
+      ks = ks + normalTerm;
     }
   }
-  return m;
-}
-
-mat3 skinNormalMatrix(uint v) {
-  precise mat3 m = mat3(0.0);
-  for (int s = 0; s < u_influenceSets; ++s) {
-    uint at = 2u * (v * uint(u_influenceSets) + uint(s));
-    uvec4 joints = deformMesh[at];
-    vec4 weights = uintBitsToFloat(deformMesh[at + 1u]);
-    for (int i = 0; i < 4; ++i) {
-      precise mat3 term = jointNormalMatrix(joints[i]) * weights[i];
-      m = m + term;
-    }
-  }
-  return m;
+  m = ms;
+  k = ks;
 }
 
 vec3 skinnedPosition(vec3 p, mat4 m) {
@@ -95,9 +87,12 @@ void deformVertex(uint v, inout vec3 p, inout vec3 n) {
   p = morphed3(p, v, 0);
   n = morphed3(n, v, 1);
   if (u_influenceSets > 0) {
-    p = skinnedPosition(p, skinMatrix(v));
+    mat4 m;
+    mat3 k;
+    skinMatrices(v, m, k);
+    p = skinnedPosition(p, m);
 #ifndef GSB_FAULT_NORMAL_UNSKINNED  // the fault: the normal left as stored (tests/gpu/deformation_test.cpp)
-    n = skinnedVector(n, skinNormalMatrix(v));
+    n = skinnedVector(n, k);
 #endif
   }
 }

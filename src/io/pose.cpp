@@ -121,9 +121,9 @@ std::vector<glm::dmat4> nodeWorlds(const LoadedAsset& asset, const PoseRequest& 
   return worldsOf(asset, sampledNodes(asset, request));
 }
 
-std::vector<DrawPose> instancePoses(const LoadedAsset& asset, const PoseRequest& request) {
-  const std::vector<NodeState> st = sampledNodes(asset, request);
-  const std::vector<glm::dmat4> world = worldsOf(asset, st);
+namespace {
+
+std::vector<DrawPose> posesOf(const LoadedAsset& asset, const std::vector<NodeState>& st, const std::vector<glm::dmat4>& world) {
   std::vector<DrawPose> out(asset.instances.size());
   for (std::size_t i = 0; i < asset.instances.size(); ++i) {
     const LoadedInstance& inst = asset.instances[i];
@@ -150,14 +150,22 @@ std::vector<DrawPose> instancePoses(const LoadedAsset& asset, const PoseRequest&
   return out;
 }
 
+}  // namespace
+
+std::vector<DrawPose> instancePoses(const LoadedAsset& asset, const PoseRequest& request) {
+  const std::vector<NodeState> st = sampledNodes(asset, request);
+  return posesOf(asset, st, worldsOf(asset, st));
+}
+
 Result<LoadedAsset> poseAsset(const LoadedAsset& asset, const PoseRequest& request, PoseOutput output) {
   LoadedAsset out;
   out.file = asset.file;
   out.format = asset.format;
   out.materials = asset.materials;
   out.warnings = asset.warnings;
-  const std::vector<glm::dmat4> world = nodeWorlds(asset, request);
-  const std::vector<DrawPose> poses = instancePoses(asset, request);
+  const std::vector<NodeState> st = sampledNodes(asset, request);  // sampled and composed once
+  const std::vector<glm::dmat4> world = worldsOf(asset, st);
+  const std::vector<DrawPose> poses = posesOf(asset, st, world);
   std::map<int, int> keptPart;  // a source part drawn undeformed -> its index in `out`
   const auto keep = [&](int p) {
     auto [it, inserted] = keptPart.try_emplace(p, int(out.parts.size()));
