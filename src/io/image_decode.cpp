@@ -18,6 +18,13 @@ std::uint32_t be32(const std::string& b, std::size_t at) {
          std::uint32_t(std::uint8_t(b[at + 2])) << 8 | std::uint32_t(std::uint8_t(b[at + 3]));
 }
 
+// A chunk type as text: its four bytes, any that are not printable ASCII as '?'.
+std::string printableTag(std::string tag) {
+  for (char& c : tag)
+    if (c < 0x20 || c > 0x7e) c = '?';
+  return tag;
+}
+
 // The bytes a PNG's IDAT stream must inflate to (filter byte + packed row per row, the
 // seven Adam7 passes when interlaced), from its IHDR; 0 for a colour type PNG does not have.
 std::uint64_t pngRawBytes(const std::string& b) {
@@ -38,14 +45,22 @@ std::uint64_t pngRawBytes(const std::string& b) {
 // a buffer of exactly the size its IHDR implies, which stb's zlib refuses to grow, and a
 // stream that does not fit, or falls short, is refused before stb decodes the file.
 // deflate expands at most 1032:1, so a stream too short for its image is refused without
-// allocating the image.
+// allocating the image. stb also sizes its IDAT buffer from a chunk's declared length
+// before it reads the chunk, so a chunk that runs past the end of the file is refused
+// here (fuzz_image: a 1.2 GB IDAT length in a 160-byte file made it ask for 2 GiB).
 Status checkPngStream(const std::string& file, const std::string& what, const std::string& b) {
   std::string idat;
-  for (std::size_t at = 8; at + 12 <= b.size();) {
+  for (std::size_t at = 8; at + 8 <= b.size();) {
     const std::uint64_t len = be32(b, at);
-    if (at + 12 + len > b.size()) break;  // stb reports the truncation
-    if (b.compare(at + 4, 4, "IDAT") == 0) idat.append(b, at + 8, std::size_t(len));
+    const std::string type = b.substr(at + 4, 4);
+    if (at + 12 + len > b.size())  // truncated or corrupt: either way, not a PNG stb may size buffers from
+      return badInput(file, BadInput::kImageDecode,
+                      what + " (image/png) cannot be decoded: chunk '" + printableTag(type) + "' at byte " + std::to_string(at) +
+                          " declares " + std::to_string(len) + " bytes, past the end of the file (" + std::to_string(b.size() - at - 8) +
+                          " bytes after its header)");
+    if (type == "IDAT") idat.append(b, at + 8, std::size_t(len));
     at += 12 + std::size_t(len);
+    if (type == "IEND") break;
   }
   const std::uint64_t raw = pngRawBytes(b);
   if (raw == 0 || idat.empty()) return Status::ok();  // no colour type or no data: stb says what is wrong

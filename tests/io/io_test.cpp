@@ -341,9 +341,30 @@ TEST(ImageDecode, AnIdatStreamThatInflatesPastItsImageIsRefusedWithoutAllocating
       "\x00\x13\x49\x44\x41\x54\x78\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\x00\x47\x0d\x0a\x1a\x0a\x0a\x00\x00\x00\xff\xff"
       "\x00",
       99);
-  auto t = decodeImage("bomb.png", "image 'bomb.png'", png, 16384);
+  // Its first 64 bytes (signature, IHDR, the IDAT chunk) and an IEND, so that every chunk
+  // lies inside the file and the inflate check is the one that refuses it.
+  const std::string bomb = png.substr(0, 64) + std::string("\x00\x00\x00\x00IEND\xae\x42\x60\x82", 12);
+  auto t = decodeImage("bomb.png", "image 'bomb.png'", bomb, 16384);
   ASSERT_FALSE(t.isOk());
   EXPECT_TRUE(isBadInput(t.status(), "bomb.png", BadInput::kImageDecode)) << t.status().message;
+  EXPECT_NE(t.status().message.find("does not inflate to the 26 bytes its IHDR declares"), std::string::npos) << t.status().message;
+}
+
+// fuzz_image found it too: a 4x4 PNG whose second IDAT chunk declares 1229472850 bytes in
+// a file of 143. stb sizes its buffer from the declared length before reading the chunk,
+// so the chunk is refused before stb runs.
+TEST(ImageDecode, AChunkThatRunsPastTheEndOfTheFileIsRefusedBeforeStbSizesABufferForIt) {
+  const std::string png(
+      "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x04\x00\x00\x00\x04\x08\x06\x00\x00\x00\xa9\xf1\x9e\x7e"
+      "\x00\x00\x00\x15\x49\x44\x41\x54\x78\x5e\x63\x8c\x8a\x8a\xfa\xcf\x80\x04\x98\x18\xd0\x00\x61\x01\x00\x86\xb0\x02\x15\x00\x00\x00\x0d"
+      "\x49\x48\x44\x52\x49\x44\x41\x54\x00\x00\x00\x04\x08\x06\x00\x00\x00\xa9\xf1\x9e\x7e\x00\x00\x00\x15\x49\x44\x41\x54\x78\x5e\x63\x8c"
+      "\x8a\x8a\xfa\xcf\x80\x04\x98\x18\xd0\x00\x61\x01\x00\x86\xb0\x02\x15\x41\x10\x78\x05\x00\x00\x00\x00\x49\x45\x4e\x41\x10\x78\x05\x00"
+      "\x00\x00\x00\x49\x45\x4e\x44\xae\x42\x60\x82",
+      143);
+  auto t = decodeImage("long-chunk.png", "image 'long-chunk.png'", png, 16384);
+  ASSERT_FALSE(t.isOk());
+  EXPECT_TRUE(isBadInput(t.status(), "long-chunk.png", BadInput::kImageDecode)) << t.status().message;
+  EXPECT_NE(t.status().message.find("chunk 'IDAT' at byte 66 declares 1229472850 bytes"), std::string::npos) << t.status().message;
 }
 
 }  // namespace
