@@ -105,6 +105,7 @@ add_library(gsbump_core STATIC
   src/core/deformation.cpp
   src/core/animation.cpp
   src/core/shader_kit.cpp
+  src/core/normal_bake.cpp
   ${PROJECT_BINARY_DIR}/generated/embedded_shaders.cpp
 )
 target_include_directories(gsbump_core PUBLIC
@@ -239,6 +240,19 @@ add_library(gsbump_check STATIC
 )
 target_link_libraries(gsbump_check PUBLIC gsbump_gl gsbump_io PRIVATE gsbump_warnings)
 
+# ---------------------------------------------------------------- the normal-map baker
+# `gsbump bake`: rays against the high mesh by Embree (Debian's libembree-dev, the field's
+# ray-tracing kernels), frames from the method registry's C++ twins, maps written by stb.
+find_package(embree 3 REQUIRED)
+find_package(Threads REQUIRED)
+add_library(gsbump_bake STATIC
+  src/bake/bake_frames.cpp
+  src/bake/ray_caster.cpp
+  src/bake/baker.cpp
+  src/bake/map_png.cpp
+)
+target_link_libraries(gsbump_bake PUBLIC gsbump_scene PRIVATE embree Threads::Threads PkgConfig::STB gsbump_warnings)
+
 # ---------------------------------------------------------------- the executable
 add_library(gsbump_app STATIC
   src/app/args.cpp
@@ -256,6 +270,8 @@ add_library(gsbump_app STATIC
   src/app/view_options.cpp
   src/app/demo.cpp
   src/app/study.cpp
+  src/app/bake_cmd.cpp
+  src/app/bake_check.cpp
 )
 if(GSBUMP_BUILD_DEMO)
   target_link_libraries(gsbump_app PRIVATE gsbump_window)
@@ -263,7 +279,7 @@ else()
   # src/app/demo.cpp leaves out the window loop: `gsbump demo` says so and exits 2.
   target_compile_definitions(gsbump_app PRIVATE GSBUMP_NO_DEMO)
 endif()
-target_link_libraries(gsbump_app PUBLIC gsbump_check gsbump_gl gsbump_io PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json gsbump_warnings)
+target_link_libraries(gsbump_app PUBLIC gsbump_check gsbump_gl gsbump_io gsbump_bake PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json gsbump_warnings)
 add_executable(gsbump src/app/main.cpp)
 target_link_libraries(gsbump PRIVATE gsbump_app gsbump_warnings)
 

@@ -22,6 +22,7 @@ PACKAGES=(
   libbenchmark-dev            # Google Benchmark (benchmarks/; CI only smoke-runs it)
   libtinyobjloader-dev        # Wavefront OBJ parser (--mesh)
   libtinygltf-dev             # glTF 2.0 parser (--mesh), a compiled library with its JSON and stb_image inside
+  libembree-dev               # Embree ray-tracing kernels: gsbump bake casts its rays with them
   nlohmann-json3-dev          # the JSON the CLI prints (compare --json, stability --json), header-only
   clang libclang-rt-dev       # libFuzzer and the sanitizer runtimes for fuzz/ (CI runs the fuzzers)
   clang-format                # scripts/format-check.sh: the C++ sources against .clang-format

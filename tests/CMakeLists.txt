@@ -11,6 +11,8 @@
 #   motion/ skinned and morphed fixtures gsbump makes itself (make_motion_fixtures), each
 #          written with its motion by the glTF writer, checked by the glTF-Validator and
 #          loaded back
+#   bake/  gsbump bake on low/high pairs gsbump makes itself: the bake's arithmetic without
+#          GL, and the round trip (bake --check) for gs, cpu-smooth and mikktspace, faults caught
 #   corpus/ compare over a corpus of files shaped like other tools' output (made by
 #          tests/corpus/make_corpus.py): every file passes, quirk by quirk, at three sizes
 #   package/ the installed CMake package (cmake --install, then a consumer project built
@@ -30,3 +32,4 @@ add_subdirectory(package)
 add_subdirectory(mikktspace)
 add_subdirectory(corpus)
 add_subdirectory(motion)
+add_subdirectory(bake)

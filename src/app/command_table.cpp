@@ -6,12 +6,14 @@
 #include <string>
 
 #include <gsbump/core/path.h>
+#include "app/bake_cmd.h"
 #include "app/commands.h"
 #include "app/demo.h"
 #include "app/session.h"
 #include "app/study.h"
 #include "app/tangents_cmd.h"
 #include "app/text.h"
+#include "bake/bake_frames.h"
 
 namespace gsb {
 namespace {
@@ -206,6 +208,29 @@ std::vector<CommandSpec> buildTable() {
                 kVerbose},
                runTangents,
                "MESH"});
+  t.push_back({"bake",
+               "--high HIGH --low LOW --method M --out MAP.png [--size WxH] [--max-distance D] [--16bit] [--check]",
+               "bake HIGH's normals into LOW's texture layout as the tangent-space map method M's frame expects\n"
+               "(Embree rays along LOW's normals, docs/bake.md); --check draws HIGH and LOW with the map through\n"
+               "every method and prints, verdict first, how near each comes (exit 1 if the baked-for one is not nearest)",
+               {{"high", "FILE", "the detailed mesh (OBJ or glTF): its normals are baked"},
+                {"low", "FILE", "the mesh the map is for (OBJ or glTF): its first texture coordinates are the layout"},
+                {"method", "M", keep("the runtime frame the map is for: " + bakeableMethodList())},
+                {"out", "MAP.png", "the map, RGB, written only when complete"},
+                {"size", "WxH", "the map's size (default 1024x1024, at most 8192x8192)"},
+                {"max-distance", "D", "how far rays reach each way from LOW (default 5% of both meshes' bounding-box diagonal)"},
+                {"dilate", "N", "passes of dilation past the UV islands' edges, 0..1024 (default 16)"},
+                {"16bit", nullptr, "16 bits per channel (the renderer and --check's images sample it as 8)"},
+                {"check", nullptr, "the round trip: texture space from the written file, then images through every method"},
+                {"check-size", "WxH", "with --check: each view's image (default 256x256)"},
+                {"threads", "N", "ray-casting threads (default: every core)"},
+                {"fault", "NAME", "bake with a known bug (flip-handedness, renormalized) to see --check catch it"},
+                {"quiet", nullptr, "no progress on stderr"},
+                kStrict,
+                kBackend,
+                kGlDebug,
+                kVerbose},
+               runBake});
   t.push_back({"help", "[CMD]", "this overview, or one command's usage and options", {}, nullptr, "CMD"});
   return t;
 }
