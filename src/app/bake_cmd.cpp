@@ -66,12 +66,12 @@ int runBake(const Args& a) {
   int dilate = 16;
   if (const auto d = a.get("dilate")) {
     if (*d == "0") dilate = 0;
-    else if (auto n = parseCount("--dilate", *d, 1024); n.isOk()) dilate = n.value();
+    else if (auto n = parseCount("dilate", *d, 1024); n.isOk()) dilate = n.value();
     else return fail(makeError(ErrorCode::kUsage, "--dilate: '" + *d + "' is not a whole number of passes in 0..1024"));
   }
   std::optional<double> maxDistance;
   if (const auto d = a.get("max-distance")) {
-    auto v = parseDouble("--max-distance", *d);
+    auto v = parseDouble("max-distance", *d);
     if (!v.isOk()) return fail(v.status());
     if (!(v.value() > 0) || !std::isfinite(v.value()) || v.value() > 1e30)
       return fail(makeError(ErrorCode::kUsage, "--max-distance: '" + *d + "' is not a positive finite distance"));
@@ -79,7 +79,7 @@ int runBake(const Args& a) {
   }
   int threads = 0;
   if (const auto t = a.get("threads")) {
-    auto n = parseCount("--threads", *t, 256);
+    auto n = parseCount("threads", *t, 256);
     if (!n.isOk()) return fail(n.status());
     threads = n.value();
   }
@@ -89,7 +89,7 @@ int runBake(const Args& a) {
   if (!backend.isOk()) return fail(backend.status());
   glm::ivec2 checkSize{256, 256};
   if (const auto cs = a.get("check-size")) {
-    auto v = parseSize("--check-size", *cs, 4096);
+    auto v = parseSize("check-size", *cs, 4096);
     if (!v.isOk()) return fail(v.status());
     checkSize = v.value();
   }

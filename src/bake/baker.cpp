@@ -142,8 +142,9 @@ RoundTrip checkRoundTrip(const std::vector<BakeTriangle>& low, const BakedMap& m
     }
     const glm::dvec3 shown = a * decodeMapNormal(codes[i], maxCode);
     const glm::dvec3 high(map.highNormal[i]);
-    const double len = glm::length(shown);
-    const double angle = len > 0 ? std::acos(std::clamp(glm::dot(shown / len, high), -1.0, 1.0)) : M_PI;
+    // atan2 of |cross| and dot: exact for small angles (acos of a dot product of vectors
+    // rounded to float loses the angle below about 3e-4 rad).
+    const double angle = glm::length(shown) > 0 ? std::atan2(glm::length(glm::cross(shown, high)), glm::dot(shown, high)) : M_PI;
     r.maxDeg = std::max(r.maxDeg, angle * 180 / M_PI);
     r.maxBudgetDeg = std::max(r.maxBudgetDeg, bound * 180 / M_PI);
     if (angle > bound) ++r.overBudget;

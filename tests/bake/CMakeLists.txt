@@ -18,3 +18,4 @@ foreach(group matched faults)
   add_test(NAME bake.roundtrip_${group}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bake_roundtrip.py $<TARGET_FILE:gsbump> $<TARGET_FILE:make_bake_pairs> ${group})
 endforeach()
+add_test(NAME bake.cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bake_cli_test.py $<TARGET_FILE:gsbump> $<TARGET_FILE:make_bake_pairs>)

@@ -44,7 +44,8 @@ struct Baked {
   std::vector<BakeTriangle> tris;
 };
 
-Baked bake(const Mesh& low, const Mesh& high, Path p, double maxDistance = 0.5, BakeFault fault = BakeFault::kNone, int size = 32) {
+Baked bake(const Mesh& low, const Mesh& high, Path p, double maxDistance = 0.5, BakeFault fault = BakeFault::kNone, int size = 32,
+           int maxCode = 255) {
   const Scene s = sceneOf(low);
   Baked b;
   b.tris = bakeTriangles(s, method(p), Formulation::kRobust);
@@ -55,6 +56,7 @@ Baked bake(const Mesh& low, const Mesh& high, Path p, double maxDistance = 0.5, 
   o.maxDistance = maxDistance;
   o.dilate = 0;
   o.fault = fault;
+  o.maxCode = maxCode;
   b.map = bakeNormalMap(b.tris, *caster.value(), o);
   return b;
 }
@@ -137,6 +139,10 @@ TEST(Baker, TheTextureRoundTripPassesTheBakeAndCatchesTheFaults) {
     const RoundTrip r = checkRoundTrip(t.tris, t.map, t.map.codes, 255);
     EXPECT_TRUE(r.pass()) << method(p).name << ": " << r.overBudget << " of " << r.texels << ", worst " << r.worstOverBudget;
     EXPECT_GT(r.texels, 128u * 128u * 9 / 10);
+    const Baked t16 = bake(torus.low, torus.high, p, 0.2, BakeFault::kNone, 128, 65535);
+    const RoundTrip r16 = checkRoundTrip(t16.tris, t16.map, t16.map.codes, 65535);
+    EXPECT_TRUE(r16.pass()) << method(p).name << " 16-bit: " << r16.overBudget << " of " << r16.texels << ", worst " << r16.worstOverBudget
+                            << " at " << r16.worstX << "," << r16.worstY << " max " << r16.maxDeg;
     if (p == Path::kUp || p == Path::kGsKilgard) continue;
     const Baked n = bake(torus.low, torus.high, p, 0.2, BakeFault::kRenormalized, 128);
     const RoundTrip rn = checkRoundTrip(t.tris, n.map, n.map.codes, 255);
