@@ -26,4 +26,5 @@
 #include <gsbump/core/animation.h>      // glTF animation samplers (STEP, LINEAR with slerp, CUBICSPLINE)
 #include <gsbump/core/deformation.h>    // morph targets and skins: deformMesh, the twin of lib/deform.glsl
 #include <gsbump/core/mikktspace.h>     // MikkTSpace tangents, as the reference computes them
+#include <gsbump/core/normal_bake.h>    // the arithmetic of baking a normal map for a runtime frame
 // clang-format on

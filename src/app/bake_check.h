@@ -22,7 +22,7 @@
 //    method baked for must draw it best: no method with other frames may come out lower.
 //    A method whose corner rows are, root mean square over every corner, within 2 sqrt(3)
 //    code steps of the map from the baked-for one's (gs, cpu and compute are one frame;
-//    cpu-smooth and mikktspace are 1 to 3 steps apart on smooth meshes) is not told apart
+//    cpu-smooth and mikktspace are 1 to 5 steps apart on smooth meshes) is not told apart
 //    by the map: two encodings of one map can differ by that much. It is reported, not
 //    compared.
 // The verdict passes when both do.

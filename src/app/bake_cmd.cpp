@@ -153,7 +153,7 @@ int runBake(const Args& a) {
     lines.push_back(format("triangles: %zu with no UV area (cover no texel), %zu spanning more than %d repeats of the map (left out)",
                            s.trianglesWithoutUvArea, s.trianglesTooWide, kMaxTiles));
   lines.push_back(format("dilation: %zu texels filled in up to %d passes, %zu left flat", s.dilated, dilate, s.empty));
-  lines.push_back(format("time: BVH %.2f s, %zu rays in %.2f s on %d threads: %.3g rays/s", buildSeconds, s.rays, s.seconds, s.threads,
+  lines.push_back(format("time: BVH %.3f s, %zu rays in %.3f s on %d threads: %.3g rays/s", buildSeconds, s.rays, s.seconds, s.threads,
                          s.seconds > 0 ? double(s.rays) / s.seconds : 0.0));
   lines.push_back("wrote " + out);
   if (!a.has("check")) {

@@ -151,6 +151,11 @@ std::vector<Pair> makePairs() {
   return p;
 }
 
+Mesh denseTorusHigh() {
+  return grid(
+      torus(), 320, 160, 0, 1, 0, 1, [](double a, double b) { return glm::dvec2(a, b); }, true);
+}
+
 std::string objText(const Mesh& m, const std::string& comment) {
   std::string s = "# " + comment + "\no mesh\n";
   char line[160];

@@ -25,6 +25,9 @@ struct Pair {
 
 std::vector<Pair> makePairs();
 
+// The torus pair's high mesh at 320x160 (102,400 triangles): the speed figures' high mesh.
+Mesh denseTorusHigh();
+
 // Wavefront OBJ text: v, vt, vn and f v/vt/vn, one object.
 std::string objText(const Mesh& m, const std::string& comment);
 

@@ -10,8 +10,9 @@ the check's table (rmse against the ideal picture), the method baked for must dr
 map no worse than another method whose frames are further apart than an 8-bit map can tell
 (2 sqrt(3) code steps rms), and better by at least 1% than one whose frames are 10 code steps
 or more from its own; across the bakes, each runtime method must draw the map baked for it by
-the same rule against the maps baked for the other two. (cpu-smooth and mikktspace are 1 to 3
-code steps apart on these pairs: no 8-bit map tells them apart, and the test does not ask it to.)
+the same rule against the maps baked for the other two. (cpu-smooth and mikktspace are 1.1 to
+4.7 code steps apart on these pairs: on the torus, the mirrored torus and the cube no 8-bit map
+tells them apart, and the test does not ask it to.)
 GROUP faults: the gs and mikktspace bakes of the torus written in the other handedness, and
 the mikktspace bake of the torus renormalised per texel: each must exit 1 with FAIL first.
 """
