@@ -211,11 +211,11 @@ std::vector<CommandSpec> buildTable() {
   t.push_back({"bake",
                "--high HIGH --low LOW --method M --out MAP.png [--size WxH] [--max-distance D] [--16bit] [--check]",
                "bake HIGH's normals into LOW's texture layout as the tangent-space map method M's frame expects\n"
-               "(Embree rays along LOW's normals, docs/bake.md); --check draws HIGH and LOW with the map through\n"
-               "every method and prints, verdict first, how near each comes (exit 1 if the baked-for one is not nearest)",
+               "(Embree rays along LOW's normals, docs/bake.md); --check reads the map back and draws LOW with it\n"
+               "through every method, verdict first (exit 1 unless the map round-trips and M draws it best)",
                {{"high", "FILE", "the detailed mesh (OBJ or glTF): its normals are baked"},
                 {"low", "FILE", "the mesh the map is for (OBJ or glTF): its first texture coordinates are the layout"},
-                {"method", "M", keep("the runtime frame the map is for: " + bakeableMethodList())},
+                {"method", "M", keep(std::string("the runtime frame the map is for: ").append(bakeableMethodList()))},
                 {"out", "MAP.png", "the map, RGB, written only when complete"},
                 {"size", "WxH", "the map's size (default 1024x1024, at most 8192x8192)"},
                 {"max-distance", "D", "how far rays reach each way from LOW (default 5% of both meshes' bounding-box diagonal)"},

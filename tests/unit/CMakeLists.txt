@@ -25,9 +25,9 @@ add_executable(gsbump_unit_tests
 target_link_libraries(gsbump_unit_tests PRIVATE gsbump_verify GTest::gtest_main gsbump_warnings)
 gtest_discover_tests(gsbump_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
 
-# The library (include/gsbump, src/core), the scenes and the oracles must build without
+# The library (include/gsbump, src/core), the scenes, the oracles and the baker must build without
 # any GL, EGL, OSMesa, GLFW or loader header.
-foreach(room src/core src/scene src/verify include/gsbump)
+foreach(room src/core src/scene src/verify src/bake include/gsbump)
   string(REPLACE "/" "_" name ${room})
   add_test(NAME unit.${name}_is_gl_free
            COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/${room} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gl_free.cmake)
