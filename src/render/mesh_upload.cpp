@@ -17,14 +17,16 @@ struct UploadSource {
 };
 
 // The frame of a draw without bump mapping, the same on every path (flatFrame,
-// core/tangent_frame.h).
+// core/tangent_frame.h): per corner (de-indexed), each triangle's tangents from one
+// reference normal, its first corner's.
 MeshUpload flatMesh(const Mesh& m) {
   MeshUpload up;
-  up.vertexCount = m.vertexCount(), up.indices = m.indices;
+  up.vertexCount = m.indices.size(), up.deindexed = true;
   up.write = [&m](Vertex* out, std::size_t begin, std::size_t end) {
-    for (std::size_t v = begin; v < end; ++v) {
-      const FlatCorner<float> f = flatFrame<float>(m.normals[v]);
-      out[v] = {m.positions[v], f.normal, m.texcoords[v], f.tangent};
+    for (std::size_t c = begin; c < end; ++c) {
+      const std::uint32_t v = m.indices[c], first = m.indices[c - c % 3];
+      const FlatCorner<float> f = flatFrame<float>(m.normals[v], m.normals[first]);
+      out[c] = {m.positions[v], f.normal, m.texcoords[v], f.tangent};
     }
   };
   return up;

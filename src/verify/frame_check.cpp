@@ -26,7 +26,7 @@ std::vector<ReferenceCorner> referenceCorners(const Scene& scene, const Draw& dr
       const glm::dvec3 stored(mesh.normals[mesh.indices[3 * tri + std::size_t(i)]]);
       FrameRows<double> f;
       if (!draw.bump) {  // drawn by the flat variant on every path, whatever the convention
-        const FlatCorner<double> fc = flatFrame<double>(stored);
+        const FlatCorner<double> fc = flatFrame<double>(stored, glm::dvec3(mesh.normals[mesh.indices[3 * tri]]));
         f = lengyelFrame<double>(fc.normal, fc.tangent);
       } else {
         const KernelCorner<double> kc = kernel->corner<double>(stored, kt);

@@ -310,3 +310,49 @@ TEST(SmoothRobust, ListedVerticesAreBitIdenticalToTheWholeMesh) {
 
 }  // namespace
 }  // namespace gsb
+
+namespace gsb {
+namespace {
+
+// A draw without texcoords shades with its normals alone, but through interpolated
+// tangent-space vectors: a triangle whose corner tangents turn apart shrinks them and
+// shades brighter. Across n.z = 0 near n = +-x, Duff's basis per vertex turns by nearly 180
+// degrees; flatFrame's one reference per triangle keeps the three tangents together:
+// t_i = normalize(b - (b.n_i) n_i) with b.n_0 = 0, so t_0.t_i = sqrt(1 - (b.n_i)^2) >=
+// sqrt(1 - |n_i - n_0|^2).
+TEST(FlatFrame, ATrianglesThreeCornersTurnTogetherAcrossZeroZ) {
+  const glm::dvec3 normals[3] = {glm::normalize(glm::dvec3(1, 0.2, 0.02)), glm::normalize(glm::dvec3(1, 0.2, -0.02)),
+                                 glm::normalize(glm::dvec3(1, 0.25, 0.0))};
+  glm::dvec3 perVertex[3], flat[3];
+  for (int i = 0; i < 3; ++i) {
+    glm::dvec3 b2;
+    duffBasis<double>(normals[i], perVertex[i], b2);
+    const FlatCorner<double> f = flatFrame<double>(normals[i], normals[0]);
+    flat[i] = glm::dvec3(f.tangent);
+    EXPECT_NEAR(glm::dot(flat[i], normals[i]), 0.0, 1e-15);
+    EXPECT_NEAR(glm::length(flat[i]), 1.0, 1e-15);
+    EXPECT_EQ(f.tangent.w, 1.0);
+  }
+  EXPECT_LT(glm::dot(perVertex[0], perVertex[1]), -0.9);  // what the per-vertex rule did
+  for (int i = 1; i < 3; ++i) {
+    const double d = glm::length(normals[i] - normals[0]);
+    EXPECT_GE(glm::dot(flat[0], flat[i]), std::sqrt(1 - d * d) - 1e-15);
+  }
+  // The light vector in the interpolated frame keeps its length at the centroid.
+  const glm::dvec3 light = glm::normalize(glm::dvec3(0.2, 0.5, 0.8));
+  glm::dvec3 ts(0.0);
+  for (int i = 0; i < 3; ++i) {
+    const FlatCorner<double> f = flatFrame<double>(normals[i], normals[0]);
+    ts += toTangentSpace(lengyelFrame<double>(f.normal, f.tangent), light) / 3.0;
+  }
+  EXPECT_GT(glm::length(ts), 0.999);
+  // A corner whose normal is the reference's Duff vector falls back to its own basis.
+  glm::dvec3 b1, b2;
+  duffBasis<double>(glm::dvec3(0, 0, 1), b1, b2);
+  const FlatCorner<double> along = flatFrame<double>(b1, glm::dvec3(0, 0, 1));
+  EXPECT_NEAR(glm::dot(glm::dvec3(along.tangent), b1), 0.0, 1e-15);
+  EXPECT_NEAR(glm::length(glm::dvec3(along.tangent)), 1.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace gsb

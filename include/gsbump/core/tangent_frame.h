@@ -291,25 +291,36 @@ bool safeNormalize(Vec3<T> v, Vec3<T>& out) {
   return ok;
 }
 
-// The frame of a draw without bump mapping (Draw::bump false), the same on every path:
-// the unit vertex normal, or +Z where it has no direction, and Duff's basis about it as
-// the tangent (w = +1). The shading uses the normal alone (no normal map), so any unit
-// tangent perpendicular to it serves; a fixed rule keeps every path's pixels the same
-// and lets the CPU reference interpolate the same tangent-space vectors. The renderer
-// uploads it in float (render/mesh_upload.cpp flatMesh); referenceCorners evaluates it in
-// double.
+// The frame of one corner of a draw without bump mapping (Draw::bump false), the same on
+// every path: the unit vertex normal, or +Z where it has no direction, and as tangent the
+// first vector of Duff's basis about the triangle's reference normal (its first corner's,
+// made unit the same way), made perpendicular to this corner's normal (Gram-Schmidt), or
+// Duff's own about this corner's normal where that leaves no direction (w = +1). The
+// shading uses the normal alone, but the fragment stage interpolates tangent-space vectors
+// made with these frames: the three corners of a triangle must turn together, or the
+// interpolated vectors shrink and the triangle shades brighter. Duff's basis per vertex
+// turns by up to 180 degrees across n.z = 0 (a bright band along a whole great circle of a
+// sphere); one reference per triangle keeps its three tangents within the angle between its
+// normals. The renderer uploads it per corner in float (render/mesh_upload.cpp flatMesh);
+// referenceCorners evaluates it in double.
 template <class T>
 struct FlatCorner {
   Vec3<T> normal;
   Vec4<T> tangent;
 };
 template <class T>
-FlatCorner<T> flatFrame(Vec3<T> vertexNormal) {
+FlatCorner<T> flatFrame(Vec3<T> vertexNormal, Vec3<T> referenceNormal) {
   FlatCorner<T> f;
   if (!safeNormalize<T>(vertexNormal, f.normal)) f.normal = Vec3<T>(0, 0, 1);
-  Vec3<T> b1, b2;
-  duffBasis<T>(f.normal, b1, b2);
-  f.tangent = Vec4<T>(b1, T(1));
+  Vec3<T> ref, b1, b2;
+  if (!safeNormalize<T>(referenceNormal, ref)) ref = Vec3<T>(0, 0, 1);
+  duffBasis<T>(ref, b1, b2);
+  Vec3<T> t;
+  if (!safeNormalize<T>(b1 - glm::dot(b1, f.normal) * f.normal, t)) {
+    duffBasis<T>(f.normal, b1, b2);
+    t = b1;
+  }
+  f.tangent = Vec4<T>(t, T(1));
   return f;
 }
 
