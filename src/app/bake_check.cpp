@@ -6,7 +6,6 @@
 #include <limits>
 
 #include <gsbump/core/shader_kit.h>
-#include "app/png_io.h"
 #include "app/session.h"
 #include "app/text.h"
 #include "app/view_options.h"
@@ -153,11 +152,9 @@ Result<BakeCheckReport> runBakeCheck(const BakeCheckSetup& s, const Args& args) 
   r.texture = checkRoundTrip(*s.lowTriangles, *s.map, codes->codes, codes->bits == 16 ? 65535 : 255);
 
   // 2. Image space.
-  Result<std::shared_ptr<const ImageRGBA8>> image = readImage("--check", s.mapPath);
-  if (!image.isOk()) return image.status();
   const Material like = s.low->materials.empty() ? Material{} : s.low->materials[0];
   Scene low = *s.low, high = *s.high, flat = *s.low;
-  plainMaterials(low, like, image.value());
+  plainMaterials(low, like, codes->image);  // the file as every image input reads it
   plainMaterials(high, like, nullptr);
   auto flatMap = std::make_shared<ImageRGBA8>(1, 1);
   flatMap->data = {128, 128, 255, 255};

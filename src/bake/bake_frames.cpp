@@ -8,11 +8,6 @@ namespace {
 
 bool hasCornerRows(const Method& m) { return m.stage != SetupStage::kFragment; }
 
-glm::dvec3 unitOr(glm::dvec3 v, glm::dvec3 fallback) {
-  const double len = glm::length(v);
-  return len > 0 && std::isfinite(len) ? v / len : fallback;
-}
-
 }  // namespace
 
 std::string bakeableMethodList() {

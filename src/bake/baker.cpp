@@ -10,11 +10,6 @@
 namespace gsb {
 namespace {
 
-glm::dvec3 unitOr(glm::dvec3 v, glm::dvec3 fallback) {
-  const double len = glm::length(v);
-  return len > 0 && std::isfinite(len) ? v / len : fallback;
-}
-
 // The frame a faulted bake uses in place of the runtime's.
 glm::dmat3 faultedFrame(glm::dmat3 a, BakeFault fault) {
   if (fault == BakeFault::kFlipHandedness) a[1] = -a[1];

@@ -91,6 +91,7 @@ Result<MapCodes> decodeMapPng(const std::string& path, const std::string& bytes)
   if (!checked.isOk()) return checked.status();
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   MapCodes m;
+  m.image = checked->image;
   m.bits = stbi_is_16_bit_from_memory(data, int(bytes.size())) ? 16 : 8;
   int w = 0, h = 0, n = 0;
   std::unique_ptr<stbi_us, void (*)(void*)> px(stbi_load_16_from_memory(data, int(bytes.size()), &w, &h, &n, 3), stbi_image_free);

@@ -6,11 +6,13 @@
 // decodes to the same normal), for the texture-space round trip.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/ext/vector_uint3_sized.hpp>
 
+#include <gsbump/core/image.h>
 #include <gsbump/core/status.h>
 
 namespace gsb {
@@ -20,10 +22,11 @@ Result<std::string> encodeMapPng(int width, int height, const std::vector<glm::u
 
 struct MapCodes {
   int width = 0, height = 0, bits = 8;
-  std::vector<glm::u16vec3> codes;  // bottom row first, on the file's scale (255 or 65535)
+  std::vector<glm::u16vec3> codes;          // bottom row first, on the file's scale (255 or 65535)
+  std::shared_ptr<const ImageRGBA8> image;  // the file as the renderer samples it (io's 8-bit decode)
 };
-// The PNG in `bytes` (from `path`, for messages): io's image checks first (io/image_decode.h),
-// then stb's 16-bit decoder. kInvalidInput naming the file where it cannot be read.
+// The PNG in `bytes` (from `path`, for messages): io's image checks and 8-bit decode first
+// (io/image_decode.h, the one every image input takes), then stb's 16-bit decoder. kInvalidInput naming the file where it cannot be read.
 Result<MapCodes> decodeMapPng(const std::string& path, const std::string& bytes);
 
 }  // namespace gsb

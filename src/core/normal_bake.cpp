@@ -29,6 +29,11 @@ int wrapIndex(long long i, int n) { return int(((i % n) + n) % n); }
 
 }  // namespace
 
+glm::dvec3 unitOr(const glm::dvec3& v, const glm::dvec3& fallback) {
+  const double len = glm::length(v);
+  return len > 0 && std::isfinite(len) ? v / len : fallback;
+}
+
 bool forEachCoveredTexel(const glm::dvec2 uv[3], int width, int height, int maxTiles,
                          const std::function<void(int x, int y, const glm::dvec3& bary)>& texel) {
   // Texel space: texel (x, y)'s centre is the integer point (x, y).

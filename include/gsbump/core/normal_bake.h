@@ -44,6 +44,9 @@ struct BakeTriangle {
   FrameRows<double> rows[3];
 };
 
+// v made unit, or `fallback` where v has no finite non-zero length.
+glm::dvec3 unitOr(const glm::dvec3& v, const glm::dvec3& fallback);
+
 // Calls `texel(x, y, bary)` for every texel centre inside `uv`'s triangle (wrapped into the
 // map, top-left rule), bary the centre's barycentrics (b0, b1, b2). A triangle of zero UV
 // area covers nothing. Returns false, calling nothing, where a texcoord is not finite or the
